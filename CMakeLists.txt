@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(mmsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/embed_text.cmake)
+
+# Every dependency comes from a Debian package; nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# ---- mm_core: model, controller, sim, scenario (Eigen + toml++ only) ----
+file(GLOB_RECURSE MM_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+mm_embed_text(${CMAKE_SOURCE_DIR}/assets/scenarios/paper_3r.toml
+              kDefaultScenarioToml default_scenario_text.cpp)
+add_library(mm_core STATIC ${MM_CORE_SOURCES}
+            ${CMAKE_CURRENT_BINARY_DIR}/default_scenario_text.cpp)
+target_include_directories(mm_core PUBLIC src)
+target_link_libraries(mm_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+# Debian builds toml++ as a shared library: use it, not the header-only mode.
+target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=0 TOML_SHARED_LIB=1
+  MMSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+
+# ---- mmsim-headless: run (this layer needs no GL) ----
+file(GLOB MM_HEADLESS_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
+add_executable(mmsim-headless ${MM_HEADLESS_SOURCES})
+target_link_libraries(mmsim-headless PRIVATE mm_core)
+
+if(MMSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MMSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

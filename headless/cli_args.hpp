@@ -1,0 +1,30 @@
+// A small argument reader for mmsim-headless: positional SCENARIO, repeated
+// --set KEY=VALUE, and command-specific --options. Every error is an
+// InputError that names the option.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario_loader.hpp"
+
+namespace mm::cli {
+
+struct Args {
+  std::string scenario;                       // empty: the built-in default
+  std::vector<Override> sets;                 // --set, in order
+  std::map<std::string, std::string> values;  // --name VALUE
+  std::vector<std::string> flags;             // --name (no value)
+
+  bool has(const std::string& name) const;
+  std::string get(const std::string& name, const std::string& fallback) const;
+  double get_positive(const std::string& name, double fallback) const;
+  long get_count(const std::string& name, long fallback) const;  // integer >= 1
+};
+
+// value_options / flag_options: the names this command accepts, without "--".
+Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
+                const std::vector<std::string>& flag_options);
+
+}  // namespace mm::cli

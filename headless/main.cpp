@@ -1,0 +1,50 @@
+// mmsim-headless: the simulator without a window. Subcommands: run.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/util/atomic_file.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
+    "\n"
+    "commands:\n"
+    "  run     simulate and print a summary\n"
+    "          [--set KEY=VALUE]... [--duration S] [--trace FILE.csv]\n"
+    "          [--trace-every N] [--summary text|json]\n"
+    "\n"
+    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
+    "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
+    "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5\n"
+    "\n"
+    "exit status: 0 success, 2 bad input or unwritable output, 1 internal error\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return mm::cli::run_command(args);
+    std::cerr << "mmsim-headless: unknown command '" << command << "'\n\n" << kUsage;
+    return 2;
+  } catch (const mm::InputError& e) {
+    std::cerr << "mmsim-headless: error: " << e.what() << "\n";
+    return 2;
+  } catch (const mm::IoError& e) {
+    std::cerr << "mmsim-headless: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mmsim-headless: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

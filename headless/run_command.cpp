@@ -1,0 +1,76 @@
+// mmsim-headless run [SCENARIO] [--set KEY=VALUE]... [--duration S]
+//                    [--trace FILE.csv] [--trace-every N] [--summary text|json]
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/sim/run_monitor.hpp"
+#include "core/sim/summary_format.hpp"
+#include "core/sim/trace_writer.hpp"
+#include "core/util/atomic_file.hpp"
+
+namespace mm::cli {
+
+namespace {
+bool finite_state(const Simulation& sim) {
+  const State& s = sim.state();
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite() &&
+         std::isfinite(sim.controls().u_v) && std::isfinite(sim.controls().u_w) &&
+         sim.controls().u_q.allFinite();
+}
+}  // namespace
+
+int run_command(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, {"duration", "trace", "trace-every", "summary"}, {});
+  const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
+  const double duration = a.get_positive("duration", scenario.sim.duration);
+  const long every = a.get_count("trace-every", 1);
+  const std::string format = a.get("summary", "text");
+  if (format != "text" && format != "json") {
+    throw InputError("--summary", "option '--summary " + format + "': expected text or json");
+  }
+
+  // Open the output before the run, so an unwritable path fails at once.
+  std::unique_ptr<AtomicFile> trace_file;
+  std::optional<TraceWriter> trace;
+  if (a.has("trace")) {
+    trace_file = std::make_unique<AtomicFile>(a.get("trace", ""));
+    trace.emplace(trace_file->stream(), scenario.robot.n);
+    trace->write_header();
+  }
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  Simulation sim(scenario);
+  RunMonitor monitor;
+  monitor.observe(sim);
+  if (trace) trace->write_row(sim);
+  const long steps = std::lround(duration / scenario.sim.dt);
+  for (long k = 1; k <= steps; ++k) {
+    sim.step();
+    monitor.observe(sim);
+    if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
+    if (!finite_state(sim)) {
+      std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
+                << sim.time() << " s; no trace was written\n";
+      return 1;
+    }
+  }
+  if (trace_file) trace_file->commit();
+
+  RunSummary summary = monitor.summary();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (format == "json") {
+    std::cout << summary_json(summary) << "\n";
+  } else {
+    std::cout << "scenario         " << scenario.name << " (" << scenario.source << ")\n"
+              << summary_text(summary);
+  }
+  return 0;
+}
+
+}  // namespace mm::cli

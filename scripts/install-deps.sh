@@ -1,0 +1,22 @@
+#!/bin/sh
+# Installs the Debian 12 packages mmsim needs, skipping those already there.
+# Usage: scripts/install-deps.sh [build|test]   (test adds what the suite needs)
+set -eu
+need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev"
+if [ "${1:-build}" = test ]; then
+  need="$need python3"
+fi
+missing=""
+for p in $need; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "mmsim: missing Debian packages:$missing (run as root, or: sudo apt-get install$missing)" >&2
+    exit 1
+  fi
+  echo "mmsim: installing$missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends $missing
+fi

@@ -1,0 +1,61 @@
+// The hybrid controller: the mode machine of Fig. 3 plus the laws of each
+// mode. It owns only the discrete state; the continuous state is the sim's.
+#pragma once
+
+#include "core/control/mode.hpp"
+#include "core/control/params.hpp"
+#include "core/control/switching.hpp"
+#include "core/model/kinematics.hpp"
+#include "core/sim/reference.hpp"
+
+namespace mm {
+
+class Controller {
+ public:
+  Controller(const Robot& robot, const ControllerParams& params, double dt);
+
+  // Chooses the first mode by the switching conditions (NOTES 3): e, else m,
+  // else p. ref and path_speed: the reference at t = 0.
+  void reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed);
+
+  // The switching rules at the start of a step, at the state of that
+  // instant; last: the controls applied over the step just taken.
+  void update_mode(const State& s, const Kinematics& k, const Controls& last);
+
+  // The command of the current mode at state s, tau [s] into the current
+  // step (the sim evaluates it at the step's midpoint).
+  Controls compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
+                   double tau) const;
+
+  // ds/dt divided by the path speed, tau [s] into the current step (Remark
+  // 3): 1 in e, g in the first half of e -> t, 0 elsewhere.
+  double path_rate(double tau) const;
+
+  // Replaces the parameters (live edits); the mode machine carries on.
+  void set_params(const ControllerParams& params);
+
+  const ModeState& mode() const { return ms_; }
+  const ControllerParams& params() const { return params_; }
+  int half_steps() const { return half_steps_; }  // steps in one half of t
+  double dtau() const { return half_steps_ * dt_; }  // effective dtau^t [s]
+  // True when (10) applies: in e, and in the first half of a t that left e.
+  bool in_rho_guarantee() const;
+
+ private:
+  void begin_transition(Mode from, Mode to, const State& s, const Kinematics& k);
+  Controls law(Mode m, const State& s, const Kinematics& k, const RefSample& ref,
+               double path_speed, double path_rate) const;
+
+  const Robot* robot_;
+  ControllerParams params_;
+  double dt_;
+  int half_steps_ = 1;
+  Vec2 r_star_ = Vec2::Zero();  // body-frame p_em at q* [m]
+  ModeState ms_;
+  SwitchRates rates_;
+  double prev_sigma_min_sq_ = 0.0;
+  double prev_abs_align_ = 0.0;  // |align| at the last step [m]
+  bool prev_was_e_ = false;  // the last step ran the e law at full gain
+};
+
+}  // namespace mm

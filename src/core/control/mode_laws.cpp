@@ -1,0 +1,98 @@
+#include "core/control/mode_laws.hpp"
+
+#include <cmath>
+
+#include "core/control/input_bounds.hpp"
+
+namespace mm {
+
+namespace {
+
+Vec2 saturate(const Vec2& v, double vmax) {
+  const double n = v.norm();
+  return n > vmax ? Vec2(v * (vmax / n)) : v;
+}
+
+// Platform-assist law: c = p_m + R r* is where the EE would be with the arm
+// at q*. Moving c with the EE (feed-forward u_e) and toward it (gain
+// k_assist) makes the platform carry the arm back toward the shape of q*.
+// c is off the axle line (<e1, r*> = align(q*) != 0), so the unicycle can
+// move it in any direction: solve u_v R e1 + u_w S R r* = c_dot.
+void platform_assist(const LawInput& in, const Vec2& u_e, const Vec2& r_star, Controls& out) {
+  const Kinematics& k = in.kin;
+  const ControllerParams& p = in.params;
+  const Vec2 r_world = r_star.x() * k.heading + r_star.y() * k.lateral;
+  const Vec2 c = k.p_m + r_world;
+  const Vec2 c_dot = u_e + p.k_assist * (k.p_e - c);
+  const Vec2 a = k.heading, b = perp(r_world);
+  const double det = cross(a, b);  // = r_star.x()
+  if (std::abs(det) < 1e-9) return;
+  double u_v = cross(c_dot, b) / det;
+  double u_w = cross(a, c_dot) / det;
+  // Leave half of each platform bound for the other modes' margins.
+  double s = 1.0;
+  if (std::abs(u_v) * s > 0.5 * p.u_v_max) s = 0.5 * p.u_v_max / std::abs(u_v);
+  if (std::abs(u_w) * s > 0.5 * p.u_w_max) s = 0.5 * p.u_w_max / std::abs(u_w);
+  out.u_v = s * u_v;
+  out.u_w = s * u_w;
+}
+
+}  // namespace
+
+VecQ joint_error_to_star(const VecQ& q, const VecQ& q_star) {
+  VecQ e = q_star - q;
+  e[0] = wrap_angle(e[0]);
+  return e;
+}
+
+Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate,
+               const Vec2& r_star) {
+  const Kinematics& k = in.kin;
+  const ControllerParams& p = in.params;
+  const Vec2 feed_forward = (path_rate * path_speed) * ref.tangent;
+  const Vec2 u_e = saturate(feed_forward + p.k_e * (ref.p - k.p_e), p.v_e_max);
+
+  Controls c = Controls::zero(in.robot.n);
+  if (p.platform_assist) platform_assist(in, u_e, r_star, c);
+
+  // J^+ w = J^T (J J^T)^{-1} w. The switching keeps ||J^+|| < rho here; at
+  // an exact singularity (never reached in e) hold the joints instead.
+  const Vec2 w = u_e - c.u_v * k.heading - c.u_w * perp(k.p_em);
+  const double a = k.JJt(0, 0), b = k.JJt(0, 1), d = k.JJt(1, 1);
+  const double det = a * d - b * b;
+  if (k.sigma_min_sq > 1e-12 && det > 0.0) {
+    const Vec2 y((d * w.x() - b * w.y()) / det, (a * w.y() - b * w.x()) / det);
+    c.u_q.noalias() = k.J.transpose() * y;
+  }
+  apply_input_bounds(c, p);
+  return c;
+}
+
+Controls m_law(const LawInput& in) {
+  const Kinematics& k = in.kin;
+  const ControllerParams& p = in.params;
+  const VecQ u0 = p.k_m * joint_error_to_star(in.state.q, p.q_star);
+  const double a = k.align;
+  // scale = s(align); inv = s(align) / align, finite at align = 0.
+  const double e2 = p.eps_m_switch * p.eps_m_switch;
+  const double scale = std::abs(a) >= p.eps_m_switch ? 1.0 : (a * a) / e2;
+  const double inv = std::abs(a) >= p.eps_m_switch ? 1.0 / a : a / e2;
+  const Vec2 w = k.J * u0;
+  Controls c;
+  c.u_q = scale * u0;
+  c.u_v = -inv * k.p_em.dot(w);
+  c.u_w = -inv * k.lateral.dot(w);
+  apply_input_bounds(c, p);
+  return c;
+}
+
+Controls p_law(const LawInput& in, double dir) {
+  Controls c = Controls::zero(in.robot.n);
+  c.u_w = dir * in.params.w_p;
+  c.u_v = in.robot.joint_offset * c.u_w;
+  c.u_q[0] = -c.u_w;
+  apply_input_bounds(c, in.params);
+  return c;
+}
+
+}  // namespace mm

@@ -1,0 +1,43 @@
+// The control law of each mode, evaluated at one state. Each returns a
+// command that already respects the input bounds (8).
+#pragma once
+
+#include "core/control/params.hpp"
+#include "core/model/kinematics.hpp"
+#include "core/model/robot.hpp"
+#include "core/sim/reference.hpp"
+
+namespace mm {
+
+struct LawInput {
+  const Robot& robot;
+  const ControllerParams& params;
+  const State& state;
+  const Kinematics& kin;
+};
+
+// e (13): u_q = J^+ (u_e - u_v R e1 - u_w S p_em), so that p_e' = u_e, with
+//   u_e = sat(path_rate * speed * tangent + k_e (p_ref - p_e), v_e_max).
+// path_rate is ds/dt over the path speed (1 in e, g in the first half of
+// e -> t, 0 when s is frozen). u_v = u_w = 0 unless platform_assist.
+// r_star: body-frame p_em at q* (for platform_assist).
+Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate,
+               const Vec2& r_star);
+
+// m: u_q = s(align) k_m (q* - q) with q1 wrapped, and (u_v, u_w) solving (9)
+// with u_e = 0 (NOTES 1): u_v = -<p_em, J u_q> / align, u_w = -<R e2, J u_q> / align.
+// s(align) = min(1, (align / eps^m')^2) keeps u_v, u_w bounded and
+// continuous through align = 0 (NOTES 4) and the EE exactly still. It is 1
+// wherever m itself runs (|align| > eps^m', else m hands over to p); below
+// eps^m' (transitions only) it ramps the law down with a slope of at most
+// 1 / eps^m'^2, which keeps the controls' rate of change moderate.
+Controls m_law(const LawInput& in);
+
+// p (19)-(22): u_w = dir * w_p, u_v = d u_w keeps p_j still, u_q1 = -u_w keeps
+// the arm fixed in the world, the other joints hold.
+Controls p_law(const LawInput& in, double dir);
+
+// q* - q with only q1 wrapped (NOTES 2).
+VecQ joint_error_to_star(const VecQ& q, const VecQ& q_star);
+
+}  // namespace mm

@@ -1,0 +1,47 @@
+#include "core/control/switching.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/control/mode_laws.hpp"
+
+namespace mm {
+
+bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
+                    const ControllerParams& p, const SwitchRates& rates, double horizon) {
+  if (k.jpinv >= p.rho_switch || k.d_feas <= p.eps_e_switch) return true;
+  if (!p.predictive_switch || !rates.valid) return false;
+  // Only approaching motion counts: a rate that moves away is not extrapolated.
+  const double lambda_pred = k.sigma_min_sq + std::min(0.0, rates.sigma_min_sq) * horizon;
+  if (lambda_pred <= 1.0 / (p.rho * p.rho)) return true;
+  return feasible_distance_ahead(robot, s.q, rates.qdot, horizon) <= p.eps_e;
+}
+
+bool reached_q_star(const VecQ& q, const ControllerParams& p) {
+  return joint_error_to_star(q, p.q_star).norm() <= p.delta_m_switch;
+}
+
+bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
+                       double horizon) {
+  const double a = std::abs(k.align);
+  if (a <= p.eps_m_switch) return true;
+  return p.predictive_switch && a + std::min(0.0, abs_align_rate) * horizon <= p.eps_m;
+}
+
+double p_exit_threshold(const Kinematics& k, const ControllerParams& p) {
+  // In p the arm is fixed in the world, so |align| = ||f|| |cos| <= ||f||.
+  const double reachable = p.eps_m_switch + 0.5 * (k.f_norm - p.eps_m_switch);
+  return std::min(p.delta_p, reachable);
+}
+
+double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p,
+                   double align_at_star) {
+  const double dq1 = wrap_angle(p.q_star[0] - q[0]);
+  if (std::abs(dq1) > 1e-3) return dq1 > 0 ? -1.0 : 1.0;
+  // In p, d(align)/dt = u_w <R e2, f>.
+  const double gain = k.lateral.dot(k.f);
+  const double s = (align_at_star >= 0 ? 1.0 : -1.0) * (gain >= 0 ? 1.0 : -1.0);
+  return s;
+}
+
+}  // namespace mm

@@ -1,0 +1,44 @@
+// The switching conditions of section IV, one small function each.
+#pragma once
+
+#include "core/control/params.hpp"
+#include "core/model/kinematics.hpp"
+
+namespace mm {
+
+// How fast the e law moves the switching quantities.
+struct SwitchRates {
+  bool valid = false;
+  double sigma_min_sq = 0.0;  // d(sigma_min^2)/dt over the last step [m^2/s]
+  VecQ qdot;                  // joint rates of the last step
+};
+
+// (12): leave e when ||J^+|| >= rho' or d(q, F^c) <= eps^e'. With
+// predictive_switch, also when sigma_min^2, extrapolated at its measured
+// rate, or the distance to a constraint plane, at the joint rates, would
+// reach the hard bounds of (10)/(11) within horizon [s] (NOTES 7): the
+// transition's first half still runs the e law.
+bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
+                    const ControllerParams& p, const SwitchRates& rates, double horizon);
+
+// (16): q within delta^m' of q* (q1 wrapped).
+bool reached_q_star(const VecQ& q, const ControllerParams& p);
+
+// (17): |align| <= eps^m'. With predictive_switch, also when |align|,
+// extrapolated at its measured rate abs_align_rate [m/s] over horizon [s],
+// would fall below eps^m: section IV-C needs |align| >= eps^m through the
+// first half of m -> t -> p, where the m law still divides by align.
+bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
+                       double horizon);
+
+// The |align| that ends p (21). delta^p when ||f|| allows it, else a value
+// between eps^m' and ||f|| that rotation can reach (NOTES 6).
+double p_exit_threshold(const Kinematics& k, const ControllerParams& p);
+
+// Sign of u_w in p (NOTES 5): turn so that q1 (q1' = -u_w) keeps moving
+// toward q1*, the way m moves it, so p and m cannot undo each other. When q1
+// is already at q1*, turn so that align heads for its sign at q*.
+double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p,
+                   double align_at_star);
+
+}  // namespace mm

@@ -1,0 +1,90 @@
+#include "core/scenario/scenario_loader.hpp"
+
+#include <toml++/toml.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/control/conditions.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/sections.hpp"
+#include "core/scenario/toml_overrides.hpp"
+#include "core/scenario/toml_path.hpp"
+#include "core/scenario/toml_reader.hpp"
+
+namespace mm {
+
+namespace {
+
+using scenario_io::TableReader;
+
+// Every top-level key; a new section is one entry here plus its reader.
+constexpr std::array<std::string_view, 8> kTopLevelKeys = {
+    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim"};
+
+toml::table parse_document(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw InputError("", source + ":" + std::to_string(e.source().begin.line) +
+                             ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+// The paper's conditions on the parameters, as the controller code states
+// them; only errors stop the load.
+void check_paper_conditions(const toml::table& doc, const Scenario& s) {
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
+    if (c.ok || c.severity != Severity::Error) continue;
+    const toml::node* where = scenario_io::find_nearest(doc, c.key);
+    std::string message =
+        scenario_io::node_location(where, s.source) + ": key '" + c.key + "': " + c.rule;
+    if (!c.detail.empty()) message += " (" + c.detail + ")";
+    throw InputError(c.key, message);
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    throw InputError("", "scenario file '" + path + "': cannot be read");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scenario build_scenario(const toml::table& doc, const std::string& source) {
+  const TableReader root(doc, "", source);
+  root.check_keys(kTopLevelKeys);
+  Scenario s;
+  s.source = source;
+  s.name = root.optional_string("name").value_or(std::filesystem::path(source).stem().string());
+  scenario_io::read_platform(root, s);
+  const scenario_io::JointRateLimits joint_rates = scenario_io::read_joints(root, s);
+  scenario_io::read_constraints(root, s);
+  scenario_io::read_reference(root, s);
+  scenario_io::read_controller(root, joint_rates, s);
+  scenario_io::read_sim(root, s);
+  check_paper_conditions(doc, s);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(std::string_view text, const std::string& source,
+                            const std::vector<Override>& overrides) {
+  toml::table doc = parse_document(text, source);
+  scenario_io::apply_overrides(doc, overrides);
+  return build_scenario(doc, source);
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+  return load_scenario_text(read_text_file(path), path, overrides);
+}
+
+}  // namespace mm

@@ -1,0 +1,34 @@
+// TOML scenario files -> Scenario, with every rule checked. Throws
+// InputError naming file, line, key, value and rule on bad input.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/scenario/scenario.hpp"
+
+namespace mm {
+
+// "controller.rho=6" style overrides, applied to the parsed document before
+// validation so that they obey exactly the same rules as the file.
+struct Override {
+  std::string key;    // dotted path; array elements by 0-based index: joints.1.min
+  std::string value;  // TOML value text: 6, -1.5, true, "circle", [1, 2]
+};
+
+// Parses "KEY=VALUE"; throws InputError on a malformed argument.
+Override parse_override(std::string_view arg);
+
+// text: TOML document; source: name used in messages (a path or "<built-in paper_3r>").
+Scenario load_scenario_text(std::string_view text, const std::string& source,
+                            const std::vector<Override>& overrides = {});
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The compiled-in text of assets/scenarios/paper_3r.toml.
+std::string_view default_scenario_text();
+// Resolves a CLI scenario argument: an existing path, or a name in
+// assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
+Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {});
+
+}  // namespace mm

@@ -1,0 +1,57 @@
+// Fixed-step simulation of one mobile manipulator under the hybrid
+// controller. At any time the object holds a coherent snapshot: the state at
+// time(), its kinematics, the mode, and the controls that the next step will
+// apply. The model is the truth; a Box2D world or a renderer only reads it.
+#pragma once
+
+#include "core/control/controller.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace mm {
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+  Simulation(const Simulation&) = delete;  // the controller points into scenario_
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Integrates one step of sim.dt with the pending controls, then decides the
+  // next mode and controls.
+  void step();
+  // Back to the scenario's initial state.
+  void reset();
+
+  double time() const { return step_count_ * scenario_.sim.dt; }
+  long step_count() const { return step_count_; }
+  const Scenario& scenario() const { return scenario_; }
+  const State& state() const { return state_; }
+  const Kinematics& kinematics() const { return kin_; }
+  const ModeState& mode() const { return controller_.mode(); }
+  const Controller& controller() const { return controller_; }
+  // The controls applied over the step that starts at time().
+  const Controls& controls() const { return controls_; }
+  // Path parameter s [m] (arc length) and the reference at it.
+  double path_s() const { return s_; }
+  const RefSample& reference() const { return ref_; }
+  double tracking_error() const { return (ref_.p - kin_.p_e).norm(); }
+
+  // Live edits (the window): a new set-point or controller parameters. The
+  // caller validates them first (check_conditions).
+  void set_target(const Vec2& target);
+  void set_controller_params(const ControllerParams& params);
+
+ private:
+  // The controls for the step that starts now, in the current mode.
+  void compute_controls();
+
+  Scenario scenario_;
+  Controller controller_;
+  State state_;
+  Kinematics kin_;
+  Controls controls_;
+  RefSample ref_;
+  double s_ = 0.0;
+  long step_count_ = 0;
+};
+
+}  // namespace mm

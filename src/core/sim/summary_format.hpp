@@ -1,0 +1,13 @@
+// RunSummary as JSON (one object) or as human-readable text.
+#pragma once
+
+#include <string>
+
+#include "core/sim/run_monitor.hpp"
+
+namespace mm {
+
+std::string summary_json(const RunSummary& s);
+std::string summary_text(const RunSummary& s);
+
+}  // namespace mm

@@ -1,0 +1,52 @@
+#include "core/sim/trace_writer.hpp"
+
+#include <charconv>
+#include <string>
+
+namespace mm {
+
+TraceWriter::TraceWriter(std::ostream& out, int n_joints) : out_(out), n_(n_joints) {}
+
+void TraceWriter::write_header() {
+  out_ << "t,mode,from,to,x,y,theta";
+  for (int i = 1; i <= n_; ++i) out_ << ",q" << i;
+  out_ << ",ee_x,ee_y,ref_x,ref_y,u_v,u_w";
+  for (int i = 1; i <= n_; ++i) out_ << ",u_q" << i;
+  out_ << ",jpinv,d_feas,align,s\n";
+}
+
+void TraceWriter::num(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  out_.put(',');
+  out_.write(buf, res.ptr - buf);
+}
+
+void TraceWriter::write_row(const Simulation& sim) {
+  const ModeState& m = sim.mode();
+  const State& s = sim.state();
+  const Kinematics& k = sim.kinematics();
+  const Controls& u = sim.controls();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 10);
+  out_.write(buf, res.ptr - buf);
+  out_ << ',' << mode_char(m.mode) << ',' << mode_char(m.from) << ',' << mode_char(m.to);
+  num(s.x);
+  num(s.y);
+  num(s.theta);
+  for (int i = 0; i < n_; ++i) num(s.q[i]);
+  num(k.p_e.x());
+  num(k.p_e.y());
+  num(sim.reference().p.x());
+  num(sim.reference().p.y());
+  num(u.u_v);
+  num(u.u_w);
+  for (int i = 0; i < n_; ++i) num(u.u_q[i]);
+  num(k.jpinv);
+  num(k.d_feas);
+  num(k.align);
+  num(sim.path_s());
+  out_.put('\n');
+}
+
+}  // namespace mm

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per source file, mirroring src/. Each links the lowest
+# layer it needs.
+function(mm_test name source)
+  add_executable(${name} ${source} ${ARGN})
+  target_link_libraries(${name} PRIVATE mm_core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mm_test(kinematics_test core/model/kinematics_test.cpp)
+mm_test(scenario_loader_test core/scenario/scenario_loader_test.cpp)
+
+add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
+target_link_libraries(mm_test_support PUBLIC mm_core)
+target_include_directories(mm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+mm_test(convergence_study_test core/sim/convergence_study_test.cpp)
+target_link_libraries(convergence_study_test PRIVATE mm_test_support)

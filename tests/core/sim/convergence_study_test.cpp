@@ -1,0 +1,83 @@
+// The convergence study: from random initial conditions (q in F with a
+// margin, any heading, targets within 4 m) every run reaches its target
+// within 60 s of simulated time, and no run breaks (10), (11), the EE hold
+// in m/p, the mode sequences, the bounds or the continuity of the controls.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/scenario/scenario_loader.hpp"
+#include "support/guarantee_checker.hpp"
+#include "support/sampling.hpp"
+
+namespace mm {
+namespace {
+
+struct StudyResult {
+  int converged = 0;
+  int with_violations = 0;
+  double worst_jpinv = 0.0;
+  double worst_d = 1e300;
+  double slowest = 0.0;
+  double worst_jump_rate = 0.0;  // max |u(k+1) - u(k)| / dt
+  std::string first_failure;
+};
+
+StudyResult run_study(const Scenario& base, int samples, std::uint64_t seed) {
+  StudyResult res;
+  for (int i = 0; i < samples; ++i) {
+    const Scenario sc = testing::draw_sample(base, seed, i);
+    Simulation sim(sc);
+    testing::GuaranteeChecker check(sc);
+    check.observe(sim);
+    bool done = false;
+    const long max_steps = std::lround(60.0 / sc.sim.dt);
+    for (long k = 0; k < max_steps && !done; ++k) {
+      sim.step();
+      check.observe(sim);
+      // A set-point run is finished once it is within tolerance in e.
+      done = sim.mode().mode == Mode::E && sim.tracking_error() <= sc.sim.tolerance;
+    }
+    if (done) {
+      ++res.converged;
+      res.slowest = std::max(res.slowest, sim.time());
+    } else if (res.first_failure.empty()) {
+      res.first_failure = "sample " + std::to_string(i) + " did not converge (error " +
+                          std::to_string(sim.tracking_error()) + " m)";
+    }
+    if (!check.violations().empty()) {
+      ++res.with_violations;
+      if (res.first_failure.empty()) res.first_failure = "sample " + std::to_string(i) + ": " + check.report();
+    }
+    res.worst_jpinv = std::max(res.worst_jpinv, check.max_jpinv_guarded);
+    res.worst_d = std::min(res.worst_d, check.min_d_feas);
+    res.worst_jump_rate = std::max(res.worst_jump_rate, check.max_jump / sc.sim.dt);
+  }
+  return res;
+}
+
+void expect_all_good(const StudyResult& r, int samples) {
+  EXPECT_EQ(r.converged, samples) << r.first_failure;
+  EXPECT_EQ(r.with_violations, 0) << r.first_failure;
+  ::testing::Test::RecordProperty("slowest_s", std::to_string(r.slowest));
+  ::testing::Test::RecordProperty("worst_jpinv", std::to_string(r.worst_jpinv));
+  std::cout << "  converged " << r.converged << "/" << samples << ", slowest " << r.slowest
+            << " s, max ||J^+|| in e " << r.worst_jpinv << ", min d(q, F^c) " << r.worst_d << ", max control rate " << r.worst_jump_rate
+            << " /s\n";
+}
+
+TEST(ConvergenceStudy, PaperRobot500Samples) {
+  const Scenario base = load_scenario_arg("paper_3r");
+  const StudyResult r = run_study(base, 500, 1);
+  expect_all_good(r, 500);
+}
+
+TEST(ConvergenceStudy, PrismaticOffsetRobot500Samples) {
+  const Scenario base = load_scenario_arg("prismatic_4");
+  ASSERT_NE(base.robot.joint_offset, 0.0);
+  const StudyResult r = run_study(base, 500, 2);
+  expect_all_good(r, 500);
+}
+
+}  // namespace
+}  // namespace mm

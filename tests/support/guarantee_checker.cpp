@@ -1,0 +1,114 @@
+#include "guarantee_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace mm::testing {
+
+namespace {
+bool joint_space(Mode m) { return m == Mode::M || m == Mode::P; }
+}  // namespace
+
+GuaranteeChecker::GuaranteeChecker(const Scenario& scenario) : scenario_(scenario) {
+  const ControllerParams& p = scenario.controller;
+  const double u_max = std::max({p.u_v_max, p.u_w_max, p.u_q_max.maxCoeff()});
+  jump_limit_ = 3.0 * u_max / p.dtau_t * scenario.sim.dt;
+}
+
+void GuaranteeChecker::fail(double t, std::string what) {
+  if (violations_.size() < 1000) violations_.push_back({t, std::move(what)});
+}
+
+void GuaranteeChecker::observe(const Simulation& sim) {
+  const ControllerParams& p = scenario_.controller;
+  const double t = sim.time();
+  const double dt = scenario_.sim.dt;
+  const ModeState& ms = sim.mode();
+  const Controls& u = sim.controls();
+  Kinematics k;
+  compute_kinematics(scenario_.robot, sim.state(), k);
+  auto num = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+
+  // Mode sequence: only e->t->m, m->t->e, m->t->p, p->t->m; t lasts 2 dtau.
+  if (first_ || ms.mode != last_mode_) {
+    sequence.push_back(mode_char(ms.mode));
+    if (!first_) {
+      if (ms.mode == Mode::T) {
+        if (ms.from != last_mode_) fail(t, "t from " + std::string(1, mode_char(ms.from)) + " after " + mode_char(last_mode_));
+        if (!transition_allowed(ms.from, ms.to)) {
+          fail(t, std::string("transition ") + mode_char(ms.from) + "->" + mode_char(ms.to) + " not allowed");
+        }
+        t_from_ = ms.from;
+        t_to_ = ms.to;
+        t_start_ = t;
+      } else if (last_mode_ != Mode::T) {
+        fail(t, std::string("direct switch ") + mode_char(last_mode_) + "->" + mode_char(ms.mode));
+      } else {
+        if (ms.mode != t_to_) fail(t, "t announced " + std::string(1, mode_char(t_to_)) + ", went to " + mode_char(ms.mode));
+        const double err = std::abs((t - t_start_) - 2 * p.dtau_t);
+        max_transition_error = std::max(max_transition_error, err);
+        if (err > dt * 0.5 + 1e-9) fail(t, "t lasted " + num(t - t_start_) + " s");
+      }
+    } else if (ms.mode == Mode::T) {
+      fail(t, "run starts in t");
+    }
+  }
+
+  // (10) in e and in the first half of a t that left e.
+  const bool guarded = ms.mode == Mode::E ||
+                       (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= p.dtau_t + 1e-9);
+  if (guarded) {
+    max_jpinv_guarded = std::max(max_jpinv_guarded, k.jpinv);
+    if (!(k.jpinv <= p.rho)) fail(t, "(10): ||J^+|| = " + num(k.jpinv) + " > rho");
+  }
+
+  // (11) at every step.
+  const double d = feasible_distance(scenario_.robot, sim.state().q);
+  min_d_feas = std::min(min_d_feas, d);
+  if (!(d >= p.eps_e)) fail(t, "(11): d(q, F^c) = " + num(d) + " < eps_e");
+
+  // EE still through every stretch of m, p and the transitions between them.
+  const bool still = ms.mode == Mode::T ? joint_space(ms.from) && joint_space(ms.to) : joint_space(ms.mode);
+  if (still) {
+    if (!still_) still_origin_ = k.p_e;
+    const double drift = (k.p_e - still_origin_).norm();
+    max_drift_mp = std::max(max_drift_mp, drift);
+    if (drift > 1e-5) fail(t, "EE drifted " + num(drift) + " m in m/p");
+    // Remark 3: the path parameter is frozen in m and p.
+    if (still_ && sim.path_s() != last_s_) fail(t, "path parameter moved in m/p");
+  }
+  still_ = still;
+  last_s_ = sim.path_s();
+
+  // Input bounds (8) and continuity.
+  if (!(std::abs(u.u_v) <= p.u_v_max + 1e-12)) fail(t, "|u_v| = " + num(u.u_v) + " > U_v");
+  if (!(std::abs(u.u_w) <= p.u_w_max + 1e-12)) fail(t, "|u_w| = " + num(u.u_w) + " > U_w");
+  for (int i = 0; i < u.u_q.size(); ++i) {
+    if (!(std::abs(u.u_q[i]) <= p.u_q_max[i] + 1e-12)) fail(t, "|u_q" + std::to_string(i + 1) + "| > U_q");
+  }
+  if (!first_) {
+    double jump = std::max(std::abs(u.u_v - last_u_.u_v), std::abs(u.u_w - last_u_.u_w));
+    jump = std::max(jump, (u.u_q - last_u_.u_q).cwiseAbs().maxCoeff());
+    max_jump = std::max(max_jump, jump);
+    if (!(jump <= jump_limit_)) fail(t, "controls jumped by " + num(jump) + " in one step in " + mode_char(ms.mode) + " (" + mode_char(ms.from) + "->" + mode_char(ms.to) + ", t_step " + std::to_string(ms.t_step) + ", align " + num(k.align) + ")");
+  }
+  last_u_ = u;
+  last_mode_ = ms.mode;
+  first_ = false;
+}
+
+std::string GuaranteeChecker::report(size_t max_lines) const {
+  std::ostringstream o;
+  o << violations_.size() << " violation(s)";
+  for (size_t i = 0; i < std::min(max_lines, violations_.size()); ++i) {
+    o << "\n  t = " << violations_[i].t << ": " << violations_[i].what;
+  }
+  return o.str();
+}
+
+}  // namespace mm::testing

@@ -1,0 +1,55 @@
+// Watches a whole run and checks the paper's guarantees from the outside:
+// it recomputes the kinematics from the state, keeps its own account of the
+// mode sequence and of where each transition stands, and never asks the
+// controller whether a guarantee applies.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/sim/simulation.hpp"
+
+namespace mm::testing {
+
+struct Violation {
+  double t;
+  std::string what;
+};
+
+class GuaranteeChecker {
+ public:
+  // Documented continuity bound: consecutive controls differ by at most
+  // L dt with L = 3 U_max / dtau^t (README, "Continuity").
+  explicit GuaranteeChecker(const Scenario& scenario);
+
+  // Call on the initial state and after every step.
+  void observe(const Simulation& sim);
+
+  const std::vector<Violation>& violations() const { return violations_; }
+  std::string report(size_t max_lines = 5) const;
+
+  // Worst values seen, for messages and summaries.
+  double max_jpinv_guarded = 0.0;  // over e and first halves of t from e
+  double min_d_feas = 1e300;
+  double max_drift_mp = 0.0;       // EE displacement within one m/p stretch [m]
+  double max_jump = 0.0;           // largest |u(k+1) - u(k)| component
+  double max_transition_error = 0.0;  // | duration of t - 2 dtau | [s]
+  std::vector<char> sequence;      // modes in order of their intervals
+
+ private:
+  void fail(double t, std::string what);
+
+  Scenario scenario_;
+  std::vector<Violation> violations_;
+  double jump_limit_ = 0.0;
+  bool first_ = true;
+  Mode last_mode_ = Mode::E;
+  Mode t_from_ = Mode::E, t_to_ = Mode::E;
+  double t_start_ = 0.0;
+  bool still_ = false;
+  Vec2 still_origin_ = Vec2::Zero();
+  Controls last_u_;
+  double last_s_ = 0.0;
+};
+
+}  // namespace mm::testing
