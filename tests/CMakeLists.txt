@@ -19,3 +19,11 @@ target_include_directories(mm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 mm_test(convergence_study_test core/sim/convergence_study_test.cpp)
 target_link_libraries(convergence_study_test PRIVATE mm_test_support)
+
+mm_test(simulation_test core/sim/simulation_test.cpp)
+target_link_libraries(simulation_test PRIVATE mm_test_support)
+
+mm_test(mode_laws_test core/control/mode_laws_test.cpp)
+
+mm_test(controller_test core/control/controller_test.cpp)
+mm_test(conditions_test core/control/conditions_test.cpp)

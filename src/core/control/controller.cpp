@@ -50,6 +50,7 @@ void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref
   prev_sigma_min_sq_ = k.sigma_min_sq;
   prev_abs_align_ = std::abs(k.align);
   prev_was_e_ = ms_.mode == Mode::E;
+  path_rate_ = ms_.mode == Mode::E ? 1.0 : 0.0;
 }
 
 void Controller::begin_transition(Mode from, Mode to, const State& s, const Kinematics& k) {
@@ -91,6 +92,11 @@ void Controller::update_mode(const State& s, const Kinematics& k, const Controls
   }
   prev_was_e_ = ms_.mode == Mode::E ||
                 (ms_.mode == Mode::T && ms_.to == Mode::E && ms_.t_step >= half_steps_);
+  // From 1, the ramp down reaches 0 exactly when the first half of e -> t
+  // ends, as g does; outside e it is 0 from then on.
+  const double slope = 1.0 / half_steps_;
+  path_rate_ = ms_.mode == Mode::E ? std::min(1.0, path_rate_ + slope)
+                                   : std::max(0.0, path_rate_ - slope);
 }
 
 bool Controller::in_rho_guarantee() const {
@@ -98,12 +104,6 @@ bool Controller::in_rho_guarantee() const {
          (ms_.mode == Mode::T && ms_.from == Mode::E && ms_.t_step <= half_steps_);
 }
 
-double Controller::path_rate(double tau) const {
-  if (ms_.mode == Mode::E) return 1.0;
-  if (ms_.mode != Mode::T || ms_.from != Mode::E) return 0.0;
-  const double elapsed = ms_.t_step * dt_ + tau;
-  return elapsed < dtau() ? transition_gain(elapsed, dtau()) : 0.0;
-}
 
 Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefSample& ref,
                          double path_speed, double ref_moving) const {
@@ -119,19 +119,17 @@ Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefS
 
 Controls Controller::compute(const State& s, const Kinematics& k, const RefSample& ref,
                              double path_speed, double tau) const {
-  if (ms_.mode != Mode::T) {
-    return law(ms_.mode, s, k, ref, path_speed, ms_.mode == Mode::E ? 1.0 : 0.0);
-  }
+  if (ms_.mode != Mode::T) return law(ms_.mode, s, k, ref, path_speed, path_rate_);
   // (23): the previous law in the first half, the next law in the second,
   // both at the current state and scaled by g.
   const double elapsed = ms_.t_step * dt_ + tau;
   const bool first_half = elapsed < dtau();
   const Mode active = first_half ? ms_.from : ms_.to;
-  // The reference moves (at g times the path speed) only in the first half
-  // of e -> t; the e law's feed-forward is scaled by g with the rest.
-  const double ref_moving = (first_half && ms_.from == Mode::E) ? 1.0 : 0.0;
-  Controls c = law(active, s, k, ref, path_speed, ref_moving);
   const double g = transition_gain(elapsed, dtau());
+  // The whole law is scaled by g, so its feed-forward is divided by g to
+  // match the reference's speed path_rate * path_speed.
+  const double ff = (active == Mode::E && g > 0.0) ? std::min(1.0, path_rate_ / g) : 0.0;
+  Controls c = law(active, s, k, ref, path_speed, ff);
   c.u_v *= g;
   c.u_w *= g;
   c.u_q *= g;

@@ -27,9 +27,11 @@ class Controller {
   Controls compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
                    double tau) const;
 
-  // ds/dt divided by the path speed, tau [s] into the current step (Remark
-  // 3): 1 in e, g in the first half of e -> t, 0 elsewhere.
-  double path_rate(double tau) const;
+  // ds/dt divided by the path speed over the current step (Remark 3): it
+  // rises to 1 in e and falls to 0 in the first half of e -> t, with slope
+  // at most 1 / dtau^t, and is 0 everywhere else. The ramp up after m -> t
+  // -> e keeps the e law's feed-forward, and so the controls, continuous.
+  double path_rate() const { return path_rate_; }
 
   // Replaces the parameters (live edits); the mode machine carries on.
   void set_params(const ControllerParams& params);
@@ -56,6 +58,7 @@ class Controller {
   double prev_sigma_min_sq_ = 0.0;
   double prev_abs_align_ = 0.0;  // |align| at the last step [m]
   bool prev_was_e_ = false;  // the last step ran the e law at full gain
+  double path_rate_ = 0.0;
 };
 
 }  // namespace mm

@@ -35,14 +35,14 @@ void Simulation::compute_controls() {
   Kinematics kmid;
   compute_kinematics(scenario_.robot, mid, kmid);
   const RefSample ref_mid =
-      sample_path(scenario_.path, s_ + 0.5 * dt * speed * controller_.path_rate(0.0));
+      sample_path(scenario_.path, s_ + 0.5 * dt * speed * controller_.path_rate());
   controls_ = controller_.compute(mid, kmid, ref_mid, speed, 0.5 * dt);
 }
 
 void Simulation::step() {
   const double dt = scenario_.sim.dt;
-  // Remark 3: s advances at g times the path speed (midpoint of the step).
-  s_ += dt * scenario_.path.speed * controller_.path_rate(0.5 * dt);
+  // Remark 3: s advances only in e and the first half of e -> t.
+  s_ += dt * scenario_.path.speed * controller_.path_rate();
   integrate_zoh(state_, controls_, dt);
   ++step_count_;
   compute_kinematics(scenario_.robot, state_, kin_);

@@ -1,0 +1,150 @@
+// Cost of one simulation step (controller + kinematics + integration) and
+// of the kinematics alone.
+//
+//   BM_Step/paper_3r, BM_Step/prismatic_4  the shipped scenarios
+//   BM_Step_joints/N                       a generated N-joint revolute arm
+//   BM_Kinematics/3                        compute_kinematics for the 3R robot
+//
+// A step's cost depends on the mode it runs in, so each sim is stepped
+// through its whole mode sequence: after sim.duration of simulated time it
+// is reset() and starts over. The reset stays inside the timed loop, since
+// Pause/ResumeTiming would cost more than it removes; it runs once per
+// duration / dt steps (1 in 20000 for the paper scenario) and costs about
+// two steps, so its share of the figures is ~1e-4.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include "core/model/kinematics.hpp"
+#include "core/scenario/scenario_loader.hpp"
+#include "core/sim/simulation.hpp"
+
+namespace {
+
+// Total length of the generated arm [m], shared equally by its links so
+// that the reach is the same for every joint count.
+constexpr double kArmReach = 1.4;
+
+// Serial arm of n revolute joints: joint 1 unconstrained, the others within
+// +-2 rad, every joint bent by `bend` at q0 = q*. The target lies beyond the
+// reach, so the platform has to move and the run goes through m (and p).
+std::string generated_arm_toml(int n, double bend) {
+  std::ostringstream t;
+  t.precision(17);
+  t << "name = \"generated " << n << "R arm\"\n"
+    << "[platform]\nx = 0.0\ny = 0.0\ntheta = 0.0\n";
+  for (int i = 0; i < n; ++i) {
+    t << "[[joints]]\ntype = \"revolute\"\nlength = " << kArmReach / n << "\n";
+    if (i > 0) t << "min = -2.0\nmax = 2.0\n";
+    t << "q0 = " << bend << "\nq_star = " << bend << "\n";
+  }
+  t << "[target]\nx = 2.0\ny = 2.0\n"
+    << "[sim]\nduration = 20.0\n";
+  return t.str();
+}
+
+struct GeneratedArm {
+  mm::Scenario scenario;
+  double bend = 0.0;
+};
+
+// The smallest bend from the list that passes the loader's checks. 0.6 rad
+// suits most joint counts; a 2R arm that short is too close to its
+// straight-arm singularity there (||J^+(q*)|| = 5.4 >= rho' = 4), so it takes
+// a larger bend. A 1R arm passes none: its 2 x 1 Jacobian has rank 1, so
+// ||J^+|| is infinite at every q*. Throws the last loader error.
+GeneratedArm load_generated_arm(int n) {
+  constexpr double kBends[] = {0.6, 0.8, 1.0, 1.2};
+  for (std::size_t i = 0;; ++i) {
+    try {
+      const std::string name = "<generated " + std::to_string(n) + "R arm>";
+      return {mm::load_scenario_text(generated_arm_toml(n, kBends[i]), name), kBends[i]};
+    } catch (const std::exception&) {
+      if (i + 1 == std::size(kBends)) throw;
+    }
+  }
+}
+
+std::string bend_label(double bend) {
+  std::ostringstream o;
+  o << "q*_i=" << bend << "rad";
+  return o.str();
+}
+
+void step_loop(benchmark::State& state, const mm::Scenario& scenario) {
+  mm::Simulation sim(scenario);
+  const long cycle = std::max(1L, std::lround(scenario.sim.duration / scenario.sim.dt));
+  long k = 0;
+  for (auto _ : state) {
+    sim.step();
+    benchmark::DoNotOptimize(sim.state());
+    if (++k == cycle) {  // amortised, see the top of the file
+      sim.reset();
+      k = 0;
+    }
+  }
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Step(benchmark::State& state, const char* scenario_name) {
+  mm::Scenario scenario;
+  try {
+    scenario = mm::load_scenario_arg(scenario_name);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  step_loop(state, scenario);
+}
+
+void BM_Step_joints(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  GeneratedArm arm;
+  try {
+    arm = load_generated_arm(n);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  state.SetLabel(bend_label(arm.bend));
+  step_loop(state, arm.scenario);
+}
+
+// range(0) = 3: the paper's 3R robot at its initial state.
+void BM_Kinematics(benchmark::State& state) {
+  mm::Scenario scenario;
+  try {
+    scenario = mm::load_scenario_arg("paper_3r");
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  if (scenario.robot.n != state.range(0)) {
+    state.SkipWithError("the paper robot does not have range(0) joints");
+    return;
+  }
+  mm::State s = scenario.initial;
+  mm::Kinematics kin;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    mm::compute_kinematics(scenario.robot, s, kin);
+    benchmark::DoNotOptimize(kin);
+  }
+  state.counters["calls/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
+BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
+BENCHMARK(BM_Step_joints)->DenseRange(1, mm::kMaxJoints);
+BENCHMARK(BM_Kinematics)->Arg(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

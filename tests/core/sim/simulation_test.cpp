@@ -1,0 +1,174 @@
+// Whole runs of the shipped scenarios: every guarantee at every step, the
+// Fig. 8 pattern of the paper's example, determinism, Remark 3 on paths,
+// and live edits.
+#include "core/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/scenario/scenario_loader.hpp"
+#include "core/sim/trace_writer.hpp"
+#include "support/guarantee_checker.hpp"
+
+namespace mm {
+namespace {
+
+struct Interval {
+  char mode;
+  double start, end;
+  double max_jpinv;
+};
+
+// Runs the scenario to its duration under the guarantee checker and
+// returns the mode intervals.
+std::vector<Interval> run_checked(const Scenario& sc, testing::GuaranteeChecker& check,
+                                  Simulation& sim) {
+  std::vector<Interval> iv;
+  auto record = [&] {
+    check.observe(sim);
+    const char m = mode_char(sim.mode().mode);
+    if (iv.empty() || iv.back().mode != m) iv.push_back({m, sim.time(), sim.time(), 0.0});
+    iv.back().end = sim.time();
+    iv.back().max_jpinv = std::max(iv.back().max_jpinv, sim.kinematics().jpinv);
+  };
+  record();
+  const long steps = std::lround(sc.sim.duration / sc.sim.dt);
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    record();
+  }
+  return iv;
+}
+
+TEST(PaperScenario, KeepsEveryGuaranteeAndConverges) {
+  const Scenario sc = load_scenario_arg("");
+  Simulation sim(sc);
+  testing::GuaranteeChecker check(sc);
+  run_checked(sc, check, sim);
+  EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_EQ(sim.mode().mode, Mode::E);
+  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+  // The EE is still in m and p to integration accuracy, far below 1e-5 m.
+  EXPECT_LT(check.max_drift_mp, 1e-6);
+}
+
+// Fig. 8: the arm reaches out until ||J^+|| = rho' = 4 at about t = 1.1-1.2 s
+// (NOTES), ||J^+|| then approaches 5 in m, the platform turns twice (two p
+// intervals), and the EE converges after three e intervals.
+TEST(PaperScenario, ReproducesFigure8Pattern) {
+  const Scenario sc = load_scenario_arg("");
+  Simulation sim(sc);
+  testing::GuaranteeChecker check(sc);
+  const std::vector<Interval> iv = run_checked(sc, check, sim);
+  ASSERT_GE(iv.size(), 3u);
+  EXPECT_EQ(iv[0].mode, 'e');
+  EXPECT_EQ(iv[1].mode, 't');
+  const double first_switch = iv[1].start;
+  EXPECT_GT(first_switch, 1.0);
+  EXPECT_LT(first_switch, 1.3);
+  // The switch fires at rho' or, from the predicted rate, a little before.
+  EXPECT_GT(iv[0].max_jpinv, 3.7);
+  EXPECT_LE(iv[0].max_jpinv, sc.controller.rho_switch);
+  EXPECT_EQ(iv[2].mode, 'm');
+  EXPECT_GT(iv[2].max_jpinv, 4.0);  // it rises on toward rho while in m
+  int e = 0, p = 0;
+  for (const Interval& x : iv) {
+    e += x.mode == 'e';
+    p += x.mode == 'p';
+  }
+  EXPECT_EQ(e, 3);
+  EXPECT_EQ(p, 2);
+  EXPECT_EQ(iv.back().mode, 'e');
+  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+}
+
+std::string trace_of(const Scenario& sc, long steps) {
+  std::ostringstream out;
+  Simulation sim(sc);
+  TraceWriter tw(out, sc.robot.n);
+  tw.write_header();
+  tw.write_row(sim);
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    tw.write_row(sim);
+  }
+  return out.str();
+}
+
+TEST(PaperScenario, IdenticalRunsGiveByteIdenticalTraces) {
+  const Scenario sc = load_scenario_arg("");
+  const std::string a = trace_of(sc, 8000), b = trace_of(sc, 8000);
+  EXPECT_GT(a.size(), 100000u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(PrismaticScenario, KeepsEveryGuaranteeAndConverges) {
+  const Scenario sc = load_scenario_arg("prismatic_4");
+  Simulation sim(sc);
+  testing::GuaranteeChecker check(sc);
+  const auto iv = run_checked(sc, check, sim);
+  EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_GT(iv.size(), 1u) << "the run should switch at least once";
+  EXPECT_EQ(sim.mode().mode, Mode::E);
+  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+}
+
+// Remark 3: on a path, s advances only in e and the first half of e -> t,
+// so the error vector is frozen in m and p; the checker tests the freeze.
+TEST(PathFollowing, CircleKeepsGuaranteesAndTracksInE) {
+  Scenario circle = load_scenario_arg("");
+  circle.path.kind = PathKind::Circle;
+  circle.path.center = Vec2(0.5, 0.5);
+  circle.path.radius = 1.0;
+  circle.path.speed = 0.2;
+  circle.sim.duration = 40.0;
+  Simulation sim(circle);
+  testing::GuaranteeChecker check(circle);
+  double s_in_e = 0.0, s_elsewhere = 0.0, worst_late_error_in_e = 0.0;
+  double last_s = 0.0;
+  check.observe(sim);
+  const long steps = std::lround(circle.sim.duration / circle.sim.dt);
+  for (long k = 0; k < steps; ++k) {
+    const Mode before = sim.mode().mode;
+    sim.step();
+    check.observe(sim);
+    (before == Mode::E ? s_in_e : s_elsewhere) += sim.path_s() - last_s;
+    last_s = sim.path_s();
+    if (sim.mode().mode == Mode::E && sim.time() > 30.0) {
+      worst_late_error_in_e = std::max(worst_late_error_in_e, sim.tracking_error());
+    }
+  }
+  EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_GT(s_in_e, 1.0);
+  // Only the first half of e -> t adds to s outside e: at most path speed *
+  // dtau / 2 per transition.
+  EXPECT_LT(s_elsewhere, 0.2 * 0.05 * 0.5 * 20);
+  EXPECT_LT(worst_late_error_in_e, 0.02);
+}
+
+TEST(LiveEdits, NewTargetIsReachedWithoutViolations) {
+  const Scenario sc = load_scenario_arg("");
+  Simulation sim(sc);
+  testing::GuaranteeChecker check(sc);
+  check.observe(sim);
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    check.observe(sim);
+  }
+  sim.set_target(Vec2(-1.0, 1.5));
+  for (int k = 0; k < 40000 && !(sim.mode().mode == Mode::E && sim.tracking_error() < 1e-3); ++k) {
+    sim.step();
+    check.observe(sim);
+  }
+  EXPECT_NEAR(sim.kinematics().p_e.x(), -1.0, 1e-3);
+  EXPECT_NEAR(sim.kinematics().p_e.y(), 1.5, 1e-3);
+  // A moved set-point may change the e command at once (a step in the
+  // reference), so only the guarantees other than continuity are asserted.
+  for (const auto& v : check.violations()) {
+    EXPECT_NE(v.what.find("jumped"), std::string::npos) << v.t << ": " << v.what;
+  }
+}
+
+}  // namespace
+}  // namespace mm
