@@ -15,6 +15,9 @@ namespace {
 
 struct StudyResult {
   int converged = 0;
+  int rho_violations = 0;   // runs in which (10) failed
+  long transitions = 0;     // t intervals over all runs
+  double time_to_target = 0.0;  // summed over converged runs [s]
   int with_violations = 0;
   double worst_jpinv = 0.0;
   double worst_d = 1e300;
@@ -38,13 +41,16 @@ StudyResult run_study(const Scenario& base, int samples, std::uint64_t seed) {
       // A set-point run is finished once it is within tolerance in e.
       done = sim.mode().mode == Mode::E && sim.tracking_error() <= sc.sim.tolerance;
     }
+    for (char m : check.sequence) res.transitions += m == 't';
     if (done) {
       ++res.converged;
+      res.time_to_target += sim.time();
       res.slowest = std::max(res.slowest, sim.time());
     } else if (res.first_failure.empty()) {
       res.first_failure = "sample " + std::to_string(i) + " did not converge (error " +
                           std::to_string(sim.tracking_error()) + " m)";
     }
+    if (check.max_jpinv_guarded > sc.controller.rho) ++res.rho_violations;
     if (!check.violations().empty()) {
       ++res.with_violations;
       if (res.first_failure.empty()) res.first_failure = "sample " + std::to_string(i) + ": " + check.report();
@@ -77,6 +83,41 @@ TEST(ConvergenceStudy, PrismaticOffsetRobot500Samples) {
   ASSERT_NE(base.robot.joint_offset, 0.0);
   const StudyResult r = run_study(base, 500, 2);
   expect_all_good(r, 500);
+}
+
+// NOTES 7: at high speed bounds, switching at rho' alone lets ||J^+|| pass
+// rho in the first half of e -> t; the predicted switch prevents it.
+TEST(PredictiveSwitch, KeepsTenAtHighSpeedBounds) {
+  Scenario base = load_scenario_arg("paper_3r");
+  base.controller.u_q_max.setConstant(8.0);
+  base.controller.v_e_max = 2.0;
+  const StudyResult on = run_study(base, 200, 4);
+  base.controller.predictive_switch = false;
+  const StudyResult off = run_study(base, 200, 4);
+  std::cout << "  runs breaking (10): " << off.rho_violations << " of 200 without prediction, "
+            << on.rho_violations << " with it\n";
+  EXPECT_EQ(on.rho_violations, 0) << on.first_failure;
+  EXPECT_EQ(on.with_violations, 0) << on.first_failure;
+  EXPECT_GT(off.rho_violations, 0) << "the scenario no longer exercises the prediction";
+}
+
+// platform_assist moves the platform in e as well, so that the arm stays
+// nearer q* and fewer e -> t -> m switches are needed (README, "Controller").
+TEST(PlatformAssist, NeedsFewerSwitchesAndLessTime) {
+  for (const char* name : {"paper_3r", "prismatic_4"}) {
+    Scenario base = load_scenario_arg(name);
+    const StudyResult off = run_study(base, 200, 3);
+    base.controller.platform_assist = true;
+    const StudyResult on = run_study(base, 200, 3);
+    EXPECT_EQ(on.converged, 200) << on.first_failure;
+    EXPECT_EQ(on.with_violations, 0) << on.first_failure;
+    const double sw_off = off.transitions / 200.0, sw_on = on.transitions / 200.0;
+    const double t_off = off.time_to_target / off.converged, t_on = on.time_to_target / on.converged;
+    std::cout << "  " << name << ": transitions per run " << sw_off << " -> " << sw_on
+              << ", mean time to target " << t_off << " s -> " << t_on << " s\n";
+    EXPECT_LT(sw_on, 0.8 * sw_off);
+    EXPECT_LT(t_on, t_off);
+  }
 }
 
 }  // namespace
