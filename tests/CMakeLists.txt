@@ -7,7 +7,7 @@ function(mm_test name source)
   add_executable(${name} ${source} ${ARGN})
   target_link_libraries(${name} PRIVATE mm_core GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 mm_test(kinematics_test core/model/kinematics_test.cpp)
@@ -27,3 +27,11 @@ mm_test(mode_laws_test core/control/mode_laws_test.cpp)
 
 mm_test(controller_test core/control/controller_test.cpp)
 mm_test(conditions_test core/control/conditions_test.cpp)
+
+mm_test(run_command_test headless/run_command_test.cpp)
+target_compile_definitions(run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(run_command_test mmsim-headless)
+
+mm_test(no_allocation_test core/sim/no_allocation_test.cpp)
+# Exported symbols name the frames of the first-allocation backtrace.
+set_target_properties(no_allocation_test PROPERTIES ENABLE_EXPORTS ON)

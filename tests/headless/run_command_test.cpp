@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -96,7 +97,9 @@ RunResult run(const std::vector<std::string>& args) {
   }
   // The child gets the write ends as its stdout and stderr (dup2 clears the
   // flag there) and none of the originals.
-  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) fcntl(fd, F_SETFD, FD_CLOEXEC);
+  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
+    fcntl(fd, F_SETFD, FD_CLOEXEC);
+  }
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -228,11 +231,16 @@ class Csv {
 
 // ---- Reading the one-line JSON summary ----
 
+// "KEY": followed by a value matching value_pattern.
+std::regex key_pattern(const std::string& key, const std::string& value_pattern) {
+  std::string pattern(1, '"');  // appended: GCC 12 warns falsely about "\"" + key
+  return std::regex(pattern.append(key).append(R"("\s*:\s*)").append(value_pattern));
+}
+
 // The value text of a key: a number, true/false/null, or a flat {...} object.
 std::optional<std::string> json_field(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + R"("\s*:\s*(\{[^{}]*\}|[^,{}]+))");
   std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return std::nullopt;
+  if (!std::regex_search(json, m, key_pattern(key, R"((\{[^{}]*\}|[^,{}]+))"))) return std::nullopt;
   std::string value = m[1].str();
   while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) value.pop_back();
   return value;
@@ -327,7 +335,7 @@ TEST_F(RunCommandTest, JsonSummaryIsOneObjectWithEveryKey) {
   ASSERT_TRUE(intervals.has_value()) << "no key 'intervals' in " << json;
   ASSERT_EQ(intervals->front(), '{') << *intervals;
   for (const char* mode : {"e", "m", "p", "t"}) {
-    EXPECT_TRUE(std::regex_search(*intervals, std::regex("\"" + std::string(mode) + R"("\s*:\s*\d+)")))
+    EXPECT_TRUE(std::regex_search(*intervals, key_pattern(mode, R"(\d+)")))
         << "intervals has no count for '" << mode << "': " << *intervals;
   }
 }
@@ -372,8 +380,8 @@ TEST_F(RunCommandTest, TraceModeColumnsAreConsistent) {
       ASSERT_EQ(from, mode) << "row " << r;
       ASSERT_EQ(to, mode) << "row " << r;
     } else {
-      ASSERT_TRUE(from != "t" && modes.count(from) == 1) << "row " << r << ": from '" << from << "'";
-      ASSERT_TRUE(to != "t" && modes.count(to) == 1) << "row " << r << ": to '" << to << "'";
+      ASSERT_TRUE(from != "t" && modes.count(from) == 1) << "row " << r << ": from " << from;
+      ASSERT_TRUE(to != "t" && modes.count(to) == 1) << "row " << r << ": to " << to;
       ASSERT_NE(from, to) << "row " << r;
     }
   }

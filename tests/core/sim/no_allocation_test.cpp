@@ -15,10 +15,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
+#include <iostream>
 #include <new>
 #include <string>
+#include <vector>
 
+#include "core/control/conditions.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -238,8 +242,6 @@ TEST(NoAllocation, CounterSeesEveryForm) {
   escape(one);
   counter.stop();
   EXPECT_EQ(counter.new_calls(), 1);
-  EXPECT_NE(counter.first_backtrace().find("CounterSeesEveryForm"), std::string::npos)
-      << counter.first_backtrace();
   delete one;
 
   counter.start();
@@ -264,6 +266,21 @@ TEST(NoAllocation, CounterSeesEveryForm) {
   escape(uncounted);
   delete uncounted;
   EXPECT_EQ(counter.new_calls(), 4);
+}
+
+// The backtrace of the first allocation names the library function that
+// made it: check_conditions builds strings and a vector.
+TEST(NoAllocation, BacktraceNamesTheAllocatingFunction) {
+  const Scenario sc = load_scenario_arg("paper_3r");
+  AllocationCounter counter;
+  counter.start();
+  const std::vector<Condition> conditions =
+      check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt);
+  counter.stop();
+  EXPECT_FALSE(conditions.empty());
+  EXPECT_GT(counter.total(), 0);
+  const std::string trace = counter.first_backtrace();
+  EXPECT_NE(trace.find("mm::check_conditions"), std::string::npos) << trace;
 }
 
 #ifdef MM_COUNT_MALLOC
@@ -307,17 +324,14 @@ void expect_steps_do_not_allocate(const std::string& scenario_name, long steps,
     visited += std::string(1, mode_char(m)) + ": " + std::to_string(steps_in_mode[i]) +
                " steps, entered " + std::to_string(intervals[i]) + " times; ";
   }
-  for (char c : required_modes) {
-    bool seen = false;
-    for (Mode m : {Mode::E, Mode::M, Mode::P, Mode::T}) {
-      if (mode_char(m) == c) seen = steps_in_mode[static_cast<std::size_t>(m)] > 0;
-      if (seen) break;
-    }
-    EXPECT_TRUE(seen) << scenario_name << ": mode " << c << " never ran (" << visited << ")";
+  for (Mode m : {Mode::E, Mode::M, Mode::P, Mode::T}) {
+    if (required_modes.find(mode_char(m)) == std::string::npos) continue;
+    EXPECT_GT(steps_in_mode[static_cast<std::size_t>(m)], 0)
+        << scenario_name << ": mode " << mode_char(m) << " never ran (" << visited << ")";
   }
   EXPECT_EQ(counter.total(), 0)
       << scenario_name << ": " << counter.new_calls() << " operator new and "
-      << counter.malloc_calls() << " malloc calls in " << steps
+      << counter.malloc_calls() << " malloc calls (operator new included) in " << steps
       << " steps. First allocation:\n"
       << counter.first_backtrace();
   std::cout << scenario_name << ": " << visited << "\n";
