@@ -63,8 +63,8 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   const bool guarded = ms.mode == Mode::E ||
                        (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= p.dtau_t + 1e-9);
   if (guarded) {
-    max_jpinv_guarded = std::max(max_jpinv_guarded, k.jpinv);
-    if (!(k.jpinv <= p.rho)) fail(t, "(10): ||J^+|| = " + num(k.jpinv) + " > rho");
+    max_jpinv_guarded = std::max(max_jpinv_guarded, k.jpinv());
+    if (!(k.jpinv() <= p.rho)) fail(t, "(10): ||J^+|| = " + num(k.jpinv()) + " > rho");
   }
 
   // (11) at every step.

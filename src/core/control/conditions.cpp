@@ -53,8 +53,8 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
 
   const Kinematics ks = kinematics_at(robot, p.q_star);
   const double d_star = ks.d_feas;
-  c.add("joints.q_star", "||J^+(q*)|| < rho'", ks.jpinv < p.rho_switch,
-        "||J^+(q*)|| = " + fmt(ks.jpinv) + ", rho' = " + fmt(p.rho_switch));
+  c.add("joints.q_star", "||J^+(q*)|| < rho'", ks.jpinv() < p.rho_switch,
+        "||J^+(q*)|| = " + fmt(ks.jpinv()) + ", rho' = " + fmt(p.rho_switch));
   c.add("joints.q_star", "d(q*, F^c) > eps^e'", d_star > p.eps_e_switch,
         "d(q*, F^c) = " + fmt(d_star) + ", eps^e' = " + fmt(p.eps_e_switch));
   // Dwell time in e (section IV-C): the whole ball B_delta^m'(q*) must be clear
@@ -65,8 +65,8 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
             fmt(p.eps_e_switch),
         Severity::Warning);
   // NOTES 6: p can only reach |align| = ||f||.
-  c.add("controller.delta_p", "delta^p < ||f(q*)|| (p exit reachable)", p.delta_p < ks.f_norm,
-        "delta^p = " + fmt(p.delta_p) + ", ||f(q*)|| = " + fmt(ks.f_norm) +
+  c.add("controller.delta_p", "delta^p < ||f(q*)|| (p exit reachable)", p.delta_p < ks.f_norm(),
+        "delta^p = " + fmt(p.delta_p) + ", ||f(q*)|| = " + fmt(ks.f_norm()) +
             "; a reachable exit threshold is used instead",
         Severity::Warning);
   if (p.platform_assist) {

@@ -9,7 +9,7 @@
 namespace mm {
 
 Controller::Controller(const Robot& robot, const ControllerParams& params, double dt)
-    : robot_(&robot), dt_(dt) {
+    : robot_(&robot), dt_(dt), inv_dt_(1.0 / dt) {
   set_params(params);
 }
 
@@ -64,12 +64,11 @@ void Controller::begin_transition(Mode from, Mode to, const State& s, const Kine
 void Controller::update_mode(const State& s, const Kinematics& k, const Controls& last) {
   // Rates over the step just taken, meaningful only if it ran the e law.
   rates_.valid = prev_was_e_;
-  rates_.sigma_min_sq = (k.sigma_min_sq - prev_sigma_min_sq_) / dt_;
+  rates_.sigma_min_sq = (k.sigma_min_sq - prev_sigma_min_sq_) * inv_dt_;
   rates_.qdot = last.u_q;
   prev_sigma_min_sq_ = k.sigma_min_sq;
-  const double abs_align_rate = (std::abs(k.align) - prev_abs_align_) / dt_;
+  const double abs_align_rate = (std::abs(k.align) - prev_abs_align_) * inv_dt_;
   prev_abs_align_ = std::abs(k.align);
-  ms_.p_exit = p_exit_threshold(k, params_);
 
   switch (ms_.mode) {
     case Mode::T:
@@ -87,6 +86,7 @@ void Controller::update_mode(const State& s, const Kinematics& k, const Controls
       }
       break;
     case Mode::P:
+      ms_.p_exit = p_exit_threshold(k, params_);
       if (std::abs(k.align) >= ms_.p_exit) begin_transition(Mode::P, Mode::M, s, k);
       break;
   }

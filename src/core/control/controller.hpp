@@ -51,6 +51,7 @@ class Controller {
   const Robot* robot_;
   ControllerParams params_;
   double dt_;
+  double inv_dt_;  // 1 / dt, to turn per-step changes into rates
   int half_steps_ = 1;
   Vec2 r_star_ = Vec2::Zero();  // body-frame p_em at q* [m]
   ModeState ms_;

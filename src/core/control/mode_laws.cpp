@@ -56,12 +56,14 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
   if (p.platform_assist) platform_assist(in, u_e, r_star, c);
 
   // J^+ w = J^T (J J^T)^{-1} w. The switching keeps ||J^+|| < rho here; at
-  // an exact singularity (never reached in e) hold the joints instead.
+  // a singularity (never reached in e: det = lambda_min lambda_max) hold the
+  // joints instead.
   const Vec2 w = u_e - c.u_v * k.heading - c.u_w * perp(k.p_em);
   const double a = k.JJt(0, 0), b = k.JJt(0, 1), d = k.JJt(1, 1);
   const double det = a * d - b * b;
-  if (k.sigma_min_sq > 1e-12 && det > 0.0) {
-    const Vec2 y((d * w.x() - b * w.y()) / det, (a * w.y() - b * w.x()) / det);
+  if (det > 1e-12 * (a + d) * (a + d)) {
+    const double inv_det = 1.0 / det;
+    const Vec2 y((d * w.x() - b * w.y()) * inv_det, (a * w.y() - b * w.x()) * inv_det);
     c.u_q.noalias() = k.J.transpose() * y;
   }
   apply_input_bounds(c, p);

@@ -9,11 +9,12 @@ namespace mm {
 
 bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
                     const ControllerParams& p, const SwitchRates& rates, double horizon) {
-  if (k.jpinv >= p.rho_switch || k.d_feas <= p.eps_e_switch) return true;
+  // ||J^+|| >= rho'  <=>  sigma_min^2 <= 1 / rho'^2
+  if (k.sigma_min_sq * p.rho_switch * p.rho_switch <= 1.0 || k.d_feas <= p.eps_e_switch) return true;
   if (!p.predictive_switch || !rates.valid) return false;
   // Only approaching motion counts: a rate that moves away is not extrapolated.
   const double lambda_pred = k.sigma_min_sq + std::min(0.0, rates.sigma_min_sq) * horizon;
-  if (lambda_pred <= 1.0 / (p.rho * p.rho)) return true;
+  if (lambda_pred * p.rho * p.rho <= 1.0) return true;
   return feasible_distance_ahead(robot, s.q, rates.qdot, horizon) <= p.eps_e;
 }
 
@@ -30,7 +31,7 @@ bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double ab
 
 double p_exit_threshold(const Kinematics& k, const ControllerParams& p) {
   // In p the arm is fixed in the world, so |align| = ||f|| |cos| <= ||f||.
-  const double reachable = p.eps_m_switch + 0.5 * (k.f_norm - p.eps_m_switch);
+  const double reachable = p.eps_m_switch + 0.5 * (k.f_norm() - p.eps_m_switch);
   return std::min(p.delta_p, reachable);
 }
 

@@ -15,55 +15,101 @@ double min_eigenvalue_sym2(const Mat2& m) {
   return std::max(0.0, det / lmax);
 }
 
-void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
+namespace {
+
+// Everything after the trigonometry: joint points, J, J J^T and the scalars.
+// Needs k.heading, k.lateral, k.p_m and k.link_dir[0..n).
+void finish_chain(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
   const int n = robot.n;
-  const double ct = std::cos(s.theta), st = std::sin(s.theta);
-  k.heading = {ct, st};
-  k.lateral = {-st, ct};
-  k.p_m = {s.x, s.y};
   k.p_j = k.p_m + robot.joint_offset * k.lateral;
 
   // Chain: a revolute joint turns the heading by q_i, then its link extends
   // length_i; a prismatic joint extends length_i + q_i along the heading.
-  Vec2 p = k.p_j;
-  double phi = s.theta;
-  std::array<Vec2, kMaxJoints> axis;  // prismatic direction, world frame
+  double px = k.p_j.x(), py = k.p_j.y();
   for (int i = 0; i < n; ++i) {
     const Joint& j = robot.joints[i];
-    k.points[i] = p;
-    double ext = j.length;
-    if (j.type == JointType::Revolute) {
-      phi += s.q[i];
-    } else {
-      ext += s.q[i];
-    }
-    const Vec2 dir(std::cos(phi), std::sin(phi));
-    axis[i] = dir;
-    k.link_heading[i] = phi;
-    p += ext * dir;
+    k.points[i] = {px, py};
+    const double ext = j.type == JointType::Revolute ? j.length : j.length + q[i];
+    px += ext * k.link_dir[i].x();
+    py += ext * k.link_dir[i].y();
   }
-  k.points[n] = p;
-  k.p_e = p;
-  k.p_em = p - k.p_m;
-  k.f = p - k.p_j;
+  k.points[n] = {px, py};
+  k.p_e = {px, py};
+  k.p_em = k.p_e - k.p_m;
+  k.f = k.p_e - k.p_j;
 
   // Column i: a revolute joint swings the rest of the chain about points[i]
-  // (S (p_e - p_i)); a prismatic joint slides it along its axis.
+  // (S (p_e - p_i)); a prismatic joint slides it along its axis. J J^T is
+  // summed column by column (2 x 2, symmetric).
   k.J.resize(2, n);
+  double a = 0.0, b = 0.0, c = 0.0;
   for (int i = 0; i < n; ++i) {
+    double jx, jy;
     if (robot.joints[i].type == JointType::Revolute) {
-      k.J.col(i) = perp(p - k.points[i]);
+      jx = -(py - k.points[i].y());
+      jy = px - k.points[i].x();
     } else {
-      k.J.col(i) = axis[i];
+      jx = k.link_dir[i].x();
+      jy = k.link_dir[i].y();
     }
+    k.J(0, i) = jx;
+    k.J(1, i) = jy;
+    a += jx * jx;
+    b += jx * jy;
+    c += jy * jy;
   }
-  k.JJt.noalias() = k.J * k.J.transpose();
-  k.sigma_min_sq = min_eigenvalue_sym2(k.JJt);
-  k.jpinv = k.sigma_min_sq > 0.0 ? 1.0 / std::sqrt(k.sigma_min_sq)
-                                 : std::numeric_limits<double>::infinity();
-  k.d_feas = feasible_distance(robot, s.q);
+  k.JJt << a, b, b, c;
   k.align = k.heading.dot(k.p_em);
-  k.f_norm = k.f.norm();
+  if (scope == Scope::Laws) {
+    k.sigma_min_sq = k.d_feas = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  k.sigma_min_sq = min_eigenvalue_sym2(k.JJt);
+  k.d_feas = feasible_distance(robot, q);
+}
+
+}  // namespace
+
+void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
+  double st, ct;
+  ::sincos(s.theta, &st, &ct);
+  k.heading = {ct, st};
+  k.lateral = {-st, ct};
+  k.p_m = {s.x, s.y};
+  double phi = s.theta;
+  Vec2 dir = k.heading;
+  for (int i = 0; i < robot.n; ++i) {
+    if (robot.joints[i].type == JointType::Revolute) {
+      phi += s.q[i];
+      double sp, cp;
+      ::sincos(phi, &sp, &cp);
+      dir = {cp, sp};
+    }
+    k.link_dir[i] = dir;
+  }
+  finish_chain(robot, s.q, k, Scope::All);
+}
+
+void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
+                             const State& to, Kinematics& k, Scope scope) {
+  // Rotation of each link: the platform's turn plus the revolute joints' up to it.
+  double turn = to.theta - from.theta;
+  std::array<double, kMaxJoints> link_turn;
+  bool small = std::abs(turn) <= kSmallAngle;
+  for (int i = 0; i < robot.n; ++i) {
+    if (robot.joints[i].type == JointType::Revolute) turn += to.q[i] - from.q[i];
+    link_turn[i] = turn;
+    small = small && std::abs(turn) <= kSmallAngle;
+  }
+  if (!small) {
+    compute_kinematics(robot, to, k);
+    return;
+  }
+  k.heading = rotate_small(at_from.heading, to.theta - from.theta);
+  k.lateral = perp(k.heading);
+  k.p_m = {to.x, to.y};
+  for (int i = 0; i < robot.n; ++i) k.link_dir[i] = rotate_small(at_from.link_dir[i], link_turn[i]);
+  finish_chain(robot, to.q, k, scope);
 }
 
 }  // namespace mm

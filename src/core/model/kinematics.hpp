@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include "core/model/robot.hpp"
 #include "core/model/state.hpp"
@@ -11,8 +13,9 @@ namespace mm {
 struct Kinematics {
   // points[i] is the position of joint i (world, m); points[n] is the EE p_e.
   std::array<Vec2, kMaxJoints + 1> points;
-  // Absolute heading of link i after joint i [rad], world frame.
-  std::array<double, kMaxJoints> link_heading;
+  // Unit direction of link i after joint i, world frame (the prismatic
+  // axis for a prismatic joint).
+  std::array<Vec2, kMaxJoints> link_dir;
   Vec2 p_m;        // platform axle midpoint [m]
   Vec2 p_j;        // first joint [m]
   Vec2 p_e;        // end-effector [m]
@@ -22,14 +25,34 @@ struct Kinematics {
   Vec2 lateral;    // R e2 (unit)
   Jac J;           // d p_e / d q, world frame, 2 x n
   Mat2 JJt;        // J J^T [m^2]
-  double sigma_min_sq = 0.0;  // smallest eigenvalue of J J^T
-  double jpinv = 0.0;         // ||J^+|| = 1 / sigma_min, +inf at a singularity
+  double sigma_min_sq = 0.0;  // smallest eigenvalue of J J^T [m^2]
   double d_feas = 0.0;        // d(q, F^c)
   double align = 0.0;         // <R e1, p_em> [m], conditions (17) and (21)
-  double f_norm = 0.0;        // ||f|| [m]
+
+  // ||J^+|| = 1 / sigma_min [1/m], +inf at a singularity. Computed on demand:
+  // the switching compares sigma_min^2 instead, which saves a square root
+  // and a division on every step.
+  double jpinv() const {
+    return sigma_min_sq > 0.0 ? 1.0 / std::sqrt(sigma_min_sq) : std::numeric_limits<double>::infinity();
+  }
+  double f_norm() const { return f.norm(); }  // ||f|| [m]
 };
 
 void compute_kinematics(const Robot& robot, const State& state, Kinematics& out);
+
+// The same quantities at `to`, a state close to `from` whose kinematics
+// `at_from` are known: the headings are rotated from those of `from` by a
+// short series instead of fresh sines and cosines. It agrees with
+// compute_kinematics(to) to rounding (see rotate_small) and falls back to
+// it for rotations over kSmallAngle. The sim
+// uses it for the midpoint half a step ahead.
+//
+// With Scope::Laws it skips sigma_min_sq and d_feas (set to NaN), which the
+// mode laws do not read; the midpoint evaluation saves a square root, a
+// division and the constraint loop that way.
+enum class Scope { All, Laws };
+void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
+                             const State& to, Kinematics& out, Scope scope = Scope::All);
 
 // Smallest eigenvalue of a symmetric 2x2 PSD matrix, computed without
 // cancellation when it is tiny: lambda_min = det / lambda_max.

@@ -27,4 +27,18 @@ inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y()
 // Angle wrapped to (-pi, pi].
 double wrap_angle(double a);
 
+// Rotates d by a small angle a (|a| <= kSmallAngle [rad]) with the series of
+// cos and sin to a^5: the first omitted term, a^6 / 720, is below 2e-15 at
+// the limit and below rounding for the angles of one step. Cheaper than
+// sin and cos, which dominate a step's cost otherwise.
+inline constexpr double kSmallAngle = 1e-2;
+inline Vec2 rotate_small(const Vec2& d, double a) {
+  // Multiplications by the reciprocals: a division would cost more than
+  // the whole series.
+  const double a2 = a * a;
+  const double c = 1.0 - a2 * 0.5 * (1.0 - a2 * (1.0 / 12.0));
+  const double s = a * (1.0 - a2 * (1.0 / 6.0) * (1.0 - a2 * (1.0 / 20.0)));
+  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
+}
+
 }  // namespace mm

@@ -7,6 +7,7 @@
 
 namespace mm {
 
-void integrate_zoh(State& s, const Controls& u, double dt);
+// heading: (cos, sin) of s.theta, which the kinematics already hold.
+void integrate_zoh(State& s, const Controls& u, double dt, const Vec2& heading);
 
 }  // namespace mm

@@ -19,7 +19,7 @@ void RunMonitor::observe(const Simulation& sim) {
   started_ = true;
   last_mode_ = m.mode;
 
-  if (sim.controller().in_rho_guarantee()) sum_.max_jpinv_e = std::max(sum_.max_jpinv_e, k.jpinv);
+  if (sim.controller().in_rho_guarantee()) sum_.max_jpinv_e = std::max(sum_.max_jpinv_e, k.jpinv());
   sum_.min_d_feas = std::min(sum_.min_d_feas, k.d_feas);
 
   if (ee_held(m)) {

@@ -14,26 +14,27 @@ void Simulation::reset() {
   state_ = scenario_.initial;
   step_count_ = 0;
   s_ = 0.0;
-  compute_kinematics(scenario_.robot, state_, kin_);
+  compute_kinematics(scenario_.robot, state_, kin());
   ref_ = sample_path(scenario_.path, s_);
-  controller_.reset(state_, kin_, ref_, scenario_.path.speed);  // the first mode
-  compute_controls();
+  controller_.reset(state_, kin(), ref_, scenario_.path.speed);  // the first mode
+  // No previous step: predict the midpoint with the controls at t = 0.
+  compute_controls(controller_.compute(state_, kin(), ref_, scenario_.path.speed, 0.0));
 }
 
 // Midpoint rule with a zero-order hold: the controls for the step are
-// evaluated at the predicted state half a step ahead, then held constant
+// evaluated at the state half a step ahead, predicted with the previous
+// step's controls (continuous, so off by O(dt) only), then held constant
 // over the whole step and integrated exactly. The residual of (9) then
-// averages out to O(dt^3) per step, so the EE drifts in m and p by
-// integration error only (about 1e-9 m per second at dt = 1 ms).
-void Simulation::compute_controls() {
+// averages out to third order per step, and the EE stays still in m and p
+// to well under a micrometre over a stretch.
+void Simulation::compute_controls(const Controls& predictor) {
   const double dt = scenario_.sim.dt;
   const double speed = scenario_.path.speed;
   ref_ = sample_path(scenario_.path, s_);
-  const Controls u0 = controller_.compute(state_, kin_, ref_, speed, 0.0);
   State mid = state_;
-  integrate_zoh(mid, u0, 0.5 * dt);
+  integrate_zoh(mid, predictor, 0.5 * dt, kin().heading);
   Kinematics kmid;
-  compute_kinematics(scenario_.robot, mid, kmid);
+  compute_kinematics_near(scenario_.robot, state_, kin(), mid, kmid, Scope::Laws);
   const RefSample ref_mid =
       sample_path(scenario_.path, s_ + 0.5 * dt * speed * controller_.path_rate());
   controls_ = controller_.compute(mid, kmid, ref_mid, speed, 0.5 * dt);
@@ -43,23 +44,33 @@ void Simulation::step() {
   const double dt = scenario_.sim.dt;
   // Remark 3: s advances only in e and the first half of e -> t.
   s_ += dt * scenario_.path.speed * controller_.path_rate();
-  integrate_zoh(state_, controls_, dt);
+  const State before = state_;
+  const Kinematics& at_before = kin_buf_[cur_];
+  cur_ ^= 1;
+  integrate_zoh(state_, controls_, dt, at_before.heading);
   ++step_count_;
-  compute_kinematics(scenario_.robot, state_, kin_);
-  controller_.update_mode(state_, kin_, controls_);
-  compute_controls();
+  // The headings are carried over from the last step by a short rotation
+  // series, and recomputed from scratch every kFreshKinematicsEvery steps so
+  // that rounding cannot accumulate (drift below 1e-13 m between refreshes).
+  if (step_count_ % kFreshKinematicsEvery == 0) {
+    compute_kinematics(scenario_.robot, state_, kin());
+  } else {
+    compute_kinematics_near(scenario_.robot, before, at_before, state_, kin());
+  }
+  controller_.update_mode(state_, kin(), controls_);
+  compute_controls(controls_);
 }
 
 void Simulation::set_target(const Vec2& target) {
   scenario_.path.kind = PathKind::SetPoint;
   scenario_.path.target = target;
-  compute_controls();
+  compute_controls(controls_);
 }
 
 void Simulation::set_controller_params(const ControllerParams& params) {
   scenario_.controller = params;
   controller_.set_params(params);
-  compute_controls();
+  compute_controls(controls_);
 }
 
 }  // namespace mm

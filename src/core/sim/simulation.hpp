@@ -25,7 +25,7 @@ class Simulation {
   long step_count() const { return step_count_; }
   const Scenario& scenario() const { return scenario_; }
   const State& state() const { return state_; }
-  const Kinematics& kinematics() const { return kin_; }
+  const Kinematics& kinematics() const { return kin_buf_[cur_]; }
   const ModeState& mode() const { return controller_.mode(); }
   const Controller& controller() const { return controller_; }
   // The controls applied over the step that starts at time().
@@ -33,7 +33,7 @@ class Simulation {
   // Path parameter s [m] (arc length) and the reference at it.
   double path_s() const { return s_; }
   const RefSample& reference() const { return ref_; }
-  double tracking_error() const { return (ref_.p - kin_.p_e).norm(); }
+  double tracking_error() const { return (ref_.p - kinematics().p_e).norm(); }
 
   // Live edits (the window): a new set-point or controller parameters. The
   // caller validates them first (check_conditions).
@@ -41,13 +41,19 @@ class Simulation {
   void set_controller_params(const ControllerParams& params);
 
  private:
-  // The controls for the step that starts now, in the current mode.
-  void compute_controls();
+  static constexpr long kFreshKinematicsEvery = 256;
+  // The controls for the step that starts now, in the current mode;
+  // predictor: controls close to them, to find the step's midpoint.
+  void compute_controls(const Controls& predictor);
 
   Scenario scenario_;
   Controller controller_;
   State state_;
-  Kinematics kin_;
+  // Two buffers, so that a step computes the new kinematics from the last
+  // ones without copying them: kin() is kin_buf_[cur_].
+  std::array<Kinematics, 2> kin_buf_;
+  int cur_ = 0;
+  Kinematics& kin() { return kin_buf_[cur_]; }
   Controls controls_;
   RefSample ref_;
   double s_ = 0.0;

@@ -42,7 +42,7 @@ void TraceWriter::write_row(const Simulation& sim) {
   num(u.u_v);
   num(u.u_w);
   for (int i = 0; i < n_; ++i) num(u.u_q[i]);
-  num(k.jpinv);
+  num(k.jpinv());
   num(k.d_feas);
   num(k.align);
   num(sim.path_s());

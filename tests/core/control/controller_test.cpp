@@ -26,7 +26,7 @@ TEST(InitialMode, IsMWhenSwitchingConditionTwelveHoldsAtStart) {
   Scenario sc = load_scenario_arg("paper_3r", {{"joints.1.q0", "0.02"}, {"joints.2.q0", "0.02"}});
   Kinematics k;
   compute_kinematics(sc.robot, sc.initial, k);
-  ASSERT_GE(k.jpinv, sc.controller.rho_switch);
+  ASSERT_GE(k.jpinv(), sc.controller.rho_switch);
   ASSERT_GT(std::abs(k.align), sc.controller.eps_m_switch);
   EXPECT_EQ(first_mode(sc), Mode::M);
 }
@@ -91,11 +91,11 @@ TEST(PlatformDirection, KeepsQ1MovingTheWayMMovesIt) {
 TEST(PlatformExit, IsReachableForAFoldedArm) {
   const Scenario sc = load_scenario_arg("paper_3r");
   Kinematics k;
-  k.f_norm = 0.3;  // shorter than delta_p = 0.4: |align| <= ||f|| in p
+  k.f = Vec2(0.3, 0.0);  // shorter than delta_p = 0.4: |align| <= ||f|| in p
   const double exit = p_exit_threshold(k, sc.controller);
-  EXPECT_LT(exit, k.f_norm);
+  EXPECT_LT(exit, 0.3);
   EXPECT_GT(exit, sc.controller.eps_m_switch);
-  k.f_norm = 2.0;
+  k.f = Vec2(0.0, 2.0);
   EXPECT_DOUBLE_EQ(p_exit_threshold(k, sc.controller), sc.controller.delta_p);
 }
 

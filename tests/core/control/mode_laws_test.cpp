@@ -115,7 +115,7 @@ TEST_P(LawTest, EndEffectorModeMovesTheEndEffectorAlongItsCommand) {
       const State s = random_state(rng);
       Kinematics k;
       compute_kinematics(sc.robot, s, k);
-      if (k.jpinv > sc.controller.rho) continue;  // e never runs there
+      if (k.jpinv() > sc.controller.rho) continue;  // e never runs there
       RefSample ref;
       ref.p = Vec2(1.0, -0.5);
       State home = s;

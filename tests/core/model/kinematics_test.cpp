@@ -112,10 +112,37 @@ TEST_P(ChainTest, PseudoInverseNormMatchesSvd) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
     const double smin = svd.singularValues()(svd.singularValues().size() - 1);
     if (robot.n < 2) continue;
-    EXPECT_NEAR(k.jpinv, 1.0 / smin, 1e-9 * std::max(1.0, 1.0 / smin));
+    EXPECT_NEAR(k.jpinv(), 1.0 / smin, 1e-9 * std::max(1.0, 1.0 / smin));
     // And as the operator norm of J^T (J J^T)^-1.
     const Eigen::MatrixXd pinv = J.transpose() * (J * J.transpose()).inverse();
-    EXPECT_NEAR(k.jpinv, pinv.jacobiSvd().singularValues()(0), 1e-7 * k.jpinv);
+    EXPECT_NEAR(k.jpinv(), pinv.jacobiSvd().singularValues()(0), 1e-7 * k.jpinv());
+  }
+}
+
+// The rotation series of compute_kinematics_near agrees with fresh sines and
+// cosines to rounding, and it falls back for large rotations.
+TEST_P(ChainTest, NearbyKinematicsMatchFreshOnes) {
+  const Robot robot = make_robot(GetParam(), 0.12);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const State from = random_state(robot, rng);
+    const double scale = trial % 4 == 0 ? 0.5 : 2e-3;  // some beyond the series' range
+    State to = from;
+    to.x += scale * u(rng);
+    to.y += scale * u(rng);
+    to.theta += scale * u(rng);
+    for (int i = 0; i < robot.n; ++i) to.q[i] += scale * u(rng);
+    Kinematics a, b, fresh;
+    compute_kinematics(robot, from, a);
+    compute_kinematics_near(robot, from, a, to, b);
+    compute_kinematics(robot, to, fresh);
+    EXPECT_LT((b.p_e - fresh.p_e).norm(), 1e-14);
+    EXPECT_LT((b.J - fresh.J).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_NEAR(b.sigma_min_sq, fresh.sigma_min_sq, 1e-13);
+    EXPECT_NEAR(b.align, fresh.align, 1e-14);
+    EXPECT_EQ(b.d_feas, fresh.d_feas);
+    for (int i = 0; i < robot.n; ++i) EXPECT_LT((b.link_dir[i] - fresh.link_dir[i]).norm(), 4e-15);
   }
 }
 
@@ -134,7 +161,7 @@ TEST(Kinematics, ThreeRStretchedIsSingular) {
   s.q = VecQ::Zero(3);
   Kinematics k;
   compute_kinematics(robot, s, k);
-  EXPECT_TRUE(std::isinf(k.jpinv) || k.jpinv > 1e7);
+  EXPECT_TRUE(std::isinf(k.jpinv()) || k.jpinv() > 1e7);
   // Along the heading, the EE sits at the sum of the link lengths.
   EXPECT_NEAR(k.p_e.x(), 0.3 + 0.4 + 0.5, 1e-12);
   EXPECT_NEAR(k.align, 1.2, 1e-12);

@@ -30,7 +30,7 @@ std::vector<Interval> run_checked(const Scenario& sc, testing::GuaranteeChecker&
     const char m = mode_char(sim.mode().mode);
     if (iv.empty() || iv.back().mode != m) iv.push_back({m, sim.time(), sim.time(), 0.0});
     iv.back().end = sim.time();
-    iv.back().max_jpinv = std::max(iv.back().max_jpinv, sim.kinematics().jpinv);
+    iv.back().max_jpinv = std::max(iv.back().max_jpinv, sim.kinematics().jpinv());
   };
   record();
   const long steps = std::lround(sc.sim.duration / sc.sim.dt);
@@ -94,6 +94,22 @@ std::string trace_of(const Scenario& sc, long steps) {
     tw.write_row(sim);
   }
   return out.str();
+}
+
+// The sim carries the headings from step to step; they must stay what the
+// state says, between and at the periodic fresh computations.
+TEST(PaperScenario, KinematicsStayTheStatesOwn) {
+  const Scenario sc = load_scenario_arg("");
+  Simulation sim(sc);
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    Kinematics fresh;
+    compute_kinematics(sc.robot, sim.state(), fresh);
+    worst = std::max(worst, (fresh.p_e - sim.kinematics().p_e).norm());
+    worst = std::max(worst, std::abs(fresh.align - sim.kinematics().align));
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(PaperScenario, IdenticalRunsGiveByteIdenticalTraces) {
