@@ -142,7 +142,9 @@ void BM_Kinematics(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
-BENCHMARK(BM_Step_joints)->DenseRange(1, mm::kMaxJoints);
+// From 2 joints: with one, J J^T has rank 1, ||J^+|| is infinite and no q*
+// passes ||J^+(q*)|| < rho', so such a robot never reaches mode e.
+BENCHMARK(BM_Step_joints)->DenseRange(2, mm::kMaxJoints);
 BENCHMARK(BM_Kinematics)->Arg(3);
 
 }  // namespace
