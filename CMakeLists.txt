@@ -37,6 +37,13 @@ file(GLOB MM_HEADLESS_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
 add_executable(mmsim-headless ${MM_HEADLESS_SOURCES})
 target_link_libraries(mmsim-headless PRIVATE mm_core)
 
+# Layers above the core, each in its own file: the Box2D world, the plain
+# scene, the GL renderer (+ OSMesa for mmsim-headless), the ImGui panel and
+# the SDL window. Each adds its library and links what it adds to the mains.
+foreach(layer world scene render ui app)
+  include(cmake/${layer}.cmake OPTIONAL)
+endforeach()
+
 if(MMSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

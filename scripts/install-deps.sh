@@ -2,9 +2,9 @@
 # Installs the Debian 12 packages mmsim needs, skipping those already there.
 # Usage: scripts/install-deps.sh [build|test]   (test adds what the suite needs)
 set -eu
-need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev"
+need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev"
 if [ "${1:-build}" = test ]; then
-  need="$need python3"
+  need="$need python3 xvfb xdotool imagemagick"
 fi
 missing=""
 for p in $need; do

@@ -3,10 +3,11 @@ include(GoogleTest)
 
 # One test binary per source file, mirroring src/. Each links the lowest
 # layer it needs.
+set(MM_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(mm_test name source)
   add_executable(${name} ${source} ${ARGN})
   target_link_libraries(${name} PRIVATE mm_core GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${MM_TESTS_DIR})
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -35,3 +36,10 @@ add_dependencies(run_command_test mmsim-headless)
 mm_test(no_allocation_test core/sim/no_allocation_test.cpp)
 # Exported symbols name the frames of the first-allocation backtrace.
 set_target_properties(no_allocation_test PROPERTIES ENABLE_EXPORTS ON)
+
+# The layers above the core keep their tests in their own folder.
+foreach(layer world scene render ui app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

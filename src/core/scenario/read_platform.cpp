@@ -18,7 +18,9 @@ constexpr PoseKey kPoseKeys[] = {
     {"theta", &State::theta},
 };
 
-constexpr std::array<std::string_view, 4> kPlatformKeys = {"x", "y", "theta", "joint_offset"};
+constexpr std::array<std::string_view, 9> kPlatformKeys = {
+    "x", "y", "theta", "joint_offset", "length", "width", "wheel_radius", "wheel_width",
+    "link_width"};
 
 }  // namespace
 
@@ -27,6 +29,13 @@ void read_platform(const TableReader& root, Scenario& out) {
   platform.check_keys(kPlatformKeys);
   for (const PoseKey& k : kPoseKeys) out.initial.*k.field = platform.number(k.name, 0.0);
   out.robot.joint_offset = platform.number("joint_offset", 0.0);
+  // The outline only shapes the Box2D bodies and the picture [m].
+  BodySpec& b = out.world.body;
+  b.chassis_length = platform.positive("length", b.chassis_length);
+  b.chassis_width = platform.positive("width", b.chassis_width);
+  b.wheel_radius = platform.positive("wheel_radius", b.wheel_radius);
+  b.wheel_width = platform.positive("wheel_width", b.wheel_width);
+  b.link_width = platform.positive("link_width", b.link_width);
 }
 
 }  // namespace mm::scenario_io

@@ -6,6 +6,7 @@
 #include "core/control/params.hpp"
 #include "core/model/robot.hpp"
 #include "core/model/state.hpp"
+#include "core/scenario/world_spec.hpp"
 #include "core/sim/reference.hpp"
 
 namespace mm {
@@ -24,6 +25,7 @@ struct Scenario {
   ControllerParams controller;
   Path path;           // reference: set-point ([target]) or [path]
   SimParams sim;
+  WorldSpec world;     // body outline, [[props]], [[walls]]
 };
 
 }  // namespace mm

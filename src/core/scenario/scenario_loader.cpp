@@ -22,8 +22,9 @@ namespace {
 using scenario_io::TableReader;
 
 // Every top-level key; a new section is one entry here plus its reader.
-constexpr std::array<std::string_view, 8> kTopLevelKeys = {
-    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim"};
+constexpr std::array<std::string_view, 10> kTopLevelKeys = {
+    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim",
+    "props", "walls"};
 
 toml::table parse_document(std::string_view text, const std::string& source) {
   try {
@@ -70,6 +71,7 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
   scenario_io::read_reference(root, s);
   scenario_io::read_controller(root, joint_rates, s);
   scenario_io::read_sim(root, s);
+  scenario_io::read_world(root, s);
   check_paper_conditions(doc, s);
   return s;
 }

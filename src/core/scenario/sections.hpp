@@ -22,5 +22,8 @@ void read_constraints(const TableReader& root, Scenario& out);
 void read_reference(const TableReader& root, Scenario& out);
 void read_controller(const TableReader& root, const JointRateLimits& joint_limits, Scenario& out);
 void read_sim(const TableReader& root, Scenario& out);
+// [[props]] and [[walls]] -> out.world (the body outline is read with the
+// platform and the joints).
+void read_world(const TableReader& root, Scenario& out);
 
 }  // namespace mm::scenario_io

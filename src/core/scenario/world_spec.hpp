@@ -1,0 +1,52 @@
+// What the scenario says about the robot's body and its surroundings, for
+// the Box2D world and the picture. Plain data: the core runs without them.
+#pragma once
+
+#include <vector>
+
+#include "core/model/types.hpp"
+
+namespace mm {
+
+// The robot's outline [m]. The chassis is centred on p_m, length along the
+// heading; the two wheels sit on the axle at +-width/2.
+struct BodySpec {
+  double chassis_length = 0.5;
+  double chassis_width = 0.4;
+  double wheel_radius = 0.1;
+  double wheel_width = 0.05;
+  double link_width = 0.06;  // every link is a capsule of this diameter
+};
+
+enum class PropShape { Box, Disc };
+
+// A dynamic body the robot can push ([[props]]).
+struct PropSpec {
+  PropShape shape = PropShape::Box;
+  Vec2 size = Vec2(0.3, 0.3);  // box: width x height [m]
+  double radius = 0.15;        // disc [m]
+  Vec2 position = Vec2::Zero();  // centre, world frame [m]
+  double angle = 0.0;          // [rad]
+  double density = 1.0;        // [kg/m^2]
+  double friction = 0.5;       // Coulomb coefficient against the robot and other props
+  double damping = 2.0;        // [1/s] linear and angular: the floor's drag in a top view
+};
+
+enum class WallShape { Segment, Box };
+
+// A static obstacle ([[walls]]).
+struct WallSpec {
+  WallShape shape = WallShape::Segment;
+  Vec2 from = Vec2::Zero(), to = Vec2::Zero();  // segment end points [m]
+  Vec2 position = Vec2::Zero();                 // box centre [m]
+  Vec2 size = Vec2(1.0, 0.1);                   // box width x height [m]
+  double angle = 0.0;                           // box [rad]
+};
+
+struct WorldSpec {
+  BodySpec body;
+  std::vector<PropSpec> props;
+  std::vector<WallSpec> walls;
+};
+
+}  // namespace mm
