@@ -83,7 +83,8 @@ void read_path(const TableReader& p, Path& path) {
 void read_target(const TableReader& t, Path& path) {
   t.check_keys(kTargetKeys);
   path.kind = PathKind::SetPoint;
-  path.target = Vec2(t.number("x", 0.0), t.number("y", 0.0));
+  const double x = t.number("x", 0.0);  // x first: its error comes first
+  path.target = Vec2(x, t.number("y", 0.0));
 }
 
 }  // namespace

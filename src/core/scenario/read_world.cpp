@@ -28,6 +28,13 @@ void each_table(const TableReader& root, std::string_view key, std::string_view 
   }
 }
 
+// x then y, in that order (argument evaluation order is unspecified).
+Vec2 required_position(const TableReader& t) {
+  const double x = t.required_number("x", "centre x [m]");
+  const double y = t.required_number("y", "centre y [m]");
+  return {x, y};
+}
+
 Vec2 positive_size(const TableReader& t, Vec2 fallback) {
   if (!t.has("size")) return fallback;
   const Vec2 v = to_vec2(*t.get("size"), t.key_path("size"), t.source());
@@ -48,7 +55,7 @@ PropSpec read_prop(const TableReader& t) {
   } else {
     t.fail_value("shape", "expected \"box\" or \"disc\"");
   }
-  p.position = Vec2(t.required_number("x", "centre x [m]"), t.required_number("y", "centre y [m]"));
+  p.position = required_position(t);
   p.angle = t.number("angle", 0.0);
   p.density = t.positive("density", p.density);
   p.friction = t.number("friction", p.friction);
@@ -72,7 +79,7 @@ WallSpec read_wall(const TableReader& t) {
     if ((w.to - w.from).norm() < 1e-6) t.fail_value("to", "a segment wall needs two distinct end points");
   } else if (shape == "box") {
     w.shape = WallShape::Box;
-    w.position = Vec2(t.required_number("x", "centre x [m]"), t.required_number("y", "centre y [m]"));
+    w.position = required_position(t);
     w.size = positive_size(t, w.size);
     w.angle = t.number("angle", 0.0);
   } else {

@@ -48,6 +48,17 @@ void check_paper_conditions(const toml::table& doc, const Scenario& s) {
   }
 }
 
+// The e law moves the EE at most v_e_max; a faster path leaves it behind.
+void check_path_speed(const toml::table& doc, const Scenario& s) {
+  if (s.path.kind == PathKind::SetPoint || s.path.speed < s.controller.v_e_max) return;
+  const toml::node* where = scenario_io::find_nearest(doc, "path.speed");
+  throw InputError("path.speed", scenario_io::node_location(where, s.source) +
+                                     ": key 'path.speed' = " + scenario_io::number_text(s.path.speed) +
+                                     ": must be < controller.v_e_max = " +
+                                     scenario_io::number_text(s.controller.v_e_max) +
+                                     " (the EE could not keep up with the path)");
+}
+
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
   std::ifstream in(path, std::ios::binary);
@@ -72,6 +83,7 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
   scenario_io::read_controller(root, joint_rates, s);
   scenario_io::read_sim(root, s);
   scenario_io::read_world(root, s);
+  check_path_speed(doc, s);
   check_paper_conditions(doc, s);
   return s;
 }

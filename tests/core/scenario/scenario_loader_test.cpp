@@ -211,6 +211,30 @@ TEST(ScenarioLoader, ControllerJointRatesAsArray) {
   EXPECT_DOUBLE_EQ(s.controller.u_q_max[2], 0.5);  // the joint's own setting
 }
 
+TEST(ScenarioLoader, PropsWallsAndBody) {
+  const std::string world = kTarget +
+                            "[[props]]\nshape = \"disc\"\nradius = 0.2\nx = 1.0\ny = -1.0\n"
+                            "density = 0.5\n\n[[props]]\nsize = [0.4, 0.2]\nx = 0.0\ny = 2.0\n"
+                            "angle = 0.3\n\n[[walls]]\nfrom = [-2, 0]\nto = [-2, 3]\n\n"
+                            "[[walls]]\nshape = \"box\"\nx = 3.0\ny = 0.0\nsize = [0.2, 4.0]\n\n";
+  const Scenario s = load(replaced(kBase, kTarget, world));
+  ASSERT_EQ(s.world.props.size(), 2u);
+  EXPECT_EQ(s.world.props[0].shape, PropShape::Disc);
+  EXPECT_DOUBLE_EQ(s.world.props[0].radius, 0.2);
+  EXPECT_DOUBLE_EQ(s.world.props[0].density, 0.5);
+  EXPECT_EQ(s.world.props[1].shape, PropShape::Box);
+  EXPECT_DOUBLE_EQ(s.world.props[1].size.x(), 0.4);
+  EXPECT_DOUBLE_EQ(s.world.props[1].angle, 0.3);
+  ASSERT_EQ(s.world.walls.size(), 2u);
+  EXPECT_EQ(s.world.walls[0].shape, WallShape::Segment);
+  EXPECT_DOUBLE_EQ(s.world.walls[0].to.y(), 3.0);
+  EXPECT_EQ(s.world.walls[1].shape, WallShape::Box);
+  EXPECT_DOUBLE_EQ(s.world.walls[1].size.y(), 4.0);
+  const Scenario plain = load(kBase);
+  EXPECT_TRUE(plain.world.props.empty());
+  EXPECT_DOUBLE_EQ(plain.world.body.link_width, BodySpec{}.link_width);
+}
+
 // ---- Malformed inputs: each a one-place change of the base text ----
 
 struct BadCase {
@@ -318,6 +342,21 @@ const BadCase kBadCases[] = {
      "radius", "for a polyline path"},
     {"joint_rates_count", "rho = 5.0", "rho = 5.0\nu_q_max = [1.0, 2.0]", "controller.u_q_max",
      "u_q_max = [1.0", "n = 3"},
+    {"prop_unknown_shape", kTarget, kTarget + "[[props]]\nshape = \"cone\"\nx = 1.0\ny = 1.0\n\n",
+     "props.0.shape", "cone", "\"box\" or \"disc\""},
+    {"prop_without_position", kTarget, kTarget + "[[props]]\nshape = \"disc\"\nradius = 0.2\n\n",
+     "props.0.x", "[[props]]", "missing"},
+    {"prop_negative_size", kTarget, kTarget + "[[props]]\nsize = [0.2, -0.1]\nx = 1.0\ny = 1.0\n\n",
+     "props.0.size", "size =", "must be > 0"},
+    {"prop_unknown_key", kTarget, kTarget + "[[props]]\nx = 1.0\ny = 1.0\nmass = 3.0\n\n",
+     "props.0.mass", "mass", "unknown key"},
+    {"wall_degenerate_segment", kTarget,
+     kTarget + "[[walls]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\n\n", "walls.0.to", "to =",
+     "distinct"},
+    {"path_faster_than_ee", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\nspeed = 5.0\n\n",
+     "path.speed", "speed = 5.0", "must be < controller.v_e_max"},
+    {"body_zero_width", "joint_offset = 0.1", "joint_offset = 0.1\nwidth = 0.0", "platform.width",
+     "width = 0.0", "must be > 0"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Malformed, BadScenario, testing::ValuesIn(kBadCases),
