@@ -1,0 +1,17 @@
+# The Dear ImGui panel (mm_ui) and Dear ImGui's OpenGL 3 backend built with a
+# custom loader (mm_imgui_gl3): Debian's libimgui.a has a copy of the backend
+# that loads GL through libGL/GLX, which fails under OSMesa. Neither links a
+# GL library; each program links its own GL provider.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+set(MM_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(mm_imgui_gl3 STATIC ${MM_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_link_libraries(mm_imgui_gl3 PUBLIC PkgConfig::IMGUI)
+target_include_directories(mm_imgui_gl3 PUBLIC /usr/include/imgui/backends)
+target_compile_definitions(mm_imgui_gl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(mm_imgui_gl3 PRIVATE -include ${CMAKE_SOURCE_DIR}/src/ui/imgui_gl_loader.h -w)
+
+file(GLOB MM_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
+add_library(mm_ui STATIC ${MM_UI_SOURCES})
+target_link_libraries(mm_ui PUBLIC mm_core PkgConfig::IMGUI)

@@ -1,0 +1,65 @@
+// The Dear ImGui panel, shared by the window and by mmsim-headless render
+// --panel: one function draws it from the simulation and an edit model,
+// and says what the user asked for. The caller applies the requests; edits
+// of parameters are validated against the paper's conditions first.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/control/conditions.hpp"
+#include "core/sim/simulation.hpp"
+#include "ui/plot_buffer.hpp"
+
+namespace mm::ui {
+
+struct PanelModel {
+  bool interactive = true;  // false in headless frames: widgets show, nothing edits
+  bool paused = false;
+  double speed = 1.0;       // simulated seconds per wall second, 0.1 .. 10
+  double frame_ms = 0.0;    // last frame's wall time [ms]
+  bool sim_lagging = false; // the sim cannot keep up at this speed
+
+  // Drafts of the live edits; they apply only when every condition holds.
+  ControllerParams draft;
+  Robot draft_robot;        // joint limits
+  Vec2 draft_target = Vec2::Zero();
+  bool draft_valid = true;
+  std::vector<Condition> conditions;  // of the draft, evaluated live
+  std::string status;       // last message for the user (applied, rejected, saved, ...)
+
+  PlotBuffer plots{8192};
+  float plot_window_s = 10.0f;
+
+  std::string scenario_path;  // for open / save
+  std::string record_dir = "frames";
+  bool recording = false;
+  int recorded_frames = 0;
+};
+
+struct PanelRequests {
+  bool toggle_pause = false;
+  bool step = false;
+  bool reset = false;
+  bool apply_params = false;   // draft + draft_robot passed validation
+  bool apply_target = false;
+  bool open_scenario = false;  // path in model.scenario_path
+  bool save_scenario = false;
+  bool start_recording = false;
+  bool stop_recording = false;
+};
+
+// Copies the simulation's current parameters into the drafts.
+void sync_drafts(const Simulation& sim, PanelModel& m);
+// Records one sample for the plots (call every few steps).
+void record_plots(const Simulation& sim, PanelModel& m);
+// Re-evaluates the conditions of the drafts against the current state.
+void validate_drafts(const Simulation& sim, PanelModel& m);
+
+// Draws the panel as one ImGui window docked on the right, width px wide.
+PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, float height);
+
+// One line of key help, shown in the panel and used by the window.
+const char* key_help();
+
+}  // namespace mm::ui
