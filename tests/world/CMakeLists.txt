@@ -1,0 +1,2 @@
+mm_test(world_test world_test.cpp)
+target_link_libraries(world_test PRIVATE mm_world)
