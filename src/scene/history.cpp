@@ -21,9 +21,9 @@ History::History(double dt, const HistoryOptions& opt)
       trail_every_(steps_of(opt.trail_period, dt)),
       ghost_every_(steps_of(opt.ghost_period, dt)),
       series_every_(steps_of(opt.series_period, dt)),
-      trail_(static_cast<std::size_t>(std::ceil(opt.trail_seconds / opt.trail_period)) + 1),
+      trail_(static_cast<std::size_t>(std::lround(opt.trail_seconds / opt.trail_period)) + 1),
       ghosts_(static_cast<std::size_t>(std::max(0, opt.ghost_count))),
-      series_(static_cast<std::size_t>(std::ceil(opt.series_seconds / opt.series_period)) + 1) {
+      series_(static_cast<std::size_t>(std::lround(opt.series_seconds / opt.series_period)) + 1) {
   clear();
 }
 
@@ -44,7 +44,7 @@ void History::record(const Simulation& sim) {
   const Kinematics& k = sim.kinematics();
 
   if (step >= next_trail_) {
-    trail_.push(k.p_e);
+    trail_.push({sim.time(), k.p_e});
     next_trail_ = next_multiple(step, trail_every_);
   }
   if (step >= next_ghost_) {

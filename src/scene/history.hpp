@@ -23,6 +23,11 @@ struct HistoryOptions {
   double series_period = 0.01;  // [s]
 };
 
+struct TrailPoint {
+  double t = 0.0;            // sim time [s]
+  Vec2 p = Vec2::Zero();     // EE, world frame [m]
+};
+
 struct Ghost {
   double t = 0.0;  // sim time of the snapshot [s]
   State state;     // FK is recomputed when drawn: a State is all it takes
@@ -52,7 +57,7 @@ class History {
   void record(const Simulation& sim);
   void clear();
 
-  const Ring<Vec2>& trail() const { return trail_; }  // EE [m], oldest first
+  const Ring<TrailPoint>& trail() const { return trail_; }  // oldest first
   const Ring<Ghost>& ghosts() const { return ghosts_; }  // oldest first
   const Ring<SeriesSample>& series() const { return series_; }
   const HistoryOptions& options() const { return opt_; }
@@ -62,7 +67,7 @@ class History {
   long trail_every_, ghost_every_, series_every_;  // periods in steps
   long next_trail_ = 0, next_ghost_ = 0, next_series_ = 0;  // next step to sample
   long last_step_ = -1;
-  Ring<Vec2> trail_;
+  Ring<TrailPoint> trail_;
   Ring<Ghost> ghosts_;
   Ring<SeriesSample> series_;
 };

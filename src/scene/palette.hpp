@@ -51,7 +51,7 @@ inline const Color chassis_edge = srgb(0x3C4650);
 inline const Color wheel = srgb(0x262626);
 inline const Color heading = srgb(0xF5F5F5);
 
-inline const Color limit_arc = srgb(0x5A5A5A, 0.45f);  // joint range
+inline const Color limit_arc = srgb(0x404040, 0.6f);  // joint range
 inline const Color needle = ink;
 
 inline const Color target = srgb(0xD62728);

@@ -13,8 +13,10 @@ struct Color {
   float r = 0, g = 0, b = 0, a = 1;  // linear 0..1, straight (not premultiplied) alpha
 };
 
-// Back to front. Items of a lower layer are drawn first.
-enum class Layer : std::uint8_t { Background, Grid, Path, Walls, Props, Trail, Ghosts, Robot, Joints, Markers, Count };
+// Back to front. Items of a lower layer are drawn first. Platform (chassis
+// and wheels) sits under Robot (links, heading arrow) so that the links are
+// drawn over the chassis whatever order the renderer gives the kinds.
+enum class Layer : std::uint8_t { Background, Grid, Path, Walls, Props, Trail, Ghosts, Platform, Robot, Joints, Markers, Count };
 
 struct P2 {
   float x = 0, y = 0;  // world [m]

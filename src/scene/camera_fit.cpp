@@ -1,0 +1,70 @@
+#include "scene/camera_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mm::scene {
+
+namespace {
+
+struct Bounds {
+  Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
+  void add(const Vec2& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  void add(const Vec2& c, double r) {
+    add(c - Vec2::Constant(r));
+    add(c + Vec2::Constant(r));
+  }
+};
+
+Bounds content(const Simulation& sim) {
+  const Kinematics& k = sim.kinematics();
+  const BodySpec& b = sim.scenario().world.body;
+  const Path& path = sim.scenario().path;
+  Bounds bb;
+  // The chassis and wheels fit in a circle about p_m.
+  const double body_r = std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius),
+                                   0.5 * b.chassis_width + 0.5 * b.wheel_width);
+  bb.add(k.p_m, body_r);
+  for (int i = 0; i <= sim.scenario().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
+  bb.add(sim.reference().p);
+  switch (path.kind) {
+    case PathKind::SetPoint: bb.add(path.target); break;
+    case PathKind::Circle: bb.add(path.center, path.radius); break;
+    case PathKind::Polyline:
+      for (const Vec2& p : path.points) bb.add(p);
+      break;
+  }
+  return bb;
+}
+
+}  // namespace
+
+Camera fit_camera(const Simulation& sim, int width, int height) {
+  constexpr double kPad = 0.3;      // [m]
+  constexpr double kEdge = 0.05;    // fraction of the viewport kept free on each side
+  const Bounds bb = content(sim);
+  const Vec2 size = (bb.hi - bb.lo) + Vec2::Constant(2.0 * kPad);
+  const double w = width, h = height;
+  const double usable_h = (1.0 - 2.0 * kEdge) * h;
+  const double full_w = (1.0 - 2.0 * kEdge) * w;
+  const double band_w = (1.0 - kOverlayBand - kEdge) * w;
+
+  const double ppm_full = std::min(full_w / size.x(), usable_h / size.y());
+  const double ppm_band = std::min(band_w / size.x(), usable_h / size.y());
+  const bool band = ppm_band >= 0.85 * ppm_full;
+
+  Camera cam;
+  cam.width = width;
+  cam.height = height;
+  cam.pixels_per_meter = std::clamp(band ? ppm_band : ppm_full, kMinPixelsPerMeter, kMaxPixelsPerMeter);
+  // The content's centre goes to the centre of the area it was fitted in.
+  const double area_cx = band ? 0.5 * (kOverlayBand * w + (1.0 - kEdge) * w) : 0.5 * w;
+  const Vec2 mid = 0.5 * (bb.lo + bb.hi);
+  cam.center = mid - Vec2((area_cx - 0.5 * w) / cam.pixels_per_meter, 0.0);
+  return cam;
+}
+
+}  // namespace mm::scene

@@ -1,0 +1,23 @@
+// A camera that frames the robot, its reference and the path.
+#pragma once
+
+#include "core/sim/simulation.hpp"
+#include "scene/camera.hpp"
+
+namespace mm::scene {
+
+// Zoom limits of fit_camera [px/m]: below 20 a 0.06 m link is about one
+// pixel wide; above 400 a 1280 px viewport shows only 3 m.
+inline constexpr double kMinPixelsPerMeter = 20.0;
+inline constexpr double kMaxPixelsPerMeter = 400.0;
+
+// Frames the chassis and wheels, every joint and the EE, the reference
+// point, the set-point and the whole path, padded by 0.3 m and kept 5 % of
+// the viewport from each edge. The left kOverlayBand of the viewport is
+// also kept clear for the overlay and legend unless that costs more than
+// 15 % of the zoom (on a 16:9 view of a scene about as wide as it is tall
+// the height binds, so it is free). Width and height in pixels.
+inline constexpr double kOverlayBand = 0.28;
+Camera fit_camera(const Simulation& sim, int width, int height);
+
+}  // namespace mm::scene

@@ -1,0 +1,109 @@
+#include "scene/overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "scene/palette.hpp"
+#include "scene/world_shapes.hpp"
+
+namespace mm::scene {
+
+namespace {
+
+// "inf" for +inf (a singular J, or no joint limits), else fixed 2 decimals.
+void fmt_value(char* buf, std::size_t n, double v) {
+  if (std::isinf(v)) {
+    std::snprintf(buf, n, "%s", v > 0 ? "inf" : "-inf");
+  } else {
+    std::snprintf(buf, n, "%.2f", v);
+  }
+}
+
+struct Lines {
+  static constexpr int kMax = 8;
+  char text[kMax][96];
+  bool alarm[kMax];
+  int n = 0;
+  char* next(bool red) {
+    alarm[n] = red;
+    return text[n++];
+  }
+};
+
+}  // namespace
+
+float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels) {
+  const Kinematics& k = sim.kinematics();
+  const ControllerParams& c = sim.scenario().controller;
+  const ModeState& ms = sim.mode();
+  Lines L;
+  char v[32];
+  std::snprintf(L.next(false), 96, "t = %.3f s", sim.time());
+  if (ms.mode == Mode::T) {
+    std::snprintf(L.next(false), 96, "mode: t (%c -> %c)", mode_char(ms.from), mode_char(ms.to));
+  } else {
+    std::snprintf(L.next(false), 96, "mode: %c", mode_char(ms.mode));
+  }
+  const double jp = k.jpinv();
+  fmt_value(v, sizeof v, jp);
+  std::snprintf(L.next(jp >= c.rho_switch), 96, "||J+|| = %s  (rho' %g, rho %g)", v, c.rho_switch, c.rho);
+  fmt_value(v, sizeof v, k.d_feas);
+  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "d(q,F^c) = %s  (eps_e' %g, eps_e %g)", v,
+                c.eps_e_switch, c.eps_e);
+  std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (eps_m' %g, delta_p %g)",
+                k.align, c.eps_m_switch, c.delta_p);
+  std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());
+  if (world) {
+    const bool now = any_overlap(*world);
+    std::snprintf(L.next(now), 96, "overlap: %s  (%ld steps)", now ? "now" : "none", world->overlap_steps);
+  }
+
+  const float line = std::round(kOverlayText * 1.35f);
+  const float pad = 8.0f;
+  std::size_t widest = 0;
+  for (int i = 0; i < L.n; ++i) widest = std::max(widest, std::strlen(L.text[i]));
+  const float x0 = kOverlayMargin, y0 = kOverlayMargin;
+  const float bottom = y0 + 2.0f * pad + L.n * line;
+  out.screen_rects.push_back({{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom},
+                              palette::panel});
+  for (int i = 0; i < L.n; ++i) {
+    labels.add(L.text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText,
+               L.alarm[i] ? palette::alarm : palette::ink);
+  }
+  return bottom;
+}
+
+void add_legend(Mode current, float y, Scene& out, LabelWriter& labels) {
+  struct Entry {
+    Mode mode;
+    const char* text;
+  };
+  static constexpr Entry kEntries[] = {{Mode::E, "e  end-effector task"},
+                                       {Mode::M, "m  arm reconfigures"},
+                                       {Mode::P, "p  platform turns"},
+                                       {Mode::T, "t  transition"}};
+  const float line = std::round(kLegendText * 1.45f);
+  const float pad = 8.0f, swatch = kLegendText, gap = 8.0f;
+  const float marker = text_width_px(2, kLegendText);  // room for "> "
+  const float x0 = kOverlayMargin, y0 = y + kOverlayMargin;
+  float widest = 0.0f;
+  for (const Entry& e : kEntries) widest = std::max(widest, text_width_px(std::strlen(e.text), kLegendText));
+  const float x1 = x0 + 2.0f * pad + marker + swatch + gap + widest;
+  out.screen_rects.push_back({{x0, y0}, {x1, y0 + 2.0f * pad + 4 * line}, palette::panel});
+  float row = y0 + pad;
+  for (const Entry& e : kEntries) {
+    const bool now = e.mode == current;
+    const Color& col = mode_color(e.mode);
+    if (now) out.screen_rects.push_back({{x0 + 2.0f, row - 2.0f}, {x1 - 2.0f, row + line - 2.0f}, with_alpha(col, 0.2f)});
+    const float sx = x0 + pad + marker;
+    const float sy = row + 0.5f * (line - swatch) - 2.0f;
+    out.screen_rects.push_back({{sx, sy}, {sx + swatch, sy + swatch}, col});
+    if (now) labels.add(">", {x0 + pad, row}, true, kLegendText, palette::ink);
+    labels.add(e.text, {sx + swatch + gap, row}, true, kLegendText, now ? palette::ink : palette::ink_muted);
+    row += line;
+  }
+}
+
+}  // namespace mm::scene
