@@ -8,5 +8,6 @@
 namespace mm::cli {
 
 int run_command(const std::vector<std::string>& args);
+int render_command(const std::vector<std::string>& args);
 
 }  // namespace mm::cli

@@ -1,4 +1,4 @@
-// mmsim-headless: the simulator without a window. Subcommands: run.
+// mmsim-headless: the simulator without a window. Subcommands: run, render.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,6 +16,9 @@ constexpr const char* kUsage =
     "  run     simulate and print a summary\n"
     "          [--set KEY=VALUE]... [--duration S] [--trace FILE.csv]\n"
     "          [--trace-every N] [--summary text|json]\n"
+    "  render  write one PNG frame per 1/fps of simulated time (off-screen GL)\n"
+    "          --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
+    "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...\n"
     "\n"
     "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
     "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "run") return mm::cli::run_command(args);
+    if (command == "render") return mm::cli::render_command(args);
     std::cerr << "mmsim-headless: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const mm::InputError& e) {

@@ -1,0 +1,34 @@
+// DIR/frames.json: what a render wrote, for tools and tests. The camera is
+// included so that a world point can be projected onto a frame exactly as
+// the renderer did (scene/camera.hpp: pixels from the top-left, y down).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/control/mode.hpp"
+#include "scene/camera.hpp"
+
+namespace mm::headless {
+
+struct FrameRecord {
+  long index = 0;
+  double t = 0.0;  // frame time k / fps [s]
+  long step = 0;   // the sim step shown; its time is step * dt [s]
+  Mode mode = Mode::E;
+};
+
+struct FramesManifest {
+  double fps = 30.0;
+  int width = 0, height = 0;  // [px]
+  double dt = 0.0;            // sim step [s]
+  std::string scenario_name, scenario_source;
+  scene::Camera camera;
+  std::vector<FrameRecord> frames;
+};
+
+// The manifest as one JSON object (numbers locale-independent, shortest
+// round-trip form), with a final newline.
+std::string manifest_json(const FramesManifest& m);
+
+}  // namespace mm::headless

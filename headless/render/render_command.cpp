@@ -1,0 +1,211 @@
+// mmsim-headless render [SCENARIO] --frames DIR [--fps 30] [--size 1280x720]
+//   [--duration S] [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...
+//
+// Runs the simulation (with its Box2D world) and writes one PNG per 1/fps of
+// simulated time, from t = 0, rendered off-screen by OSMesa. Every input is
+// checked, and every output opened, before the first frame is rendered.
+#include <sys/resource.h>
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "core/scenario/input_error.hpp"
+#include "core/sim/simulation.hpp"
+#include "core/util/atomic_file.hpp"
+#include "headless/commands.hpp"
+#include "headless/render/frame_sink.hpp"
+#include "headless/render/frames_manifest.hpp"
+#include "headless/render/osmesa_context.hpp"
+#include "headless/render/output_dir.hpp"
+#include "headless/render/panel_hook.hpp"
+#include "headless/render/plot.hpp"
+#include "headless/render/png_writer.hpp"
+#include "headless/render/render_options.hpp"
+#include "headless/render/video_pipe.hpp"
+#include "render/gl_renderer.hpp"
+#include "scene/camera_fit.hpp"
+#include "scene/history.hpp"
+#include "scene/scene_builder.hpp"
+#include "world/world.hpp"
+
+namespace mm::cli {
+
+namespace {
+
+double process_cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);  // every thread, llvmpipe's included
+  const auto s = [](const timeval& tv) { return tv.tv_sec + 1e-6 * tv.tv_usec; };
+  return s(ru.ru_utime) + s(ru.ru_stime);
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+bool finite_state(const Simulation& sim) {
+  const State& s = sim.state();
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite();
+}
+
+// The chart of the whole run, rendered by the same renderer after the
+// frames, into a buffer of the plot's own size.
+std::vector<std::uint8_t> render_plot(headless::OsMesaContext& gl, render::Renderer& renderer,
+                                      const headless::PlotSeries& series,
+                                      const headless::PlotInfo& info) {
+  gl.resize(headless::kPlotWidth, headless::kPlotHeight);
+  scene::Scene chart;
+  headless::build_plot_scene(series, info, renderer.font(), headless::kPlotWidth,
+                             headless::kPlotHeight, chart);
+  renderer.draw(chart, headless::plot_camera(headless::kPlotWidth, headless::kPlotHeight));
+  std::vector<std::uint8_t> rgba, png;
+  renderer.read_pixels(rgba);
+  headless::encode_png(rgba.data(), headless::kPlotWidth, headless::kPlotHeight, png);
+  return png;
+}
+
+headless::FramesManifest start_manifest(const RenderOptions& opt, const Scenario& scenario,
+                                        const scene::Camera& camera) {
+  headless::FramesManifest m;
+  m.fps = opt.fps;
+  m.width = opt.width;
+  m.height = opt.height;
+  m.dt = scenario.sim.dt;
+  m.scenario_name = scenario.name;
+  m.scenario_source = scenario.source;
+  m.camera = camera;
+  m.frames.reserve(static_cast<size_t>(opt.frame_count));
+  return m;
+}
+
+// Per frame [ms]: PNG is the worker's time, simulation the stepping; the
+// rest (scene, GL in llvmpipe's threads, read back) is the rendering.
+void print_summary(const RenderOptions& opt, const std::string& dir, double wall_s, double cpu_s,
+                   double png_cpu_s, double sim_cpu_s) {
+  const double n = static_cast<double>(opt.frame_count);
+  const double cpu_ms = 1e3 * cpu_s / n, png_ms = 1e3 * png_cpu_s / n, sim_ms = 1e3 * sim_cpu_s / n;
+  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n", opt.frame_count,
+              dir.c_str(), opt.width, opt.height, opt.fps,
+              static_cast<double>(opt.frame_count - 1) / opt.fps);
+  std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s, 1e3 * wall_s / n);
+  std::printf("cpu time         %.2f ms per frame: render %.2f, PNG %.2f, simulation %.2f\n",
+              cpu_ms, cpu_ms - png_ms - sim_ms, png_ms, sim_ms);
+  if (!opt.plot_path.empty()) std::printf("plot             %s\n", opt.plot_path.c_str());
+  if (!opt.video_path.empty()) std::printf("video            %s\n", opt.video_path.c_str());
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& argv) {
+  const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
+  const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
+  const RenderOptions opt = read_render_options(a, scenario);
+
+  Simulation sim(scenario);
+  PanelHook panel;
+  if (opt.panel) {
+    panel = make_panel_hook(sim);
+    if (!panel) throw InputError("--panel", "option '--panel': the panel is not built in");
+  }
+  std::string ffmpeg;
+  if (!opt.video_path.empty()) {
+    ffmpeg = headless::find_ffmpeg();
+    if (ffmpeg.empty()) {
+      throw InputError("--video", "option '--video " + opt.video_path +
+                                      "': ffmpeg is not on PATH; install it or leave out --video");
+    }
+  }
+
+  // Outputs, in the order they are checked; each removes itself on failure.
+  headless::OutputDir dir(opt.frames_dir);
+  AtomicFile manifest_file(dir.file("frames.json"));
+  std::unique_ptr<AtomicFile> plot_file;
+  if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
+  std::unique_ptr<headless::VideoPipe> video;
+  if (!opt.video_path.empty()) {
+    video = std::make_unique<headless::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height,
+                                                  opt.fps);
+  }
+  if (!opt.exact_steps) {
+    std::cerr << "mmsim-headless: note: 1/fps is not a multiple of sim.dt = " << scenario.sim.dt
+              << " s; each frame shows the nearest step (at most dt/2 away)\n";
+  }
+
+  headless::OsMesaContext gl(opt.width, opt.height);
+  render::Renderer renderer;
+  renderer.init();
+
+  World world(scenario);
+  scene::History history(scenario.sim.dt);
+  const scene::Camera camera = scene::fit_camera(sim, opt.width, opt.height);
+  const scene::SceneOptions scene_options;
+  scene::Scene frame_scene;
+
+  headless::FramesManifest manifest = start_manifest(opt, scenario, camera);
+  headless::PlotSeries series;
+  if (plot_file) {
+    series.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
+    series.record(sim);
+  }
+  history.record(sim);
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_seconds();
+  double sim_cpu_s = 0.0;  // stepping the sim, the world and the history
+  headless::FrameSink sink(dir.path(), opt.width, opt.height, video.get());
+  for (long k = 0; k < opt.frame_count; ++k) {
+    const long target = opt.step_of(k);
+    const double sim0 = thread_cpu_seconds();
+    while (sim.step_count() < target) {
+      sim.step();
+      world.advance(sim);
+      history.record(sim);
+      if (plot_file) series.record(sim);
+      if (!finite_state(sim)) {
+        std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
+                  << sim.time() << " s; no frames were kept\n";
+        return 1;
+      }
+    }
+    sim_cpu_s += thread_cpu_seconds() - sim0;
+    const WorldSnapshot snapshot = world.snapshot();
+    scene::build_scene(sim, history, &snapshot, camera, scene_options, frame_scene);
+    renderer.draw(frame_scene, camera);
+    if (panel) panel(opt.width, opt.height);
+    std::vector<std::uint8_t>& pixels = sink.acquire();
+    renderer.read_pixels(pixels);
+    sink.submit();
+    manifest.frames.push_back(
+        {k, static_cast<double>(k) / opt.fps, sim.step_count(), sim.mode().mode});
+  }
+  sink.finish();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu_s = process_cpu_seconds() - cpu0;
+
+  if (video) video->commit();
+  if (plot_file) {
+    const headless::PlotInfo info{scenario.name, scenario.controller.rho,
+                                  scenario.controller.rho_switch, opt.duration};
+    const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
+    plot_file->stream().write(reinterpret_cast<const char*>(png.data()),
+                              static_cast<std::streamsize>(png.size()));
+    plot_file->commit();
+  }
+  manifest_file.stream() << headless::manifest_json(manifest);
+  manifest_file.commit();
+  sink.keep();
+  dir.keep();
+
+  print_summary(opt, dir.path(), wall_s, cpu_s, sink.worker_cpu_seconds(), sim_cpu_s);
+  return 0;
+}
+
+}  // namespace mm::cli

@@ -1,0 +1,85 @@
+#include "headless/render/render_options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/scenario/input_error.hpp"
+
+namespace mm::cli {
+
+namespace {
+
+constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
+
+bool parse_side(const std::string& text, int& out) {
+  if (text.empty() || text.size() > 5) return false;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  out = std::atoi(text.c_str());
+  return out >= kMinSide && out <= kMaxSide;
+}
+
+}  // namespace
+
+const std::vector<std::string> kRenderValueOptions = {"frames",   "fps",  "size",
+                                                      "duration", "plot", "video"};
+const std::vector<std::string> kRenderFlagOptions = {"panel"};
+
+void parse_size(const std::string& text, int& width, int& height) {
+  const size_t x = text.find('x');
+  int w = 0, h = 0;
+  if (x == std::string::npos || !parse_side(text.substr(0, x), w) ||
+      !parse_side(text.substr(x + 1), h)) {
+    throw InputError("--size", "option '--size " + text +
+                                   "': expected WIDTHxHEIGHT in pixels, each from " +
+                                   std::to_string(kMinSide) + " to " + std::to_string(kMaxSide) +
+                                   ", e.g. 1280x720");
+  }
+  width = w;
+  height = h;
+}
+
+long RenderOptions::step_of(long k) const {
+  return std::lround(static_cast<double>(k) * steps_per_frame);
+}
+
+RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
+  RenderOptions o;
+  if (!a.has("frames") || a.get("frames", "").empty()) {
+    throw InputError("--frames",
+                     "option '--frames DIR' is required: the directory for the PNG frames");
+  }
+  o.frames_dir = a.get("frames", "");
+  o.fps = a.get_positive("fps", 30.0);
+  if (a.has("size")) parse_size(a.get("size", ""), o.width, o.height);
+  o.duration = a.get_positive("duration", scenario.sim.duration);
+  o.panel = a.has("panel");
+  o.plot_path = a.get("plot", "");
+  o.video_path = a.get("video", "");
+  if (a.has("plot") && o.plot_path.empty()) {
+    throw InputError("--plot", "option '--plot' needs a file name, e.g. --plot run.png");
+  }
+  if (a.has("video") && o.video_path.empty()) {
+    throw InputError("--video", "option '--video' needs a file name, e.g. --video run.mp4");
+  }
+  if (!o.video_path.empty() && (o.width % 2 != 0 || o.height % 2 != 0)) {
+    throw InputError("--size", "option '--size " + std::to_string(o.width) + "x" +
+                                   std::to_string(o.height) +
+                                   "': --video (yuv420p) needs an even width and height");
+  }
+
+  const double dt = scenario.sim.dt;
+  o.steps_per_frame = 1.0 / (o.fps * dt);
+  if (o.steps_per_frame < 1.0 - 1e-9) {
+    throw InputError("--fps", "option '--fps " + a.get("fps", "30") +
+                                  "': more frames than sim steps; at most 1/dt = " +
+                                  std::to_string(1.0 / dt) + " frames per second");
+  }
+  o.exact_steps =
+      std::abs(o.steps_per_frame - std::round(o.steps_per_frame)) <= 1e-9 * o.steps_per_frame;
+  o.frame_count = static_cast<long>(std::floor(o.duration * o.fps + 1e-9)) + 1;
+  return o;
+}
+
+}  // namespace mm::cli

@@ -1,0 +1,37 @@
+// The options of `mmsim-headless render`, read and checked before anything
+// is written or rendered. Errors are InputError naming the option.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.hpp"
+#include "headless/cli_args.hpp"
+
+namespace mm::cli {
+
+struct RenderOptions {
+  std::string frames_dir;
+  double fps = 30.0;
+  int width = 1280, height = 720;  // [px]
+  double duration = 0.0;           // [s]
+  bool panel = false;
+  std::string plot_path;   // "" without --plot
+  std::string video_path;  // "" without --video
+
+  // Frames at t_k = k / fps for k = 0 .. frame_count - 1, t_k <= duration.
+  long frame_count = 0;
+  double steps_per_frame = 0.0;  // 1 / (fps dt); frame k shows step round(k * this)
+  bool exact_steps = true;       // steps_per_frame is a whole number (within 1e-9)
+  long step_of(long k) const;
+};
+
+extern const std::vector<std::string> kRenderValueOptions;
+extern const std::vector<std::string> kRenderFlagOptions;
+
+RenderOptions read_render_options(const Args& a, const Scenario& scenario);
+
+// "1280x720" -> width, height in 8 .. 8192 px; InputError naming --size.
+void parse_size(const std::string& text, int& width, int& height);
+
+}  // namespace mm::cli

@@ -1,0 +1,102 @@
+#include "render/gl_renderer.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "render/gl.hpp"
+#include "render/overlay_quads.hpp"
+#include "render/shader_sources.hpp"
+#include "render/srgb.hpp"
+
+namespace mm::render {
+
+Renderer::~Renderer() {
+  if (atlas_texture_ != 0) glDeleteTextures(1, &atlas_texture_);
+}
+
+void Renderer::init() {
+  for (int kind = 0; kind < kShapeKinds; ++kind) {
+    ShapeProgram& sp = shape_programs_[static_cast<size_t>(kind)];
+    sp.program.build("shape", kShapeVertSource, kShapeFragSource,
+                     "#define SHAPE_KIND " + std::to_string(kind) + "\n");
+    sp.center = sp.program.uniform("u_center");
+    sp.scale = sp.program.uniform("u_scale");
+    sp.ppm = sp.program.uniform("u_ppm");
+  }
+  text_program_.build("text", kTextVertSource, kTextFragSource);
+  text_viewport_ = text_program_.uniform("u_viewport");
+  text_program_.use();
+  glUniform1i(text_program_.uniform("u_atlas"), 0);
+
+  shape_quads_.init();
+  overlay_quads_.init();
+
+  glGenTextures(1, &atlas_texture_);
+  glBindTexture(GL_TEXTURE_2D, atlas_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font_.atlas_width(), font_.atlas_height(), 0, GL_RED,
+               GL_UNSIGNED_BYTE, font_.atlas_pixels());
+  // Glyphs land texel-on-pixel; linear only matters for the white texel
+  // under a stretched rectangle, which is white all around.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+    throw std::runtime_error("renderer setup failed: GL error 0x" + std::to_string(error));
+  }
+  shapes_.reserve(1024);
+  runs_.reserve(64);
+  overlay_.reserve(4096);
+}
+
+void Renderer::draw(const scene::Scene& scene, const scene::Camera& camera) {
+  width_ = camera.width;
+  height_ = camera.height;
+  glViewport(0, 0, width_, height_);
+  // Whatever drew last (the ImGui panel) may have left these on; the
+  // shaders encode sRGB themselves.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glClearColor(linear_to_srgb(scene.clear.r), linear_to_srgb(scene.clear.g),
+               linear_to_srgb(scene.clear.b), scene.clear.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  // Straight alpha in colour; alpha accumulates as coverage.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  collect_shapes(scene, shapes_, runs_);
+  shape_quads_.upload(shapes_.data(), shapes_.size());
+  const auto ppm = static_cast<float>(camera.pixels_per_meter);
+  for (const ShapeProgram& sp : shape_programs_) {
+    sp.program.use();
+    glUniform2f(sp.center, static_cast<float>(camera.center.x()),
+                static_cast<float>(camera.center.y()));
+    glUniform2f(sp.scale, 2.0f * ppm / static_cast<float>(width_),
+                2.0f * ppm / static_cast<float>(height_));
+    glUniform1f(sp.ppm, ppm);
+  }
+  for (const ShapeRun& run : runs_) {
+    shape_programs_[static_cast<size_t>(run.kind)].program.use();
+    shape_quads_.draw(run.first, run.count);
+  }
+
+  collect_overlay(scene, camera, font_, overlay_);
+  overlay_quads_.upload(overlay_.data(), overlay_.size());
+  text_program_.use();
+  glUniform2f(text_viewport_, static_cast<float>(width_), static_cast<float>(height_));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, atlas_texture_);
+  overlay_quads_.draw(0, overlay_.size());
+}
+
+void Renderer::read_pixels(std::vector<std::uint8_t>& rgba) const {
+  rgba.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+}
+
+}  // namespace mm::render

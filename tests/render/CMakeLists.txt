@@ -1,0 +1,17 @@
+# The renderer: drawing order without GL, pixels through OSMesa, PNG round
+# trips, and `mmsim-headless render` end to end.
+
+mm_test(shape_instances_test shape_instances_test.cpp)
+target_link_libraries(shape_instances_test PRIVATE mm_render)
+
+mm_test(gl_renderer_test gl_renderer_test.cpp)
+target_link_libraries(gl_renderer_test PRIVATE mm_offscreen GTest::gmock)
+
+mm_test(png_writer_test png_writer_test.cpp)
+target_link_libraries(png_writer_test PRIVATE mm_offscreen)
+
+mm_test(render_command_test render_command_test.cpp)
+target_link_libraries(render_command_test PRIVATE PNG::PNG)
+target_compile_definitions(render_command_test PRIVATE
+  MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(render_command_test mmsim-headless)

@@ -1,0 +1,405 @@
+// End-to-end tests of `mmsim-headless render`: the binary runs as a child
+// process; its frames are read back with libpng and its frames.json with a
+// few regular expressions (the file's layout is fixed by frames_manifest).
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "png_read.hpp"
+#include "run_binary.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mm::test::RunResult;
+
+const std::string kBin = MMSIM_HEADLESS_BIN;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string describe(const std::vector<std::string>& args, const RunResult& r) {
+  std::string cmd = "mmsim-headless";
+  for (const std::string& a : args) cmd += " " + a;
+  return cmd + "\nexit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" +
+         r.err;
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  if (!fs::is_directory(dir)) return names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+struct Frame {
+  long index = 0, step = 0;
+  double t = 0;
+  std::string mode, file;
+};
+
+struct Manifest {
+  double fps = 0, ppm = 0, cx = 0, cy = 0, dt = 0;
+  int width = 0, height = 0;
+  long count = -1;
+  std::string name, source;
+  std::vector<Frame> frames;
+};
+
+double number_after(const std::string& text, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": ([-+0-9.eE]+)");
+  if (!std::regex_search(text, m, re)) {
+    ADD_FAILURE() << "no " << key << " in frames.json";
+    return NAN;
+  }
+  return std::stod(m[1].str());
+}
+
+Manifest read_manifest(const fs::path& path) {
+  const std::string text = read_text(path);
+  Manifest m;
+  m.fps = number_after(text, "fps");
+  m.count = static_cast<long>(number_after(text, "count"));
+  m.dt = number_after(text, "dt");
+  m.ppm = number_after(text, "pixels_per_meter");
+  std::smatch s;
+  if (std::regex_search(text, s, std::regex("\"size\": \\[(\\d+), (\\d+)\\]"))) {
+    m.width = std::stoi(s[1].str());
+    m.height = std::stoi(s[2].str());
+  }
+  if (std::regex_search(text, s, std::regex("\"center\": \\[([-+0-9.eE]+), ([-+0-9.eE]+)\\]"))) {
+    m.cx = std::stod(s[1].str());
+    m.cy = std::stod(s[2].str());
+  }
+  if (std::regex_search(text, s, std::regex("\"name\": \"([^\"]*)\", \"source\": \"([^\"]*)\""))) {
+    m.name = s[1].str();
+    m.source = s[2].str();
+  }
+  const std::regex frame_re(
+      "\\{\"index\": (\\d+), \"t\": ([-+0-9.eE]+), \"step\": (\\d+), \"mode\": \"(.)\", "
+      "\"file\": \"([^\"]+)\"\\}");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), frame_re);
+       it != std::sregex_iterator(); ++it) {
+    m.frames.push_back({std::stol((*it)[1].str()), std::stol((*it)[3].str()),
+                        std::stod((*it)[2].str()), (*it)[4].str(), (*it)[5].str()});
+  }
+  return m;
+}
+
+class RenderCommandTest : public ::testing::Test {
+ protected:
+  RenderCommandTest() {
+    tmp_ = fs::temp_directory_path() /
+           ("render_command_test." + std::to_string(::getpid()) + "." +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  }
+  ~RenderCommandTest() override { fs::remove_all(tmp_); }
+
+  RunResult render(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+    std::vector<std::string> all = {"render"};
+    all.insert(all.end(), args.begin(), args.end());
+    last_args_ = all;
+    return mm::test::run_binary(kBin, all, env);
+  }
+  std::string last() const { return last_args_.empty() ? "" : last_args_.back(); }
+
+  fs::path tmp_;
+  std::vector<std::string> last_args_;
+};
+
+#define EXPECT_RUN(result, code) ASSERT_EQ((result).exit_code, code) << describe(last_args_, result)
+
+TEST_F(RenderCommandTest, DefaultSizeFramesAreValidPngsWithAManifest) {
+  const fs::path dir = tmp_ / "frames";  // created by the command
+  const RunResult r = render({"--frames", dir.string(), "--duration", "0.2"});
+  EXPECT_RUN(r, 0);
+  const Manifest m = read_manifest(dir / "frames.json");
+  ASSERT_EQ(m.count, 7);  // t = 0, 1/30, ..., 6/30 = 0.2
+  ASSERT_EQ(m.frames.size(), 7u);
+  EXPECT_EQ(m.width, 1280);
+  EXPECT_EQ(m.height, 720);
+  for (const Frame& f : m.frames) {
+    const mm::test::Image img = mm::test::read_png((dir / f.file).string());
+    ASSERT_TRUE(img.error.empty()) << f.file << ": " << img.error;
+    EXPECT_EQ(img.width, 1280) << f.file;
+    EXPECT_EQ(img.height, 720) << f.file;
+  }
+  // The frames, the manifest and nothing else (no temporaries).
+  std::vector<std::string> expected = {"frames.json"};
+  for (int k = 0; k < 7; ++k) expected.push_back("frame_00000" + std::to_string(k) + ".png");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(files_in(dir), expected);
+  EXPECT_NE(r.out.find("frames written   7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ms per frame"), std::string::npos) << r.out;
+}
+
+TEST_F(RenderCommandTest, FramesHaveTheRequestedSize) {
+  const fs::path dir = tmp_ / "small";
+  EXPECT_RUN(render({"--frames", dir.string(), "--size", "320x200", "--duration", "0.1"}), 0);
+  const Manifest m = read_manifest(dir / "frames.json");
+  ASSERT_EQ(m.frames.size(), 4u);
+  EXPECT_EQ(m.width, 320);
+  EXPECT_EQ(m.height, 200);
+  for (const Frame& f : m.frames) {
+    const mm::test::Image img = mm::test::read_png((dir / f.file).string());
+    ASSERT_TRUE(img.error.empty()) << img.error;
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 200);
+  }
+}
+
+TEST_F(RenderCommandTest, ManifestTimesStepsAndModesMatchTheFrameRate) {
+  const fs::path dir = tmp_ / "f";
+  EXPECT_RUN(
+      render({"--frames", dir.string(), "--fps", "10", "--duration", "3", "--size", "160x100"}), 0);
+  const Manifest m = read_manifest(dir / "frames.json");
+  EXPECT_EQ(m.fps, 10.0);
+  EXPECT_EQ(m.dt, 0.001);
+  EXPECT_EQ(m.source, "<built-in paper_3r>");
+  ASSERT_EQ(m.count, 31);
+  ASSERT_EQ(m.frames.size(), 31u);
+  std::string modes;
+  for (size_t k = 0; k < m.frames.size(); ++k) {
+    const Frame& f = m.frames[k];
+    EXPECT_EQ(f.index, static_cast<long>(k));
+    EXPECT_NEAR(f.t, static_cast<double>(k) / 10.0, 1e-12);
+    EXPECT_EQ(f.step, static_cast<long>(k) * 100);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06zu.png", k);
+    EXPECT_EQ(f.file, name);
+    EXPECT_TRUE(f.mode == "e" || f.mode == "m" || f.mode == "p" || f.mode == "t") << f.mode;
+    modes += f.mode;
+  }
+  EXPECT_EQ(modes.front(), 'e');  // the paper example starts in e
+}
+
+TEST_F(RenderCommandTest, InexactFrameTimesTakeTheNearestStepAndSaySo) {
+  const fs::path dir = tmp_ / "f";
+  const RunResult r =
+      render({"--frames", dir.string(), "--fps", "30", "--duration", "0.1", "--size", "160x100"});
+  EXPECT_RUN(r, 0);
+  EXPECT_NE(r.err.find("nearest step"), std::string::npos) << r.err;
+  const Manifest m = read_manifest(dir / "frames.json");
+  ASSERT_EQ(m.frames.size(), 4u);
+  const long expected_steps[] = {0, 33, 67, 100};  // round(k * 1000 / 30)
+  for (size_t k = 0; k < 4; ++k) EXPECT_EQ(m.frames[k].step, expected_steps[k]);
+}
+
+TEST_F(RenderCommandTest, TargetCrosshairIsAtItsProjectedPixel) {
+  const fs::path dir = tmp_ / "f";
+  EXPECT_RUN(render({"--frames", dir.string(), "--duration", "0.01", "--set", "target.x=0.5",
+                     "--set", "target.y=-0.25"}),
+             0);
+  const Manifest m = read_manifest(dir / "frames.json");
+  ASSERT_EQ(m.frames.size(), 1u);
+  ASSERT_GT(m.ppm, 0);
+  const mm::test::Image img = mm::test::read_png((dir / m.frames[0].file).string());
+  ASSERT_TRUE(img.error.empty()) << img.error;
+
+  // scene/camera.hpp, pixels from the top-left, y down.
+  const auto project = [&](double x, double y) {
+    return std::pair<double, double>{0.5 * m.width + (x - m.cx) * m.ppm,
+                                     0.5 * m.height - (y - m.cy) * m.ppm};
+  };
+  // palette::target, 0xD62728.
+  const int target[3] = {0xD6, 0x27, 0x28};
+  const auto distance = [&](int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(p[c] - target[c]));
+    return d;
+  };
+  const auto [tx, ty] = project(0.5, -0.25);
+  const int x0 = static_cast<int>(std::floor(tx)), y0 = static_cast<int>(std::floor(ty));
+  ASSERT_TRUE(x0 > 0 && y0 > 0 && x0 < img.width - 1 && y0 < img.height - 1) << tx << ", " << ty;
+  int best = 255;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) best = std::min(best, distance(x0 + dx, y0 + dy));
+  }
+  EXPECT_LE(best, 12) << "no crosshair colour around pixel (" << x0 << ", " << y0 << ")";
+  // Off the bars and the ring, 0.14 m away on the diagonal: not crosshair red.
+  const auto [ox, oy] = project(0.5 + 0.1, -0.25 + 0.1);
+  EXPECT_GT(distance(static_cast<int>(ox), static_cast<int>(oy)), 60);
+}
+
+TEST_F(RenderCommandTest, TwoRendersAreByteIdentical) {
+  const fs::path a = tmp_ / "a", b = tmp_ / "b";
+  for (const fs::path& d : {a, b}) {
+    EXPECT_RUN(render({"--frames", d.string(), "--size", "320x200", "--duration", "0.5"}), 0);
+  }
+  const std::vector<std::string> names = files_in(a);
+  ASSERT_EQ(names, files_in(b));
+  ASSERT_EQ(names.size(), 17u);  // 16 frames and the manifest
+  for (const std::string& n : names) {
+    EXPECT_TRUE(read_text(a / n) == read_text(b / n)) << n << " differs";
+  }
+}
+
+TEST_F(RenderCommandTest, ConsecutiveFramesDifferWhileTheRobotMoves) {
+  const fs::path dir = tmp_ / "f";
+  EXPECT_RUN(render({"--frames", dir.string(), "--size", "640x360", "--duration", "0.5"}), 0);
+  const Manifest m = read_manifest(dir / "frames.json");
+  ASSERT_EQ(m.frames.size(), 16u);
+  // Compare right of the overlay band (the overlay's clock changes anyway).
+  const auto moved = [&](const mm::test::Image& p, const mm::test::Image& q) {
+    long n = 0;
+    for (int y = 0; y < p.height; ++y) {
+      for (int x = p.width * 2 / 5; x < p.width; ++x) {
+        n += std::memcmp(p.at(x, y), q.at(x, y), 3) != 0 ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  mm::test::Image prev = mm::test::read_png((dir / m.frames[0].file).string());
+  for (size_t k = 1; k < m.frames.size(); ++k) {
+    const mm::test::Image cur = mm::test::read_png((dir / m.frames[k].file).string());
+    ASSERT_TRUE(cur.error.empty()) << cur.error;
+    EXPECT_GT(moved(prev, cur), 20) << "frames " << k - 1 << " and " << k;
+    prev = cur;
+  }
+}
+
+TEST_F(RenderCommandTest, PlotIsAChartPng) {
+  const fs::path dir = tmp_ / "f", plot = tmp_ / "plot.png";
+  const RunResult r = render({"--frames", dir.string(), "--size", "160x100", "--fps", "5",
+                              "--duration", "6", "--plot", plot.string()});
+  EXPECT_RUN(r, 0);
+  const mm::test::Image img = mm::test::read_png(plot.string());
+  ASSERT_TRUE(img.error.empty()) << img.error;
+  EXPECT_EQ(img.width, 1200);
+  EXPECT_EQ(img.height, 640);
+  // The mode line in e's colour (0x0072B2) and the rho lines (0xD62728).
+  long e_pixels = 0, rho_pixels = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      e_pixels +=
+          (std::abs(p[0] - 0x00) < 8 && std::abs(p[1] - 0x72) < 8 && std::abs(p[2] - 0xB2) < 8);
+      rho_pixels +=
+          (std::abs(p[0] - 0xD6) < 8 && std::abs(p[1] - 0x27) < 8 && std::abs(p[2] - 0x28) < 8);
+    }
+  }
+  EXPECT_GT(e_pixels, 200);
+  EXPECT_GT(rho_pixels, 900);  // two lines across a 900 px panel, one dashed
+  EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"f", "plot.png"}));
+}
+
+// ---- Bad input: exit 2, a message naming the option or path, no output ----
+
+TEST_F(RenderCommandTest, ZeroFpsIsRefused) {
+  const fs::path dir = tmp_ / "f";
+  const RunResult r = render({"--frames", dir.string(), "--fps", "0"});
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find("--fps 0"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST_F(RenderCommandTest, MalformedSizeIsRefused) {
+  const fs::path dir = tmp_ / "f";
+  for (const std::string size :
+       {"12x", "x200", "1280", "0x10", "1280x720x3", "-5x10", "99999x10"}) {
+    const RunResult r = render({"--frames", dir.string(), "--size", size});
+    EXPECT_EQ(r.exit_code, 2) << describe(last_args_, r);
+    EXPECT_NE(r.err.find("--size " + size), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST_F(RenderCommandTest, MissingFramesOptionIsRefused) {
+  const RunResult r = render({"--duration", "1"});
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCommandTest, UnwritableDirectoryNamesThePathAndLeavesNothing) {
+  const fs::path afile = tmp_ / "afile";
+  std::ofstream(afile) << "not a directory";
+  const fs::path dir = afile / "frames";  // unwritable even for root
+  const RunResult r = render({"--frames", dir.string(), "--duration", "0.1"});
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find(dir.string()), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(tmp_), std::vector<std::string>{"afile"});
+  EXPECT_EQ(read_text(afile), "not a directory");
+
+  // --frames naming an existing regular file.
+  const RunResult f = render({"--frames", afile.string(), "--duration", "0.1"});
+  EXPECT_RUN(f, 2);
+  EXPECT_NE(f.err.find("not a directory"), std::string::npos) << f.err;
+}
+
+TEST_F(RenderCommandTest, FullDiskNamesTheFrameAndLeavesNoPartialFrames) {
+  const fs::path mnt = tmp_ / "small_disk";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=200k") != 0) {
+    GTEST_SKIP() << "cannot mount a 200 KB tmpfs here (" << std::strerror(errno)
+                 << "); the full-disk case needs one";
+  }
+  const fs::path dir = mnt / "frames";
+  const RunResult r = render({"--frames", dir.string(), "--duration", "1"});
+  const std::vector<std::string> left = files_in(dir);
+  const bool dir_left = fs::exists(dir);
+  ::umount2(mnt.c_str(), MNT_DETACH);
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find(dir.string() + "/frame_0000"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_TRUE(left.empty()) << left.size() << " files left, e.g. " << left.front();
+  EXPECT_FALSE(dir_left);  // created by the run, removed with it
+}
+
+TEST_F(RenderCommandTest, PanelIsRefusedUntilOneIsBuiltIn) {
+  const fs::path dir = tmp_ / "f";
+  const RunResult r = render({"--frames", dir.string(), "--panel"});
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find("the panel is not built in"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST_F(RenderCommandTest, VideoWithoutFfmpegIsRefusedBeforeRendering) {
+  const fs::path dir = tmp_ / "f";
+  const RunResult r = render({"--frames", dir.string(), "--video", (tmp_ / "v.mp4").string()},
+                             {"PATH=" + tmp_.string()});
+  EXPECT_RUN(r, 2);
+  EXPECT_NE(r.err.find("ffmpeg is not on PATH"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(tmp_), std::vector<std::string>{});
+}
+
+TEST_F(RenderCommandTest, VideoThroughFfmpeg) {
+  if (mm::test::run_binary("/bin/sh", {"-c", "command -v ffmpeg"}).exit_code != 0) {
+    GTEST_SKIP() << "ffmpeg is not on PATH";
+  }
+  const fs::path dir = tmp_ / "f", video = tmp_ / "clip.mp4";
+  const RunResult r = render({"--frames", dir.string(), "--size", "320x200", "--duration", "0.5",
+                              "--video", video.string()});
+  EXPECT_RUN(r, 0);
+  const std::string bytes = read_text(video);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(4, 4), "ftyp");  // an MP4 box
+  EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"clip.mp4", "f"}));
+
+  // Odd sizes cannot be yuv420p.
+  const RunResult odd = render(
+      {"--frames", dir.string(), "--size", "321x200", "--video", (tmp_ / "odd.mp4").string()});
+  EXPECT_EQ(odd.exit_code, 2) << describe(last_args_, odd);
+  EXPECT_NE(odd.err.find("--size 321x200"), std::string::npos) << odd.err;
+}
+
+}  // namespace
