@@ -15,3 +15,6 @@ target_compile_options(mm_imgui_gl3 PRIVATE -include ${CMAKE_SOURCE_DIR}/src/ui/
 file(GLOB MM_UI_SOURCES CONFIGURE_DEPENDS src/ui/*.cpp)
 add_library(mm_ui STATIC ${MM_UI_SOURCES})
 target_link_libraries(mm_ui PUBLIC mm_core PkgConfig::IMGUI)
+
+# mmsim-headless render --panel draws the same panel (headless/render/panel_hook.cpp).
+target_link_libraries(mmsim-headless PRIVATE mm_ui mm_imgui_gl3)

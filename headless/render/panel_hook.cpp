@@ -1,10 +1,74 @@
 #include "headless/render/panel_hook.hpp"
 
+#include <GL/osmesa.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "core/sim/simulation.hpp"
+#include "ui/panel.hpp"
+
 namespace mm::cli {
 
-// No panel is built in yet. To plug one in, return its draw call here, e.g.
-//   return ui::headless_panel(sim);
-// and link its library into mmsim-headless.
-PanelHook make_panel_hook(const Simulation& /*sim*/) { return {}; }
+namespace {
+
+// The window's panel, drawn read-only into each frame with Dear ImGui's
+// OpenGL 3 backend (built with a custom loader, so it runs on OSMesa).
+class HeadlessPanel {
+ public:
+  explicit HeadlessPanel(const Simulation& sim) : sim_(sim) {
+    ctx_ = ImGui::CreateContext();
+    ImGui::SetCurrentContext(ctx_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // frames must not depend on a layout file
+    ImGui::StyleColorsLight();
+    model_.interactive = false;
+  }
+  ~HeadlessPanel() {
+    ImGui::SetCurrentContext(ctx_);
+    // The GL objects die with their context; free them here only if it is
+    // still current.
+    if (backend_ && OSMesaGetCurrentContext() != nullptr) ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext(ctx_);
+  }
+  HeadlessPanel(const HeadlessPanel&) = delete;
+  HeadlessPanel& operator=(const HeadlessPanel&) = delete;
+
+  void draw(int width, int height) {
+    ImGui::SetCurrentContext(ctx_);
+    if (!backend_) backend_ = ImGui_ImplOpenGL3_Init("#version 330 core");
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+    io.DeltaTime = 1.0f / 30.0f;
+    sync_drafts(sim_, model_);  // read-only: show the parameters in force
+    record_plots(sim_, model_);
+    const float panel_w = ui::panel_width_for(width);
+    // The first frame lays the window out twice, so auto-sized widgets settle.
+    for (int pass = 0; pass < (frames_ == 0 ? 2 : 1); ++pass) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      ui::draw_panel(sim_, model_, panel_w, static_cast<float>(height));
+      ImGui::Render();
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frames_;
+  }
+
+ private:
+  const Simulation& sim_;
+  ui::PanelModel model_;
+  ImGuiContext* ctx_ = nullptr;
+  bool backend_ = false;
+  long frames_ = 0;
+};
+
+}  // namespace
+
+PanelHook make_panel_hook(const Simulation& sim) {
+  auto panel = std::make_shared<HeadlessPanel>(sim);
+  return [panel](int width, int height) { panel->draw(width, height); };
+}
 
 }  // namespace mm::cli

@@ -23,6 +23,7 @@
 #include "headless/render/osmesa_context.hpp"
 #include "headless/render/output_dir.hpp"
 #include "headless/render/panel_hook.hpp"
+#include "ui/panel.hpp"
 #include "headless/render/plot.hpp"
 #include "headless/render/png_writer.hpp"
 #include "headless/render/render_options.hpp"
@@ -103,6 +104,17 @@ void print_summary(const RenderOptions& opt, const std::string& dir, double wall
 
 }  // namespace
 
+// The camera of the whole render, fitted at t = 0. With --panel, the scene
+// is framed in the part of the picture that the panel leaves free.
+scene::Camera frame_camera(const Simulation& sim, const RenderOptions& opt) {
+  if (!opt.panel) return scene::fit_camera(sim, opt.width, opt.height);
+  const int panel_w = static_cast<int>(ui::panel_width_for(opt.width));
+  scene::Camera cam = scene::fit_camera(sim, opt.width - panel_w, opt.height);
+  cam.center.x() += 0.5 * panel_w / cam.pixels_per_meter;
+  cam.width = opt.width;
+  return cam;
+}
+
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
@@ -144,7 +156,7 @@ int render_command(const std::vector<std::string>& argv) {
 
   World world(scenario);
   scene::History history(scenario.sim.dt);
-  const scene::Camera camera = scene::fit_camera(sim, opt.width, opt.height);
+  const scene::Camera camera = frame_camera(sim, opt);
   const scene::SceneOptions scene_options;
   scene::Scene frame_scene;
 

@@ -311,7 +311,9 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
   ImGui::Begin("mmsim");
-  ImGui::TextDisabled("%s", key_help());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", key_help());
+  ImGui::PopStyleColor();
   simulation_section(sim, m, r);
   reference_section(sim, m, r);
   switching_section(sim, m, r);

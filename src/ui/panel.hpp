@@ -4,6 +4,7 @@
 // of parameters are validated against the paper's conditions first.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ void validate_drafts(const Simulation& sim, PanelModel& m);
 
 // Draws the panel as one ImGui window docked on the right, width px wide.
 PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, float height);
+
+// The panel's width [px] in a frame width px wide: docked on the right.
+inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }
 
 // One line of key help, shown in the panel and used by the window.
 const char* key_help();

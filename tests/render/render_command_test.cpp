@@ -365,12 +365,34 @@ TEST_F(RenderCommandTest, FullDiskNamesTheFrameAndLeavesNoPartialFrames) {
   EXPECT_FALSE(dir_left);  // created by the run, removed with it
 }
 
-TEST_F(RenderCommandTest, PanelIsRefusedUntilOneIsBuiltIn) {
-  const fs::path dir = tmp_ / "f";
-  const RunResult r = render({"--frames", dir.string(), "--panel"});
-  EXPECT_RUN(r, 2);
-  EXPECT_NE(r.err.find("the panel is not built in"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir));
+// --panel draws the window's ImGui panel, docked on the right, into every
+// frame: its region changes, and shows the panel's blue section headers.
+TEST_F(RenderCommandTest, PanelFramesContainThePanel) {
+  const fs::path with = tmp_ / "with", without = tmp_ / "without";
+  EXPECT_RUN(render({"--frames", with.string(), "--duration", "0.2", "--fps", "10", "--panel"}), 0);
+  EXPECT_RUN(render({"--frames", without.string(), "--duration", "0.2", "--fps", "10"}), 0);
+  const mm::test::Image a = mm::test::read_png((with / "frame_000002.png").string());
+  const mm::test::Image b = mm::test::read_png((without / "frame_000002.png").string());
+  ASSERT_TRUE(a.error.empty() && b.error.empty()) << a.error << b.error;
+  const int x0 = a.width - 400;  // inside the panel (at most 440 px wide)
+  const auto headers = [&](const mm::test::Image& img) {
+    long n = 0;
+    for (int y = 0; y < img.height; ++y) {
+      for (int x = x0; x < img.width; ++x) {
+        const std::uint8_t* p = img.at(x, y);
+        n += (p[2] > 200 && p[2] - p[0] > 40) ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  long differ = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = x0; x < a.width; ++x) differ += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+  }
+  EXPECT_GT(differ, 400L * a.height / 2) << "the panel region looks like the plain frame";
+  const long with_panel = headers(a), plain = headers(b);
+  EXPECT_GT(with_panel, 3000) << "no section headers in the panel region";
+  EXPECT_GT(with_panel, 5 * plain);
 }
 
 TEST_F(RenderCommandTest, VideoWithoutFfmpegIsRefusedBeforeRendering) {
