@@ -13,6 +13,7 @@
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "world/world.hpp"
 
 namespace mm::cli {
 
@@ -46,12 +47,17 @@ int run_command(const std::vector<std::string>& argv) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
+  // The Box2D world only matters when there is something to touch; it never
+  // changes the run, only counts robot-wall overlaps for the summary.
+  std::optional<World> world;
+  if (!scenario.world.props.empty() || !scenario.world.walls.empty()) world.emplace(scenario);
   RunMonitor monitor;
   monitor.observe(sim);
   if (trace) trace->write_row(sim);
   const long steps = std::lround(duration / scenario.sim.dt);
   for (long k = 1; k <= steps; ++k) {
     sim.step();
+    if (world) world->advance(sim);
     monitor.observe(sim);
     if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
     if (!finite_state(sim)) {
@@ -63,6 +69,7 @@ int run_command(const std::vector<std::string>& argv) {
   if (trace_file) trace_file->commit();
 
   RunSummary summary = monitor.summary();
+  if (world) summary.wall_overlap_steps = world->snapshot().overlap_steps;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (format == "json") {
     std::cout << summary_json(summary) << "\n";

@@ -413,6 +413,24 @@ TEST_F(RunCommandTest, ScenarioByName) {
   EXPECT_NE(r.out.find("Paper example, section V"), std::string::npos) << describe(args, r);
 }
 
+// The Box2D world runs along when the scenario has walls; the arm sweeps
+// through the wall stub of props_walls, and the summary counts it.
+TEST_F(RunCommandTest, SummaryCountsRobotWallOverlaps) {
+  const std::vector<std::string> with = {"run", "props_walls", "--summary", "json"};
+  const RunResult r = run(with);
+  ASSERT_EQ(r.exit_code, 0) << describe(with, r);
+  const size_t at = r.out.find("\"wall_overlap_steps\": ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GT(std::stol(r.out.substr(at + 22)), 100) << r.out;
+  // Moving the stub out of the way leaves nothing to count.
+  const std::vector<std::string> away = {"run", "props_walls", "--summary", "json",
+                                         "--set", "walls.0.from=[5.0, 5.0]", "--set",
+                                         "walls.0.to=[5.0, 6.0]"};
+  const RunResult r2 = run(away);
+  ASSERT_EQ(r2.exit_code, 0) << describe(away, r2);
+  EXPECT_NE(r2.out.find("\"wall_overlap_steps\": 0,"), std::string::npos) << r2.out;
+}
+
 TEST_F(RunCommandTest, ScenarioByPath) {
   const std::vector<std::string> args = {"run", kPrismaticPath};
   const RunResult r = run(args);

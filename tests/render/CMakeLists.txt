@@ -12,6 +12,6 @@ target_link_libraries(png_writer_test PRIVATE mm_offscreen)
 
 mm_test(render_command_test render_command_test.cpp)
 target_link_libraries(render_command_test PRIVATE PNG::PNG)
-target_compile_definitions(render_command_test PRIVATE
+target_compile_definitions(render_command_test PRIVATE MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(render_command_test mmsim-headless)

@@ -128,6 +128,29 @@ class RenderCommandTest : public ::testing::Test {
 
 #define EXPECT_RUN(result, code) ASSERT_EQ((result).exit_code, code) << describe(last_args_, result)
 
+// Every shipped scenario renders, and its first frame is not blank.
+TEST_F(RenderCommandTest, EveryShippedScenarioRendersAFirstFrame) {
+  int scenarios = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(MMSIM_SOURCE_DIR) / "assets" / "scenarios")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++scenarios;
+    const fs::path dir = tmp_ / entry.path().stem();
+    EXPECT_RUN(render({entry.path().string(), "--frames", dir.string(), "--duration", "0.01",
+                       "--size", "320x200"}),
+               0);
+    const mm::test::Image img = mm::test::read_png((dir / "frame_000000.png").string());
+    ASSERT_TRUE(img.error.empty()) << entry.path() << ": " << img.error;
+    // Not one flat colour: count pixels away from the background.
+    const std::uint8_t* bg = img.at(img.width - 1, img.height / 2);
+    long ink = 0;
+    for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+      ink += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) > 60 ? 1 : 0;
+    }
+    EXPECT_GT(ink, 500) << entry.path() << " looks blank";
+  }
+  EXPECT_GE(scenarios, 3);
+}
+
 TEST_F(RenderCommandTest, DefaultSizeFramesAreValidPngsWithAManifest) {
   const fs::path dir = tmp_ / "frames";  // created by the command
   const RunResult r = render({"--frames", dir.string(), "--duration", "0.2"});

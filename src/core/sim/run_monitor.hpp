@@ -18,6 +18,7 @@ struct RunSummary {
   double min_d_feas = std::numeric_limits<double>::infinity();  // min d(q, F^c) over the run
   double max_ee_drift_mp = 0.0;  // largest EE displacement within one m/p stretch [m]
   long steps = 0;
+  long wall_overlap_steps = 0;   // steps with a robot body inside a wall (Box2D world; caller fills)
   double wall_s = 0.0;           // filled by the caller
 };
 

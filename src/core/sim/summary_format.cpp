@@ -24,6 +24,7 @@ std::string summary_json(const RunSummary& s) {
     << ", \"p\": " << s.intervals[2] << ", \"t\": " << s.intervals[3] << "}"
     << ", \"max_jpinv_e\": " << jnum(s.max_jpinv_e) << ", \"min_d_feas\": " << jnum(s.min_d_feas)
     << ", \"max_ee_drift_mp\": " << jnum(s.max_ee_drift_mp) << ", \"steps\": " << s.steps
+    << ", \"wall_overlap_steps\": " << s.wall_overlap_steps
     << ", \"wall_s\": " << jnum(s.wall_s) << "}";
   return o.str();
 }
@@ -37,7 +38,8 @@ std::string summary_text(const RunSummary& s) {
     << "\nintervals        e " << s.intervals[0] << ", m " << s.intervals[1] << ", p "
     << s.intervals[2] << ", t " << s.intervals[3] << "\nmax ||J^+|| in e " << s.max_jpinv_e
     << "\nmin d(q, F^c)    " << s.min_d_feas << "\nmax EE drift m/p " << s.max_ee_drift_mp
-    << " m\nsteps            " << s.steps << "\nwall time        " << s.wall_s << " s\n";
+    << " m\nsteps            " << s.steps << "\nwall overlaps    " << s.wall_overlap_steps
+    << " steps\nwall time        " << s.wall_s << " s\n";
   return o.str();
 }
 
