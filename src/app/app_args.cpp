@@ -1,0 +1,81 @@
+#include "app/app_args.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "core/scenario/input_error.hpp"
+#include "headless/cli_args.hpp"
+
+namespace mm::app {
+
+namespace {
+
+// "1280x720" -> width, height; each 64 .. 16384 px.
+void parse_size(const std::string& text, int& width, int& height) {
+  const auto bad = [&] {
+    return InputError("--size", "option '--size " + text + "': expected WxH, e.g. 1280x720, each 64 .. 16384");
+  };
+  const size_t x = text.find('x');
+  if (x == std::string::npos) throw bad();
+  const std::string ws = text.substr(0, x), hs = text.substr(x + 1);
+  char* end = nullptr;
+  const long w = std::strtol(ws.c_str(), &end, 10);
+  if (ws.empty() || *end != '\0') throw bad();
+  const long h = std::strtol(hs.c_str(), &end, 10);
+  if (hs.empty() || *end != '\0') throw bad();
+  if (w < 64 || h < 64 || w > 16384 || h > 16384) throw bad();
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+}  // namespace
+
+AppArgs parse_app_args(const std::vector<std::string>& argv) {
+  AppArgs out;
+  if (std::find_if(argv.begin(), argv.end(),
+                   [](const std::string& a) { return a == "--help" || a == "-h"; }) != argv.end()) {
+    out.help = true;
+    return out;
+  }
+  const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item"},
+                                      {"paused", "print-target-pixel"});
+  out.scenario = a.scenario;
+  out.sets = a.sets;
+  out.exit_after = a.get_positive("exit-after", -1.0);
+  out.trace_path = a.get("trace", "");
+  out.screenshot_path = a.get("screenshot-on-exit", "");
+  if (a.has("size")) parse_size(a.get("size", ""), out.width, out.height);
+  out.paused = a.has("paused");
+  out.print_target_pixel = a.has("print-target-pixel");
+  out.print_item = a.get("print-item", "");
+  return out;
+}
+
+const char* app_usage() {
+  return "usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
+         "\n"
+         "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
+         "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
+         "without it the built-in paper_3r is used. --set overrides any scenario key.\n"
+         "\n"
+         "options:\n"
+         "  --exit-after S             quit after S seconds of SIMULATED time (not wall time)\n"
+         "  --trace FILE.csv           write every step, same columns as mmsim-headless run;\n"
+         "                             written when the window closes (R restarts it at t = 0)\n"
+         "  --size WxH                 window size in screen points (default 1280x720)\n"
+         "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
+         "  --paused                   start paused (Space runs)\n"
+         "  --print-target-pixel       print the camera and the target's window pixel at start\n"
+         "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
+         "                             controller.rho_switch (for scripted tests)\n"
+         "\n"
+         "mouse: drag the target crosshair to move it, double-click to set it, drag a prop\n"
+         "       to pull it; right/middle drag (or left drag on empty space) pans, wheel zooms\n"
+         "keys:  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow\n"
+         "       F12 screenshot (mmsim-screenshot-N.png)  Esc/Q quit\n"
+         "\n"
+         "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
+         "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";
+}
+
+}  // namespace mm::app

@@ -1,0 +1,33 @@
+// Command line of the mmsim window:
+//   mmsim [SCENARIO] [--set KEY=VALUE]... [--exit-after S] [--trace FILE.csv]
+//         [--size WxH] [--screenshot-on-exit FILE.png] [--paused]
+//         [--print-target-pixel] [--print-item KEY]
+// Bad input throws InputError (exit code 2), like mmsim-headless.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario_loader.hpp"
+
+namespace mm::app {
+
+struct AppArgs {
+  std::string scenario;            // empty: the built-in paper_3r
+  std::vector<Override> sets;      // --set, in order
+  double exit_after = -1.0;        // [s] of simulated time; < 0: run until closed
+  std::string trace_path;          // empty: no trace
+  std::string screenshot_path;     // empty: none on exit
+  int width = 1280, height = 720;  // window size [screen points]
+  bool paused = false;             // start paused
+  bool print_target_pixel = false; // print camera and target pixel at start (tests)
+  std::string print_item;          // print where the panel draws this field (tests)
+  bool help = false;
+};
+
+AppArgs parse_app_args(const std::vector<std::string>& argv);
+
+// The --help text.
+const char* app_usage();
+
+}  // namespace mm::app

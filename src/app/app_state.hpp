@@ -1,0 +1,67 @@
+// Everything one run of the window holds apart from SDL and GL: the
+// simulation, its Box2D world, the history the scene draws, the panel's
+// model, the camera and the optional trace. step() is the one place a sim
+// step happens, so the world, history, plots and trace never miss one.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/sim/simulation.hpp"
+#include "core/sim/trace_writer.hpp"
+#include "core/util/atomic_file.hpp"
+#include "scene/camera.hpp"
+#include "scene/history.hpp"
+#include "ui/panel.hpp"
+#include "world/world.hpp"
+
+namespace mm::app {
+
+// Speed limits and the factor of one +/- press [sim s per wall s].
+inline constexpr double kMinSpeed = 0.1, kMaxSpeed = 10.0, kSpeedStep = 1.25;
+// Panel samples are taken every this many steps (10 ms at dt = 1 ms).
+inline constexpr long kPlotEvery = 10;
+
+class AppState {
+ public:
+  AppState(const Scenario& scenario, const std::string& scenario_path);
+
+  Simulation sim;
+  World world;
+  scene::History history;
+  ui::PanelModel panel;
+  scene::Camera camera;
+  bool follow = false;         // the camera tracks p_m
+  bool view_moved = false;     // panned or zoomed by the user: a resize keeps the camera
+  bool panel_visible = true;
+  bool quit = false;
+  bool step_requested = false; // N or the panel's Step, taken by the next frame
+  bool screenshot_requested = false;  // F12, taken after the next frame is drawn
+  bool halted = false;         // the state went non-finite: no more steps until reset
+
+  // Writes every step to path (and the current state now); commit_trace()
+  // renames it into place. Throws IoError.
+  void open_trace(const std::string& path);
+  void commit_trace();
+
+  // One sim step with everything that follows it.
+  void step();
+  void reset();
+  // Moves the set-point (a drag or double-click), keeping the panel's draft in step.
+  void set_target(const Vec2& target);
+  void set_speed(double speed);
+
+  // Frames the robot and the reference in a viewport of width x height
+  // drawable pixels whose right panel_px are covered by the panel.
+  void fit_camera(int width, int height, double panel_px);
+  // follow: puts p_m in the middle of the uncovered part.
+  void track_robot(double panel_px);
+
+ private:
+  long steps_since_plot_ = 0;
+  std::unique_ptr<AtomicFile> trace_file_;
+  std::optional<TraceWriter> trace_;
+};
+
+}  // namespace mm::app

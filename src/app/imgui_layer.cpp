@@ -1,0 +1,87 @@
+#include "app/imgui_layer.hpp"
+
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+#include <imgui_internal.h>  // the window list, for window_at
+
+#include <stdexcept>
+
+#include "app/ini_path.hpp"
+
+namespace mm::app {
+
+ImGuiLayer::ImGuiLayer(const Window& window) : ini_path_(imgui_ini_path()) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  ImGui::StyleColorsLight();
+  if (!ImGui_ImplSDL2_InitForOpenGL(window.sdl(), window.gl_context()) ||
+      !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    throw std::runtime_error("Dear ImGui backends failed to initialise");
+  }
+}
+
+ImGuiLayer::~ImGuiLayer() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplSDL2_Shutdown();
+  ImGui::DestroyContext();  // writes the ini
+}
+
+void ImGuiLayer::begin_events() {
+  key_went_down_ = false;
+  for (const SDL_Event& e : held_) forward(e);
+  held_.clear();
+}
+
+void ImGuiLayer::process(const SDL_Event& event) {
+  if (event.type == SDL_KEYDOWN) {
+    key_went_down_ = true;
+  } else if (event.type == SDL_KEYUP && key_went_down_) {
+    held_.push_back(event);
+    return;
+  }
+  forward(event);
+}
+
+void ImGuiLayer::forward(const SDL_Event& event) {
+  ImGui_ImplSDL2_ProcessEvent(&event);
+  if (event.type == SDL_KEYDOWN || event.type == SDL_KEYUP) {
+    // The backend reads the modifiers as they are now, after every pending
+    // event; a held-back release needs them as they were at the event.
+    ImGuiIO& io = ImGui::GetIO();
+    const Uint16 mod = event.key.keysym.mod;
+    io.KeyShift = (mod & KMOD_SHIFT) != 0;
+    io.KeyCtrl = (mod & KMOD_CTRL) != 0;
+    io.KeyAlt = (mod & KMOD_ALT) != 0;
+    io.KeySuper = (mod & KMOD_GUI) != 0;
+  }
+}
+
+void ImGuiLayer::new_frame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGui::NewFrame();
+}
+
+void ImGuiLayer::render() {
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+bool ImGuiLayer::wants_mouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool ImGuiLayer::wants_keyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+
+bool ImGuiLayer::window_at(const Vec2& point) const {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  const ImVec2 p(static_cast<float>(point.x()), static_cast<float>(point.y()));
+  for (const ImGuiWindow* w : g.Windows) {
+    if (!w->WasActive || w->Hidden) continue;
+    if (w->Rect().Contains(p)) return true;
+  }
+  return false;
+}
+
+}  // namespace mm::app

@@ -1,0 +1,137 @@
+#include "app/input.hpp"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mm::app {
+
+void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
+  switch (event.type) {
+    case SDL_MOUSEBUTTONDOWN:
+      if (drag_ == Drag::None) press(event, gui, view, app);
+      break;
+    case SDL_MOUSEMOTION:
+      if (drag_ != Drag::None) motion(event, view, app);
+      break;
+    case SDL_MOUSEBUTTONUP:
+      if (drag_ != Drag::None && event.button.button == button_) release(app);
+      break;
+    case SDL_MOUSEWHEEL: {
+      if (gui.wants_mouse() || event.wheel.y == 0) break;
+      int x = 0, y = 0;
+      SDL_GetMouseState(&x, &y);
+      if (gui.window_at(Vec2(x, y))) break;
+      const double ppm = app.camera.pixels_per_meter;
+      const double target = std::clamp(ppm * std::pow(kZoomStep, event.wheel.y), kMinZoom, kMaxZoom);
+      app.camera.zoom_about(view.to_pixels(x, y), target / ppm);
+      app.view_moved = true;
+      break;
+    }
+    case SDL_KEYDOWN:
+      if (!gui.wants_keyboard()) key(event, view, app);
+      break;
+    default:
+      break;
+  }
+}
+
+void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
+  const SDL_MouseButtonEvent& b = event.button;
+  if (gui.wants_mouse() || gui.window_at(Vec2(b.x, b.y))) return;
+  const Vec2 px = view.to_pixels(b.x, b.y);
+  const Vec2 world = app.camera.to_world(px);
+  last_px_ = px;
+  button_ = b.button;
+  if (b.button == SDL_BUTTON_RIGHT || b.button == SDL_BUTTON_MIDDLE) {
+    drag_ = Drag::Pan;
+    return;
+  }
+  if (b.button != SDL_BUTTON_LEFT) return;
+  if (b.clicks >= 2) {
+    app.set_target(world);  // and keep dragging it while the button is held
+    drag_ = Drag::Target;
+    return;
+  }
+  const Vec2 target_px = app.camera.to_pixels(app.sim.reference().p);
+  const double pick = kTargetPickRadius * std::max(view.scale.x(), view.scale.y());
+  if ((target_px - px).norm() <= pick) {
+    drag_ = Drag::Target;
+    return;
+  }
+  if (const std::optional<int> prop = app.world.prop_at(world)) {
+    app.world.grab(*prop, world);
+    drag_ = Drag::Prop;
+    return;
+  }
+  drag_ = Drag::Pan;
+}
+
+void Input::motion(const SDL_Event& event, const View& view, AppState& app) {
+  const Vec2 px = view.to_pixels(event.motion.x, event.motion.y);
+  const Vec2 world = app.camera.to_world(px);
+  switch (drag_) {
+    case Drag::Target: app.set_target(world); break;
+    case Drag::Prop: app.world.drag_to(world); break;
+    case Drag::Pan:
+      app.camera.pan_pixels(px - last_px_);
+      app.view_moved = true;
+      app.follow = false;  // a pan means the user wants the camera where they put it
+      break;
+    case Drag::None: break;
+  }
+  last_px_ = px;
+}
+
+void Input::release(AppState& app) {
+  if (drag_ == Drag::Prop) app.world.release();
+  drag_ = Drag::None;
+  button_ = 0;
+}
+
+void Input::key(const SDL_Event& event, const View& view, AppState& app) {
+  const SDL_Keycode k = event.key.keysym.sym;
+  const bool repeat = event.key.repeat != 0;
+  switch (k) {
+    case SDLK_SPACE:
+      if (!repeat) app.panel.paused = !app.panel.paused;
+      break;
+    case SDLK_n:
+      app.panel.paused = true;
+      app.step_requested = true;
+      break;
+    case SDLK_r:
+      if (!repeat) app.reset();
+      break;
+    case SDLK_PLUS:
+    case SDLK_EQUALS:  // the + key without shift
+    case SDLK_KP_PLUS:
+      app.set_speed(app.panel.speed * kSpeedStep);
+      break;
+    case SDLK_MINUS:
+    case SDLK_KP_MINUS:
+      app.set_speed(app.panel.speed / kSpeedStep);
+      break;
+    case SDLK_h:
+      if (!repeat) app.panel_visible = !app.panel_visible;
+      break;
+    case SDLK_c:
+      if (!repeat) app.fit_camera(view.width, view.height, view.panel_px);
+      break;
+    case SDLK_f:
+      if (!repeat) app.follow = !app.follow;
+      break;
+    case SDLK_F12:
+      if (!repeat) app.screenshot_requested = true;
+      break;
+    case SDLK_ESCAPE:
+    case SDLK_q:
+      app.quit = true;
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace mm::app

@@ -1,0 +1,67 @@
+#include "app/panel_actions.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+namespace mm::app {
+
+namespace {
+
+// The draft's joint limits differ from the running robot's: the simulation
+// takes a new controller, not a new robot, so these are shown, not applied.
+bool limits_edited(const Robot& running, const Robot& draft) {
+  for (int i = 0; i < running.n; ++i) {
+    if (running.joints[i].min != draft.joints[i].min || running.joints[i].max != draft.joints[i].max) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder) {
+  ui::PanelModel& m = app.panel;
+  if (r.toggle_pause) m.paused = !m.paused;
+  if (r.step) {
+    m.paused = true;
+    app.step_requested = true;
+  }
+  if (r.reset) {
+    app.reset();
+    m.status = "reset to t = 0";
+  }
+  if (r.apply_params) {
+    app.sim.set_controller_params(m.draft);
+    char text[96];
+    std::snprintf(text, sizeof text, "applied at t = %.3f s", app.sim.time());
+    m.status = text;
+    if (limits_edited(app.sim.scenario().robot, m.draft_robot)) {
+      m.status += "; joint limits are checked but not applied while running";
+    }
+  }
+  if (r.apply_target && std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y())) {
+    app.sim.set_target(m.draft_target);
+  }
+  if (r.open_scenario || r.save_scenario) {
+    m.status = "open / save scenario: not available yet (start mmsim with SCENARIO instead)";
+  }
+  if (r.start_recording) {
+    try {
+      recorder.start(m.record_dir);
+      m.recording = true;
+      m.recorded_frames = 0;
+      m.status = "recording to " + m.record_dir + "/frame_NNNNNN.png";
+    } catch (const std::exception& e) {
+      m.status = std::string("cannot record: ") + e.what();
+    }
+  }
+  if (r.stop_recording) {
+    recorder.stop();
+    m.recording = false;
+    m.status = "recorded " + std::to_string(recorder.frames()) + " frames to " + m.record_dir;
+  }
+}
+
+}  // namespace mm::app

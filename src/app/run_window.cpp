@@ -1,0 +1,185 @@
+#include "app/run_window.hpp"
+
+#include <SDL.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/app_state.hpp"
+#include "app/capture.hpp"
+#include "app/frame_stats.hpp"
+#include "app/imgui_layer.hpp"
+#include "app/input.hpp"
+#include "app/item_probe.hpp"
+#include "app/panel_actions.hpp"
+#include "app/panel_dock.hpp"
+#include "app/sim_clock.hpp"
+#include "app/view.hpp"
+#include "app/window.hpp"
+#include "core/scenario/scenario_loader.hpp"
+#include "render/gl_renderer.hpp"
+#include "scene/scene_builder.hpp"
+
+namespace mm::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+View current_view(const Window& window, bool panel_visible) {
+  View v;
+  window.drawable_size(v.width, v.height);
+  v.scale = window.pixel_scale();
+  int ww = 0, wh = 0;
+  window.window_size(ww, wh);
+  v.panel_px = panel_visible ? panel_width(ww) * v.scale.x() : 0.0;
+  return v;
+}
+
+// Runs the steps this frame owes, within the clock's wall-time budget.
+// exit_steps < 0: no --exit-after.
+void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double wall_dt,
+                 long exit_steps) {
+  const double dt = app.sim.scenario().sim.dt;
+  if (app.panel.paused || app.halted) {
+    clock.clear();
+    if (app.step_requested) app.step();
+    // Props still settle, and follow the mouse joint, while the robot holds still.
+    const long due = props_clock.advance(wall_dt, 1.0);
+    for (long i = 0; i < due; ++i) app.world.step_only(dt);
+  } else {
+    long due = clock.advance(wall_dt, app.panel.speed);
+    if (exit_steps >= 0) due = std::min(due, std::max(0L, exit_steps - app.sim.step_count()));
+    const Clock::time_point t0 = Clock::now();
+    long taken = 0;
+    while (taken < due && !app.halted) {
+      app.step();
+      ++taken;
+      if ((taken & 63) == 0 && seconds_since(t0) > SimClock::kStepBudget) break;
+    }
+    clock.settle(due, taken, wall_dt);
+    props_clock.clear();
+  }
+  app.step_requested = false;
+  app.panel.sim_lagging = clock.lagging();
+}
+
+void print_camera(const AppState& app, const View& view) {
+  const scene::Camera& c = app.camera;
+  const Vec2 target_px = c.to_pixels(app.sim.reference().p);
+  std::printf("mmsim: camera center %.9g %.9g ppm %.9g viewport %d %d scale %.9g %.9g\n",
+              c.center.x(), c.center.y(), c.pixels_per_meter, c.width, c.height, view.scale.x(),
+              view.scale.y());
+  std::printf("mmsim: target at pixel %.2f %.2f\n", target_px.x() / view.scale.x(),
+              target_px.y() / view.scale.y());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_window(const AppArgs& args) {
+  const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
+  AppState app(scenario, args.scenario);
+  app.panel.paused = args.paused;
+  if (!args.trace_path.empty()) app.open_trace(args.trace_path);
+  const double dt = scenario.sim.dt;
+  const long exit_steps = args.exit_after > 0 ? std::lround(args.exit_after / dt) : -1;
+
+  Window window("mmsim - " + scenario.name, args.width, args.height);
+  ImGuiLayer gui(window);
+  render::Renderer renderer;
+  renderer.init();
+
+  View view = current_view(window, app.panel_visible);
+  app.fit_camera(view.width, view.height, view.panel_px);
+  if (args.print_target_pixel) print_camera(app, view);
+
+  Input input;
+  ItemProbe probe(args.print_item);
+  PanelDock dock;
+  FrameRecorder recorder;
+  FrameStats stats;
+  SimClock clock(dt), props_clock(dt);
+  scene::Scene scene;
+  const scene::SceneOptions scene_options;
+  std::vector<std::uint8_t> pixels;
+  Clock::time_point last = Clock::now();
+  double wall_dt = 0.0;
+  std::string exit_error;
+
+  while (true) {
+    SDL_Event event;
+    gui.begin_events();
+    while (SDL_PollEvent(&event)) {
+      gui.process(event);
+      if (event.type == SDL_QUIT) app.quit = true;
+      input.handle(event, gui, view, app);
+    }
+    advance_sim(app, clock, props_clock, wall_dt, exit_steps);
+    const bool finished = exit_steps >= 0 && app.sim.step_count() >= exit_steps;
+
+    const View before = view;
+    view = current_view(window, app.panel_visible);
+    if (!app.view_moved && !app.follow && (view.width != before.width || view.height != before.height)) {
+      app.fit_camera(view.width, view.height, view.panel_px);  // a resize reframes an untouched view
+    }
+    app.camera.width = view.width;
+    app.camera.height = view.height;
+    if (app.follow) app.track_robot(view.panel_px);
+    const WorldSnapshot snapshot = app.world.snapshot();
+    scene::build_scene(app.sim, app.history, &snapshot, app.camera, scene_options, scene);
+    renderer.draw(scene, app.camera);
+
+    gui.new_frame();
+    if (app.panel_visible) {
+      const ImGuiIO& io = ImGui::GetIO();
+      dock.update(io.DisplaySize.x, io.DisplaySize.y);
+      ui::validate_drafts(app.sim, app.panel);
+      if (!args.print_item.empty()) probe.before_panel();
+      const ui::PanelRequests requests =
+          ui::draw_panel(app.sim, app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
+                         io.DisplaySize.y);
+      if (!args.print_item.empty()) probe.after_panel();
+      apply_requests(requests, app, recorder);
+    }
+    gui.render();
+
+    take_pictures(app, recorder, view.width, view.height, pixels);
+    if (finished) app.quit = true;
+    if (app.quit && !args.screenshot_path.empty()) {
+      try {
+        save_framebuffer(args.screenshot_path, view.width, view.height, pixels);
+      } catch (const std::exception& e) {
+        exit_error = e.what();  // reported after the trace is safe
+      }
+    }
+    window.swap();
+
+    const Clock::time_point now = Clock::now();
+    wall_dt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    stats.add(wall_dt);
+    // Smoothed over about ten frames, so the panel's figure can be read.
+    app.panel.frame_ms += 0.1 * (1e3 * wall_dt - app.panel.frame_ms);
+    if (app.quit) break;
+  }
+  app.commit_trace();
+  stats.print(stderr);
+  if (!exit_error.empty()) {
+    std::fprintf(stderr, "mmsim: error: --screenshot-on-exit %s: %s\n", args.screenshot_path.c_str(),
+                 exit_error.c_str());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace mm::app

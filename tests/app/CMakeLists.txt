@@ -1,0 +1,20 @@
+# The window (mmsim): logic tests with GoogleTest, and end-to-end tests
+# under a private Xvfb display driven by xdotool (scripts; each prints a
+# result line and exits non-zero on failure). They need xvfb, xdotool,
+# imagemagick and python3 (scripts/install-deps.sh test).
+if(NOT TARGET mmsim)
+  return()
+endif()
+
+mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
+        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp)
+target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
+
+set(MM_APP_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME app.no_display COMMAND ${MM_APP_TESTS}/no_display_test.sh $<TARGET_FILE:mmsim>)
+add_test(NAME app.drag_target
+         COMMAND ${MM_APP_TESTS}/drag_target_test.sh $<TARGET_FILE:mmsim> ${MM_APP_TESTS}/data/drag_target.toml)
+add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.sh $<TARGET_FILE:mmsim>)
+# Real-time runs of 14 and 2 simulated seconds, plus start-up.
+set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
+set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)

@@ -1,0 +1,81 @@
+// The window's logic that needs no display: the fixed-step clock and the
+// command line.
+#include <gtest/gtest.h>
+
+#include "app/app_args.hpp"
+#include "app/sim_clock.hpp"
+#include "core/scenario/input_error.hpp"
+
+namespace mm::app {
+namespace {
+
+TEST(SimClock, PaysWallTimeTimesSpeedInWholeSteps) {
+  SimClock c(0.001);
+  long total = 0;
+  for (int i = 0; i < 60; ++i) total += c.advance(1.0 / 60.0, 1.0);
+  EXPECT_NEAR(total, 1000, 1);  // one wall second at x1: one simulated second
+  total = 0;
+  for (int i = 0; i < 60; ++i) total += c.advance(1.0 / 60.0, 0.1);
+  EXPECT_NEAR(total, 100, 1);
+}
+
+TEST(SimClock, CarriesFractionsOfAStep) {
+  SimClock c(0.001);
+  long total = 0;
+  for (int i = 0; i < 1000; ++i) total += c.advance(0.0004, 1.0);  // 0.4 steps a frame
+  EXPECT_NEAR(total, 400, 1);
+}
+
+TEST(SimClock, AStalledFrameCountsAsAtMostTheCap) {
+  SimClock c(0.001);
+  EXPECT_EQ(c.advance(5.0, 1.0), static_cast<long>(SimClock::kMaxFrameWall / 0.001 + 0.5));
+}
+
+TEST(SimClock, DroppedStepsFlagLaggingUntilASecondWithout) {
+  SimClock c(0.001);
+  const long due = c.advance(0.05, 10.0);
+  c.settle(due, due / 2, 0.05);
+  EXPECT_TRUE(c.lagging());
+  for (int i = 0; i < 19; ++i) c.settle(10, 10, 0.05);
+  EXPECT_TRUE(c.lagging());
+  c.settle(10, 10, 0.05);
+  EXPECT_FALSE(c.lagging());
+}
+
+TEST(AppArgs, ReadsEveryOption) {
+  const AppArgs a = parse_app_args({"paper_3r", "--set", "controller.rho=6", "--exit-after", "2.5",
+                                    "--trace", "t.csv", "--size", "800x600", "--screenshot-on-exit",
+                                    "s.png", "--paused", "--print-target-pixel", "--print-item",
+                                    "controller.rho_switch"});
+  EXPECT_EQ(a.scenario, "paper_3r");
+  ASSERT_EQ(a.sets.size(), 1u);
+  EXPECT_EQ(a.sets[0].key, "controller.rho");
+  EXPECT_DOUBLE_EQ(a.exit_after, 2.5);
+  EXPECT_EQ(a.trace_path, "t.csv");
+  EXPECT_EQ(a.width, 800);
+  EXPECT_EQ(a.height, 600);
+  EXPECT_EQ(a.screenshot_path, "s.png");
+  EXPECT_TRUE(a.paused);
+  EXPECT_TRUE(a.print_target_pixel);
+  EXPECT_EQ(a.print_item, "controller.rho_switch");
+}
+
+TEST(AppArgs, Defaults) {
+  const AppArgs a = parse_app_args({});
+  EXPECT_TRUE(a.scenario.empty());
+  EXPECT_LT(a.exit_after, 0.0);
+  EXPECT_EQ(a.width, 1280);
+  EXPECT_EQ(a.height, 720);
+  EXPECT_FALSE(a.paused);
+}
+
+TEST(AppArgs, RejectsBadValues) {
+  EXPECT_THROW(parse_app_args({"--size", "1280"}), InputError);
+  EXPECT_THROW(parse_app_args({"--size", "10x10"}), InputError);
+  EXPECT_THROW(parse_app_args({"--exit-after", "-1"}), InputError);
+  EXPECT_THROW(parse_app_args({"--frobnicate"}), InputError);
+  EXPECT_TRUE(parse_app_args({"--help"}).help);
+}
+
+}  // namespace
+}  // namespace mm::app
