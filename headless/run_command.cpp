@@ -30,6 +30,10 @@ int run_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"duration", "trace", "trace-every", "summary"}, {});
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
   const double duration = a.get_positive("duration", scenario.sim.duration);
+  if (duration / scenario.sim.dt > 1e10) {
+    throw InputError("--duration", "option '--duration " + a.get("duration", "") +
+                                       "': more than 1e10 steps of sim.dt");
+  }
   const long every = a.get_count("trace-every", 1);
   const std::string format = a.get("summary", "text");
   if (format != "text" && format != "json") {
@@ -77,6 +81,8 @@ int run_command(const std::vector<std::string>& argv) {
     std::cout << "scenario         " << scenario.name << " (" << scenario.source << ")\n"
               << summary_text(summary);
   }
+  std::cout.flush();
+  if (!std::cout) throw IoError("writing the summary to standard output failed");
   return 0;
 }
 

@@ -8,8 +8,7 @@ namespace mm::app {
 
 namespace {
 
-// The draft's joint limits differ from the running robot's: the simulation
-// takes a new controller, not a new robot, so these are shown, not applied.
+// The draft's joint limits differ from the running robot's.
 bool limits_edited(const Robot& running, const Robot& draft) {
   for (int i = 0; i < running.n; ++i) {
     if (running.joints[i].min != draft.joints[i].min || running.joints[i].max != draft.joints[i].max) {
@@ -33,12 +32,15 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     m.status = "reset to t = 0";
   }
   if (r.apply_params) {
+    const bool limits = limits_edited(app.sim.scenario().robot, m.draft_robot);
+    if (limits) app.sim.set_joint_limits(m.draft_robot);
     app.sim.set_controller_params(m.draft);
     char text[96];
     std::snprintf(text, sizeof text, "applied at t = %.3f s", app.sim.time());
-    m.status = text;
-    if (limits_edited(app.sim.scenario().robot, m.draft_robot)) {
-      m.status += "; joint limits are checked but not applied while running";
+    // Keep the q* message of the limit edit, if any, in front.
+    m.status = (limits && m.status.rfind("kept q*", 0) == 0 ? m.status + "; " : "") + text;
+    if (limits && app.sim.kinematics().d_feas < 0.0) {
+      m.status += "; q is outside the new limits: m brings it back";
     }
   }
   if (r.apply_target && std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y())) {

@@ -4,6 +4,8 @@
 #include <imgui_internal.h>  // RenderCheckMark
 
 #include <algorithm>
+
+#include "core/control/q_star_fit.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -215,6 +217,8 @@ void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
       ImGui::ProgressBar(frac, ImVec2(200, 0), overlay);
       ImGui::PopStyleColor();
       if (c) {
+        const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
+        if (!fitted.empty()) m.status = fitted;
         validate_drafts(sim, m);
         r.apply_params = m.draft_valid;
       }
@@ -314,6 +318,7 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", key_help());
   ImGui::PopStyleColor();
+  if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
   simulation_section(sim, m, r);
   reference_section(sim, m, r);
   switching_section(sim, m, r);
@@ -321,7 +326,6 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
   conditions_section(m);
   plots_section(sim, m);
   files_section(m, r);
-  if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
   ImGui::End();
   return r;
 }

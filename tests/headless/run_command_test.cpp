@@ -567,6 +567,10 @@ std::vector<BadInput> bad_inputs() {
       bad_args("duration_not_a_number", {"run", "--duration", "abc"}, {"--duration", "abc"}),
       bad_args("trace_every_zero", {"run", "--trace-every", "0"}, {"--trace-every"}),
       bad_args("summary_xml", {"run", "--summary", "xml"}, {"--summary", "xml"}),
+      bad_args("trace_into_a_directory", {"run", "--trace", "/tmp"}, {"/tmp", "not a regular file"}),
+      bad_args("trace_over_a_device", {"run", "--trace", "/dev/null"},
+               {"/dev/null", "not a regular file"}),
+      bad_args("run_too_long", {"run", "--duration", "1e12"}, {"--duration", "1e10"}),
       bad_args("unknown_option", {"run", "--bogus"}, {"--bogus"}),
       bad_args("unknown_command", {"frobnicate"}, {"frobnicate"}),
   };

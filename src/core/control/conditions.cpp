@@ -48,8 +48,9 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
             ", delta^p = " + fmt(p.delta_p));
   c.add("controller.delta_m_switch", "delta^m' > 0", p.delta_m_switch > 0,
         "delta^m' = " + fmt(p.delta_m_switch));
-  c.add("controller.dtau_t", "dtau^t >= dt (t lasts a whole number of steps)",
-        p.dtau_t >= dt, "dtau^t = " + fmt(p.dtau_t) + " s, dt = " + fmt(dt) + " s");
+  c.add("controller.dtau_t", "dt <= dtau^t <= 1e6 dt (t lasts a whole number of steps)",
+        p.dtau_t >= dt && p.dtau_t <= 1e6 * dt,
+        "dtau^t = " + fmt(p.dtau_t) + " s, dt = " + fmt(dt) + " s");
 
   const Kinematics ks = kinematics_at(robot, p.q_star);
   const double d_star = ks.d_feas;

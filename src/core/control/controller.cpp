@@ -15,7 +15,13 @@ Controller::Controller(const Robot& robot, const ControllerParams& params, doubl
 
 void Controller::set_params(const ControllerParams& params) {
   params_ = params;
+  const int old_half = half_steps_;
   half_steps_ = std::max(1, static_cast<int>(std::lround(params.dtau_t / dt_)));
+  // A new dtau^t during t keeps the transition at the same fraction of its
+  // length, so g does not jump.
+  if (ms_.mode == Mode::T && half_steps_ != old_half) {
+    ms_.t_step = static_cast<int>(std::lround(static_cast<double>(ms_.t_step) * half_steps_ / old_half));
+  }
   // Body-frame EE offset at q*: the platform pose is the origin.
   State home;
   home.q = params.q_star;

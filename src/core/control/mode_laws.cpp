@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/control/input_bounds.hpp"
+#include "core/control/switching.hpp"
 
 namespace mm {
 
@@ -76,9 +77,10 @@ Controls m_law(const LawInput& in) {
   const VecQ u0 = p.k_m * joint_error_to_star(in.state.q, p.q_star);
   const double a = k.align;
   // scale = s(align); inv = s(align) / align, finite at align = 0.
-  const double e2 = p.eps_m_switch * p.eps_m_switch;
-  const double scale = std::abs(a) >= p.eps_m_switch ? 1.0 : (a * a) / e2;
-  const double inv = std::abs(a) >= p.eps_m_switch ? 1.0 / a : a / e2;
+  const double eps = effective_eps_m_switch(k, p);
+  const double e2 = eps * eps;
+  const double scale = std::abs(a) >= eps ? 1.0 : (a * a) / e2;
+  const double inv = std::abs(a) >= eps ? 1.0 / a : (e2 > 0.0 ? a / e2 : 0.0);
   const Vec2 w = k.J * u0;
   Controls c;
   c.u_q = scale * u0;

@@ -22,16 +22,24 @@ bool reached_q_star(const VecQ& q, const ControllerParams& p) {
   return joint_error_to_star(q, p.q_star).norm() <= p.delta_m_switch;
 }
 
+double effective_eps_m_switch(const Kinematics& k, const ControllerParams& p) {
+  return std::min(p.eps_m_switch, 0.4 * k.f_norm());
+}
+
 bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
                        double horizon) {
   const double a = std::abs(k.align);
-  if (a <= p.eps_m_switch) return true;
-  return p.predictive_switch && a + std::min(0.0, abs_align_rate) * horizon <= p.eps_m;
+  const double eps_switch = effective_eps_m_switch(k, p);
+  if (a <= eps_switch) return true;
+  // The hard bound eps^m shrinks with eps^m' for a folded arm.
+  const double eps_hard = p.eps_m * eps_switch / p.eps_m_switch;
+  return p.predictive_switch && a + std::min(0.0, abs_align_rate) * horizon <= eps_hard;
 }
 
 double p_exit_threshold(const Kinematics& k, const ControllerParams& p) {
   // In p the arm is fixed in the world, so |align| = ||f|| |cos| <= ||f||.
-  const double reachable = p.eps_m_switch + 0.5 * (k.f_norm() - p.eps_m_switch);
+  const double eps_switch = effective_eps_m_switch(k, p);
+  const double reachable = eps_switch + 0.5 * (k.f_norm() - eps_switch);
   return std::min(p.delta_p, reachable);
 }
 

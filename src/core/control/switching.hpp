@@ -24,7 +24,14 @@ bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
 // (16): q within delta^m' of q* (q1 wrapped).
 bool reached_q_star(const VecQ& q, const ControllerParams& p);
 
-// (17): |align| <= eps^m'. With predictive_switch, also when |align|,
+// eps^m' as the m and p laws use it: the configured value, or 0.4 ||f|| for
+// an arm folded so far that |align| <= ||f|| could not otherwise get past it
+// (in p, |align| = ||f|| |cos|). Then p still ends, at a reachable
+// threshold, and m still makes progress between two p intervals. Continuous
+// in ||f||, and equal to eps^m' whenever ||f|| >= 2.5 eps^m'.
+double effective_eps_m_switch(const Kinematics& k, const ControllerParams& p);
+
+// (17): |align| <= eps^m' (effective). With predictive_switch, also when |align|,
 // extrapolated at its measured rate abs_align_rate [m/s] over horizon [s],
 // would fall below eps^m: section IV-C needs |align| >= eps^m through the
 // first half of m -> t -> p, where the m law still divides by align.

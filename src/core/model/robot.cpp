@@ -23,7 +23,7 @@ double feasible_distance(const Robot& robot, const VecQ& q) {
   }
   // Distance to the hyperplane A_k q = b_k, signed positive on the feasible side.
   for (int k = 0; k < robot.num_constraints(); ++k) {
-    const double norm = robot.A.row(k).norm();
+    const double norm = robot.A.row(k).stableNorm();
     d = std::min(d, (robot.b[k] - robot.A.row(k).dot(q)) / norm);
   }
   return d;
@@ -38,7 +38,7 @@ double feasible_distance_ahead(const Robot& robot, const VecQ& q, const VecQ& qd
     if (j.has_max()) plane(j.max - q[i], -qdot[i]);
   }
   for (int k = 0; k < robot.num_constraints(); ++k) {
-    const double norm = robot.A.row(k).norm();
+    const double norm = robot.A.row(k).stableNorm();
     plane((robot.b[k] - robot.A.row(k).dot(q)) / norm, -robot.A.row(k).dot(qdot) / norm);
   }
   return d;

@@ -67,7 +67,8 @@ void read_joint(const TableReader& j, int index, Scenario& out, std::optional<do
   if (j.has("u_q_max")) rate = j.positive("u_q_max", 0.0);
 
   out.robot.joints[static_cast<std::size_t>(index)] = joint;
-  out.initial.q[index] = q0;
+  // q1 lives on the circle (the only joint that wraps): keep it in (-pi, pi].
+  out.initial.q[index] = index == 0 ? wrap_angle(q0) : q0;
   out.controller.q_star[index] = q_star;
 }
 

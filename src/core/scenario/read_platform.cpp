@@ -28,6 +28,8 @@ void read_platform(const TableReader& root, Scenario& out) {
   const TableReader platform = root.child_or_empty("platform");
   platform.check_keys(kPlatformKeys);
   for (const PoseKey& k : kPoseKeys) out.initial.*k.field = platform.number(k.name, 0.0);
+  // Headings live on the circle; a huge angle would cost sin/cos precision.
+  out.initial.theta = wrap_angle(out.initial.theta);
   out.robot.joint_offset = platform.number("joint_offset", 0.0);
   // The outline only shapes the Box2D bodies and the picture [m].
   BodySpec& b = out.world.body;

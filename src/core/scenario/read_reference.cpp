@@ -16,6 +16,8 @@ void read_circle(const TableReader& p, Path& path) {
   if (!p.has("center")) p.fail_key("center", "missing; required: circle centre [x, y]");
   path.center = to_vec2(*p.get("center"), p.key_path("center"), p.source());
   path.radius = p.required_positive("radius", "circle radius [m], > 0");
+  // s / radius is the angle: a vanishing radius would overflow it.
+  if (path.radius < 1e-3) p.fail_value("radius", "must be >= 0.001 m");
   path.start_angle = p.number("start_angle", 0.0);
   path.speed = p.positive("speed", path.speed);
 }
@@ -27,6 +29,9 @@ void read_polyline(const TableReader& p, Path& path) {
     const std::string key = p.key_path("points") + "." + std::to_string(i);
     path.points.push_back(to_vec2(*points.get(i), key, p.source()));
   }
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.points.size(); ++i) length += (path.points[i] - path.points[i - 1]).norm();
+  if (length < 1e-6) p.fail_value("points", "the points are all the same: use [target] for a set-point");
   path.speed = p.positive("speed", path.speed);
   path.loop = p.boolean("loop", false);
 }

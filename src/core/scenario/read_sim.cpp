@@ -27,6 +27,12 @@ void read_sim(const TableReader& root, Scenario& out) {
   for (const SimKey& k : kSimKeys) known.push_back(k.name);
   sim.check_keys(known);
   for (const SimKey& k : kSimKeys) out.sim.*k.field = sim.positive(k.name, out.sim.*k.field);
+  // A run is counted in steps (a long): keep it countable and finishable.
+  if (out.sim.duration / out.sim.dt > kMaxSteps) {
+    sim.fail_key(sim.has("duration") ? "duration" : "dt",
+                 "duration / dt = " + number_text(out.sim.duration / out.sim.dt) +
+                     " steps; at most " + number_text(kMaxSteps) + " are supported");
+  }
 }
 
 }  // namespace mm::scenario_io

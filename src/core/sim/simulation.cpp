@@ -67,6 +67,17 @@ void Simulation::set_target(const Vec2& target) {
   compute_controls(controls_);
 }
 
+void Simulation::set_joint_limits(const Robot& limits) {
+  for (int i = 0; i < scenario_.robot.n; ++i) {
+    scenario_.robot.joints[i].min = limits.joints[i].min;
+    scenario_.robot.joints[i].max = limits.joints[i].max;
+  }
+  scenario_.robot.A = limits.A;
+  scenario_.robot.b = limits.b;
+  compute_kinematics(scenario_.robot, state_, kin());  // d(q, F^c) under the new limits
+  compute_controls(controls_);
+}
+
 void Simulation::set_controller_params(const ControllerParams& params) {
   scenario_.controller = params;
   controller_.set_params(params);

@@ -39,6 +39,10 @@ class Simulation {
   // caller validates them first (check_conditions).
   void set_target(const Vec2& target);
   void set_controller_params(const ControllerParams& params);
+  // New joint limits and linear constraints (same joints otherwise). If q
+  // is now outside F, e is left at once and m brings q back along the
+  // straight line to q*, which the caller keeps feasible (fit_q_star_to_limits).
+  void set_joint_limits(const Robot& limits);
 
  private:
   static constexpr long kFreshKinematicsEvery = 256;

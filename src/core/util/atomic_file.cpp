@@ -5,10 +5,19 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace mm {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // Renaming over a directory fails late, and over a device or a pipe
+  // would replace it: refuse both before anything is written.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path_, ec);
+  if (path_.empty()) throw IoError("cannot write '': empty file name");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw IoError("cannot write '" + path_ + "': it exists and is not a regular file");
+  }
   tmp_path_ = path_ + ".tmp." + std::to_string(::getpid());
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) {

@@ -97,6 +97,28 @@ TEST(PlatformExit, IsReachableForAFoldedArm) {
   EXPECT_GT(exit, sc.controller.eps_m_switch);
   k.f = Vec2(0.0, 2.0);
   EXPECT_DOUBLE_EQ(p_exit_threshold(k, sc.controller), sc.controller.delta_p);
+  // Folded below eps^m' itself: still reachable, and above the (effective)
+  // threshold that sends m to p.
+  k.f = Vec2(0.1, 0.0);
+  const double folded = p_exit_threshold(k, sc.controller);
+  EXPECT_LT(folded, 0.1);
+  EXPECT_GT(folded, effective_eps_m_switch(k, sc.controller));
+}
+
+// A new dtau^t in the middle of t keeps g where it was (no jump).
+TEST(Transition, NewDtauMidwayKeepsTheRamp) {
+  const Scenario sc = load_scenario_arg("paper_3r");
+  Simulation sim(sc);
+  while (sim.mode().mode != Mode::T) sim.step();
+  for (int i = 0; i < 20; ++i) sim.step();  // 20 of 50 steps into the first half
+  const Controls before = sim.controls();
+  ControllerParams p = sim.controller().params();
+  p.dtau_t = 0.02;
+  sim.set_controller_params(p);
+  EXPECT_EQ(sim.mode().mode, Mode::T);
+  EXPECT_EQ(sim.mode().t_step, 8);  // 20 / 50 of the way, now of 20 steps
+  const double jump = (sim.controls().u_q - before.u_q).cwiseAbs().maxCoeff();
+  EXPECT_LT(jump, 0.1) << "the controls jumped on the edit";
 }
 
 }  // namespace

@@ -355,6 +355,12 @@ const BadCase kBadCases[] = {
      "distinct"},
     {"path_faster_than_ee", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\nspeed = 5.0\n\n",
      "path.speed", "speed = 5.0", "must be < controller.v_e_max"},
+    {"circle_tiny_radius", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1e-9\n\n",
+     "path.radius", "radius", "must be >= 0.001 m"},
+    {"polyline_identical_points", kTarget,
+     "[path]\ntype = \"polyline\"\npoints = [[1, 1], [1, 1], [1, 1]]\n\n", "path.points", "points",
+     "all the same"},
+    {"run_too_long", "duration = 10.0", "duration = 1e300", "sim.duration", "[sim]", "at most"},
     {"body_zero_width", "joint_offset = 0.1", "joint_offset = 0.1\nwidth = 0.0", "platform.width",
      "width = 0.0", "must be > 0"},
 };

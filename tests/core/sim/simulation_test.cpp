@@ -7,6 +7,8 @@
 
 #include <sstream>
 
+#include "core/control/conditions.hpp"
+#include "core/control/q_star_fit.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "support/guarantee_checker.hpp"
@@ -184,6 +186,61 @@ TEST(LiveEdits, NewTargetIsReachedWithoutViolations) {
   for (const auto& v : check.violations()) {
     EXPECT_NE(v.what.find("jumped"), std::string::npos) << v.t << ": " << v.what;
   }
+}
+
+// An arm folded so far that |align| <= ||f|| < eps^m': p could never reach
+// its exit with the configured thresholds (NOTES 6); the effective eps^m'
+// keeps both p and m moving, and the run converges with every guarantee.
+TEST(FoldedArm, ConvergesWithoutStickingInP) {
+  Scenario sc = load_scenario_arg("", {{"joints.1.q0", "2.0"}, {"joints.2.q0", "2.0"}});
+  sc.sim.duration = 60.0;
+  Kinematics k0;
+  compute_kinematics(sc.robot, sc.initial, k0);
+  ASSERT_LT(k0.f_norm(), sc.controller.eps_m_switch);
+  Simulation sim(sc);
+  testing::GuaranteeChecker check(sc);
+  run_checked(sc, check, sim);
+  EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_EQ(sim.mode().mode, Mode::E);
+  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+}
+
+// Narrowing a joint limit past the current angle (a live edit): q* is moved
+// inside the new range, the controller leaves e, brings q back into F along
+// the straight line to q*, and the run still converges.
+TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
+  const Scenario sc = load_scenario_arg("");
+  Simulation sim(sc);
+  for (int k = 0; k < 3000; ++k) sim.step();
+  Robot narrowed = sim.scenario().robot;
+  const double q2 = sim.state().q[1];
+  narrowed.joints[1].min = q2 + 0.3;  // q2 is now 0.3 rad outside F
+  narrowed.joints[1].max = q2 + 1.2;
+  ControllerParams p = sim.controller().params();
+  const std::string message = fit_q_star_to_limits(narrowed, p);
+  EXPECT_NE(message.find("q*2"), std::string::npos) << message;
+  // The fitted q* passes the paper's conditions for the new limits.
+  for (const Condition& c : check_conditions(narrowed, p, sim.state(), sc.sim.dt)) {
+    if (c.key == "joints.q_star") {
+      EXPECT_TRUE(c.ok) << c.rule << " " << c.detail;
+    }
+  }
+  sim.set_joint_limits(narrowed);
+  sim.set_controller_params(p);
+  EXPECT_LT(sim.kinematics().d_feas, 0.0);
+  double back_in = -1.0;
+  bool left_again = false;
+  for (int k = 0; k < 60000; ++k) {
+    sim.step();
+    ASSERT_TRUE(sim.state().q.allFinite() && std::isfinite(sim.controls().u_v));
+    const double d = sim.kinematics().d_feas;
+    if (back_in < 0 && d >= sc.controller.eps_e) back_in = sim.time();
+    if (back_in >= 0 && d < sc.controller.eps_e) left_again = true;
+    if (sim.mode().mode == Mode::E && sim.tracking_error() <= sc.sim.tolerance) break;
+  }
+  EXPECT_GT(back_in, 0.0) << "q never came back into F";
+  EXPECT_FALSE(left_again) << "(11) broken again after q came back";
+  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
 }
 
 }  // namespace
