@@ -44,6 +44,7 @@ class AppState {
   // renames it into place. Throws IoError.
   void open_trace(const std::string& path);
   void commit_trace();
+  bool tracing() const { return trace_.has_value(); }
 
   // One sim step with everything that follows it.
   void step();

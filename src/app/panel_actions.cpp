@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <exception>
 
+#include "core/scenario/scenario_loader.hpp"
+#include "core/scenario/scenario_writer.hpp"
+#include "core/util/atomic_file.hpp"
+
 namespace mm::app {
 
 namespace {
@@ -16,6 +20,47 @@ bool limits_edited(const Robot& running, const Robot& draft) {
     }
   }
   return false;
+}
+
+// A built-in scenario has no file to write back to.
+std::string save_path(const std::string& path) {
+  return path.empty() || path.front() == '<' ? std::string("mmsim-scenario.toml") : path;
+}
+
+// Save: the scenario with the parameters in force (limits, thresholds,
+// gains, target); reopening it restores them exactly.
+void save_scenario(AppState& app) {
+  ui::PanelModel& m = app.panel;
+  const std::string path = save_path(m.scenario_path);
+  try {
+    AtomicFile file(path);
+    file.stream() << scenario_to_toml(app.sim.scenario());
+    file.commit();
+    m.scenario_path = path;
+    m.status = "saved " + path;
+  } catch (const std::exception& e) {
+    m.status = std::string("not saved: ") + e.what();
+  }
+}
+
+// Open: load and validate the file named in the panel, then start over on it.
+void open_scenario(AppState& app) {
+  ui::PanelModel& m = app.panel;
+  try {
+    const Scenario s = load_scenario_arg(m.scenario_path);
+    if (app.tracing() && s.robot.n != app.sim.scenario().robot.n) {
+      m.status = "not opened: the trace being written has " +
+                 std::to_string(app.sim.scenario().robot.n) + " joints, this scenario " +
+                 std::to_string(s.robot.n);
+      return;
+    }
+    app.sim.replace_scenario(s);
+    app.world = World(app.sim.scenario());
+    app.reset();
+    m.status = "opened " + s.source;
+  } catch (const std::exception& e) {
+    m.status = std::string("not opened: ") + e.what();
+  }
 }
 
 }  // namespace
@@ -46,9 +91,8 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   if (r.apply_target && std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y())) {
     app.sim.set_target(m.draft_target);
   }
-  if (r.open_scenario || r.save_scenario) {
-    m.status = "open / save scenario: not available yet (start mmsim with SCENARIO instead)";
-  }
+  if (r.save_scenario) save_scenario(app);
+  if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {
     try {
       recorder.start(m.record_dir);

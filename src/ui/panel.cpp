@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 #include <imgui_internal.h>  // RenderCheckMark
+#include <imgui_stdlib.h>    // InputText on std::string
 
 #include <algorithm>
 
@@ -266,7 +267,12 @@ void plots_section(const Simulation& sim, PanelModel& m) {
 
 void files_section(PanelModel& m, PanelRequests& r) {
   if (!ImGui::CollapsingHeader("Scenario and recording")) return;
-  ImGui::TextWrapped("scenario: %s", m.scenario_path.c_str());
+  if (m.interactive) {
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##path", &m.scenario_path);
+  } else {
+    ImGui::TextWrapped("scenario: %s", m.scenario_path.c_str());
+  }
   if (m.interactive) {
     if (ImGui::Button("Open")) r.open_scenario = true;
     ImGui::SameLine();

@@ -67,6 +67,13 @@ void Simulation::set_target(const Vec2& target) {
   compute_controls(controls_);
 }
 
+void Simulation::replace_scenario(const Scenario& scenario) {
+  scenario_ = scenario;
+  scenario_.path.prepare();
+  controller_ = Controller(scenario_.robot, scenario_.controller, scenario_.sim.dt);
+  reset();
+}
+
 void Simulation::set_joint_limits(const Robot& limits) {
   for (int i = 0; i < scenario_.robot.n; ++i) {
     scenario_.robot.joints[i].min = limits.joints[i].min;

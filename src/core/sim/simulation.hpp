@@ -39,6 +39,8 @@ class Simulation {
   // caller validates them first (check_conditions).
   void set_target(const Vec2& target);
   void set_controller_params(const ControllerParams& params);
+  // Starts over on another scenario (the window's Open), at its t = 0.
+  void replace_scenario(const Scenario& scenario);
   // New joint limits and linear constraints (same joints otherwise). If q
   // is now outside F, e is left at once and m brings q back along the
   // straight line to q*, which the caller keeps feasible (fit_q_star_to_limits).

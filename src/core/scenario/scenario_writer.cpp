@@ -1,0 +1,181 @@
+#include "core/scenario/scenario_writer.hpp"
+
+#include <charconv>
+#include <sstream>
+
+namespace mm {
+
+namespace {
+
+// Shortest text that reads back as the same double (TOML needs a '.' or an
+// exponent to keep it a float, which to_chars may leave out).
+std::string num(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // n: nan / inf never get here
+  return s;
+}
+
+// Built with append: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
+std::string vec(const Vec2& v) {
+  std::string s = "[";
+  s.append(num(v.x())).append(", ").append(num(v.y())).append("]");
+  return s;
+}
+
+// "[a, b, c]" from the items' texts.
+template <typename Item>
+std::string list(int count, Item item) {
+  std::string s = "[";
+  for (int i = 0; i < count; ++i) s.append(i ? ", " : "").append(item(i));
+  return s.append("]");
+}
+
+class Writer {
+ public:
+  void table(const char* name) { out_ << "\n[" << name << "]\n"; }
+  void array_table(const char* name) { out_ << "\n[[" << name << "]]\n"; }
+  void key(const char* k, double v) { out_ << k << " = " << num(v) << "\n"; }
+  void key(const char* k, bool v) { out_ << k << " = " << (v ? "true" : "false") << "\n"; }
+  void key(const char* k, const std::string& text) { out_ << k << " = " << quoted(text) << "\n"; }
+  void key(const char* k, const Vec2& v) { out_ << k << " = " << vec(v) << "\n"; }
+  void raw(const char* k, const std::string& value) { out_ << k << " = " << value << "\n"; }
+  std::string str() const { return out_.str(); }
+
+  static std::string quoted(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') q += '\\';
+      q += c;
+    }
+    return q + "\"";
+  }
+
+ private:
+  std::ostringstream out_;
+};
+
+void write_joints(Writer& w, const Scenario& s) {
+  for (int i = 0; i < s.robot.n; ++i) {
+    const Joint& j = s.robot.joints[i];
+    w.array_table("joints");
+    w.key("type", std::string(j.type == JointType::Revolute ? "revolute" : "prismatic"));
+    w.key("length", j.length);
+    if (j.has_min()) w.key("min", j.min);
+    if (j.has_max()) w.key("max", j.max);
+    w.key("q0", s.initial.q[i]);
+    w.key("q_star", s.controller.q_star[i]);
+    w.key("u_q_max", s.controller.u_q_max[i]);
+  }
+  if (s.robot.num_constraints() > 0) {
+    w.table("constraints");
+    const int rows = s.robot.num_constraints();
+    w.raw("A", list(rows, [&](int k) { return list(s.robot.n, [&](int i) { return num(s.robot.A(k, i)); }); }));
+    w.raw("b", list(rows, [&](int k) { return num(s.robot.b[k]); }));
+  }
+}
+
+void write_reference(Writer& w, const Path& p) {
+  if (p.kind == PathKind::SetPoint) {
+    w.table("target");
+    w.key("x", p.target.x());
+    w.key("y", p.target.y());
+    return;
+  }
+  w.table("path");
+  if (p.kind == PathKind::Circle) {
+    w.key("type", std::string("circle"));
+    w.key("center", p.center);
+    w.key("radius", p.radius);
+    w.key("start_angle", p.start_angle);
+  } else {
+    w.key("type", std::string("polyline"));
+    w.raw("points", list(static_cast<int>(p.points.size()), [&](int i) { return vec(p.points[i]); }));
+    w.key("loop", p.loop);
+  }
+  w.key("speed", p.speed);
+}
+
+void write_controller(Writer& w, const ControllerParams& c) {
+  w.table("controller");
+  w.key("rho", c.rho);
+  w.key("rho_switch", c.rho_switch);
+  w.key("eps_e", c.eps_e);
+  w.key("eps_e_switch", c.eps_e_switch);
+  w.key("delta_m_switch", c.delta_m_switch);
+  w.key("eps_m", c.eps_m);
+  w.key("eps_m_switch", c.eps_m_switch);
+  w.key("delta_p", c.delta_p);
+  w.key("dtau_t", c.dtau_t);
+  w.key("k_e", c.k_e);
+  w.key("v_e_max", c.v_e_max);
+  w.key("k_m", c.k_m);
+  w.key("w_p", c.w_p);
+  w.key("platform_assist", c.platform_assist);
+  w.key("k_assist", c.k_assist);
+  w.key("predictive_switch", c.predictive_switch);
+  w.key("u_v_max", c.u_v_max);
+  w.key("u_w_max", c.u_w_max);
+}
+
+void write_world(Writer& w, const WorldSpec& world) {
+  for (const PropSpec& p : world.props) {
+    w.array_table("props");
+    if (p.shape == PropShape::Box) {
+      w.key("shape", std::string("box"));
+      w.key("size", p.size);
+    } else {
+      w.key("shape", std::string("disc"));
+      w.key("radius", p.radius);
+    }
+    w.key("x", p.position.x());
+    w.key("y", p.position.y());
+    w.key("angle", p.angle);
+    w.key("density", p.density);
+    w.key("friction", p.friction);
+    w.key("damping", p.damping);
+  }
+  for (const WallSpec& wall : world.walls) {
+    w.array_table("walls");
+    if (wall.shape == WallShape::Segment) {
+      w.key("shape", std::string("segment"));
+      w.key("from", wall.from);
+      w.key("to", wall.to);
+    } else {
+      w.key("shape", std::string("box"));
+      w.key("x", wall.position.x());
+      w.key("y", wall.position.y());
+      w.key("size", wall.size);
+      w.key("angle", wall.angle);
+    }
+  }
+}
+
+}  // namespace
+
+std::string scenario_to_toml(const Scenario& s) {
+  Writer w;
+  w.key("name", s.name);
+  w.table("platform");
+  w.key("x", s.initial.x);
+  w.key("y", s.initial.y);
+  w.key("theta", s.initial.theta);
+  w.key("joint_offset", s.robot.joint_offset);
+  w.key("length", s.world.body.chassis_length);
+  w.key("width", s.world.body.chassis_width);
+  w.key("wheel_radius", s.world.body.wheel_radius);
+  w.key("wheel_width", s.world.body.wheel_width);
+  w.key("link_width", s.world.body.link_width);
+  write_joints(w, s);
+  write_reference(w, s.path);
+  write_controller(w, s.controller);
+  w.table("sim");
+  w.key("dt", s.sim.dt);
+  w.key("duration", s.sim.duration);
+  w.key("tolerance", s.sim.tolerance);
+  write_world(w, s.world);
+  return "# Written by mmsim: the scenario with the parameters in force when saved.\n" + w.str();
+}
+
+}  // namespace mm
