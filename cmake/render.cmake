@@ -26,7 +26,7 @@ endforeach()
 
 file(GLOB MM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
 add_library(mm_render STATIC ${MM_RENDER_SOURCES} ${MM_SHADER_SOURCES})
-target_link_libraries(mm_render PUBLIC mm_core PRIVATE PkgConfig::IMGUI)
+target_link_libraries(mm_render PUBLIC mm_core PRIVATE PkgConfig::IMGUI PNG::PNG)
 if(TARGET mm_scene)
   target_link_libraries(mm_render PUBLIC mm_scene)
 endif()
@@ -40,7 +40,6 @@ add_library(mm_offscreen STATIC
   ${CMAKE_SOURCE_DIR}/headless/render/osmesa_context.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/output_dir.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/plot.cpp
-  ${CMAKE_SOURCE_DIR}/headless/render/png_writer.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/video_pipe.cpp)
 target_include_directories(mm_offscreen PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mm_offscreen PUBLIC mm_render PkgConfig::OSMESA PNG::PNG Threads::Threads)

@@ -9,7 +9,7 @@
 
 #include "core/util/atomic_file.hpp"
 #include "headless/render/atomic_write.hpp"
-#include "headless/render/png_writer.hpp"
+#include "render/png_encoder.hpp"
 #include "headless/render/video_pipe.hpp"
 
 namespace mm::headless {
@@ -123,7 +123,7 @@ void FrameSink::write_frame(const Job& job) {
   char path[PATH_MAX];
   frame_path(dir_, job.index, path);
   try {
-    encode_png(rgba.data(), width_, height_, png_);
+    render::encode_png(rgba.data(), width_, height_, png_);
   } catch (const std::runtime_error& e) {
     throw IoError(std::string("cannot write '") + path + "': " + e.what());
   }

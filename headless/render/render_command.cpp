@@ -25,7 +25,7 @@
 #include "headless/render/panel_hook.hpp"
 #include "ui/panel.hpp"
 #include "headless/render/plot.hpp"
-#include "headless/render/png_writer.hpp"
+#include "render/png_encoder.hpp"
 #include "headless/render/render_options.hpp"
 #include "headless/render/video_pipe.hpp"
 #include "render/gl_renderer.hpp"
@@ -68,7 +68,7 @@ std::vector<std::uint8_t> render_plot(headless::OsMesaContext& gl, render::Rende
   renderer.draw(chart, headless::plot_camera(headless::kPlotWidth, headless::kPlotHeight));
   std::vector<std::uint8_t> rgba, png;
   renderer.read_pixels(rgba);
-  headless::encode_png(rgba.data(), headless::kPlotWidth, headless::kPlotHeight, png);
+  render::encode_png(rgba.data(), headless::kPlotWidth, headless::kPlotHeight, png);
   return png;
 }
 

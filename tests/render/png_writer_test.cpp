@@ -1,6 +1,6 @@
 // PNG frames: what encode_png writes reads back, pixel for pixel, right way
 // up; write_file_atomically leaves either the whole file or nothing.
-#include "headless/render/png_writer.hpp"
+#include "render/png_encoder.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -45,7 +45,7 @@ std::vector<std::uint8_t> pattern(int w, int h) {
 TEST_F(PngWriterTest, RoundTripsAndFlipsToTopRowFirst) {
   const int w = 37, h = 23;
   std::vector<std::uint8_t> png;
-  mm::headless::encode_png(pattern(w, h).data(), w, h, png);
+  mm::render::encode_png(pattern(w, h).data(), w, h, png);
   const std::string path = (dir_ / "a.png").string();
   mm::headless::write_file_atomically(path.c_str(), png.data(), png.size());
 
@@ -68,10 +68,10 @@ TEST_F(PngWriterTest, RoundTripsAndFlipsToTopRowFirst) {
 TEST_F(PngWriterTest, EncodingTwiceGivesTheSameBytesInTheSameBuffer) {
   const auto rgba = pattern(64, 48);
   std::vector<std::uint8_t> a, b;
-  mm::headless::encode_png(rgba.data(), 64, 48, a);
+  mm::render::encode_png(rgba.data(), 64, 48, a);
   b = a;
   const std::uint8_t* storage = a.data();
-  mm::headless::encode_png(rgba.data(), 64, 48, a);
+  mm::render::encode_png(rgba.data(), 64, 48, a);
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.data(), storage);  // capacity reused
 }

@@ -1,4 +1,4 @@
-#include "headless/render/png_writer.hpp"
+#include "render/png_encoder.hpp"
 
 #include <png.h>
 #include <zlib.h>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mm::headless {
+namespace mm::render {
 
 namespace {
 
@@ -76,4 +76,4 @@ void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height,
   }
 }
 
-}  // namespace mm::headless
+}  // namespace mm::render

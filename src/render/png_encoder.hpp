@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace mm::headless {
+namespace mm::render {
 
 // Encodes width x height RGBA pixels given bottom row first (GL order) as an
 // 8-bit RGB PNG (frames are opaque), top row first as PNG wants. out is
@@ -15,4 +15,4 @@ namespace mm::headless {
 void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height,
                 std::vector<std::uint8_t>& out);
 
-}  // namespace mm::headless
+}  // namespace mm::render
