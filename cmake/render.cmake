@@ -36,7 +36,6 @@ endif()
 add_library(mm_offscreen STATIC
   ${CMAKE_SOURCE_DIR}/headless/render/atomic_write.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/frame_sink.cpp
-  ${CMAKE_SOURCE_DIR}/headless/render/frames_manifest.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/osmesa_context.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/output_dir.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/plot.cpp

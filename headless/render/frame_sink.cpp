@@ -9,6 +9,7 @@
 
 #include "core/util/atomic_file.hpp"
 #include "headless/render/atomic_write.hpp"
+#include "render/frames_manifest.hpp"
 #include "render/png_encoder.hpp"
 #include "headless/render/video_pipe.hpp"
 
@@ -53,11 +54,7 @@ FrameSink::~FrameSink() {
   if (!keep_) remove_written();
 }
 
-std::string FrameSink::frame_name(long index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
-  return name;
-}
+std::string FrameSink::frame_name(long index) { return render::frame_file_name(index); }
 
 std::vector<std::uint8_t>& FrameSink::acquire() {
   std::unique_lock<std::mutex> lock(mutex_);

@@ -19,7 +19,7 @@
 #include "core/util/atomic_file.hpp"
 #include "headless/commands.hpp"
 #include "headless/render/frame_sink.hpp"
-#include "headless/render/frames_manifest.hpp"
+#include "render/frames_manifest.hpp"
 #include "headless/render/osmesa_context.hpp"
 #include "headless/render/output_dir.hpp"
 #include "headless/render/panel_hook.hpp"
@@ -72,9 +72,9 @@ std::vector<std::uint8_t> render_plot(headless::OsMesaContext& gl, render::Rende
   return png;
 }
 
-headless::FramesManifest start_manifest(const RenderOptions& opt, const Scenario& scenario,
+render::FramesManifest start_manifest(const RenderOptions& opt, const Scenario& scenario,
                                         const scene::Camera& camera) {
-  headless::FramesManifest m;
+  render::FramesManifest m;
   m.fps = opt.fps;
   m.width = opt.width;
   m.height = opt.height;
@@ -160,7 +160,7 @@ int render_command(const std::vector<std::string>& argv) {
   const scene::SceneOptions scene_options;
   scene::Scene frame_scene;
 
-  headless::FramesManifest manifest = start_manifest(opt, scenario, camera);
+  render::FramesManifest manifest = start_manifest(opt, scenario, camera);
   headless::PlotSeries series;
   if (plot_file) {
     series.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
@@ -211,7 +211,7 @@ int render_command(const std::vector<std::string>& argv) {
                               static_cast<std::streamsize>(png.size()));
     plot_file->commit();
   }
-  manifest_file.stream() << headless::manifest_json(manifest);
+  manifest_file.stream() << render::manifest_json(manifest);
   manifest_file.commit();
   sink.keep();
   dir.keep();

@@ -37,13 +37,14 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.help = true;
     return out;
   }
-  const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item"},
+  const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item", "record"},
                                       {"paused", "print-target-pixel"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
   out.trace_path = a.get("trace", "");
   out.screenshot_path = a.get("screenshot-on-exit", "");
+  out.record_dir = a.get("record", "");
   if (a.has("size")) parse_size(a.get("size", ""), out.width, out.height);
   out.paused = a.has("paused");
   out.print_target_pixel = a.has("print-target-pixel");
@@ -64,6 +65,8 @@ const char* app_usage() {
          "                             written when the window closes (R restarts it at t = 0)\n"
          "  --size WxH                 window size in screen points (default 1280x720)\n"
          "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
+         "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
+         "                             second, as mmsim-headless render (with frames.json)\n"
          "  --paused                   start paused (Space runs)\n"
          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"

@@ -18,6 +18,7 @@ struct AppArgs {
   double exit_after = -1.0;        // [s] of simulated time; < 0: run until closed
   std::string trace_path;          // empty: no trace
   std::string screenshot_path;     // empty: none on exit
+  std::string record_dir;          // --record DIR: record from the start; empty: no
   int width = 1280, height = 720;  // window size [screen points]
   bool paused = false;             // start paused
   bool print_target_pixel = false; // print camera and target pixel at start (tests)

@@ -36,23 +36,47 @@ void save_framebuffer(const std::string& path, int width, int height,
   write_png(path, scratch, width, height);
 }
 
-void FrameRecorder::start(const std::string& dir) {
+void FrameRecorder::start(const std::string& dir, const Simulation& sim, const scene::Camera& camera,
+                          double fps) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir, ec)) {
     throw IoError("cannot create the recording directory '" + dir + "'");
   }
   dir_ = dir;
-  next_ = 0;
+  t0_ = sim.time();
+  manifest_ = render::FramesManifest{};
+  manifest_.fps = fps;
+  manifest_.dt = sim.scenario().sim.dt;
+  manifest_.scenario_name = sim.scenario().name;
+  manifest_.scenario_source = sim.scenario().source;
+  manifest_.camera = camera;
   active_ = true;
 }
 
-void FrameRecorder::capture(int width, int height) {
+void FrameRecorder::stop() {
   if (!active_) return;
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", next_);
-  save_framebuffer((std::filesystem::path(dir_) / name).string(), width, height, pixels_);
-  ++next_;
+  active_ = false;
+  AtomicFile file((std::filesystem::path(dir_) / "frames.json").string());
+  file.stream() << render::manifest_json(manifest_);
+  file.commit();
+}
+
+void FrameRecorder::capture(int width, int height, const Simulation& sim) {
+  if (!active_) return;
+  // Every frame due by now gets this picture: when drawing is slower than
+  // the frame rate (or the sim runs fast), a frame repeats rather than
+  // going missing.
+  bool have_pixels = false;
+  for (long index = frames(); sim.time() - t0_ + 1e-9 >= index / manifest_.fps; ++index) {
+    if (!have_pixels) read_framebuffer(width, height, pixels_);
+    have_pixels = true;
+    write_png((std::filesystem::path(dir_) / render::frame_file_name(index)).string(), pixels_,
+              width, height);
+    manifest_.width = width;
+    manifest_.height = height;
+    manifest_.frames.push_back({index, index / manifest_.fps, sim.step_count(), sim.mode().mode});
+  }
 }
 
 void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height,
@@ -60,10 +84,13 @@ void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height
   ui::PanelModel& m = app.panel;
   if (recorder.active()) {
     try {
-      recorder.capture(width, height);
+      recorder.capture(width, height, app.sim);
       m.recorded_frames = static_cast<int>(recorder.frames());
     } catch (const std::exception& e) {
-      recorder.stop();
+      try {
+        recorder.stop();
+      } catch (const std::exception&) {
+      }
       m.recording = false;
       m.status = std::string("recording stopped: ") + e.what();
     }

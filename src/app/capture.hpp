@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/simulation.hpp"
+#include "render/frames_manifest.hpp"
+#include "scene/camera.hpp"
+
 namespace mm::app {
 
 class AppState;
@@ -21,20 +25,28 @@ void save_framebuffer(const std::string& path, int width, int height,
 
 // A PNG sequence, frame_000000.png, frame_000001.png, ... in one directory,
 // as mmsim-headless render names them; one file per drawn frame.
+// Records a PNG sequence in the format of mmsim-headless render: one frame
+// per 1/fps of simulated time from the start of the recording
+// (frame_000000.png, ...), and DIR/frames.json when it stops. A frame is
+// the first picture drawn at or after its time, so it may show a state up
+// to one drawn frame later (frames.json gives the step it shows).
 class FrameRecorder {
  public:
   // Creates dir if needed; throws IoError.
-  void start(const std::string& dir);
-  void stop() { active_ = false; }
+  void start(const std::string& dir, const Simulation& sim, const scene::Camera& camera,
+             double fps = 30.0);
+  // Writes frames.json (atomically); throws IoError.
+  void stop();
   bool active() const { return active_; }
-  long frames() const { return next_; }
-  // Writes the current framebuffer as the next frame.
-  void capture(int width, int height);
+  long frames() const { return static_cast<long>(manifest_.frames.size()); }
+  // Writes the current framebuffer if a frame is due at sim's time.
+  void capture(int width, int height, const Simulation& sim);
 
  private:
   bool active_ = false;
   std::string dir_;
-  long next_ = 0;
+  double t0_ = 0.0;  // sim time when recording started [s]
+  render::FramesManifest manifest_;
   std::vector<std::uint8_t> pixels_;
 };
 

@@ -95,7 +95,7 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {
     try {
-      recorder.start(m.record_dir);
+      recorder.start(m.record_dir, app.sim, app.camera);
       m.recording = true;
       m.recorded_frames = 0;
       m.status = "recording to " + m.record_dir + "/frame_NNNNNN.png";
@@ -104,9 +104,13 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     }
   }
   if (r.stop_recording) {
-    recorder.stop();
     m.recording = false;
-    m.status = "recorded " + std::to_string(recorder.frames()) + " frames to " + m.record_dir;
+    try {
+      recorder.stop();
+      m.status = "recorded " + std::to_string(recorder.frames()) + " frames to " + m.record_dir;
+    } catch (const std::exception& e) {
+      m.status = std::string("recording not finished: ") + e.what();
+    }
   }
 }
 

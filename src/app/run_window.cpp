@@ -107,6 +107,11 @@ int run_window(const AppArgs& args) {
   ItemProbe probe(args.print_item);
   PanelDock dock;
   FrameRecorder recorder;
+  if (!args.record_dir.empty()) {
+    app.panel.record_dir = args.record_dir;
+    recorder.start(args.record_dir, app.sim, app.camera);  // IoError: exit 2 before the loop
+    app.panel.recording = true;
+  }
   FrameStats stats;
   SimClock clock(dt), props_clock(dt);
   scene::Scene scene;
@@ -173,6 +178,13 @@ int run_window(const AppArgs& args) {
     if (app.quit) break;
   }
   app.commit_trace();
+  if (recorder.active()) {
+    try {
+      recorder.stop();  // writes frames.json for what was recorded
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mmsim: recording: %s\n", e.what());
+    }
+  }
   stats.print(stderr);
   if (!exit_error.empty()) {
     std::fprintf(stderr, "mmsim: error: --screenshot-on-exit %s: %s\n", args.screenshot_path.c_str(),

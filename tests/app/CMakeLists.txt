@@ -18,3 +18,4 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 # Real-time runs of 14 and 2 simulated seconds, plus start-up.
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
+add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)

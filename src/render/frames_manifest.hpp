@@ -9,7 +9,7 @@
 #include "core/control/mode.hpp"
 #include "scene/camera.hpp"
 
-namespace mm::headless {
+namespace mm::render {
 
 struct FrameRecord {
   long index = 0;
@@ -27,8 +27,11 @@ struct FramesManifest {
   std::vector<FrameRecord> frames;
 };
 
+// The name of frame index in a sequence: "frame_000042.png".
+std::string frame_file_name(long index);
+
 // The manifest as one JSON object (numbers locale-independent, shortest
 // round-trip form), with a final newline.
 std::string manifest_json(const FramesManifest& m);
 
-}  // namespace mm::headless
+}  // namespace mm::render

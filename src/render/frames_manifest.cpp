@@ -1,12 +1,19 @@
-#include "headless/render/frames_manifest.hpp"
+#include "render/frames_manifest.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-#include "headless/render/frame_sink.hpp"
+#include <cstdio>
 
-namespace mm::headless {
+namespace mm::render {
+
+std::string frame_file_name(long index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
+  return name;
+}
+
 
 namespace {
 
@@ -81,10 +88,10 @@ std::string manifest_json(const FramesManifest& m) {
     number(out, f.t);
     out += ", \"step\": " + std::to_string(f.step) + ", \"mode\": \"";
     out += mode_char(f.mode);
-    out += "\", \"file\": \"" + FrameSink::frame_name(f.index) + "\"}";
+    out += "\", \"file\": \"" + frame_file_name(f.index) + "\"}";
   }
   out += "\n  ]\n}\n";
   return out;
 }
 
-}  // namespace mm::headless
+}  // namespace mm::render
