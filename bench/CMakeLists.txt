@@ -3,3 +3,10 @@ find_package(benchmark REQUIRED)
 # Per-step cost of the simulation; `make bench` runs it.
 add_executable(step_bench step_bench.cpp)
 target_link_libraries(step_bench PRIVATE mm_core benchmark::benchmark)
+
+# Cost of a rendered and encoded 1280x720 frame (OSMesa); `make bench` runs it too.
+if(TARGET mm_offscreen AND TARGET mm_scene)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE mm_offscreen mm_render mm_scene mm_core
+                        benchmark::benchmark)
+endif()

@@ -1,0 +1,78 @@
+// Cost of one 1280x720 frame of the paper scenario: building the scene,
+// drawing it with the GL 3.3 renderer on OSMesa (llvmpipe), reading the
+// pixels back, and PNG-encoding them (zlib level 1, Up filter).
+//
+//   BM_Frame/scene_render_readback   everything but the encoding
+//   BM_Frame/png_encode              the encoding alone
+//   BM_Frame/all                     the three in sequence (mmsim-headless
+//                                    render overlaps encoding with the next
+//                                    frame on a second thread)
+// Each iteration advances the sim by 1/30 s first (not timed), so the
+// frames change as in a real render.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/scenario/scenario_loader.hpp"
+#include "core/sim/simulation.hpp"
+#include "headless/render/osmesa_context.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/png_encoder.hpp"
+#include "scene/camera_fit.hpp"
+#include "scene/history.hpp"
+#include "scene/scene_builder.hpp"
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+enum class Part { SceneRenderReadback, PngEncode, All };
+
+void BM_Frame(benchmark::State& state, Part part) {
+  const mm::Scenario scenario = mm::load_scenario_arg("");
+  mm::Simulation sim(scenario);
+  mm::headless::OsMesaContext gl(kWidth, kHeight);
+  mm::render::Renderer renderer;
+  renderer.init();
+  mm::scene::History history(scenario.sim.dt);
+  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
+  const mm::scene::SceneOptions options;
+  mm::scene::Scene scene;
+  std::vector<std::uint8_t> pixels, png;
+  history.record(sim);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int k = 0; k < 33; ++k) {
+      if (sim.time() >= scenario.sim.duration) sim.reset();
+      sim.step();
+      history.record(sim);
+    }
+    if (part == Part::PngEncode) {
+      mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+      renderer.draw(scene, camera);
+      renderer.read_pixels(pixels);
+    }
+    state.ResumeTiming();
+    if (part != Part::PngEncode) {
+      mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+      renderer.draw(scene, camera);
+      renderer.read_pixels(pixels);
+    }
+    if (part != Part::SceneRenderReadback) mm::render::encode_png(pixels.data(), kWidth, kHeight, png);
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+// Process CPU time, since llvmpipe renders on threads of its own.
+BENCHMARK_CAPTURE(BM_Frame, scene_render_readback, Part::SceneRenderReadback)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, png_encode, Part::PngEncode)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, all, Part::All)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+BENCHMARK_MAIN();
