@@ -1,12 +1,10 @@
 // End-to-end tests of `mmsim-headless run`: the binary is started as a child
 // process, and its exit code, stdout, stderr and trace files are checked.
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "support/run_binary.hpp"
 
 #include <algorithm>
 #include <array>
@@ -29,7 +27,6 @@
 #include <system_error>
 #include <vector>
 
-extern char** environ;
 
 namespace {
 
@@ -62,11 +59,7 @@ void write_file(const std::string& path, const std::string& text) {
 
 // ---- Running the binary ----
 
-struct RunResult {
-  int exit_code = -1;  // -1 when the process did not exit normally
-  std::string out;
-  std::string err;
-};
+using mm::test::RunResult;
 
 std::string command_line(const std::vector<std::string>& args) {
   std::string text = "mmsim-headless";
@@ -82,83 +75,8 @@ std::string describe(const std::vector<std::string>& args, const RunResult& r) {
 
 // Runs mmsim-headless with args and collects its exit code, stdout and stderr.
 RunResult run(const std::vector<std::string>& args) {
-  RunResult result;
-  int out_pipe[2];
-  int err_pipe[2];
-  if (pipe(out_pipe) != 0) {
-    ADD_FAILURE() << "pipe: " << std::strerror(errno);
-    return result;
-  }
-  if (pipe(err_pipe) != 0) {
-    ADD_FAILURE() << "pipe: " << std::strerror(errno);
-    close(out_pipe[0]);
-    close(out_pipe[1]);
-    return result;
-  }
-  // The child gets the write ends as its stdout and stderr (dup2 clears the
-  // flag there) and none of the originals.
-  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
-    fcntl(fd, F_SETFD, FD_CLOEXEC);
-  }
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  std::vector<std::string> argv_text = {kBin};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, kBin.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(out_pipe[1]);
-  close(err_pipe[1]);
-  if (spawned != 0) {
-    ADD_FAILURE() << "cannot start " << kBin << ": " << std::strerror(spawned);
-    close(out_pipe[0]);
-    close(err_pipe[0]);
-    return result;
-  }
-
-  // Read both pipes to the end, whichever has data, so that neither fills up
-  // and blocks the child.
-  std::array<pollfd, 2> fds = {{{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}}};
-  const std::array<std::string*, 2> sinks = {&result.out, &result.err};
-  int open_pipes = 2;
-  while (open_pipes > 0) {
-    if (poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      ADD_FAILURE() << "poll: " << std::strerror(errno);
-      break;
-    }
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (fds[i].fd < 0 || fds[i].revents == 0) continue;
-      char buffer[4096];
-      const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
-      if (n > 0) {
-        sinks[i]->append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open_pipes;
-      }
-    }
-  }
-  for (const pollfd& p : fds) {
-    if (p.fd >= 0) close(p.fd);
-  }
-
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      ADD_FAILURE() << "waitpid: " << std::strerror(errno);
-      return result;
-    }
-  }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  RunResult result = mm::test::run_binary(kBin, args);
+  if (result.exit_code == -1) ADD_FAILURE() << "could not run " << command_line(args);
   return result;
 }
 
@@ -414,7 +332,7 @@ TEST_F(RunCommandTest, ScenarioByName) {
 }
 
 // The Box2D world runs along when the scenario has walls; the arm sweeps
-// through the wall stub of props_walls, and the summary counts it.
+// through the short wall of props_walls, and the summary counts it.
 TEST_F(RunCommandTest, SummaryCountsRobotWallOverlaps) {
   const std::vector<std::string> with = {"run", "props_walls", "--summary", "json"};
   const RunResult r = run(with);
@@ -422,7 +340,7 @@ TEST_F(RunCommandTest, SummaryCountsRobotWallOverlaps) {
   const size_t at = r.out.find("\"wall_overlap_steps\": ");
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_GT(std::stol(r.out.substr(at + 22)), 100) << r.out;
-  // Moving the stub out of the way leaves nothing to count.
+  // Moving that wall out of the way leaves nothing to count.
   const std::vector<std::string> away = {"run", "props_walls", "--summary", "json",
                                          "--set", "walls.0.from=[5.0, 5.0]", "--set",
                                          "walls.0.to=[5.0, 6.0]"};

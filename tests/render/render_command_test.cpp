@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "png_read.hpp"
-#include "run_binary.hpp"
+#include "support/run_binary.hpp"
 
 namespace {
 
