@@ -301,7 +301,9 @@ void validate_drafts(const Simulation& sim, PanelModel& m) {
   m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt);
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {
-    if (!c.ok && c.severity == Severity::Error && c.key != "joints.q0") m.draft_valid = false;
+    // q outside F after a narrowed limit is not the edit's fault: m brings it back.
+    const bool about_q0 = c.rule.rfind("q0 in F", 0) == 0;
+    if (!c.ok && c.severity == Severity::Error && !about_q0) m.draft_valid = false;
   }
 }
 

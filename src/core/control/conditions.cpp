@@ -1,6 +1,7 @@
 #include "core/control/conditions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/model/kinematics.hpp"
@@ -24,6 +25,29 @@ class Checklist {
   }
   std::vector<Condition> out;
 };
+
+// The scenario key of what limits d(q, F^c) most: joints.N.<which> for a
+// box limit (0-based N), constraints.A.K for a row of A q <= b.
+std::string closest_limit_key(const Robot& robot, const VecQ& q, const char* which) {
+  double best = std::numeric_limits<double>::infinity();
+  std::string key = std::string("joints.") + which;
+  for (int i = 0; i < robot.n; ++i) {
+    const Joint& j = robot.joints[i];
+    const double d = std::min(j.has_min() ? q[i] - j.min : best, j.has_max() ? j.max - q[i] : best);
+    if (d < best) {
+      best = d;
+      key = "joints." + std::to_string(i) + "." + which;
+    }
+  }
+  for (int k = 0; k < robot.num_constraints(); ++k) {
+    const double d = (robot.b[k] - robot.A.row(k).dot(q)) / robot.A.row(k).stableNorm();
+    if (d < best) {
+      best = d;
+      key = "constraints.A." + std::to_string(k);
+    }
+  }
+  return key;
+}
 
 Kinematics kinematics_at(const Robot& robot, const VecQ& q) {
   State s;
@@ -56,7 +80,7 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   const double d_star = ks.d_feas;
   c.add("joints.q_star", "||J^+(q*)|| < rho'", ks.jpinv() < p.rho_switch,
         "||J^+(q*)|| = " + fmt(ks.jpinv()) + ", rho' = " + fmt(p.rho_switch));
-  c.add("joints.q_star", "d(q*, F^c) > eps^e'", d_star > p.eps_e_switch,
+  c.add(closest_limit_key(robot, p.q_star, "q_star"), "d(q*, F^c) > eps^e'", d_star > p.eps_e_switch,
         "d(q*, F^c) = " + fmt(d_star) + ", eps^e' = " + fmt(p.eps_e_switch));
   // Dwell time in e (section IV-C): the whole ball B_delta^m'(q*) must be clear
   // of (12), or e is left at once after m -> t -> e.
@@ -77,8 +101,9 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   }
 
   const double d0 = feasible_distance(robot, initial.q);
-  c.add("joints.q0", "q0 in F (d(q0, F^c) >= 0)", d0 >= 0, "d(q0, F^c) = " + fmt(d0));
-  c.add("joints.q0", "d(q0, F^c) >= eps^e, so (11) holds from t = 0", d0 >= p.eps_e,
+  const std::string q0_key = closest_limit_key(robot, initial.q, "q0");
+  c.add(q0_key, "q0 in F (d(q0, F^c) >= 0)", d0 >= 0, "d(q0, F^c) = " + fmt(d0));
+  c.add(q0_key, "d(q0, F^c) >= eps^e, so (11) holds from t = 0", d0 >= p.eps_e,
         "d(q0, F^c) = " + fmt(d0) + ", eps^e = " + fmt(p.eps_e), Severity::Warning);
 
   // The margin condition after (12), for the speed bounds in use: in the

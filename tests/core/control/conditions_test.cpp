@@ -58,8 +58,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Broken{"eps_m_switch", "0.5", "controller.eps_m_switch"},  // eps^m' < delta^p
                       Broken{"dtau_t", "0.0001", "controller.dtau_t"},           // dtau >= dt
                       Broken{"q_star_straight", "0.01", "joints.q_star"},        // ||J^+(q*)|| < rho'
-                      Broken{"q_star2", "2.0", "joints.q_star"},                 // d(q*, F^c) > eps^e'
-                      Broken{"q0_2", "2.5", "joints.q0"}));                      // q0 in F
+                      Broken{"q_star2", "2.0", "joints.1.q_star"},               // d(q*, F^c) > eps^e'
+                      Broken{"q0_2", "2.5", "joints.1.q0"}));                    // q0 in F
 
 TEST(Conditions, MarginConditionIsAWarningWhilePredictiveSwitchingIsOn) {
   Scenario sc = load_scenario_arg("paper_3r");
