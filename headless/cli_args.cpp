@@ -53,6 +53,28 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
   return a;
 }
 
+void parse_size(const std::string& text, int min_side, int max_side, int& width, int& height) {
+  // One side: 1 to 5 decimal digits, within the bounds.
+  const auto side = [&](const std::string& s, int& out) {
+    if (s.empty() || s.size() > 5) return false;
+    for (const char c : s) {
+      if (c < '0' || c > '9') return false;
+    }
+    out = std::stoi(s);
+    return out >= min_side && out <= max_side;
+  };
+  const size_t x = text.find('x');
+  int w = 0, h = 0;
+  if (x == std::string::npos || !side(text.substr(0, x), w) || !side(text.substr(x + 1), h)) {
+    throw InputError("--size", "option '--size " + text +
+                                   "': expected WIDTHxHEIGHT in pixels, each from " +
+                                   std::to_string(min_side) + " to " + std::to_string(max_side) +
+                                   ", e.g. 1280x720");
+  }
+  width = w;
+  height = h;
+}
+
 bool Args::has(const std::string& name) const {
   return values.count(name) > 0 || contains(flags, name);
 }

@@ -23,6 +23,10 @@ struct Args {
   long get_count(const std::string& name, long fallback) const;  // integer >= 1
 };
 
+// "--size WxH": width and height in pixels, each in [min_side, max_side];
+// throws InputError naming the option and the rule.
+void parse_size(const std::string& text, int min_side, int max_side, int& width, int& height);
+
 // value_options / flag_options: the names this command accepts, without "--".
 Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
                 const std::vector<std::string>& flag_options);

@@ -17,15 +17,6 @@
 
 namespace mm::cli {
 
-namespace {
-bool finite_state(const Simulation& sim) {
-  const State& s = sim.state();
-  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite() &&
-         std::isfinite(sim.controls().u_v) && std::isfinite(sim.controls().u_w) &&
-         sim.controls().u_q.allFinite();
-}
-}  // namespace
-
 int run_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"duration", "trace", "trace-every", "summary"}, {});
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
@@ -64,7 +55,7 @@ int run_command(const std::vector<std::string>& argv) {
     if (world) world->advance(sim);
     monitor.observe(sim);
     if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
-    if (!finite_state(sim)) {
+    if (!sim.finite()) {
       std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
                 << sim.time() << " s; no trace was written\n";
       return 1;

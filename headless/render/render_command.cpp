@@ -51,10 +51,6 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-bool finite_state(const Simulation& sim) {
-  const State& s = sim.state();
-  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite();
-}
 
 // The chart of the whole run, rendered by the same renderer after the
 // frames, into a buffer of the plot's own size.
@@ -180,7 +176,7 @@ int render_command(const std::vector<std::string>& argv) {
       world.advance(sim);
       history.record(sim);
       if (plot_file) series.record(sim);
-      if (!finite_state(sim)) {
+      if (!sim.finite()) {
         std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
                   << sim.time() << " s; no frames were kept\n";
         return 1;

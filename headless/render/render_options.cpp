@@ -11,34 +11,11 @@ namespace {
 
 constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
 
-bool parse_side(const std::string& text, int& out) {
-  if (text.empty() || text.size() > 5) return false;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  out = std::atoi(text.c_str());
-  return out >= kMinSide && out <= kMaxSide;
-}
-
 }  // namespace
 
 const std::vector<std::string> kRenderValueOptions = {"frames",   "fps",  "size",
                                                       "duration", "plot", "video"};
 const std::vector<std::string> kRenderFlagOptions = {"panel"};
-
-void parse_size(const std::string& text, int& width, int& height) {
-  const size_t x = text.find('x');
-  int w = 0, h = 0;
-  if (x == std::string::npos || !parse_side(text.substr(0, x), w) ||
-      !parse_side(text.substr(x + 1), h)) {
-    throw InputError("--size", "option '--size " + text +
-                                   "': expected WIDTHxHEIGHT in pixels, each from " +
-                                   std::to_string(kMinSide) + " to " + std::to_string(kMaxSide) +
-                                   ", e.g. 1280x720");
-  }
-  width = w;
-  height = h;
-}
 
 long RenderOptions::step_of(long k) const {
   return std::lround(static_cast<double>(k) * steps_per_frame);
@@ -52,7 +29,7 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   }
   o.frames_dir = a.get("frames", "");
   o.fps = a.get_positive("fps", 30.0);
-  if (a.has("size")) parse_size(a.get("size", ""), o.width, o.height);
+  if (a.has("size")) parse_size(a.get("size", ""), kMinSide, kMaxSide, o.width, o.height);
   o.duration = a.get_positive("duration", scenario.sim.duration);
   o.panel = a.has("panel");
   o.plot_path = a.get("plot", "");

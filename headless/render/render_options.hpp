@@ -31,7 +31,5 @@ extern const std::vector<std::string> kRenderFlagOptions;
 
 RenderOptions read_render_options(const Args& a, const Scenario& scenario);
 
-// "1280x720" -> width, height in 8 .. 8192 px; InputError naming --size.
-void parse_size(const std::string& text, int& width, int& height);
 
 }  // namespace mm::cli

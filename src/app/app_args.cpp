@@ -10,23 +10,8 @@ namespace mm::app {
 
 namespace {
 
-// "1280x720" -> width, height; each 64 .. 16384 px.
-void parse_size(const std::string& text, int& width, int& height) {
-  const auto bad = [&] {
-    return InputError("--size", "option '--size " + text + "': expected WxH, e.g. 1280x720, each 64 .. 16384");
-  };
-  const size_t x = text.find('x');
-  if (x == std::string::npos) throw bad();
-  const std::string ws = text.substr(0, x), hs = text.substr(x + 1);
-  char* end = nullptr;
-  const long w = std::strtol(ws.c_str(), &end, 10);
-  if (ws.empty() || *end != '\0') throw bad();
-  const long h = std::strtol(hs.c_str(), &end, 10);
-  if (hs.empty() || *end != '\0') throw bad();
-  if (w < 64 || h < 64 || w > 16384 || h > 16384) throw bad();
-  width = static_cast<int>(w);
-  height = static_cast<int>(h);
-}
+// Window size bounds [screen points].
+constexpr int kMinSide = 64, kMaxSide = 16384;
 
 }  // namespace
 
@@ -45,7 +30,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   out.trace_path = a.get("trace", "");
   out.screenshot_path = a.get("screenshot-on-exit", "");
   out.record_dir = a.get("record", "");
-  if (a.has("size")) parse_size(a.get("size", ""), out.width, out.height);
+  if (a.has("size")) cli::parse_size(a.get("size", ""), kMinSide, kMaxSide, out.width, out.height);
   out.paused = a.has("paused");
   out.print_target_pixel = a.has("print-target-pixel");
   out.print_item = a.get("print-item", "");

@@ -8,15 +8,6 @@
 
 namespace mm::app {
 
-namespace {
-
-bool finite_state(const Simulation& sim) {
-  const State& s = sim.state();
-  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite();
-}
-
-}  // namespace
-
 AppState::AppState(const Scenario& scenario, const std::string& scenario_path)
     : sim(scenario), world(scenario), history(scenario.sim.dt) {
   panel.scenario_path = scenario_path.empty() ? scenario.source : scenario_path;
@@ -42,7 +33,7 @@ void AppState::commit_trace() {
 void AppState::step() {
   if (halted) return;
   sim.step();
-  if (!finite_state(sim)) {
+  if (!sim.finite()) {
     // Never expected (the controller's laws are bounded); stop rather than
     // draw or trace garbage.
     halted = true;

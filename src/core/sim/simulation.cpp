@@ -1,5 +1,7 @@
 #include "core/sim/simulation.hpp"
 
+#include <cmath>
+
 #include "core/sim/integrator.hpp"
 
 namespace mm {
@@ -65,6 +67,12 @@ void Simulation::set_target(const Vec2& target) {
   scenario_.path.kind = PathKind::SetPoint;
   scenario_.path.target = target;
   compute_controls(controls_);
+}
+
+bool Simulation::finite() const {
+  return std::isfinite(state_.x) && std::isfinite(state_.y) && std::isfinite(state_.theta) &&
+         state_.q.allFinite() && std::isfinite(controls_.u_v) && std::isfinite(controls_.u_w) &&
+         controls_.u_q.allFinite();
 }
 
 void Simulation::replace_scenario(const Scenario& scenario) {

@@ -33,6 +33,8 @@ class Simulation {
   // Path parameter s [m] (arc length) and the reference at it.
   double path_s() const { return s_; }
   const RefSample& reference() const { return ref_; }
+  // The state and the pending controls are all finite numbers.
+  bool finite() const;
   double tracking_error() const { return (ref_.p - kinematics().p_e).norm(); }
 
   // Live edits (the window): a new set-point or controller parameters. The

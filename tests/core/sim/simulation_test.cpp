@@ -43,14 +43,20 @@ std::vector<Interval> run_checked(const Scenario& sc, testing::GuaranteeChecker&
   return iv;
 }
 
-TEST(PaperScenario, KeepsEveryGuaranteeAndConverges) {
-  const Scenario sc = load_scenario_arg("");
+// Runs sc to its duration under the checker: no violation, and it ends
+// converged in e. Returns the checker for further assertions.
+testing::GuaranteeChecker expect_guarded_convergence(const Scenario& sc) {
   Simulation sim(sc);
   testing::GuaranteeChecker check(sc);
   run_checked(sc, check, sim);
   EXPECT_TRUE(check.violations().empty()) << check.report();
   EXPECT_EQ(sim.mode().mode, Mode::E);
   EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+  return check;
+}
+
+TEST(PaperScenario, KeepsEveryGuaranteeAndConverges) {
+  const testing::GuaranteeChecker check = expect_guarded_convergence(load_scenario_arg(""));
   // The EE is still in m and p to integration accuracy, far below 1e-5 m.
   EXPECT_LT(check.max_drift_mp, 1e-6);
 }
@@ -197,12 +203,7 @@ TEST(FoldedArm, ConvergesWithoutStickingInP) {
   Kinematics k0;
   compute_kinematics(sc.robot, sc.initial, k0);
   ASSERT_LT(k0.f_norm(), sc.controller.eps_m_switch);
-  Simulation sim(sc);
-  testing::GuaranteeChecker check(sc);
-  run_checked(sc, check, sim);
-  EXPECT_TRUE(check.violations().empty()) << check.report();
-  EXPECT_EQ(sim.mode().mode, Mode::E);
-  EXPECT_LE(sim.tracking_error(), sc.sim.tolerance);
+  expect_guarded_convergence(sc);
 }
 
 // Narrowing a joint limit past the current angle (a live edit): q* is moved
