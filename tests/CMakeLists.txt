@@ -12,6 +12,7 @@ function(mm_test name source)
 endfunction()
 
 mm_test(kinematics_test core/model/kinematics_test.cpp)
+mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
 mm_test(scenario_loader_test core/scenario/scenario_loader_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)

@@ -11,19 +11,25 @@
 namespace mm {
 
 struct Kinematics {
-  // points[i] is the position of joint i (world, m); points[n] is the EE p_e.
+  // points[i] is the position of joint i (world, m), the end of link
+  // parent[i] (p_j for the root); points[n] is the operational point p_e.
   std::array<Vec2, kMaxJoints + 1> points;
+  // End of link i [m]: where its children sit; a tip if it has none. In a
+  // serial chain link_end[i] = points[i + 1].
+  std::array<Vec2, kMaxJoints> link_end;
   // Unit direction of link i after joint i, world frame (the prismatic
   // axis for a prismatic joint).
   std::array<Vec2, kMaxJoints> link_dir;
   Vec2 p_m;        // platform axle midpoint [m]
   Vec2 p_j;        // first joint [m]
-  Vec2 p_e;        // end-effector [m]
+  Vec2 p_e;        // operational point ("EE"): mean of the robot's op tips [m]
   Vec2 p_em;       // p_e - p_m [m]
   Vec2 f;          // p_e - p_j = f(q) rotated to world [m]
   Vec2 heading;    // R e1 (unit)
   Vec2 lateral;    // R e2 (unit)
-  Jac J;           // d p_e / d q, world frame, 2 x n
+  // d p_e / d q, world frame, 2 x n: column j averages, over the op tips
+  // that descend from joint j, that joint's effect on the tip.
+  Jac J;
   Mat2 JJt;        // J J^T [m^2]
   double sigma_min_sq = 0.0;  // smallest eigenvalue of J J^T [m^2]
   double d_feas = 0.0;        // d(q, F^c)

@@ -5,13 +5,83 @@
 
 namespace mm {
 
-double Robot::reach() const {
-  double r = 0.0;
+namespace {
+
+// Longest extent of joint i's link [m] (a prismatic joint at its larger limit).
+double max_extent(const Joint& j) {
+  return j.type == JointType::Revolute ? j.length
+                                       : std::abs(j.length) + std::max(std::abs(j.min), std::abs(j.max));
+}
+
+std::string joint_name(int i) { return "joint " + std::to_string(i + 1); }
+
+}  // namespace
+
+bool Robot::has_children(int i) const {
+  for (int c = i + 1; c < n; ++c) {
+    if (parent[c] == i) return true;
+  }
+  return false;
+}
+
+std::uint32_t Robot::op_tips() const {
+  if (ee_tips != 0) return ee_tips;
+  std::uint32_t tips = 0;
   for (int i = 0; i < n; ++i) {
-    const Joint& j = joints[i];
-    r += j.type == JointType::Revolute ? j.length : std::abs(j.length) + std::max(std::abs(j.min), std::abs(j.max));
+    if (is_tip(i)) tips |= 1u << i;
+  }
+  return tips;
+}
+
+bool Robot::is_serial() const {
+  for (int i = 0; i < n; ++i) {
+    if (parent[i] != i - 1) return false;
+  }
+  return ee_tips == 0 || ee_tips == 1u << (n - 1);
+}
+
+double Robot::reach() const {
+  // Path lengths from p_j, parents first (parent[i] < i).
+  std::array<double, kMaxJoints> to_end{};
+  double r = 0.0;
+  const std::uint32_t tips = op_tips();
+  for (int i = 0; i < n; ++i) {
+    to_end[i] = (parent[i] < 0 ? 0.0 : to_end[parent[i]]) + max_extent(joints[i]);
+    if ((tips >> i) & 1u) r = std::max(r, to_end[i]);
   }
   return r;
+}
+
+std::optional<TreeError> check_tree(const Robot& robot) {
+  if (robot.parent[0] != -1) {
+    return TreeError{0, "joint 1 is the root and sits on the platform mount; it takes no parent"};
+  }
+  for (int i = 1; i < robot.n; ++i) {
+    const int p = robot.parent[i];
+    if (p < 0 || p >= robot.n) {
+      return TreeError{i, joint_name(i) + ": parent " + std::to_string(p + 1) +
+                              " does not exist (joints are numbered 1 to " + std::to_string(robot.n) +
+                              "; only joint 1 sits on the platform)"};
+    }
+  }
+  // A cycle: following the parents from i comes back to i (within n steps).
+  for (int i = 1; i < robot.n; ++i) {
+    std::string loop = std::to_string(i + 1);
+    for (int at = robot.parent[i], steps = 0; at > 0 && steps < robot.n; at = robot.parent[at], ++steps) {
+      loop += " -> " + std::to_string(at + 1);
+      if (at == i) {
+        return TreeError{i, joint_name(i) + ": the parents form a cycle (" + loop +
+                                "); every joint must descend from joint 1"};
+      }
+    }
+  }
+  for (int i = 1; i < robot.n; ++i) {
+    if (robot.parent[i] > i) {
+      return TreeError{i, joint_name(i) + ": parent " + std::to_string(robot.parent[i] + 1) +
+                              " must be listed before it (joints are numbered parents first)"};
+    }
+  }
+  return std::nullopt;
 }
 
 double feasible_distance(const Robot& robot, const VecQ& q) {

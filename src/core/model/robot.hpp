@@ -1,10 +1,14 @@
 // The constant model of a planar mobile manipulator: a unicycle platform
-// carrying a serial chain of revolute and prismatic joints (NOTES
-// "Conventions"). Nothing here changes during a run; see State for that.
+// carrying a kinematic tree of revolute and prismatic joints (a serial
+// chain by default; NOTES "Conventions"). Nothing here changes during a
+// run; see State for that.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "core/model/types.hpp"
 
@@ -25,9 +29,25 @@ struct Joint {
   bool has_max() const { return max < std::numeric_limits<double>::infinity(); }
 };
 
+// parent[i] for a serial chain: each joint sits at the end of the one before.
+constexpr std::array<int, kMaxJoints> serial_parents() {
+  std::array<int, kMaxJoints> p{};
+  for (int i = 0; i < kMaxJoints; ++i) p[i] = i - 1;
+  return p;
+}
+
 struct Robot {
   int n = 0;                             // number of joints, 1..kMaxJoints
   std::array<Joint, kMaxJoints> joints;  // joint 0 is the revolute q1, unconstrained
+  // The tree: joint i sits at the end of link parent[i]; the root, joint 0,
+  // sits on the mount p_j (parent -1). Joints are numbered parents first,
+  // parent[i] < i (check_tree), so one pass in index order reaches every
+  // parent before its children and every joint descends from joint 0.
+  std::array<int, kMaxJoints> parent = serial_parents();
+  // The operational point (the controlled "EE" p_e) is the mean of the tips
+  // (ends of links that no joint sits on) whose bit is set here; 0 means
+  // every tip. For a serial chain the only tip is the end of the last link.
+  std::uint32_t ee_tips = 0;
   // Signed offset d [m] of the first joint along the wheel axle: p_j = p_m + d R e2.
   double joint_offset = 0.0;
   // Optional linear constraints A q <= b (k rows, n columns); k = 0 when absent.
@@ -35,9 +55,29 @@ struct Robot {
   ConsVec b;
 
   int num_constraints() const { return static_cast<int>(A.rows()); }
-  // Longest possible distance from p_j to the EE [m] (prismatic at max).
+  // Longest possible path from p_j to any tip of the operational point [m]
+  // (prismatic at max): bounds ||f||, each column of J and its rate of
+  // change per unit of any joint.
   double reach() const;
+
+  bool has_children(int i) const;
+  bool is_tip(int i) const { return !has_children(i); }
+  // Bit i set: the tip of joint i is averaged into p_e.
+  std::uint32_t op_tips() const;
+  bool is_op_tip(int i) const { return (op_tips() >> i) & 1u; }
+  bool is_serial() const;
 };
+
+// A broken tree, for the loader's messages: the joint (0-based) whose
+// parent is wrong and the rule, naming joints 1-based as the file does.
+struct TreeError {
+  int joint = 0;
+  std::string message;
+};
+// Checks parent[0..n): joint 0 is the root on p_j; every other joint names
+// an existing joint listed before it, so there is no cycle and everything
+// descends from joint 0 (the p mode turns the whole arm about it).
+std::optional<TreeError> check_tree(const Robot& robot);
 
 // d(q, F^c): signed distance of q to the complement of the feasible set F
 // (box limits and A q <= b). Positive inside F, negative outside, +inf when
