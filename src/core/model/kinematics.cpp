@@ -18,77 +18,9 @@ double min_eigenvalue_sym2(const Mat2& m) {
 
 namespace {
 
-// Everything after the trigonometry: joint points, J, J J^T and the scalars.
-// Needs k.heading, k.lateral, k.p_m and k.link_dir[0..n).
-void finish_tree(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
-  const int n = robot.n;
-  k.p_j = k.p_m + robot.joint_offset * k.lateral;
-
-  // Parents first: joint i sits at the end of its parent's link; a revolute
-  // link extends length_i along its direction, a prismatic one length_i + q_i.
-  for (int i = 0; i < n; ++i) {
-    const Joint& j = robot.joints[i];
-    const int parent = robot.parent[i];
-    const Vec2 origin = parent < 0 ? k.p_j : k.link_end[parent];
-    const double ext = j.type == JointType::Revolute ? j.length : j.length + q[i];
-    k.points[i] = origin;
-    k.link_end[i] = {origin.x() + ext * k.link_dir[i].x(), origin.y() + ext * k.link_dir[i].y()};
-  }
-
-  // Children first: tip_sum[i] sums the op tips in joint i's subtree and
-  // tip_count[i] counts them, so that p_e = tip_sum[0] / tip_count[0]. A
-  // joint's children have higher indices, so they are all done when it is.
-  std::array<Vec2, kMaxJoints> tip_sum;
-  std::array<double, kMaxJoints> tip_count;
-  std::uint32_t has_child = 0;
-  for (int i = n - 1; i >= 0; --i) {
-    const bool op = robot.ee_tips != 0 ? ((robot.ee_tips >> i) & 1u) != 0 : ((has_child >> i) & 1u) == 0;
-    if (!((has_child >> i) & 1u)) {
-      tip_sum[i] = op ? k.link_end[i] : Vec2::Zero();
-      tip_count[i] = op ? 1.0 : 0.0;
-    } else if (op) {  // an inner joint's end listed in ee_tips (the loader allows only tips)
-      tip_sum[i] += k.link_end[i];
-      tip_count[i] += 1.0;
-    }
-    const int parent = robot.parent[i];
-    if (parent < 0) continue;
-    if ((has_child >> parent) & 1u) {
-      tip_sum[parent] += tip_sum[i];
-      tip_count[parent] += tip_count[i];
-    } else {
-      tip_sum[parent] = tip_sum[i];
-      tip_count[parent] = tip_count[i];
-      has_child |= 1u << parent;
-    }
-  }
-  const double inv_m = 1.0 / tip_count[0];
-  const double px = tip_sum[0].x() * inv_m, py = tip_sum[0].y() * inv_m;
-  k.points[n] = {px, py};
-  k.p_e = {px, py};
-  k.p_em = k.p_e - k.p_m;
-  k.f = k.p_e - k.p_j;
-
-  // Column i, summed over the op tips t below joint i with weight 1/m: a
-  // revolute joint swings each about points[i] (S (p_t - p_i)); a prismatic
-  // joint slides each along its axis. J J^T is summed column by column
-  // (2 x 2, symmetric).
-  k.J.resize(2, n);
-  double a = 0.0, b = 0.0, c = 0.0;
-  for (int i = 0; i < n; ++i) {
-    double jx, jy;
-    if (robot.joints[i].type == JointType::Revolute) {
-      jx = -(tip_sum[i].y() - tip_count[i] * k.points[i].y()) * inv_m;
-      jy = (tip_sum[i].x() - tip_count[i] * k.points[i].x()) * inv_m;
-    } else {
-      jx = tip_count[i] * inv_m * k.link_dir[i].x();
-      jy = tip_count[i] * inv_m * k.link_dir[i].y();
-    }
-    k.J(0, i) = jx;
-    k.J(1, i) = jy;
-    a += jx * jx;
-    b += jx * jy;
-    c += jy * jy;
-  }
+// The scalars from J J^T = [[a, b], [b, c]] and q.
+void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, double c, Kinematics& k,
+                    Scope scope) {
   k.JJt << a, b, b, c;
   k.align = k.heading.dot(k.p_em);
   if (scope == Scope::Laws) {
@@ -97,6 +29,109 @@ void finish_tree(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) 
   }
   k.sigma_min_sq = min_eigenvalue_sym2(k.JJt);
   k.d_feas = feasible_distance(robot, q);
+}
+
+// Everything after the trigonometry for a serial chain: joint points, J,
+// J J^T and the scalars. Needs k.heading, k.lateral, k.p_m and
+// k.link_dir[0..n).
+void finish_chain(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
+  const int n = robot.n;
+  k.p_j = k.p_m + robot.joint_offset * k.lateral;
+
+  // Chain: a revolute joint turns the heading by q_i, then its link extends
+  // length_i; a prismatic joint extends length_i + q_i along the heading.
+  double px = k.p_j.x(), py = k.p_j.y();
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[i];
+    k.points[i] = {px, py};
+    const double ext = j.type == JointType::Revolute ? j.length : j.length + q[i];
+    px += ext * k.link_dir[i].x();
+    py += ext * k.link_dir[i].y();
+    k.link_end[i] = {px, py};
+  }
+  k.points[n] = {px, py};
+  k.p_e = {px, py};
+  k.p_em = k.p_e - k.p_m;
+  k.f = k.p_e - k.p_j;
+
+  // Column i: a revolute joint swings the rest of the chain about points[i]
+  // (S (p_e - p_i)); a prismatic joint slides it along its axis. J J^T is
+  // summed column by column (2 x 2, symmetric).
+  k.J.resize(2, n);
+  double a = 0.0, b = 0.0, c = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double jx, jy;
+    if (robot.joints[i].type == JointType::Revolute) {
+      jx = -(py - k.points[i].y());
+      jy = px - k.points[i].x();
+    } else {
+      jx = k.link_dir[i].x();
+      jy = k.link_dir[i].y();
+    }
+    k.J(0, i) = jx;
+    k.J(1, i) = jy;
+    a += jx * jx;
+    b += jx * jy;
+    c += jy * jy;
+  }
+  finish_scalars(robot, q, a, b, c, k, scope);
+}
+
+// The same for a tree (robot.tree.active), with w_t = tree.tip[t] the
+// weight of tip t in p_e = sum_t w_t p_t and W_i = tree.subtree[i].
+void finish_tree(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
+  const int n = robot.n;
+  const Robot::TreeWeights& w = robot.tree;
+  k.p_j = k.p_m + robot.joint_offset * k.lateral;
+
+  // Parents first: joint i sits at the end of its parent's link; a revolute
+  // link extends length_i along its direction, a prismatic one length_i + q_i.
+  // tip_sum[i] starts as w_i p_i for the tip of link i.
+  std::array<Vec2, kMaxJoints> tip_sum;
+  tip_sum.fill(Vec2::Zero());  // every entry is set below; this tells the compiler so
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[i];
+    const int parent = robot.parent[i];
+    const Vec2 origin = parent < 0 ? k.p_j : k.link_end[parent];
+    const double ext = j.type == JointType::Revolute ? j.length : j.length + q[i];
+    k.points[i] = origin;
+    k.link_end[i] = origin + ext * k.link_dir[i];
+    tip_sum[i] = w.tip[i] * k.link_end[i];
+  }
+  // Children first: tip_sum[i] becomes sum of w_t p_t over the tips below
+  // joint i, so tip_sum[0] = p_e.
+  for (int i = n - 1; i > 0; --i) tip_sum[robot.parent[i]] += tip_sum[i];
+  k.p_e = tip_sum[0];
+  k.points[n] = k.p_e;
+  k.p_em = k.p_e - k.p_m;
+  k.f = k.p_e - k.p_j;
+
+  // Column i = sum over the tips t below joint i of w_t times that tip's
+  // column in its own chain: S (p_t - p_i) for a revolute joint, the axis
+  // for a prismatic one; summed, S (tip_sum[i] - W_i p_i) and W_i axis.
+  k.J.resize(2, n);
+  double a = 0.0, b = 0.0, c = 0.0;
+  for (int i = 0; i < n; ++i) {
+    Vec2 col;
+    if (robot.joints[i].type == JointType::Revolute) {
+      col = perp(tip_sum[i] - w.subtree[i] * k.points[i]);
+    } else {
+      col = w.subtree[i] * k.link_dir[i];
+    }
+    k.J.col(i) = col;
+    a += col.x() * col.x();
+    b += col.x() * col.y();
+    c += col.y() * col.y();
+  }
+  finish_scalars(robot, q, a, b, c, k, scope);
+}
+
+void finish(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
+  if (robot.tree.active) {
+    finish_tree(robot, q, k, scope);
+  } else {
+    finish_chain(robot, q, k, scope);
+  }
 }
 
 }  // namespace
@@ -123,7 +158,7 @@ void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
       k.link_dir[i] = parent < 0 ? k.heading : k.link_dir[parent];
     }
   }
-  finish_tree(robot, s.q, k, Scope::All);
+  finish(robot, s.q, k, Scope::All);
 }
 
 void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
@@ -148,7 +183,7 @@ void compute_kinematics_near(const Robot& robot, const State& from, const Kinema
   k.lateral = perp(k.heading);
   k.p_m = {to.x, to.y};
   for (int i = 0; i < robot.n; ++i) k.link_dir[i] = rotate_small(at_from.link_dir[i], link_turn[i]);
-  finish_tree(robot, to.q, k, scope);
+  finish(robot, to.q, k, scope);
 }
 
 }  // namespace mm

@@ -1,6 +1,7 @@
 #include "core/model/robot.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace mm {
@@ -50,6 +51,20 @@ double Robot::reach() const {
     if ((tips >> i) & 1u) r = std::max(r, to_end[i]);
   }
   return r;
+}
+
+void build_tree(Robot& robot) {
+  Robot::TreeWeights& t = robot.tree;
+  t = {};
+  t.active = !robot.is_serial();
+  const std::uint32_t tips = robot.op_tips();
+  const int m = std::popcount(tips);
+  for (int i = 0; i < robot.n; ++i) t.tip[i] = ((tips >> i) & 1u) ? 1.0 / m : 0.0;
+  // Children first: every child has a higher index than its parent.
+  for (int i = robot.n - 1; i >= 0; --i) {
+    t.subtree[i] += t.tip[i];
+    if (robot.parent[i] >= 0) t.subtree[robot.parent[i]] += t.subtree[i];
+  }
 }
 
 std::optional<TreeError> check_tree(const Robot& robot) {

@@ -48,6 +48,14 @@ struct Robot {
   // (ends of links that no joint sits on) whose bit is set here; 0 means
   // every tip. For a serial chain the only tip is the end of the last link.
   std::uint32_t ee_tips = 0;
+  // Derived from parent and ee_tips by build_tree(). While tree.active is
+  // false (a serial chain, or build_tree not called) the kinematics take
+  // the chain's own path and ignore parent and ee_tips.
+  struct TreeWeights {
+    bool active = false;
+    std::array<double, kMaxJoints> tip{};      // 1/m at each of the m op tips, else 0
+    std::array<double, kMaxJoints> subtree{};  // sum of tip[] over joint i's subtree
+  } tree;
   // Signed offset d [m] of the first joint along the wheel axle: p_j = p_m + d R e2.
   double joint_offset = 0.0;
   // Optional linear constraints A q <= b (k rows, n columns); k = 0 when absent.
@@ -67,6 +75,10 @@ struct Robot {
   bool is_op_tip(int i) const { return (op_tips() >> i) & 1u; }
   bool is_serial() const;
 };
+
+// Fills robot.tree from parent and ee_tips (after check_tree passed);
+// tree.active is false for a serial chain ending in the EE.
+void build_tree(Robot& robot);
 
 // A broken tree, for the loader's messages: the joint (0-based) whose
 // parent is wrong and the rule, naming joints 1-based as the file does.

@@ -1,4 +1,5 @@
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -9,8 +10,8 @@ namespace mm::scenario_io {
 
 namespace {
 
-constexpr std::array<std::string_view, 7> kJointKeys = {
-    "type", "length", "min", "max", "q0", "q_star", "u_q_max",
+constexpr std::array<std::string_view, 8> kJointKeys = {
+    "type", "length", "min", "max", "q0", "q_star", "u_q_max", "parent",
 };
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const std::string kTypeChoice = "\"revolute\" or \"prismatic\"";
@@ -50,6 +51,26 @@ void check_inside(const TableReader& j, std::string_view key, double q, const Jo
   j.fail_key(key, "the default " + number_text(q) + " is " + range);
 }
 
+// parent = K: the 1-based number of the joint whose link end this joint
+// sits on; by default the joint before it (a serial chain). Whether the
+// parents make a tree (no cycle, parents first) is checked once every
+// joint is read.
+int read_parent(const TableReader& j, int index, int n) {
+  if (!j.has("parent")) return index - 1;
+  if (index == 0) {
+    j.fail_value("parent", "joint 1 is the root and sits on the platform mount; it takes no parent");
+  }
+  const toml::value<std::int64_t>* k = j.get("parent")->as_integer();
+  if (k == nullptr) j.fail_value("parent", "expected a joint number (an integer, joints count from 1)");
+  const std::int64_t parent = k->get();
+  if (parent < 1 || parent > n) {
+    j.fail_value("parent", "joint " + std::to_string(index + 1) + ": parent " + std::to_string(parent) +
+                               " does not exist (joints are numbered 1 to " + std::to_string(n) +
+                               "; only joint 1 sits on the platform)");
+  }
+  return static_cast<int>(parent) - 1;
+}
+
 void read_joint(const TableReader& j, int index, Scenario& out, std::optional<double>& rate) {
   j.check_keys(kJointKeys);
   Joint joint;
@@ -67,6 +88,7 @@ void read_joint(const TableReader& j, int index, Scenario& out, std::optional<do
   if (j.has("u_q_max")) rate = j.positive("u_q_max", 0.0);
 
   out.robot.joints[static_cast<std::size_t>(index)] = joint;
+  out.robot.parent[static_cast<std::size_t>(index)] = read_parent(j, index, out.robot.n);
   // q1 lives on the circle (the only joint that wraps): keep it in (-pi, pi].
   out.initial.q[index] = index == 0 ? wrap_angle(q0) : q0;
   out.controller.q_star[index] = q_star;
@@ -99,6 +121,12 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
     if (table == nullptr) fail_at(element, path, root.source(), "expected a table ([[joints]])");
     read_joint(TableReader(*table, path, root.source()), i, out,
                rates[static_cast<std::size_t>(i)]);
+  }
+  if (const std::optional<TreeError> e = check_tree(out.robot)) {
+    const TableReader joint(*joints->get(static_cast<std::size_t>(e->joint))->as_table(),
+                            "joints." + std::to_string(e->joint), root.source());
+    if (joint.has("parent")) joint.fail_value("parent", e->message);
+    joint.fail_key("parent", e->message);
   }
   return rates;
 }

@@ -60,6 +60,9 @@ void write_joints(Writer& w, const Scenario& s) {
   for (int i = 0; i < s.robot.n; ++i) {
     const Joint& j = s.robot.joints[i];
     w.array_table("joints");
+    // Only where it differs from the default (the joint before), so that
+    // chains are written as before.
+    if (i > 0 && s.robot.parent[i] != i - 1) w.raw("parent", std::to_string(s.robot.parent[i] + 1));
     w.key("type", std::string(j.type == JointType::Revolute ? "revolute" : "prismatic"));
     w.key("length", j.length);
     if (j.has_min()) w.key("min", j.min);
@@ -67,6 +70,14 @@ void write_joints(Writer& w, const Scenario& s) {
     w.key("q0", s.initial.q[i]);
     w.key("q_star", s.controller.q_star[i]);
     w.key("u_q_max", s.controller.u_q_max[i]);
+  }
+  if (s.robot.ee_tips != 0) {
+    w.table("ee");
+    std::string tips;
+    for (int i = 0; i < s.robot.n; ++i) {
+      if ((s.robot.ee_tips >> i) & 1u) tips.append(tips.empty() ? "" : ", ").append(std::to_string(i + 1));
+    }
+    w.raw("tips", "[" + tips + "]");
   }
   if (s.robot.num_constraints() > 0) {
     w.table("constraints");

@@ -18,6 +18,8 @@ void read_platform(const TableReader& root, Scenario& out);
 // Robot joints, initial.q and controller.q_star.
 JointRateLimits read_joints(const TableReader& root, Scenario& out);
 void read_constraints(const TableReader& root, Scenario& out);
+// [ee] tips -> robot.ee_tips (after the joints: it needs the tree).
+void read_ee(const TableReader& root, Scenario& out);
 // [target] or [path] -> out.path, prepared.
 void read_reference(const TableReader& root, Scenario& out);
 void read_controller(const TableReader& root, const JointRateLimits& joint_limits, Scenario& out);

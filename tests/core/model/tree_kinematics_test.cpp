@@ -37,6 +37,7 @@ Robot make_tree(const TreeSpec& t, double offset) {
     }
   }
   r.ee_tips = t.ee_tips;
+  build_tree(r);
   r.A.resize(0, r.n);
   r.b.resize(0);
   return r;
@@ -235,6 +236,7 @@ TEST(TreeKinematics, DualArmHandWorked) {
   r.joints[0].length = 0.5;
   r.joints[1].length = 0.4;
   r.joints[2].length = 0.4;
+  build_tree(r);
   State s;
   s.q = VecQ::Zero(3);
   s.q << 0.0, 1.5707963267948966, -1.5707963267948966;  // arms straight up and down
