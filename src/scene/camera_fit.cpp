@@ -29,6 +29,7 @@ Bounds content(const Simulation& sim) {
                                    0.5 * b.chassis_width + 0.5 * b.wheel_width);
   bb.add(k.p_m, body_r);
   for (int i = 0; i <= sim.scenario().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
+  for (int i = 0; i < sim.scenario().robot.n; ++i) bb.add(k.link_end[i], 0.5 * b.link_width);  // the tips of a tree
   bb.add(sim.reference().p);
   switch (path.kind) {
     case PathKind::SetPoint: bb.add(path.target); break;

@@ -13,8 +13,10 @@ namespace {
 
 double angle_of(const Vec2& d) { return std::atan2(d.y(), d.x()); }
 
-// World direction of the link before joint i (the heading before the first).
-const Vec2& prev_dir(const Kinematics& k, int i) { return i == 0 ? k.heading : k.link_dir[i - 1]; }
+// World direction of the link joint i sits on (the heading for the root).
+const Vec2& prev_dir(const Robot& robot, const Kinematics& k, int i) {
+  return robot.parent[i] < 0 ? k.heading : k.link_dir[robot.parent[i]];
+}
 
 // Wheel centres [m]: on the axle at +-width/2 from p_m.
 Vec2 wheel_center(const BodySpec& b, const Kinematics& k, double side) {
@@ -54,7 +56,7 @@ void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
 
   for (int i = 0; i < robot.n; ++i) {
     const Color& c = hits.link(i) ? palette::alarm : link_color;
-    out.capsules.push_back(capsule(k.points[i], k.points[i + 1], body.link_width, c, Layer::Robot));
+    out.capsules.push_back(capsule(k.points[i], k.link_end[i], body.link_width, c, Layer::Robot));
   }
 }
 
@@ -69,7 +71,7 @@ void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, c
     const bool near = (j.has_min() && q[i] - j.min <= warn) || (j.has_max() && j.max - q[i] <= warn);
     const Color range = near ? with_alpha(palette::alarm, 0.8f) : palette::limit_arc;
     if (ranges && j.type == JointType::Revolute && (j.has_min() || j.has_max())) {
-      const double prev = angle_of(prev_dir(k, i));
+      const double prev = angle_of(prev_dir(robot, k, i));
       if (j.has_min() && j.has_max()) {
         Arc a;
         a.c = p2(c);
@@ -99,7 +101,20 @@ void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, c
     out.discs.push_back(disc(c, 0.5 * lw, palette::ink, Layer::Joints));
     out.discs.push_back(disc(c, 0.2 * lw, palette::heading, Layer::Joints));
   }
-  out.discs.push_back(disc(k.p_e, 0.65 * lw, hits.ee ? palette::alarm : palette::ink, Layer::Joints));
+  const Color& ee_color = hits.ee ? palette::alarm : palette::ink;
+  if (robot.tree.active) {
+    // A tree: a hand on every tip, and a hairline from each tip of the
+    // operational point to p_e, which gets the EE disc with a light centre.
+    for (int i = 0; i < robot.n; ++i) {
+      if (!robot.is_tip(i)) continue;
+      out.discs.push_back(disc(k.link_end[i], 0.65 * lw, ee_color, Layer::Joints));
+      if (robot.is_op_tip(i)) out.capsules.push_back(hairline(k.link_end[i], k.p_e, 1.5f, palette::ink_muted, Layer::Joints));
+    }
+    out.discs.push_back(disc(k.p_e, 0.55 * lw, palette::ink, Layer::Joints));
+    out.discs.push_back(disc(k.p_e, 0.3 * lw, palette::heading, Layer::Joints));
+    return;
+  }
+  out.discs.push_back(disc(k.p_e, 0.65 * lw, ee_color, Layer::Joints));
 }
 
 void add_ghost(const Robot& robot, const BodySpec& body, const Kinematics& k, Scene& out) {
@@ -112,7 +127,7 @@ void add_ghost(const Robot& robot, const BodySpec& body, const Kinematics& k, Sc
                             theta, palette::ghost, Layer::Ghosts, edge));
   }
   for (int i = 0; i < robot.n; ++i) {
-    out.capsules.push_back(capsule(k.points[i], k.points[i + 1], body.link_width, palette::ghost, Layer::Ghosts));
+    out.capsules.push_back(capsule(k.points[i], k.link_end[i], body.link_width, palette::ghost, Layer::Ghosts));
   }
 }
 

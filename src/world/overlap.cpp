@@ -65,7 +65,8 @@ void find_overlaps(const RobotBodies& robot, const std::vector<b2Body*>& walls, 
   out.link_hit.assign(robot.links.size(), false);
   out.chassis_hit = test_body(robot.platform, walls, out);
   for (std::size_t i = 0; i < robot.links.size(); ++i) out.link_hit[i] = test_body(robot.links[i].body, walls, out);
-  out.ee_hit = test_body(robot.ee, walls, out);
+  out.ee_hit = false;
+  for (b2Body* hand : robot.hands) out.ee_hit = test_body(hand, walls, out) || out.ee_hit;
 }
 
 }  // namespace mm

@@ -1,5 +1,6 @@
 // The robot as kinematic bodies: the platform (chassis and wheels), one
-// capsule per link and a disc on the EE. Kinematic bodies move exactly at
+// capsule per link and a disc on every tip (the EE of a serial chain, each
+// hand of a tree; the operational point between hands is no body). Kinematic bodies move exactly at
 // the velocity they are given, push dynamic props, and ignore walls and
 // each other.
 #include <algorithm>
@@ -50,7 +51,7 @@ void shape_link(LinkBody& link, float a, float b, float half_width) {
 
 // The span of link i on its body: a revolute link hangs from its joint
 // (origin at points[i]); a prismatic link's rod rides with its far end
-// (origin at points[i+1]) and reaches back to the joint, so its length
+// (origin at link_end[i]) and reaches back to the joint, so its length
 // changes at the joint end, where the rod slides into its housing.
 std::pair<float, float> link_span(const Joint& joint, double q) {
   if (joint.type == JointType::Revolute) return {0.0f, static_cast<float>(joint.length)};
@@ -111,21 +112,27 @@ RobotBodies build_robot(b2World& world, const Robot& robot, const BodySpec& spec
     out.links.push_back(link);
   }
 
-  out.ee = kinematic_body(world);
-  b2CircleShape disc;
-  disc.m_radius = out.ee_radius;
-  add_shape(out.ee, disc, Part::Ee, 0);
+  for (int i = 0; i < robot.n; ++i) {
+    if (!robot.is_tip(i)) continue;
+    b2Body* hand = kinematic_body(world);
+    b2CircleShape disc;
+    disc.m_radius = out.ee_radius;
+    add_shape(hand, disc, Part::Ee, static_cast<int>(out.hands.size()));
+    out.hands.push_back(hand);
+    out.hand_joint.push_back(i);
+  }
   return out;
 }
 
 RobotTargets robot_targets(const Robot& robot, double theta, const Kinematics& k) {
   RobotTargets t;
   t.platform = {k.p_m, theta};
+  int hand = 0;
   for (int i = 0; i < robot.n; ++i) {
     const bool slides = robot.joints[i].type == JointType::Prismatic;
-    t.links[i] = {slides ? k.points[i + 1] : k.points[i], std::atan2(k.link_dir[i].y(), k.link_dir[i].x())};
+    t.links[i] = {slides ? k.link_end[i] : k.points[i], std::atan2(k.link_dir[i].y(), k.link_dir[i].x())};
+    if (robot.is_tip(i)) t.hands[hand++] = {k.link_end[i], 0.0};
   }
-  t.ee = {k.p_e, 0.0};
   return t;
 }
 
@@ -134,7 +141,7 @@ void fit_link_lengths(RobotBodies& bodies, const Robot& robot, const Kinematics&
     if (robot.joints[i].type != JointType::Prismatic) continue;
     LinkBody& link = bodies.links[i];
     // The model's length, signed along link_dir (negative if it extends backward).
-    const double length = (k.points[i + 1] - k.points[i]).dot(k.link_dir[i]);
+    const double length = (k.link_end[i] - k.points[i]).dot(k.link_dir[i]);
     if (std::abs(static_cast<float>(-length) - link.a) > kResizeTolerance) {
       shape_link(link, static_cast<float>(-length), 0.0f, bodies.half_width);
     }
@@ -144,13 +151,13 @@ void fit_link_lengths(RobotBodies& bodies, const Robot& robot, const Kinematics&
 void drive_robot(RobotBodies& bodies, const RobotTargets& t, double h) {
   drive_body(bodies.platform, t.platform, h);
   for (std::size_t i = 0; i < bodies.links.size(); ++i) drive_body(bodies.links[i].body, t.links[i], h);
-  drive_body(bodies.ee, t.ee, h);
+  for (std::size_t i = 0; i < bodies.hands.size(); ++i) drive_body(bodies.hands[i], t.hands[i], h);
 }
 
 void place_robot(RobotBodies& bodies, const RobotTargets& t) {
   place_body(bodies.platform, t.platform);
   for (std::size_t i = 0; i < bodies.links.size(); ++i) place_body(bodies.links[i].body, t.links[i]);
-  place_body(bodies.ee, t.ee);
+  for (std::size_t i = 0; i < bodies.hands.size(); ++i) place_body(bodies.hands[i], t.hands[i]);
 }
 
 void stop_robot(RobotBodies& bodies) {
@@ -160,8 +167,10 @@ void stop_robot(RobotBodies& bodies) {
     link.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     link.body->SetAngularVelocity(0.0f);
   }
-  bodies.ee->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-  bodies.ee->SetAngularVelocity(0.0f);
+  for (b2Body* hand : bodies.hands) {
+    hand->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    hand->SetAngularVelocity(0.0f);
+  }
 }
 
 }  // namespace mm

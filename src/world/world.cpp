@@ -84,7 +84,10 @@ BodyPose pose_of(const b2Body* body) {
 int World::num_links() const { return static_cast<int>(impl_->bodies.links.size()); }
 BodyPose World::platform_pose() const { return pose_of(impl_->bodies.platform); }
 BodyPose World::link_pose(int i) const { return pose_of(impl_->bodies.links.at(static_cast<std::size_t>(i)).body); }
-BodyPose World::ee_pose() const { return pose_of(impl_->bodies.ee); }
+BodyPose World::ee_pose() const { return pose_of(impl_->bodies.hands.front()); }
+int World::num_hands() const { return static_cast<int>(impl_->bodies.hands.size()); }
+BodyPose World::hand_pose(int h) const { return pose_of(impl_->bodies.hands[static_cast<std::size_t>(h)]); }
+int World::hand_joint(int h) const { return impl_->bodies.hand_joint[static_cast<std::size_t>(h)]; }
 double World::ee_radius() const { return impl_->bodies.ee_radius; }
 
 double World::link_length(int i) const {

@@ -50,15 +50,20 @@ class World {
   void release();
 
   // Body frames. Link i's origin is the point where its material rides:
-  // points[i] for a revolute link, the far end points[i+1] for a prismatic
+  // points[i] for a revolute link, the far end link_end[i] for a prismatic
   // one (the rod slides out through its joint); its angle is that of
-  // link_dir[i]. The EE disc sits on p_e with angle 0.
+  // link_dir[i]. A hand disc sits on every tip (link_end of a joint with no
+  // children) with angle 0; a serial chain has one, on p_e. The operational
+  // point of a tree, between its hands, is no body.
   int num_links() const;
   BodyPose platform_pose() const;
   BodyPose link_pose(int i) const;
-  BodyPose ee_pose() const;
+  BodyPose ee_pose() const;  // the first hand: the EE of a serial chain
+  int num_hands() const;
+  BodyPose hand_pose(int h) const;
+  int hand_joint(int h) const;  // the joint (0-based) whose tip hand h is on
   double link_length(int i) const;  // signed length of link i's shape now [m]
-  double ee_radius() const;         // [m]
+  double ee_radius() const;         // radius of each hand disc [m]
 
  private:
   struct Impl;

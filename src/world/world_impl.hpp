@@ -17,7 +17,7 @@ namespace mm {
 enum class Part : std::uint8_t { Chassis, Link, Ee, Prop, Wall };
 struct PartTag {
   Part part = Part::Chassis;
-  int index = 0;  // link, prop or wall index; 0 for the chassis and the EE
+  int index = 0;  // link, hand, prop or wall index; 0 for the chassis
 };
 b2FixtureUserData make_tag(Part part, int index);
 PartTag tag_of(const b2Fixture* fixture);
@@ -35,14 +35,16 @@ struct LinkBody {
 struct RobotBodies {
   b2Body* platform = nullptr;
   std::vector<LinkBody> links;
-  b2Body* ee = nullptr;
+  // A disc on every tip (a hand; the EE of a serial chain), in joint order.
+  std::vector<b2Body*> hands;
+  std::vector<int> hand_joint;  // the joint whose link end each hand is on
   float half_width = 0.0f;  // links' half width = cap radius [m]
-  float ee_radius = 0.0f;   // [m]
+  float ee_radius = 0.0f;   // hands' radius [m]
 };
 struct RobotTargets {
   BodyPose platform;
   std::array<BodyPose, kMaxJoints> links;
-  BodyPose ee;
+  std::array<BodyPose, kMaxJoints> hands;
 };
 RobotBodies build_robot(b2World& world, const Robot& robot, const BodySpec& body);
 RobotTargets robot_targets(const Robot& robot, double theta, const Kinematics& k);

@@ -1,4 +1,5 @@
-// Random initial conditions for studies: q uniform in F with a margin,
+// Random initial conditions for studies: q uniform in F with a margin (F
+// a box, or a box cut by A q <= b, by rejection),
 // heading uniform, target uniform in a disc around the platform. Sample i
 // depends only on (seed, i).
 #pragma once

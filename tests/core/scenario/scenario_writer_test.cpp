@@ -18,6 +18,10 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.robot.joints[i].min, b.robot.joints[i].min);
     EXPECT_EQ(a.robot.joints[i].max, b.robot.joints[i].max);
   }
+  EXPECT_EQ(a.robot.parent, b.robot.parent);
+  EXPECT_EQ(a.robot.ee_tips, b.robot.ee_tips);
+  EXPECT_EQ(a.robot.tree.active, b.robot.tree.active);
+  EXPECT_EQ(a.robot.tree.tip, b.robot.tree.tip);
   EXPECT_EQ(a.robot.A, b.robot.A);
   EXPECT_EQ(a.robot.b, b.robot.b);
   EXPECT_EQ(a.initial.x, b.initial.x);
@@ -76,7 +80,25 @@ TEST_P(RoundTrip, ShippedScenarioReadsBackExactly) {
   expect_same(a, b);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip, ::testing::Values("paper_3r", "prismatic_4", "props_walls"));
+INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip, ::testing::Values("paper_3r", "prismatic_4", "props_walls",
+                                                               "pr_arm", "dual_arm", "linear_limits"));
+
+// A tree made with --set (the right arm moved onto the left shoulder's
+// link, the op point on one hand) is written with its parents and tips and
+// reads back as the same tree; a chain is written without either key.
+TEST(RoundTripTree, ParentsAndTipsFromSetReadBack) {
+  const Scenario a = load_scenario_arg("dual_arm", {{"joints.3.parent", "2"}, {"ee.tips", "[5]"}});
+  ASSERT_EQ(a.robot.parent[3], 1);
+  ASSERT_EQ(a.robot.ee_tips, 1u << 4);
+  const std::string text = scenario_to_toml(a);
+  EXPECT_NE(text.find("parent = 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("tips = [5]"), std::string::npos) << text;
+  expect_same(a, load_scenario_text(text, "saved.toml"));
+
+  const std::string chain = scenario_to_toml(load_scenario_arg("paper_3r"));
+  EXPECT_EQ(chain.find("parent"), std::string::npos);
+  EXPECT_EQ(chain.find("[ee]"), std::string::npos);
+}
 
 TEST(ScenarioWriter, LiveEditsAndAwkwardNumbersSurvive) {
   Scenario a = load_scenario_arg("paper_3r");

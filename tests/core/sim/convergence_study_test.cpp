@@ -85,6 +85,17 @@ TEST(ConvergenceStudy, PrismaticOffsetRobot500Samples) {
   expect_all_good(r, 500);
 }
 
+// F a general polytope A q <= b (linear_limits): q0 uniform in F with the
+// margin (by rejection), and (11) holds against the exact distance to the
+// nearest face in every run.
+TEST(ConvergenceStudy, PolytopeLimits150Samples) {
+  const Scenario base = load_scenario_arg("linear_limits");
+  ASSERT_GT(base.robot.num_constraints(), 0);
+  const StudyResult r = run_study(base, 150, 5);
+  expect_all_good(r, 150);
+  EXPECT_GE(r.worst_d, base.controller.eps_e);
+}
+
 // NOTES 7: at high speed bounds, switching at rho' alone lets ||J^+|| pass
 // rho in the first half of e -> t; the predicted switch prevents it.
 TEST(PredictiveSwitch, KeepsTenAtHighSpeedBounds) {
