@@ -2,6 +2,7 @@
 // of the kinematics alone.
 //
 //   BM_Step/paper_3r, BM_Step/prismatic_4  the shipped scenarios
+//   BM_Step/dual_arm                       a shipped tree (5 joints, two tips)
 //   BM_Step_joints/N                       a generated N-joint revolute arm
 //   BM_Kinematics/3                        compute_kinematics for the 3R robot
 //
@@ -142,6 +143,8 @@ void BM_Kinematics(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
+// A tree: the torso and two arms of Fig. 2, the midpoint of the hands as EE.
+BENCHMARK_CAPTURE(BM_Step, dual_arm, "dual_arm");
 // From 2 joints: with one, J J^T has rank 1, ||J^+|| is infinite and no q*
 // passes ||J^+(q*)|| < rho', so such a robot never reaches mode e.
 BENCHMARK(BM_Step_joints)->DenseRange(2, mm::kMaxJoints);

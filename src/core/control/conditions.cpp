@@ -117,7 +117,8 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
         "eps^e' - eps^e = " + fmt(p.eps_e_switch - p.eps_e) + ", (dtau^t / 2) ||U_q|| = " + fmt(r),
         margin_sev);
   // The same for (10): sigma_min is Lipschitz in q with L = n * reach (each
-  // column of J moves at most reach per unit of any joint), so
+  // column of J, for a tree the mean of its tips' columns, moves at most
+  // reach per unit of any joint), so
   // ||J^+|| <= rho on B_r(q) whenever 1/rho' - L r >= 1/rho.
   const double lip = robot.n * robot.reach();
   const double slack = 1.0 / p.rho_switch - lip * r;

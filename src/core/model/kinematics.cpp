@@ -126,6 +126,51 @@ void finish_tree(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) 
   finish_scalars(robot, q, a, b, c, k, scope);
 }
 
+// The joint link i sits on: parent[i] in a tree; in a chain the compiler
+// sees i - 1, which keeps the loops below as tight as a chain's own.
+template <bool kTree>
+int parent_of(const Robot& robot, int i) {
+  return kTree ? robot.parent[i] : i - 1;
+}
+
+// World direction of each link: its parent's angle (the heading for the
+// root) plus q_i for a revolute joint. Needs k.heading.
+template <bool kTree>
+void link_directions(const Robot& robot, const State& s, Kinematics& k) {
+  std::array<double, kMaxJoints> phi{};  // link angles [rad]
+  for (int i = 0; i < robot.n; ++i) {
+    const int parent = parent_of<kTree>(robot, i);
+    const double base = parent < 0 ? s.theta : phi[parent];
+    if (robot.joints[i].type == JointType::Revolute) {
+      phi[i] = base + s.q[i];
+      double sp, cp;
+      ::sincos(phi[i], &sp, &cp);
+      k.link_dir[i] = {cp, sp};
+    } else {
+      phi[i] = base;
+      k.link_dir[i] = parent < 0 ? k.heading : k.link_dir[parent];
+    }
+  }
+}
+
+// Rotation of each link from `from` to `to` [rad]: the platform's turn plus
+// the revolute joints' on its path from the root. True when every one is
+// within the rotation series' range.
+template <bool kTree>
+bool link_turns(const Robot& robot, const State& from, const State& to,
+                std::array<double, kMaxJoints>& link_turn) {
+  const double platform_turn = to.theta - from.theta;
+  bool small = std::abs(platform_turn) <= kSmallAngle;
+  for (int i = 0; i < robot.n; ++i) {
+    const int parent = parent_of<kTree>(robot, i);
+    double turn = parent < 0 ? platform_turn : link_turn[parent];
+    if (robot.joints[i].type == JointType::Revolute) turn += to.q[i] - from.q[i];
+    link_turn[i] = turn;
+    small = small && std::abs(turn) <= kSmallAngle;
+  }
+  return small;
+}
+
 void finish(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
   if (robot.tree.active) {
     finish_tree(robot, q, k, scope);
@@ -142,39 +187,19 @@ void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
   k.heading = {ct, st};
   k.lateral = {-st, ct};
   k.p_m = {s.x, s.y};
-  // World angle of each link [rad]: its parent's (the heading for the
-  // root) plus q_i for a revolute joint.
-  std::array<double, kMaxJoints> phi{};
-  for (int i = 0; i < robot.n; ++i) {
-    const int parent = robot.parent[i];
-    const double base = parent < 0 ? s.theta : phi[parent];
-    if (robot.joints[i].type == JointType::Revolute) {
-      phi[i] = base + s.q[i];
-      double sp, cp;
-      ::sincos(phi[i], &sp, &cp);
-      k.link_dir[i] = {cp, sp};
-    } else {
-      phi[i] = base;
-      k.link_dir[i] = parent < 0 ? k.heading : k.link_dir[parent];
-    }
+  if (robot.tree.active) {
+    link_directions<true>(robot, s, k);
+  } else {
+    link_directions<false>(robot, s, k);
   }
   finish(robot, s.q, k, Scope::All);
 }
 
 void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
                              const State& to, Kinematics& k, Scope scope) {
-  // Rotation of each link: the platform's turn plus the revolute joints'
-  // on its path from the root.
-  const double platform_turn = to.theta - from.theta;
   std::array<double, kMaxJoints> link_turn{};
-  bool small = std::abs(platform_turn) <= kSmallAngle;
-  for (int i = 0; i < robot.n; ++i) {
-    const int parent = robot.parent[i];
-    double turn = parent < 0 ? platform_turn : link_turn[parent];
-    if (robot.joints[i].type == JointType::Revolute) turn += to.q[i] - from.q[i];
-    link_turn[i] = turn;
-    small = small && std::abs(turn) <= kSmallAngle;
-  }
+  const bool small = robot.tree.active ? link_turns<true>(robot, from, to, link_turn)
+                                       : link_turns<false>(robot, from, to, link_turn);
   if (!small) {
     compute_kinematics(robot, to, k);
     return;

@@ -344,5 +344,8 @@ TEST(NoAllocation, StepPaper3r) {
 
 TEST(NoAllocation, StepPrismatic4) { expect_steps_do_not_allocate("prismatic_4", 30000, "emt"); }
 
+// A tree takes its own kinematics path; the dual arm turns in p too.
+TEST(NoAllocation, StepDualArm) { expect_steps_do_not_allocate("dual_arm", 20000, "emtp"); }
+
 }  // namespace
 }  // namespace mm
