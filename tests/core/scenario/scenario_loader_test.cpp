@@ -204,6 +204,34 @@ TEST(ScenarioLoader, ConstraintsAndPaths) {
   EXPECT_DOUBLE_EQ(l.path.total_length(), 2.0);  // closed: there and back
 }
 
+// Without parent or [ee] a file is a chain, kinematics on the chain's path;
+// dual_arm's parents, tips and weights come out as its file says.
+TEST(ScenarioLoader, TreesFromParentAndEeTips) {
+  const Scenario chain = load_scenario_arg("paper_3r");
+  EXPECT_FALSE(chain.robot.tree.active);
+  EXPECT_EQ(chain.robot.parent[1], 0);
+  EXPECT_EQ(chain.robot.parent[2], 1);
+  EXPECT_EQ(chain.robot.ee_tips, 0u);
+
+  const Scenario dual = load_scenario_arg("dual_arm");
+  const Robot& r = dual.robot;
+  EXPECT_TRUE(r.tree.active);
+  const std::vector<int> parents(r.parent.begin(), r.parent.begin() + r.n);
+  EXPECT_EQ(parents, (std::vector<int>{-1, 0, 1, 0, 3}));
+  EXPECT_EQ(r.ee_tips, (1u << 2) | (1u << 4));
+  EXPECT_EQ(r.tree.tip[2], 0.5);
+  EXPECT_EQ(r.tree.tip[4], 0.5);
+  EXPECT_EQ(r.tree.tip[1], 0.0);
+  EXPECT_EQ(r.tree.subtree[0], 1.0);  // the torso carries both hands
+  EXPECT_EQ(r.tree.subtree[1], 0.5);  // a shoulder, one
+  // The right arm moved onto the left upper arm's end and the op point on
+  // its hand alone: all the weight there, none below the left elbow.
+  const Scenario one = load_scenario_arg("dual_arm", {{"joints.3.parent", "2"}, {"ee.tips", "[5]"}});
+  EXPECT_EQ(one.robot.tree.tip[4], 1.0);
+  EXPECT_EQ(one.robot.tree.subtree[1], 1.0);
+  EXPECT_EQ(one.robot.tree.subtree[2], 0.0);
+}
+
 TEST(ScenarioLoader, ControllerJointRatesAsArray) {
   const Scenario s = load(replaced(kBase, "rho = 5.0", "rho = 5.0\nu_q_max = [1.0, 1.5, 3.0]"));
   EXPECT_DOUBLE_EQ(s.controller.u_q_max[0], 1.0);
