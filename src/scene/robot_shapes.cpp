@@ -108,7 +108,8 @@ void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, c
     for (int i = 0; i < robot.n; ++i) {
       if (!robot.is_tip(i)) continue;
       out.discs.push_back(disc(k.link_end[i], 0.65 * lw, ee_color, Layer::Joints));
-      if (robot.is_op_tip(i)) out.capsules.push_back(hairline(k.link_end[i], k.p_e, 1.5f, palette::ink_muted, Layer::Joints));
+      if (!robot.is_op_tip(i)) continue;
+      out.capsules.push_back(hairline(k.link_end[i], k.p_e, 1.5f, palette::ink_muted, Layer::Joints));
     }
     out.discs.push_back(disc(k.p_e, 0.55 * lw, palette::ink, Layer::Joints));
     out.discs.push_back(disc(k.p_e, 0.3 * lw, palette::heading, Layer::Joints));
