@@ -8,6 +8,8 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "core/coop/coop_loader.hpp"
+#include "headless/coop_commands.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "core/sim/summary_format.hpp"
@@ -19,6 +21,7 @@ namespace mm::cli {
 
 int run_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, {"duration", "trace", "trace-every", "summary"}, {});
+  if (auto coop = load_coop_arg(a.scenario, a.sets)) return run_coop(a, *coop);
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
   const double duration = a.get_positive("duration", scenario.sim.duration);
   if (duration / scenario.sim.dt > 1e10) {

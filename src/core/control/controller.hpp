@@ -32,6 +32,10 @@ class Controller {
   // at most 1 / dtau^t, and is 0 everywhere else. The ramp up after m -> t
   // -> e keeps the e law's feed-forward, and so the controls, continuous.
   double path_rate() const { return path_rate_; }
+  // Lowers the rate of the current step to at most cap (robots sharing one
+  // path parameter all take the smallest rate among them); the ramp then
+  // carries on from the lowered value, so it stays Lipschitz.
+  void cap_path_rate(double cap) { path_rate_ = path_rate_ < cap ? path_rate_ : cap; }
 
   // Replaces the parameters (live edits); the mode machine carries on.
   void set_params(const ControllerParams& params);

@@ -52,23 +52,27 @@ std::string known_names(const std::vector<fs::path>& dirs) {
 
 std::string_view default_scenario_text() { return std::string_view(kDefaultScenarioToml); }
 
-Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides) {
-  if (arg.empty()) {
-    return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides);
-  }
+std::string resolve_scenario_path(const std::string& arg) {
+  if (arg.empty()) return {};
   std::error_code ec;
-  if (fs::exists(arg, ec)) return load_scenario_file(arg, overrides);
+  if (fs::exists(arg, ec)) return arg;
 
   const std::vector<fs::path> dirs = scenario_dirs();
   for (const fs::path& dir : dirs) {
     const fs::path candidate = dir / (arg + ".toml");
-    if (fs::exists(candidate, ec)) return load_scenario_file(candidate.string(), overrides);
+    if (fs::exists(candidate, ec)) return candidate.string();
   }
   // The default is compiled in, so its name works even without the assets.
-  if (arg == kDefaultName) return load_scenario_arg("", overrides);
+  if (arg == kDefaultName) return {};
   throw InputError("", "scenario '" + arg +
                            "': no such file, and no built-in scenario of that name (known: " +
                            known_names(dirs) + ")");
+}
+
+Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides) {
+  const std::string path = resolve_scenario_path(arg);
+  if (path.empty()) return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides);
+  return load_scenario_file(path, overrides);
 }
 
 }  // namespace mm

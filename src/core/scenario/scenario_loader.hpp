@@ -27,6 +27,10 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 
 // The compiled-in text of assets/scenarios/paper_3r.toml.
 std::string_view default_scenario_text();
+// The file a CLI scenario argument names: an existing path, or a name in
+// assets/scenarios/; "" for the built-in default. Throws InputError for a
+// name that matches nothing.
+std::string resolve_scenario_path(const std::string& arg);
 // Resolves a CLI scenario argument: an existing path, or a name in
 // assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
 Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {});

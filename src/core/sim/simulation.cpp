@@ -6,8 +6,8 @@
 
 namespace mm {
 
-Simulation::Simulation(const Scenario& scenario)
-    : scenario_(scenario), controller_(scenario_.robot, scenario_.controller, scenario_.sim.dt) {
+Simulation::Simulation(const Scenario& scenario, const ReferenceSource* reference)
+    : scenario_(scenario), reference_source_(reference), controller_(scenario_.robot, scenario_.controller, scenario_.sim.dt) {
   scenario_.path.prepare();
   reset();
 }
@@ -17,7 +17,7 @@ void Simulation::reset() {
   step_count_ = 0;
   s_ = 0.0;
   compute_kinematics(scenario_.robot, state_, kin());
-  ref_ = sample_path(scenario_.path, s_);
+  ref_ = sample_reference(s_);
   controller_.reset(state_, kin(), ref_, scenario_.path.speed);  // the first mode
   // No previous step: predict the midpoint with the controls at t = 0.
   compute_controls(controller_.compute(state_, kin(), ref_, scenario_.path.speed, 0.0));
@@ -32,17 +32,25 @@ void Simulation::reset() {
 void Simulation::compute_controls(const Controls& predictor) {
   const double dt = scenario_.sim.dt;
   const double speed = scenario_.path.speed;
-  ref_ = sample_path(scenario_.path, s_);
+  ref_ = sample_reference(s_);
   State mid = state_;
   integrate_zoh(mid, predictor, 0.5 * dt, kin().heading);
   Kinematics kmid;
   compute_kinematics_near(scenario_.robot, state_, kin(), mid, kmid, Scope::Laws);
-  const RefSample ref_mid =
-      sample_path(scenario_.path, s_ + 0.5 * dt * speed * controller_.path_rate());
+  const RefSample ref_mid = sample_reference(s_ + 0.5 * dt * speed * controller_.path_rate());
   controls_ = controller_.compute(mid, kmid, ref_mid, speed, 0.5 * dt);
 }
 
+RefSample Simulation::sample_reference(double s) const {
+  return reference_source_ ? reference_source_->sample(s) : sample_path(scenario_.path, s);
+}
+
 void Simulation::step() {
+  advance();
+  compute_controls(controls_);
+}
+
+void Simulation::advance() {
   const double dt = scenario_.sim.dt;
   // Remark 3: s advances only in e and the first half of e -> t.
   s_ += dt * scenario_.path.speed * controller_.path_rate();
@@ -60,7 +68,6 @@ void Simulation::step() {
     compute_kinematics_near(scenario_.robot, before, at_before, state_, kin());
   }
   controller_.update_mode(state_, kin(), controls_);
-  compute_controls(controls_);
 }
 
 void Simulation::set_target(const Vec2& target) {

@@ -6,18 +6,29 @@
 
 #include "core/control/controller.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/sim/reference_source.hpp"
 
 namespace mm {
 
 class Simulation {
  public:
-  explicit Simulation(const Scenario& scenario);
+  // reference: where the EE goes at each path parameter s, instead of the
+  // scenario's own path; not owned, must outlive the Simulation (null: the
+  // scenario's path). scenario.path.speed stays the rate ds/dt.
+  explicit Simulation(const Scenario& scenario, const ReferenceSource* reference = nullptr);
   Simulation(const Simulation&) = delete;  // the controller points into scenario_
   Simulation& operator=(const Simulation&) = delete;
 
   // Integrates one step of sim.dt with the pending controls, then decides the
   // next mode and controls.
   void step();
+  // step() in two phases, for several robots stepped in lockstep on one
+  // path parameter (CoopSimulation): advance() integrates and runs the
+  // switching rules; between the two, cap_path_rate() may lower the path
+  // rate of the coming step; prepare_controls() then computes its controls.
+  void advance();
+  void cap_path_rate(double cap) { controller_.cap_path_rate(cap); }
+  void prepare_controls() { compute_controls(controls_); }
   // Back to the scenario's initial state.
   void reset();
 
@@ -53,8 +64,10 @@ class Simulation {
   // The controls for the step that starts now, in the current mode;
   // predictor: controls close to them, to find the step's midpoint.
   void compute_controls(const Controls& predictor);
+  RefSample sample_reference(double s) const;
 
   Scenario scenario_;
+  const ReferenceSource* reference_source_ = nullptr;
   Controller controller_;
   State state_;
   // Two buffers, so that a step computes the new kinematics from the last

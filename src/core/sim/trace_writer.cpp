@@ -8,11 +8,17 @@ namespace mm {
 TraceWriter::TraceWriter(std::ostream& out, int n_joints) : out_(out), n_(n_joints) {}
 
 void TraceWriter::write_header() {
-  out_ << "t,mode,from,to,x,y,theta";
-  for (int i = 1; i <= n_; ++i) out_ << ",q" << i;
-  out_ << ",ee_x,ee_y,ref_x,ref_y,u_v,u_w";
-  for (int i = 1; i <= n_; ++i) out_ << ",u_q" << i;
-  out_ << ",jpinv,d_feas,align,s\n";
+  out_ << "t";
+  write_header_columns("");
+  out_ << "\n";
+}
+
+void TraceWriter::write_header_columns(std::string_view p) {
+  out_ << ',' << p << "mode," << p << "from," << p << "to," << p << "x," << p << "y," << p << "theta";
+  for (int i = 1; i <= n_; ++i) out_ << ',' << p << 'q' << i;
+  out_ << ',' << p << "ee_x," << p << "ee_y," << p << "ref_x," << p << "ref_y," << p << "u_v," << p << "u_w";
+  for (int i = 1; i <= n_; ++i) out_ << ',' << p << "u_q" << i;
+  out_ << ',' << p << "jpinv," << p << "d_feas," << p << "align," << p << "s";
 }
 
 void TraceWriter::num(double v) {
@@ -23,13 +29,18 @@ void TraceWriter::num(double v) {
 }
 
 void TraceWriter::write_row(const Simulation& sim) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 10);
+  out_.write(buf, res.ptr - buf);
+  write_fields(sim);
+  out_.put('\n');
+}
+
+void TraceWriter::write_fields(const Simulation& sim) {
   const ModeState& m = sim.mode();
   const State& s = sim.state();
   const Kinematics& k = sim.kinematics();
   const Controls& u = sim.controls();
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 10);
-  out_.write(buf, res.ptr - buf);
   out_ << ',' << mode_char(m.mode) << ',' << mode_char(m.from) << ',' << mode_char(m.to);
   num(s.x);
   num(s.y);
@@ -46,7 +57,6 @@ void TraceWriter::write_row(const Simulation& sim) {
   num(k.d_feas);
   num(k.align);
   num(sim.path_s());
-  out_.put('\n');
 }
 
 }  // namespace mm

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <ostream>
+#include <string_view>
 
 #include "core/sim/simulation.hpp"
 
@@ -16,6 +17,10 @@ class TraceWriter {
   TraceWriter(std::ostream& out, int n_joints);
   void write_header();
   void write_row(const Simulation& sim);
+  // The columns after t, each name prefixed (the cooperative trace writes
+  // one block per robot, "r0.mode,r0.from,..."), each field after a comma.
+  void write_header_columns(std::string_view prefix);
+  void write_fields(const Simulation& sim);
 
  private:
   void num(double v);

@@ -1,0 +1,210 @@
+#include "core/coop/coop_loader.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/control/conditions.hpp"
+#include "core/coop/coop_sections.hpp"
+#include "core/model/kinematics.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/sections.hpp"
+#include "core/scenario/toml_overrides.hpp"
+#include "core/scenario/toml_path.hpp"
+#include "core/scenario/toml_reader.hpp"
+
+namespace mm {
+
+namespace {
+
+using scenario_io::number_text;
+using scenario_io::TableReader;
+
+constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "robots", "object", "object_path", "sim"};
+// A robot entry takes the robot keys of a single scenario and its grasp point.
+constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller", "grasp"};
+
+// Built by appending: GCC 12 warns falsely about "literal" + std::string.
+std::string robot_key(std::size_t i) {
+  std::string key = "robots.";
+  return key.append(std::to_string(i));
+}
+
+std::string vec_text(const Vec2& v) {
+  std::string text(1, '(');
+  return text.append(number_text(v.x())).append(", ").append(number_text(v.y())).append(1, ')');
+}
+
+toml::table parse_document(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw InputError("", source + ":" + std::to_string(e.source().begin.line) +
+                             ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+[[noreturn]] void fail_near(const toml::table& doc, const std::string& source, const std::string& key,
+                            const std::string& rule) {
+  const toml::node* where = scenario_io::find_nearest(doc, key);
+  throw InputError(key, scenario_io::node_location(where, source) + ": key '" + key + "': " + rule);
+}
+
+// The paper's conditions on one robot's parameters, named under its prefix.
+void check_robot_conditions(const toml::table& doc, const Scenario& s, const std::string& prefix) {
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
+    if (c.ok || c.severity != Severity::Error) continue;
+    fail_near(doc, s.source, prefix + c.key, c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")"));
+  }
+}
+
+CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const CoopScenario& c) {
+  const toml::array& robots = *root.optional_array("robots");
+  const std::string prefix = robot_key(i);
+  const toml::table* table = robots.get(i)->as_table();
+  if (table == nullptr) scenario_io::fail_at(*robots.get(i), prefix, c.source, "expected a [[robots]] table");
+  const TableReader r(*table, prefix, c.source);
+  r.check_keys(kRobotKeys, "a [[robots]] entry");
+  CoopRobot out;
+  Scenario& s = out.scenario;
+  s.source = c.source;
+  s.name = c.name;
+  s.name.append(", robot ").append(std::to_string(i));
+  s.sim = c.sim;
+  scenario_io::read_platform(r, s);
+  const scenario_io::JointRateLimits rates = scenario_io::read_joints(r, s);
+  scenario_io::read_constraints(r, s);
+  scenario_io::read_controller(r, rates, s);
+  if (!r.has("grasp")) r.fail_key("grasp", "missing; required: the grasp point [x, y] in the object frame");
+  out.grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
+  check_robot_conditions(doc, s, prefix + ".");
+  return out;
+}
+
+// The fastest any grasp point moves along the path, per unit of ds/dt: on
+// segment k, |dp/ds| <= h' (|dc| + |g| |dphi|) / l_k with h' <= 3/2.
+double max_grasp_speed_factor(const PosePath& path, const Vec2& g) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 1 < path.poses.size(); ++k) {
+    const double dc = (path.poses[k + 1].p - path.poses[k].p).norm();
+    const double dphi = std::abs(path.poses[k + 1].phi - path.poses[k].phi);
+    worst = std::max(worst, kMaxEaseSlope * (dc + g.norm() * dphi) / path.segment_length(k));
+  }
+  return worst;
+}
+
+void check_path(const toml::table& doc, const CoopScenario& c) {
+  const PosePath& path = c.object_path;
+  for (std::size_t k = 0; k + 1 < path.poses.size(); ++k) {
+    if (path.segment_length(k) < 1e-6) {
+      fail_near(doc, c.source, "object_path.poses." + std::to_string(k + 1),
+                "repeats the pose before it; consecutive poses must differ");
+    }
+  }
+  for (std::size_t i = 0; i < c.robots.size(); ++i) {
+    const double v = path.speed * max_grasp_speed_factor(path, c.robots[i].grasp);
+    const double v_max = c.robots[i].scenario.controller.v_e_max;
+    if (v >= v_max) {
+      fail_near(doc, c.source, "object_path.speed",
+                "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) + " would move at up to " +
+                    number_text(v) + " m/s; must be < " + robot_key(i) + ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
+    }
+  }
+}
+
+// At t = 0 each grasp point must be within the arm's reach of its first
+// joint, and each EE on its grasp point.
+void check_start(const toml::table& doc, const CoopScenario& c) {
+  const Pose2& start = c.object_path.poses.front();
+  for (std::size_t i = 0; i < c.robots.size(); ++i) {
+    const Scenario& s = c.robots[i].scenario;
+    const std::string prefix = robot_key(i);
+    Kinematics k;
+    compute_kinematics(s.robot, s.initial, k);
+    const Vec2 grasp = object_point(start, c.robots[i].grasp);
+    const double distance = (grasp - k.points[0]).norm();
+    if (distance > s.robot.reach()) {
+      fail_near(doc, c.source, prefix + ".grasp",
+                "the grasp point is at " + vec_text(grasp) + " at t = 0, " + number_text(distance) +
+                    " m from the robot's first joint at " + vec_text(k.points[0]) +
+                    ", beyond the arm's reach of " + number_text(s.robot.reach()) + " m");
+    }
+    const double miss = (grasp - k.p_e).norm();
+    if (miss > kGraspStartTolerance) {
+      fail_near(doc, c.source, prefix + ".platform",
+                "the EE starts at " + vec_text(k.p_e) + ", " + number_text(miss) + " m from its grasp point " +
+                    vec_text(grasp) + "; it must start within " + number_text(kGraspStartTolerance) +
+                    " m of it (move the platform or change q0)");
+    }
+  }
+}
+
+CoopScenario build_coop(const toml::table& doc, const std::string& source) {
+  const TableReader root(doc, "", source);
+  root.check_keys(kTopLevelKeys);
+  CoopScenario c;
+  c.source = source;
+  c.name = root.optional_string("name").value_or(std::filesystem::path(source).stem().string());
+  Scenario shared;
+  scenario_io::read_sim(root, shared);
+  c.sim = shared.sim;
+  const toml::array* robots = root.optional_array("robots");
+  if (robots == nullptr) root.fail_key("robots", "missing; required: [[robots]] tables");
+  if (robots->size() < 2 || robots->size() > static_cast<std::size_t>(kMaxCoopRobots)) {
+    root.fail_value("robots", std::to_string(robots->size()).append(" robots given")+"; cooperative transport takes 2 to " +
+                                  std::to_string(kMaxCoopRobots));
+  }
+  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c));
+  coop_io::read_object(root, c.object);
+  coop_io::read_object_path(root, c.object_path);
+  // A turn of the object moves the farthest grasp point by this much per radian.
+  double radius = 0.05;
+  for (const CoopRobot& r : c.robots) radius = std::max(radius, r.grasp.norm());
+  c.object_path.heading_scale = radius;
+  c.object_path.prepare();
+  check_path(doc, c);
+  check_start(doc, c);
+  for (CoopRobot& r : c.robots) {
+    // Only the speed of the placeholder path is used: the reference is the
+    // grasp point on the object path (GraspReference).
+    r.scenario.path.kind = PathKind::SetPoint;
+    r.scenario.path.target = object_point(c.object_path.poses.front(), r.grasp);
+    r.scenario.path.speed = c.object_path.speed;
+  }
+  return c;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    throw InputError("", "scenario file '" + path + "': cannot be read");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+CoopScenario load_coop_text(std::string_view text, const std::string& source,
+                            const std::vector<Override>& overrides) {
+  toml::table doc = parse_document(text, source);
+  scenario_io::apply_overrides(doc, overrides);
+  return build_coop(doc, source);
+}
+
+std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vector<Override>& overrides) {
+  const std::string path = resolve_scenario_path(arg);
+  if (path.empty()) return std::nullopt;  // the built-in paper_3r
+  const std::string text = read_text_file(path);
+  if (!parse_document(text, path).contains("robots")) return std::nullopt;
+  return load_coop_text(text, path, overrides);
+}
+
+}  // namespace mm
