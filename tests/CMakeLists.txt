@@ -44,3 +44,11 @@ foreach(layer world scene render ui app)
   endif()
 endforeach()
 mm_test(scenario_writer_test core/scenario/scenario_writer_test.cpp)
+
+# Cooperative transport (core/coop).
+mm_test(pose_path_test core/coop/pose_path_test.cpp)
+mm_test(coop_simulation_test core/coop/coop_simulation_test.cpp)
+target_link_libraries(coop_simulation_test PRIVATE mm_test_support)
+mm_test(coop_run_command_test headless/coop_run_command_test.cpp)
+target_compile_definitions(coop_run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(coop_run_command_test mmsim-headless)

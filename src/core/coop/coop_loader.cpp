@@ -35,9 +35,17 @@ std::string robot_key(std::size_t i) {
   return key.append(std::to_string(i));
 }
 
+// Positions and distances in messages, to 6 digits: 2.1, not 2.0999999999999996.
+std::string short_text(double v) {
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
+
 std::string vec_text(const Vec2& v) {
   std::string text(1, '(');
-  return text.append(number_text(v.x())).append(", ").append(number_text(v.y())).append(1, ')');
+  return text.append(short_text(v.x())).append(", ").append(short_text(v.y())).append(1, ')');
 }
 
 toml::table parse_document(std::string_view text, const std::string& source) {
@@ -112,7 +120,7 @@ void check_path(const toml::table& doc, const CoopScenario& c) {
     if (v >= v_max) {
       fail_near(doc, c.source, "object_path.speed",
                 "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) + " would move at up to " +
-                    number_text(v) + " m/s; must be < " + robot_key(i) + ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
+                    short_text(v) + " m/s; must be < " + robot_key(i) + ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
     }
   }
 }
@@ -130,15 +138,15 @@ void check_start(const toml::table& doc, const CoopScenario& c) {
     const double distance = (grasp - k.points[0]).norm();
     if (distance > s.robot.reach()) {
       fail_near(doc, c.source, prefix + ".grasp",
-                "the grasp point is at " + vec_text(grasp) + " at t = 0, " + number_text(distance) +
+                "the grasp point is at " + vec_text(grasp) + " at t = 0, " + short_text(distance) +
                     " m from the robot's first joint at " + vec_text(k.points[0]) +
-                    ", beyond the arm's reach of " + number_text(s.robot.reach()) + " m");
+                    ", beyond the arm's reach of " + short_text(s.robot.reach()) + " m");
     }
     const double miss = (grasp - k.p_e).norm();
     if (miss > kGraspStartTolerance) {
       fail_near(doc, c.source, prefix + ".platform",
-                "the EE starts at " + vec_text(k.p_e) + ", " + number_text(miss) + " m from its grasp point " +
-                    vec_text(grasp) + "; it must start within " + number_text(kGraspStartTolerance) +
+                "the EE starts at " + vec_text(k.p_e) + ", " + short_text(miss) + " m from its grasp point " +
+                    vec_text(grasp) + "; it must start within " + short_text(kGraspStartTolerance) +
                     " m of it (move the platform or change q0)");
     }
   }

@@ -94,7 +94,7 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
   JointRateLimits rates(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const toml::node& element = *joints->get(static_cast<std::size_t>(i));
-    const std::string path = "joints." + std::to_string(i);
+    const std::string path = root.key_path("joints") + "." + std::to_string(i);  // under robots.I in a cooperative file
     const toml::table* table = element.as_table();
     if (table == nullptr) fail_at(element, path, root.source(), "expected a table ([[joints]])");
     read_joint(TableReader(*table, path, root.source()), i, out,

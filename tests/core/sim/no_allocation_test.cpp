@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "core/control/conditions.hpp"
+#include "core/coop/coop_simulation.hpp"
+#include "core/coop/coop_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -343,6 +345,23 @@ TEST(NoAllocation, StepPaper3r) {
 }
 
 TEST(NoAllocation, StepPrismatic4) { expect_steps_do_not_allocate("prismatic_4", 30000, "emt"); }
+
+// The cooperative step (every robot's, the shared path rate, the grasp
+// references) allocates nothing either, through e, t and m.
+TEST(NoAllocation, StepCoopTriangle) {
+  CoopSimulation sim(*load_coop_arg("coop_triangle"));
+  sim.step();
+  bool left_e = false;
+  AllocationCounter counter;
+  counter.start();
+  for (long k = 0; k < 30000; ++k) {
+    sim.step();
+    left_e = left_e || sim.robot(0).mode().mode != Mode::E || sim.robot(1).mode().mode != Mode::E;
+  }
+  counter.stop();
+  EXPECT_TRUE(left_e);
+  EXPECT_EQ(counter.total(), 0) << "first allocation:\n" << counter.first_backtrace();
+}
 
 }  // namespace
 }  // namespace mm
