@@ -14,10 +14,12 @@
 #include <memory>
 #include <optional>
 
+#include "core/coop/coop_loader.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/atomic_file.hpp"
 #include "headless/commands.hpp"
+#include "headless/coop_commands.hpp"
 #include "headless/render/frame_sink.hpp"
 #include "render/frames_manifest.hpp"
 #include "headless/render/osmesa_context.hpp"
@@ -113,6 +115,7 @@ scene::Camera frame_camera(const Simulation& sim, const RenderOptions& opt) {
 
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
+  if (auto coop = load_coop_arg(a.scenario, a.sets)) return render_coop(a, *coop);
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
   const RenderOptions opt = read_render_options(a, scenario);
 

@@ -43,9 +43,14 @@ Bounds content(const Simulation& sim) {
 }  // namespace
 
 Camera fit_camera(const Simulation& sim, int width, int height) {
+  const Bounds bb = content(sim);
+  return fit_camera_box(bb.lo, bb.hi, width, height);
+}
+
+Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height) {
   constexpr double kPad = 0.3;      // [m]
   constexpr double kEdge = 0.05;    // fraction of the viewport kept free on each side
-  const Bounds bb = content(sim);
+  const Bounds bb{lo, hi};
   const Vec2 size = (bb.hi - bb.lo) + Vec2::Constant(2.0 * kPad);
   const double w = width, h = height;
   const double usable_h = (1.0 - 2.0 * kEdge) * h;

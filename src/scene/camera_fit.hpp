@@ -19,5 +19,7 @@ inline constexpr double kMaxPixelsPerMeter = 400.0;
 // the height binds, so it is free). Width and height in pixels.
 inline constexpr double kOverlayBand = 0.28;
 Camera fit_camera(const Simulation& sim, int width, int height);
+// The same framing of the world box [lo, hi] [m] (cooperative scenes).
+Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height);
 
 }  // namespace mm::scene

@@ -15,3 +15,8 @@ target_link_libraries(render_command_test PRIVATE PNG::PNG)
 target_compile_definitions(render_command_test PRIVATE MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(render_command_test mmsim-headless)
+
+mm_test(coop_render_test coop_render_test.cpp)
+target_link_libraries(coop_render_test PRIVATE PNG::PNG)
+target_compile_definitions(coop_render_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(coop_render_test mmsim-headless)

@@ -1,0 +1,127 @@
+// `mmsim-headless render` on a cooperative scenario, end to end: frames and
+// frames.json as for one robot, the object drawn where the camera projects
+// it, the robots' links in the colour of their own modes, and the options
+// that show one robot's controller refused with exit 2.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "png_read.hpp"
+#include "support/run_binary.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mm::test::run_binary;
+
+const std::string kBin = MMSIM_HEADLESS_BIN;
+
+class CoopRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tmp_ = fs::temp_directory_path() / ("mmsim_coop_render_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  }
+  void TearDown() override { fs::remove_all(tmp_); }
+  fs::path tmp_;
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Counts pixels within 40 (sum of RGB differences) of colour c in a
+// radius-r square about (x, y).
+int count_near(const mm::test::Image& img, int x, int y, int r, int cr, int cg, int cb) {
+  int n = 0;
+  for (int j = std::max(0, y - r); j <= std::min(img.height - 1, y + r); ++j)
+    for (int i = std::max(0, x - r); i <= std::min(img.width - 1, x + r); ++i) {
+      const std::uint8_t* p = img.at(i, j);
+      n += std::abs(p[0] - cr) + std::abs(p[1] - cg) + std::abs(p[2] - cb) < 40 ? 1 : 0;
+    }
+  return n;
+}
+
+// The same over the rectangle [x0, x1) x [y0, y1): the overlay and the
+// legend (top left, down to about 200 px) have the mode colours too.
+int count_in(const mm::test::Image& img, int x0, int y0, int x1, int y1, int cr, int cg, int cb) {
+  int n = 0;
+  for (int j = y0; j < std::min(y1, img.height); ++j)
+    for (int i = x0; i < std::min(x1, img.width); ++i) {
+      const std::uint8_t* p = img.at(i, j);
+      n += std::abs(p[0] - cr) + std::abs(p[1] - cg) + std::abs(p[2] - cb) < 40 ? 1 : 0;
+    }
+  return n;
+}
+// Outside the legend: the rows below it, and the columns right of it.
+int count_clear(const mm::test::Image& img, int cr, int cg, int cb) {
+  return count_in(img, 0, 210, 300, img.height, cr, cg, cb) + count_in(img, 300, 0, img.width, img.height, cr, cg, cb);
+}
+
+TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
+  const fs::path dir = tmp_ / "frames";
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "1", "--fps", "10",
+                                   "--size", "640x360"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string manifest = read_text(dir / "frames.json");
+  EXPECT_NE(manifest.find("\"count\": 11"), std::string::npos) << manifest;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(manifest, m, std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
+  const double cx = std::stod(m[1]), cy = std::stod(m[2]), ppm = std::stod(m[3]);
+  for (int k : {0, 10}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    const mm::test::Image img = mm::test::read_png((dir / name).string());
+    ASSERT_TRUE(img.error.empty()) << img.error;
+    ASSERT_EQ(img.width, 640);
+    // The bar's centre is at the path's first pose (0, 0) at t = 0, and
+    // still within a few cm of it at t = 1 s (the path starts at rest).
+    const int px = static_cast<int>(std::lround(0.5 * 640 + (0.0 - cx) * ppm));
+    const int py = static_cast<int>(std::lround(0.5 * 360 - (0.0 - cy) * ppm));
+    // The object's fill, 0x8B5A2B at 85 % over the light background.
+    EXPECT_GT(count_near(img, px, py, 3, 0x93, 0x67, 0x3C), 5) << name << " has no object at (" << px << ", " << py << ")";
+  }
+  // Links in e are the e colour 0x0072B2 (both robots start in e).
+  const mm::test::Image first = mm::test::read_png((dir / "frame_000000.png").string());
+  EXPECT_GT(count_clear(first, 0x00, 0x72, 0xB2), 300);
+  EXPECT_EQ(count_clear(first, 0xE6, 0x9F, 0x00), 0) << "a link in the m colour at t = 0";
+}
+
+TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
+  const fs::path dir = tmp_ / "frames";
+  // coop_bar: robot 0 is in m from about 6.5 s to 9.7 s (its trace says so).
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps", "1",
+                                   "--size", "640x360"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string manifest = read_text(dir / "frames.json");
+  EXPECT_NE(manifest.find("\"index\": 8, \"t\": 8, \"step\": 8000, \"mode\": \"m\""), std::string::npos) << manifest;
+  const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
+  ASSERT_TRUE(img.error.empty()) << img.error;
+  EXPECT_GT(count_clear(img, 0xE6, 0x9F, 0x00), 300) << "no link in the m colour";
+  EXPECT_GT(count_clear(img, 0x00, 0x72, 0xB2), 50) << "no link in the e colour";
+}
+
+TEST_F(CoopRender, PanelAndPlotAreRefused) {
+  for (const char* option : {"--panel", "--plot"}) {
+    std::vector<std::string> args = {"render", "coop_triangle", "--frames", (tmp_ / "f").string(), "--duration", "0.1", option};
+    if (std::string(option) == "--plot") args.push_back((tmp_ / "plot.png").string());
+    const auto r = run_binary(kBin, args);
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_NE(r.err.find(std::string("option '") + option + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cooperative scenario"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(tmp_ / "f")) << "nothing written";
+  }
+}
+
+}  // namespace
