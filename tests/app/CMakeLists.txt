@@ -19,3 +19,5 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
+add_test(NAME app.coop_refused COMMAND ${MM_APP_TESTS}/coop_refused_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.coop_refused PROPERTIES TIMEOUT 30)

@@ -72,6 +72,11 @@ std::string read_text_file(const std::string& path) {
 
 Scenario build_scenario(const toml::table& doc, const std::string& source) {
   const TableReader root(doc, "", source);
+  // A cooperative file (core/coop/coop_loader.hpp) is not one robot's.
+  if (root.has("robots")) {
+    root.fail_key("robots", "a cooperative scenario ([[robots]]) has several robots: mmsim-headless run and "
+                            "render take it; the mmsim window opens single-robot scenarios only");
+  }
   root.check_keys(kTopLevelKeys);
   Scenario s;
   s.source = source;
