@@ -10,3 +10,7 @@ if(TARGET mm_offscreen AND TARGET mm_scene)
   target_link_libraries(render_bench PRIVATE mm_offscreen mm_render mm_scene mm_core
                         benchmark::benchmark)
 endif()
+
+# Per-step cost of a cooperative run against the number of robots.
+add_executable(coop_bench coop_bench.cpp)
+target_link_libraries(coop_bench PRIVATE mm_core benchmark::benchmark)
