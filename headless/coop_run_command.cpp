@@ -19,8 +19,8 @@ namespace mm::cli {
 int run_coop(const Args& a, const CoopScenario& scenario) {
   const double duration = a.get_positive("duration", scenario.sim.duration);
   if (duration / scenario.sim.dt > 1e10) {
-    throw InputError("--duration", "option '--duration " + a.get("duration", "") +
-                                       "': more than 1e10 steps of sim.dt");
+    throw InputError("--duration",
+                     "option '--duration " + a.get("duration", "") + "': more than 1e10 steps of sim.dt");
   }
   const long every = a.get_count("trace-every", 1);
   const std::string format = a.get("summary", "text");
@@ -48,8 +48,8 @@ int run_coop(const Args& a, const CoopScenario& scenario) {
     monitor.observe(sim);
     if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
     if (!sim.finite()) {
-      std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                << sim.time() << " s; no trace was written\n";
+      std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << sim.time()
+                << " s; no trace was written\n";
       return 1;
     }
   }

@@ -43,12 +43,16 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
   timing.sim = scenario.sim;
   const RenderOptions opt = read_render_options(a, timing);
   if (opt.panel) {
-    throw InputError("--panel", "option '--panel': the panel shows one robot's controller; it is not available "
-                                "for a cooperative scenario (" + scenario.source + ")");
+    throw InputError("--panel",
+                     "option '--panel': the panel shows one robot's controller; it is not available "
+                     "for a cooperative scenario (" +
+                         scenario.source + ")");
   }
   if (!opt.plot_path.empty()) {
-    throw InputError("--plot", "option '--plot': the plot shows one robot's ||J+||; it is not available for a "
-                               "cooperative scenario (" + scenario.source + ")");
+    throw InputError("--plot",
+                     "option '--plot': the plot shows one robot's ||J+||; it is not available for a "
+                     "cooperative scenario (" +
+                         scenario.source + ")");
   }
   std::string ffmpeg;
   if (!opt.video_path.empty()) {
@@ -125,9 +129,10 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
   sink.keep();
   dir.keep();
   std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s, %d robots)\n", opt.frame_count,
-              dir.path().c_str(), opt.width, opt.height, opt.fps, static_cast<double>(opt.frame_count - 1) / opt.fps,
-              sim.num_robots());
-  std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s, 1e3 * wall_s / static_cast<double>(opt.frame_count));
+              dir.path().c_str(), opt.width, opt.height, opt.fps,
+              static_cast<double>(opt.frame_count - 1) / opt.fps, sim.num_robots());
+  std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s,
+              1e3 * wall_s / static_cast<double>(opt.frame_count));
   return 0;
 }
 

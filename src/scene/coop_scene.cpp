@@ -38,7 +38,8 @@ int outline(const ObjectSpec& spec, const Pose2& pose, Vec2* out) {
   return n;
 }
 
-void add_outline(const Vec2* v, int n, float width, float pixel_width, const Color& c, Layer layer, Scene& out) {
+void add_outline(const Vec2* v, int n, float width, float pixel_width, const Color& c, Layer layer,
+                 Scene& out) {
   for (int i = 0; i < n; ++i) {
     Capsule cap;
     cap.a = p2(v[i]);
@@ -133,15 +134,18 @@ void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels
   colors[n++] = &palette::ink;
   const double length = sim.scenario().object_path.total_length();
   std::snprintf(text[n], 96, "object path s = %.3f / %.3f m%s", std::min(sim.path_s(), length), length,
-                sim.path_finished() ? " (end)" : sim.path_rate() > 0.0 ? "" : " (held)");
+                sim.path_finished()     ? " (end)"
+                : sim.path_rate() > 0.0 ? ""
+                                        : " (held)");
   colors[n++] = &palette::ink;
   for (int i = 0; i < sim.num_robots(); ++i) {
     const ModeState& m = sim.robot(i).mode();
     if (m.mode == Mode::T) {
-      std::snprintf(text[n], 96, "robot %d: t (%c -> %c)  error %.4f m", i, mode_char(m.from), mode_char(m.to),
-                    sim.robot(i).tracking_error());
+      std::snprintf(text[n], 96, "robot %d: t (%c -> %c)  error %.4f m", i, mode_char(m.from),
+                    mode_char(m.to), sim.robot(i).tracking_error());
     } else {
-      std::snprintf(text[n], 96, "robot %d: %c  error %.4f m", i, mode_char(m.mode), sim.robot(i).tracking_error());
+      std::snprintf(text[n], 96, "robot %d: %c  error %.4f m", i, mode_char(m.mode),
+                    sim.robot(i).tracking_error());
     }
     colors[n++] = &mode_color(m.mode);
   }
@@ -151,8 +155,10 @@ void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels
   for (int i = 0; i < n; ++i) widest = std::max(widest, std::strlen(text[i]));
   const float x0 = kOverlayMargin, y0 = kOverlayMargin;
   const float bottom = y0 + 2.0f * pad + n * line;
-  out.screen_rects.push_back({{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
-  for (int i = 0; i < n; ++i) labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
+  out.screen_rects.push_back(
+      {{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
+  for (int i = 0; i < n; ++i)
+    labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
   add_mode_key(bottom, out, labels);
 }
 
@@ -180,7 +186,8 @@ void build_coop_scene(const CoopSimulation& sim, const std::vector<History>& his
       add_trail(h.trail(), r.kinematics().p_e, r.time(), h.options().trail_seconds, out);
     }
     add_robot(rs.robot, rs.world.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
-    add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{}, out);
+    add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true,
+               RobotHits{}, out);
     add_target(r.reference().p, out);
   }
   add_coop_overlay(sim, out, labels);
@@ -205,7 +212,8 @@ Camera fit_coop_camera(const CoopSimulation& sim, int width, int height) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
     const BodySpec& b = r.scenario().world.body;
-    add(r.kinematics().p_m, std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width));
+    add(r.kinematics().p_m, std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius),
+                                       0.5 * b.chassis_width + 0.5 * b.wheel_width));
     for (int j = 0; j <= r.scenario().robot.n; ++j) add(r.kinematics().points[j], 0.5 * b.link_width);
   }
   return fit_camera_box(lo, hi, width, height);

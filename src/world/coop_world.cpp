@@ -116,7 +116,9 @@ BodyPose pose_of(const b2Body* body) {
 
 int CoopWorld::num_robots() const { return static_cast<int>(impl_->bodies.size()); }
 BodyPose CoopWorld::object_pose() const { return pose_of(impl_->object); }
-BodyPose CoopWorld::ee_pose(int robot) const { return pose_of(impl_->bodies.at(static_cast<std::size_t>(robot)).ee); }
+BodyPose CoopWorld::ee_pose(int robot) const {
+  return pose_of(impl_->bodies.at(static_cast<std::size_t>(robot)).ee);
+}
 BodyPose CoopWorld::platform_pose(int robot) const {
   return pose_of(impl_->bodies.at(static_cast<std::size_t>(robot)).platform);
 }

@@ -66,18 +66,21 @@ int count_in(const mm::test::Image& img, int x0, int y0, int x1, int y1, int cr,
 }
 // Outside the legend: the rows below it, and the columns right of it.
 int count_clear(const mm::test::Image& img, int cr, int cg, int cb) {
-  return count_in(img, 0, 210, 300, img.height, cr, cg, cb) + count_in(img, 300, 0, img.width, img.height, cr, cg, cb);
+  return count_in(img, 0, 210, 300, img.height, cr, cg, cb) +
+         count_in(img, 300, 0, img.width, img.height, cr, cg, cb);
 }
 
 TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
   const fs::path dir = tmp_ / "frames";
-  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "1", "--fps", "10",
-                                   "--size", "640x360"});
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "1", "--fps",
+                                   "10", "--size", "640x360"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string manifest = read_text(dir / "frames.json");
   EXPECT_NE(manifest.find("\"count\": 11"), std::string::npos) << manifest;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(manifest, m, std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
+  ASSERT_TRUE(std::regex_search(
+      manifest, m,
+      std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
   const double cx = std::stod(m[1]), cy = std::stod(m[2]), ppm = std::stod(m[3]);
   for (int k : {0, 10}) {
     char name[32];
@@ -90,7 +93,8 @@ TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
     const int px = static_cast<int>(std::lround(0.5 * 640 + (0.0 - cx) * ppm));
     const int py = static_cast<int>(std::lround(0.5 * 360 - (0.0 - cy) * ppm));
     // The object's fill, 0x8B5A2B at 85 % over the light background.
-    EXPECT_GT(count_near(img, px, py, 3, 0x93, 0x67, 0x3C), 5) << name << " has no object at (" << px << ", " << py << ")";
+    EXPECT_GT(count_near(img, px, py, 3, 0x93, 0x67, 0x3C), 5)
+        << name << " has no object at (" << px << ", " << py << ")";
   }
   // Links in e are the e colour 0x0072B2 (both robots start in e).
   const mm::test::Image first = mm::test::read_png((dir / "frame_000000.png").string());
@@ -101,11 +105,12 @@ TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
 TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
   const fs::path dir = tmp_ / "frames";
   // coop_bar: robot 0 is in m from about 6.5 s to 9.7 s (its trace says so).
-  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps", "1",
-                                   "--size", "640x360"});
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps",
+                                   "1", "--size", "640x360"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string manifest = read_text(dir / "frames.json");
-  EXPECT_NE(manifest.find("\"index\": 8, \"t\": 8, \"step\": 8000, \"mode\": \"m\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"index\": 8, \"t\": 8, \"step\": 8000, \"mode\": \"m\""), std::string::npos)
+      << manifest;
   const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
   ASSERT_TRUE(img.error.empty()) << img.error;
   EXPECT_GT(count_clear(img, 0xE6, 0x9F, 0x00), 300) << "no link in the m colour";
@@ -114,7 +119,8 @@ TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
 
 TEST_F(CoopRender, PanelAndPlotAreRefused) {
   for (const char* option : {"--panel", "--plot"}) {
-    std::vector<std::string> args = {"render", "coop_triangle", "--frames", (tmp_ / "f").string(), "--duration", "0.1", option};
+    std::vector<std::string> args = {"render",     "coop_triangle", "--frames", (tmp_ / "f").string(),
+                                     "--duration", "0.1",           option};
     if (std::string(option) == "--plot") args.push_back((tmp_ / "plot.png").string());
     const auto r = run_binary(kBin, args);
     EXPECT_EQ(r.exit_code, 2) << option;

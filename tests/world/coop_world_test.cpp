@@ -1,12 +1,13 @@
 // The carried object in the Box2D world: a dynamic body held only by
 // revolute joints at the EEs. It must end up where the EEs put it (the
 // model's EE-fitted pose) at every step, and so at the end of its path.
+#include "world/coop_world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/coop/coop_loader.hpp"
-#include "world/coop_world.hpp"
 
 namespace mm {
 namespace {
@@ -35,7 +36,8 @@ TEST_P(CoopWorldFollows, ObjectBodyRidesOnTheGrasp) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     EXPECT_LE((world.ee_pose(i).position - sim.robot(i).kinematics().p_e).norm(), 1e-5) << "robot " << i;
   }
-  std::cout << GetParam() << ": object body within " << max_dp << " m and " << max_dphi << " rad of the fitted pose\n";
+  std::cout << GetParam() << ": object body within " << max_dp << " m and " << max_dphi
+            << " rad of the fitted pose\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, CoopWorldFollows, ::testing::Values("coop_bar", "coop_triangle"));

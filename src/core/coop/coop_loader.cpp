@@ -27,7 +27,8 @@ using scenario_io::TableReader;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "robots", "object", "object_path", "sim"};
 // A robot entry takes the robot keys of a single scenario and its grasp point.
-constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller", "grasp"};
+constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller",
+                                                        "grasp"};
 
 // Built by appending: GCC 12 warns falsely about "literal" + std::string.
 std::string robot_key(std::size_t i) {
@@ -119,8 +120,9 @@ void check_path(const toml::table& doc, const CoopScenario& c) {
     const double v_max = c.robots[i].scenario.controller.v_e_max;
     if (v >= v_max) {
       fail_near(doc, c.source, "object_path.speed",
-                "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) + " would move at up to " +
-                    short_text(v) + " m/s; must be < " + robot_key(i) + ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
+                "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) +
+                    " would move at up to " + short_text(v) + " m/s; must be < " + robot_key(i) +
+                    ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
     }
   }
 }
@@ -164,8 +166,8 @@ CoopScenario build_coop(const toml::table& doc, const std::string& source) {
   const toml::array* robots = root.optional_array("robots");
   if (robots == nullptr) root.fail_key("robots", "missing; required: [[robots]] tables");
   if (robots->size() < 2 || robots->size() > static_cast<std::size_t>(kMaxCoopRobots)) {
-    root.fail_value("robots", std::to_string(robots->size()).append(" robots given")+"; cooperative transport takes 2 to " +
-                                  std::to_string(kMaxCoopRobots));
+    root.fail_value("robots", std::to_string(robots->size()).append(" robots given") +
+                                  "; cooperative transport takes 2 to " + std::to_string(kMaxCoopRobots));
   }
   for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c));
   coop_io::read_object(root, c.object);

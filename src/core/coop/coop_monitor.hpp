@@ -16,10 +16,10 @@ struct CoopSummary {
   // point) and the path parameter is at the end of the object path.
   bool converged = false;
   double t_converged = std::numeric_limits<double>::quiet_NaN();  // start of the final stretch [s]
-  double final_error = 0.0;        // largest robot final error [m]
+  double final_error = 0.0;                                       // largest robot final error [m]
   bool path_finished = false;
-  double path_s = 0.0;             // shared path parameter at the end, at most path_length [m]
-  double path_length = 0.0;        // [m]
+  double path_s = 0.0;       // shared path parameter at the end, at most path_length [m]
+  double path_length = 0.0;  // [m]
   // Largest change over the run of the distance between any two EEs from
   // its value at t = 0 [m]: the grasp stretch.
   double max_grasp_stretch = 0.0;
@@ -28,7 +28,7 @@ struct CoopSummary {
   double max_object_error = 0.0;
   double max_object_heading_error = 0.0;
   long steps = 0;
-  double wall_s = 0.0;             // filled by the caller
+  double wall_s = 0.0;  // filled by the caller
   std::vector<RunSummary> robots;
 };
 

@@ -25,7 +25,8 @@ void read_polygon(const TableReader& o, ObjectSpec& out) {
   const toml::array& vertices = o.required_array("vertices", "corners [[x, y], ...] in the object frame");
   if (vertices.size() < 3 || vertices.size() > 8) o.fail_value("vertices", "a polygon needs 3 to 8 vertices");
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    out.vertices.push_back(scenario_io::to_vec2(*vertices.get(i), o.key_path("vertices") + "." + std::to_string(i), o.source()));
+    out.vertices.push_back(
+        scenario_io::to_vec2(*vertices.get(i), o.key_path("vertices") + "." + std::to_string(i), o.source()));
   }
   // Box2D takes convex counter-clockwise polygons with some area.
   for (std::size_t i = 0; i < out.vertices.size(); ++i) {
@@ -69,7 +70,8 @@ void read_object_path(const TableReader& root, PosePath& out) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::string key = p->key_path("poses") + "." + std::to_string(i);
     const toml::array* pose = poses.get(i)->as_array();
-    if (pose == nullptr || pose->size() != 3) scenario_io::fail_at(*poses.get(i), key, p->source(), "expected [x, y, heading]");
+    if (pose == nullptr || pose->size() != 3)
+      scenario_io::fail_at(*poses.get(i), key, p->source(), "expected [x, y, heading]");
     Pose2 q;
     q.p = Vec2(scenario_io::to_number(*pose->get(0), key + ".0", p->source()),
                scenario_io::to_number(*pose->get(1), key + ".1", p->source()));

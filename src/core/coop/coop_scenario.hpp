@@ -34,8 +34,8 @@ struct CoopScenario {
   std::string source;
   std::vector<CoopRobot> robots;  // 2 to kMaxCoopRobots
   ObjectSpec object;
-  PosePath object_path;           // prepared
-  SimParams sim;                  // shared by every robot
+  PosePath object_path;  // prepared
+  SimParams sim;         // shared by every robot
 };
 
 inline constexpr int kMaxCoopRobots = 8;

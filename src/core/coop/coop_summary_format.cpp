@@ -23,7 +23,8 @@ std::string coop_summary_json(const CoopSummary& s) {
   o << "{\"converged\": " << (s.converged ? "true" : "false") << ", \"t_converged\": " << jnum(s.t_converged)
     << ", \"final_error\": " << jnum(s.final_error)
     << ", \"path_finished\": " << (s.path_finished ? "true" : "false") << ", \"path_s\": " << jnum(s.path_s)
-    << ", \"path_length\": " << jnum(s.path_length) << ", \"max_grasp_stretch\": " << jnum(s.max_grasp_stretch)
+    << ", \"path_length\": " << jnum(s.path_length)
+    << ", \"max_grasp_stretch\": " << jnum(s.max_grasp_stretch)
     << ", \"max_object_error\": " << jnum(s.max_object_error)
     << ", \"max_object_heading_error\": " << jnum(s.max_object_heading_error) << ", \"steps\": " << s.steps
     << ", \"wall_s\": " << jnum(s.wall_s) << ", \"robots\": [";
@@ -40,8 +41,8 @@ std::string coop_summary_text(const CoopSummary& s) {
   o << "\nobject path      s = " << s.path_s << " of " << s.path_length << " m"
     << (s.path_finished ? " (finished)" : "") << "\ngrasp stretch    " << s.max_grasp_stretch
     << " m (largest change of an EE-EE distance)\nobject error     " << s.max_object_error << " m, "
-    << s.max_object_heading_error << " rad (largest)\nsteps            " << s.steps
-    << "\nwall time        " << s.wall_s << " s\n";
+    << s.max_object_heading_error << " rad (largest)\nsteps            " << s.steps << "\nwall time        "
+    << s.wall_s << " s\n";
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RunSummary& r = s.robots[i];
     o << "robot " << i << ":\n  converged      " << (r.converged ? "yes" : "no") << "\n  final error    "

@@ -3,6 +3,8 @@
 // the EE hold in m and p, the mode sequences, bounds and continuity), the
 // grasp distances, and the cooperative Remark 3 rule with its own account
 // of where each robot's transitions stand.
+#include "core/coop/coop_simulation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "core/coop/coop_loader.hpp"
-#include "core/coop/coop_simulation.hpp"
 #include "support/guarantee_checker.hpp"
 
 namespace mm {
@@ -50,14 +51,16 @@ struct RunResult {
   double max_hold_drift = 0.0;  // EE motion while s stood still [m]
   long steps_held = 0;          // steps over which s stood still
   long steps_advanced = 0;
-  int robots_leaving_e = 0;     // robots that were ever outside e
+  int robots_leaving_e = 0;  // robots that were ever outside e
+  long p_steps = 0;          // steps any robot spent in p
 };
 
 RunResult run_checked(const CoopScenario& scenario, double duration) {
   CoopSimulation sim(scenario);
   const int n = sim.num_robots();
   std::vector<std::unique_ptr<testing::GuaranteeChecker>> checkers;
-  for (const CoopRobot& r : scenario.robots) checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r.scenario));
+  for (const CoopRobot& r : scenario.robots)
+    checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r.scenario));
   std::vector<double> d0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) d0.push_back(ee_distance(sim, i, j));
@@ -72,8 +75,10 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
     for (int i = 0; i < n; ++i) checkers[static_cast<std::size_t>(i)]->observe(sim.robot(i));
     std::size_t pair = 0;
     for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) out.max_stretch = std::max(out.max_stretch, std::abs(ee_distance(sim, i, j) - d0[pair++]));
-    for (int i = 1; i < n; ++i) EXPECT_EQ(sim.robot(i).path_s(), sim.robot(0).path_s()) << "one path parameter";
+      for (int j = i + 1; j < n; ++j)
+        out.max_stretch = std::max(out.max_stretch, std::abs(ee_distance(sim, i, j) - d0[pair++]));
+    for (int i = 1; i < n; ++i)
+      EXPECT_EQ(sim.robot(i).path_s(), sim.robot(0).path_s()) << "one path parameter";
     if (k == steps) break;
 
     bool all_allow = true;
@@ -82,6 +87,7 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
       const long half = std::max(1L, std::lround(r.scenario().controller.dtau_t / scenario.sim.dt));
       all_allow = watch[static_cast<std::size_t>(i)].allows_path(r.mode(), half) && all_allow;
       if (r.mode().mode != Mode::E) left_e[static_cast<std::size_t>(i)] = true;
+      if (r.mode().mode == Mode::P) ++out.p_steps;
     }
     const double s_before = sim.path_s();
     if (!all_allow && !holding) {
@@ -93,7 +99,9 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
       EXPECT_EQ(sim.path_s(), s_before) << "s moved at t = " << sim.time() << " while a robot was outside e";
       ++out.steps_held;
       for (int i = 0; i < n; ++i) {
-        out.max_hold_drift = std::max(out.max_hold_drift, (sim.robot(i).kinematics().p_e - held_at[static_cast<std::size_t>(i)]).norm());
+        out.max_hold_drift =
+            std::max(out.max_hold_drift,
+                     (sim.robot(i).kinematics().p_e - held_at[static_cast<std::size_t>(i)]).norm());
       }
     } else if (sim.path_s() > s_before) {
       ++out.steps_advanced;
@@ -109,8 +117,9 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
   for (int i = 0; i < n; ++i) {
     const Simulation& r = sim.robot(i);
     EXPECT_EQ(r.mode().mode, Mode::E) << "robot " << i;
-    EXPECT_LE((r.kinematics().p_e - object_point(end, scenario.robots[static_cast<std::size_t>(i)].grasp)).norm(),
-              scenario.sim.tolerance)
+    EXPECT_LE(
+        (r.kinematics().p_e - object_point(end, scenario.robots[static_cast<std::size_t>(i)].grasp)).norm(),
+        scenario.sim.tolerance)
         << "robot " << i << " is not on its grasp point at the end of the path";
   }
   return out;
@@ -135,12 +144,23 @@ INSTANTIATE_TEST_SUITE_P(Assets, ShippedCoopScenario, ::testing::Values("coop_ba
 // With a faster path and a smaller rho', the robots leave e more often;
 // the guarantees and the grasp hold all the same.
 TEST(CoopSimulation, FasterPathAndEarlierSwitchesKeepTheGrasp) {
-  const CoopScenario scenario =
-      load("coop_bar", {parse_override("object_path.speed=0.2"), parse_override("robots.0.controller.rho_switch=3.0"),
-                        parse_override("robots.1.controller.rho_switch=3.0")});
+  const CoopScenario scenario = load("coop_bar", {parse_override("object_path.speed=0.2"),
+                                                  parse_override("robots.0.controller.rho_switch=3.0"),
+                                                  parse_override("robots.1.controller.rho_switch=3.0")});
   const RunResult r = run_checked(scenario, scenario.sim.duration);
   EXPECT_LE(r.max_stretch, 1e-3);
   EXPECT_EQ(r.robots_leaving_e, 2);
+}
+
+// With q1* = 0.4 rad robot 0's arm at q* lies near its platform's axle line,
+// so its m stretches run into p (the platform turns about the first joint):
+// the EE hold in p and the grasp hold all the same, and the run converges.
+TEST(CoopSimulation, PlatformTurnsInPKeepTheGrasp) {
+  const CoopScenario scenario = load("coop_bar", {parse_override("robots.0.joints.0.q_star=0.4")});
+  const RunResult r = run_checked(scenario, 120.0);
+  EXPECT_GT(r.p_steps, 0) << "p never ran";
+  EXPECT_LE(r.max_stretch, 1e-3);
+  EXPECT_LE(r.max_hold_drift, 1e-4);
 }
 
 TEST(CoopSimulation, FittedPoseIsTheReferenceAtTheStart) {
