@@ -22,7 +22,8 @@ constexpr const char* kUsage =
     "\n"
     "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
     "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
-    "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5\n"
+    "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
+    "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
     "\n"
     "exit status: 0 success, 2 bad input or unwritable output, 1 internal error\n";
 
