@@ -51,3 +51,11 @@ mm_test(feasible_distance_test core/model/feasible_distance_test.cpp)
 mm_test(tree_input_test headless/tree_input_test.cpp)
 target_compile_definitions(tree_input_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(tree_input_test mmsim-headless)
+
+# Cooperative transport (core/coop).
+mm_test(pose_path_test core/coop/pose_path_test.cpp)
+mm_test(coop_simulation_test core/coop/coop_simulation_test.cpp)
+target_link_libraries(coop_simulation_test PRIVATE mm_test_support)
+mm_test(coop_run_command_test headless/coop_run_command_test.cpp)
+target_compile_definitions(coop_run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(coop_run_command_test mmsim-headless)
