@@ -44,3 +44,9 @@ foreach(layer world scene render ui app)
   endif()
 endforeach()
 mm_test(scenario_writer_test core/scenario/scenario_writer_test.cpp)
+
+# Sweeps: the sample distribution, the runner, the CSV and summary (core),
+# the progress display, and the commands end to end.
+mm_test(sample_draw_test core/study/sample_draw_test.cpp)
+mm_test(sweep_test core/study/sweep_test.cpp)
+mm_test(progress_test core/util/progress_test.cpp)

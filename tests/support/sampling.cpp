@@ -1,31 +1,11 @@
 #include "sampling.hpp"
 
-#include <cmath>
-#include <numbers>
-#include <random>
-
 namespace mm::testing {
 
 Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index,
                      const SampleSpec& spec) {
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + index);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   Scenario s = base;
-  const Robot& r = s.robot;
-  for (int i = 0; i < r.n; ++i) {
-    const Joint& j = r.joints[i];
-    if (!j.has_min() && !j.has_max()) {
-      s.initial.q[i] = std::numbers::pi * (2 * unit(rng) - 1);
-    } else {
-      const double lo = j.min + spec.margin, hi = j.max - spec.margin;
-      s.initial.q[i] = lo + (hi - lo) * unit(rng);
-    }
-  }
-  s.initial.theta = std::numbers::pi * (2 * unit(rng) - 1);
-  const double rad = spec.target_radius * std::sqrt(unit(rng));
-  const double ang = 2 * std::numbers::pi * unit(rng);
-  s.path.kind = PathKind::SetPoint;
-  s.path.target = Vec2(s.initial.x, s.initial.y) + rad * Vec2(std::cos(ang), std::sin(ang));
+  study::draw_initial(s, seed, index, spec);
   return s;
 }
 

@@ -1,18 +1,16 @@
-// Random initial conditions for studies: q uniform in F with a margin,
-// heading uniform, target uniform in a disc around the platform. Sample i
-// depends only on (seed, i).
+// Random initial conditions for the studies: the sweep's own distribution
+// (core/study/sample_draw.hpp), returned as a new scenario. Sample i depends
+// only on (seed, i).
 #pragma once
 
 #include <cstdint>
 
 #include "core/scenario/scenario.hpp"
+#include "core/study/sample_draw.hpp"
 
 namespace mm::testing {
 
-struct SampleSpec {
-  double margin = 0.2;         // [rad or m] kept from every joint limit
-  double target_radius = 4.0;  // [m] disc around the platform position
-};
+using SampleSpec = study::SampleSpec;
 
 Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index,
                      const SampleSpec& spec = {});

@@ -1,0 +1,48 @@
+#include "core/study/sample_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace mm::study {
+
+void flag_violations(const Scenario& s, SampleResult& r) {
+  r.viol_rho = r.summary.max_jpinv_e > s.controller.rho;
+  r.viol_eps_e = r.summary.min_d_feas < s.controller.eps_e;
+  r.viol_ee_hold = r.summary.max_ee_drift_mp > kEeHoldTolerance;
+}
+
+SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration) {
+  SampleResult r;
+  r.index = setup.index;
+  r.vary_values = setup.vary_values;
+  if (!setup.scenario) {
+    r.rejected = true;
+    r.reason = setup.reason;
+    return r;
+  }
+  const Scenario& s = *setup.scenario;
+  r.n = s.robot.n;
+  r.q0 = s.initial.q;
+  r.theta0 = s.initial.theta;
+  r.target = s.path.target;
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  Simulation sim(s);
+  RunMonitor monitor;
+  monitor.observe(sim);
+  const long steps = std::lround(duration.value_or(s.sim.duration) / s.sim.dt);
+  // finite() every 256 steps: NaN spreads, so it is still caught, at a
+  // fraction of the cost of a check per step.
+  for (long k = 1; k <= steps && r.finite; ++k) {
+    sim.step();
+    monitor.observe(sim);
+    if ((k & 255) == 0 || k == steps) r.finite = sim.finite();
+  }
+  r.summary = monitor.summary();
+  r.summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  flag_violations(s, r);
+  return r;
+}
+
+}  // namespace mm::study

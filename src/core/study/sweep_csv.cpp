@@ -1,0 +1,151 @@
+#include "core/study/sweep_csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace mm::study {
+
+namespace {
+
+std::string num10(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    // One row is one line, whatever the message holds.
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+constexpr const char* kResultColumns[] = {
+    "converged",   "t_converged", "final_error", "intervals_e",     "intervals_m",
+    "intervals_p", "intervals_t", "max_jpinv_e", "min_d_feas",      "max_ee_drift_mp",
+    "viol_rho",    "viol_eps_e",  "viol_ee_hold", "steps"};
+
+// Appends ",field" (in place: GCC 12 warns falsely on "," + std::string).
+void add(std::string& row, const std::string& field) {
+  row += ',';
+  row += field;
+}
+
+}  // namespace
+
+std::string csv_header(const std::vector<std::string>& vary_keys, int n) {
+  std::string h = "index,status";
+  for (const std::string& k : vary_keys) add(h, k);
+  for (int i = 1; i <= n; ++i) add(h, "q0_" + std::to_string(i));
+  for (const char* c : {"theta0", "target_x", "target_y"}) add(h, c);
+  for (const char* c : kResultColumns) add(h, c);
+  add(h, "wall_s");
+  add(h, "reason");
+  return h;
+}
+
+std::string csv_row(const SampleResult& r, int n_vary, int n) {
+  std::string row = std::to_string(r.index);
+  add(row, r.rejected ? "rejected" : r.finite ? "ok" : "nonfinite");
+  for (int i = 0; i < n_vary; ++i) add(row, exact_number(r.vary_values[i]));
+  if (r.rejected) {
+    // Nothing was run: the drawn state and the results stay empty.
+    row.append(static_cast<size_t>(n + 3) + std::size(kResultColumns) + 1, ',');
+    add(row, quoted(r.reason));
+    return row;
+  }
+  for (int i = 0; i < n; ++i) add(row, exact_number(r.q0[i]));
+  add(row, exact_number(r.theta0));
+  add(row, exact_number(r.target.x()));
+  add(row, exact_number(r.target.y()));
+  const RunSummary& s = r.summary;
+  add(row, s.converged ? "1" : "0");
+  add(row, num10(s.t_converged));
+  add(row, num10(s.final_error));
+  for (const int count : s.intervals) add(row, std::to_string(count));
+  add(row, num10(s.max_jpinv_e));
+  add(row, num10(s.min_d_feas));
+  add(row, num10(s.max_ee_drift_mp));
+  for (const bool v : {r.viol_rho, r.viol_eps_e, r.viol_ee_hold}) add(row, v ? "1" : "0");
+  add(row, std::to_string(s.steps));
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.6f", s.wall_s);
+  add(row, wall);
+  add(row, "");
+  return row;
+}
+
+std::vector<std::string> split_csv(std::string_view line) {
+  std::vector<std::string> fields(1);
+  bool in_quotes = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::string shard_line(long shard, long count, long first, long last) {
+  return "# shard: " + std::to_string(shard) + "/" + std::to_string(count) + " rows [" +
+         std::to_string(first) + ", " + std::to_string(last) + ")";
+}
+
+RowDigest digest_row(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
+  if (fields.size() != header.size()) {
+    throw std::invalid_argument(std::to_string(fields.size()) + " fields, the header has " +
+                                std::to_string(header.size()));
+  }
+  const auto field = [&](const char* name) -> const std::string& {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return fields[i];
+    }
+    throw std::invalid_argument(std::string("no column '") + name + "'");
+  };
+  const auto number = [&](const char* name) {
+    const std::string& f = field(name);
+    char* end = nullptr;
+    const double v = std::strtod(f.c_str(), &end);
+    if (f.empty() || *end != '\0') throw std::invalid_argument(std::string("bad ") + name + " '" + f + "'");
+    return v;
+  };
+  RowDigest d;
+  const std::string& index = field("index");
+  char* end = nullptr;
+  d.index = std::strtol(index.c_str(), &end, 10);
+  if (index.empty() || *end != '\0' || d.index < 0) throw std::invalid_argument("bad index '" + index + "'");
+  d.status = field("status");
+  d.reason = field("reason");
+  if (d.status == "rejected") return d;
+  if (d.status != "ok" && d.status != "nonfinite") throw std::invalid_argument("bad status '" + d.status + "'");
+  d.converged = number("converged") != 0;
+  d.t_converged = number("t_converged");
+  d.final_error = number("final_error");
+  d.viol_rho = number("viol_rho") != 0;
+  d.viol_eps_e = number("viol_eps_e") != 0;
+  d.viol_ee_hold = number("viol_ee_hold") != 0;
+  return d;
+}
+
+}  // namespace mm::study

@@ -1,0 +1,120 @@
+#include "core/study/sweep_spec.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/control/conditions.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/scenario_writer.hpp"
+
+namespace mm::study {
+
+namespace {
+
+std::vector<Override> with_vary(const SweepSpec& spec, const std::vector<double>& values) {
+  std::vector<Override> all = spec.sets;
+  for (Override& o : vary_overrides(spec.varies, values)) all.push_back(std::move(o));
+  return all;
+}
+
+// 64-bit FNV-1a: a stable content hash, the same on every machine.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+Scenario load_sweep_base(const SweepSpec& spec) {
+  for (const Override& o : spec.sets) {
+    if (is_drawn_key(o.key)) {
+      throw InputError(o.key, "--set " + o.key + "=" + o.value +
+                                  ": the sweep draws the initial joints, heading and target "
+                                  "itself, so this key would be ignored");
+    }
+  }
+  Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets);
+  for (int i = 0; i < base.robot.n; ++i) {
+    const Joint& j = base.robot.joints[i];
+    if ((j.has_min() || j.has_max()) && !(j.max - j.min > 2 * spec.draw.margin)) {
+      throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": joint " +
+                                       std::to_string(i + 1) + " (joints." + std::to_string(i) +
+                                       ") spans only " + exact_number(j.max - j.min) +
+                                       "; the margin must be less than half its range");
+    }
+  }
+  if (!spec.varies.empty()) {
+    std::vector<double> mid;
+    for (const VaryRange& r : spec.varies) mid.push_back(0.5 * (r.lo + r.hi));
+    try {
+      (void)load_scenario_arg(spec.scenario_arg, with_vary(spec, mid));
+    } catch (const InputError& e) {
+      std::string ranges;
+      for (const VaryRange& r : spec.varies) ranges += " --vary " + r.text;
+      throw InputError(e.key(), "at the midpoint of" + ranges + ": " + e.what());
+    }
+  }
+  return base;
+}
+
+SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index) {
+  SampleSetup out;
+  out.index = index;
+  out.vary_values = draw_vary(spec.varies, spec.seed, static_cast<std::uint64_t>(index));
+  Scenario s = base;
+  if (!spec.varies.empty()) {
+    try {
+      s = load_scenario_arg(spec.scenario_arg, with_vary(spec, out.vary_values));
+    } catch (const InputError& e) {
+      // The loader names the override "--set"; here it came from --vary.
+      out.reason = e.what();
+      for (const VaryRange& r : spec.varies) {
+        const std::string as_set = "--set " + r.key + "=";
+        if (out.reason.rfind(as_set, 0) == 0) out.reason.replace(0, 5, "--vary");
+      }
+      return out;
+    }
+  }
+  if (!draw_initial(s, spec.seed, static_cast<std::uint64_t>(index), spec.draw)) {
+    out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) +
+                 " found in 10000 draws";
+    return out;
+  }
+  // q0 is new: the conditions that involve it are checked again.
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
+    if (c.ok || c.severity != Severity::Error) continue;
+    out.reason = "key '" + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
+    return out;
+  }
+  s.path.prepare();
+  out.scenario = std::move(s);
+  return out;
+}
+
+std::string sweep_identity(const SweepSpec& spec, const Scenario& base) {
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(fnv1a(scenario_to_toml(base))));
+  // The hash, not the path: shards on other machines may keep the file elsewhere.
+  std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
+       " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
+       " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
+       " margin=" + exact_number(spec.draw.margin) +
+       " target_radius=" + exact_number(spec.draw.target_radius);
+  for (const VaryRange& r : spec.varies) id += " --vary " + r.text;
+  for (const Override& o : spec.sets) id += " --set " + o.key + "=" + o.value;
+  return id;
+}
+
+IndexRange shard_range(long samples, long shard, long count) {
+  // The first samples % count shards hold one row more than the others.
+  const long q = samples / count, r = samples % count;
+  const auto at = [&](long k) { return q * k + std::min(k, r); };
+  return {at(shard), at(shard + 1)};
+}
+
+}  // namespace mm::study
