@@ -46,6 +46,8 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
     }
     if (name == "set") {
       a.sets.push_back(parse_override(value));
+    } else if (name == "vary") {
+      a.varies.push_back(value);
     } else {
       a.values[name] = value;
     }

@@ -14,6 +14,7 @@ namespace mm::cli {
 struct Args {
   std::string scenario;                       // empty: the built-in default
   std::vector<Override> sets;                 // --set, in order
+  std::vector<std::string> varies;            // --vary, in order (where the command takes it)
   std::map<std::string, std::string> values;  // --name VALUE
   std::vector<std::string> flags;             // --name (no value)
 

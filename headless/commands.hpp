@@ -9,5 +9,7 @@ namespace mm::cli {
 
 int run_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
+int sweep_command(const std::vector<std::string>& args);
+int sweep_merge_command(const std::vector<std::string>& args);
 
 }  // namespace mm::cli

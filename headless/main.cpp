@@ -1,4 +1,5 @@
-// mmsim-headless: the simulator without a window. Subcommands: run, render.
+// mmsim-headless: the simulator without a window. Subcommands: run, render, sweep,
+// sweep-merge.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -19,6 +20,10 @@ constexpr const char* kUsage =
     "  render  write one PNG frame per 1/fps of simulated time (off-screen GL)\n"
     "          --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
     "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...\n"
+    "  sweep   run N random samples on K threads, one CSV row each (see README)\n"
+    "          --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
+    "          [--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
+    "  sweep-merge OUT.csv SHARD.csv...   join the shards of one sweep\n"
     "\n"
     "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
     "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
@@ -39,6 +44,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return mm::cli::run_command(args);
     if (command == "render") return mm::cli::render_command(args);
+    if (command == "sweep") return mm::cli::sweep_command(args);
+    if (command == "sweep-merge") return mm::cli::sweep_merge_command(args);
     std::cerr << "mmsim-headless: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const mm::InputError& e) {

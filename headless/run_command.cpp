@@ -1,5 +1,6 @@
 // mmsim-headless run [SCENARIO] [--set KEY=VALUE]... [--duration S]
-//                    [--trace FILE.csv] [--trace-every N] [--summary text|json]
+//                    [--trace FILE.csv] [--trace-every N] [--summary text|json|csv]
+//                    [--sample I [--seed S] [--vary KEY=LO:HI]... [--margin M] [--target-radius R]]
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -13,13 +14,19 @@
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "sample_replay.hpp"
 #include "world/world.hpp"
 
 namespace mm::cli {
 
 int run_command(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"duration", "trace", "trace-every", "summary"}, {});
-  const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
+  std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample",
+                                      "samples"};
+  options.insert(options.end(), sample_options().begin(), sample_options().end());
+  const Args a = parse_args(argv, options, {});
+  // --sample I: sample I of the sweep with the same arguments.
+  const std::optional<SampleReplay> replay = sample_replay(a);
+  const Scenario scenario = replay ? replay->scenario : load_scenario_arg(a.scenario, a.sets);
   const double duration = a.get_positive("duration", scenario.sim.duration);
   if (duration / scenario.sim.dt > 1e10) {
     throw InputError("--duration", "option '--duration " + a.get("duration", "") +
@@ -27,8 +34,9 @@ int run_command(const std::vector<std::string>& argv) {
   }
   const long every = a.get_count("trace-every", 1);
   const std::string format = a.get("summary", "text");
-  if (format != "text" && format != "json") {
-    throw InputError("--summary", "option '--summary " + format + "': expected text or json");
+  if (format != "text" && format != "json" && !(format == "csv" && replay)) {
+    throw InputError("--summary", "option '--summary " + format +
+                                      "': expected text or json (or csv, with --sample)");
   }
 
   // Open the output before the run, so an unwritable path fails at once.
@@ -66,11 +74,14 @@ int run_command(const std::vector<std::string>& argv) {
   RunSummary summary = monitor.summary();
   if (world) summary.wall_overlap_steps = world->snapshot().overlap_steps;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (format == "json") {
+  if (format == "csv") {
+    std::cout << sample_csv(*replay, summary);
+  } else if (format == "json") {
     std::cout << summary_json(summary) << "\n";
   } else {
-    std::cout << "scenario         " << scenario.name << " (" << scenario.source << ")\n"
-              << summary_text(summary);
+    std::cout << "scenario         " << scenario.name << " (" << scenario.source << ")\n";
+    if (replay) std::cout << sample_text(*replay);
+    std::cout << summary_text(summary);
   }
   std::cout.flush();
   if (!std::cout) throw IoError("writing the summary to standard output failed");

@@ -1,0 +1,106 @@
+// mmsim-headless sweep [SCENARIO] --samples N [--seed S] [--vary KEY=LO:HI]...
+//   [--threads K] [--shard I/M] [--duration S] [--margin M] [--target-radius R]
+//   --out results.csv [--resume] [--set KEY=VALUE]...
+//
+// Runs N samples (random initial conditions and --vary values, sample i a
+// function of (seed, i) alone) on K threads, without the Box2D world or a
+// trace, and writes one CSV row per sample in index order.
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/study/sweep_csv.hpp"
+#include "core/study/sweep_runner.hpp"
+#include "core/study/sweep_summary.hpp"
+#include "core/util/progress.hpp"
+#include "sweep_args.hpp"
+#include "sweep_results_file.hpp"
+
+namespace mm::cli {
+
+namespace {
+
+struct Shard {
+  long index = 0, count = 1;
+};
+
+Shard parse_shard(const Args& a) {
+  Shard s;
+  if (!a.values.count("shard")) return s;
+  const std::string& text = a.values.at("shard");
+  const size_t slash = text.find('/');
+  const auto whole = [](const std::string& t, long& out) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = std::stol(t);
+    return true;
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), s.index) ||
+      !whole(text.substr(slash + 1), s.count) || s.count < 1 || s.index >= s.count) {
+    throw InputError("--shard", "option '--shard " + text +
+                                    "': expected I/M with 0 <= I < M, e.g. 0/4 (shards are "
+                                    "numbered from 0, like a Slurm array 0-3)");
+  }
+  return s;
+}
+
+}  // namespace
+
+int sweep_command(const std::vector<std::string>& argv) {
+  std::vector<std::string> options = {"samples", "threads", "shard", "out"};
+  options.insert(options.end(), sample_options().begin(), sample_options().end());
+  const Args a = parse_args(argv, options, {"resume"});
+  if (!a.values.count("samples")) throw InputError("--samples", "sweep needs --samples N");
+  if (!a.values.count("out")) throw InputError("--out", "sweep needs --out FILE.csv");
+  const long samples = a.get_count("samples", 1);
+  const unsigned hw = std::thread::hardware_concurrency();
+  const long threads = a.get_count("threads", hw > 0 ? hw : 1);
+  if (threads > 1024) throw InputError("--threads", "option '--threads': at most 1024");
+  const Shard shard = parse_shard(a);
+
+  const study::SweepSpec spec = sweep_spec_from(a, samples);
+  const Scenario base = study::load_sweep_base(spec);
+  check_step_count(spec, base);
+  const study::IndexRange range = study::shard_range(samples, shard.index, shard.count);
+
+  std::vector<std::string> vary_keys;
+  for (const study::VaryRange& v : spec.varies) vary_keys.push_back(v.key);
+  const std::string columns = study::csv_header(vary_keys, base.robot.n);
+  const std::string header = study::sweep_identity(spec, base) + "\n" +
+                             study::shard_line(shard.index, shard.count, range.first, range.last) +
+                             "\n" + columns + "\n";
+  const std::vector<std::string> column_names = study::split_csv(columns);
+
+  SweepResultsFile out(a.get("out", ""), header, range.first, a.has("resume"));
+  std::vector<study::RowDigest> digests;
+  for (const std::string& row : out.kept_rows()) {
+    digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+  }
+  if (!out.kept_rows().empty()) {
+    std::cerr << "sweep: resuming " << a.get("out", "") << ".partial at row " << out.next_index()
+              << " (" << out.kept_rows().size() << " rows kept)\n";
+  }
+
+  const long total = range.last - range.first;
+  long done = static_cast<long>(out.kept_rows().size());
+  Progress progress = Progress::for_stderr("sweep", total);
+  study::RunnerHooks hooks;
+  hooks.on_result = [&](const study::SampleResult& r) {
+    const std::string row = study::csv_row(r, static_cast<int>(spec.varies.size()), base.robot.n);
+    out.append(row);
+    digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+    progress.update(++done);
+  };
+  hooks.on_tick = [&] { progress.update(done); };
+  study::run_range(spec, base, {out.next_index(), range.last}, static_cast<int>(threads), hooks);
+  out.commit();
+  progress.finish(done);
+
+  std::cerr << study::sweep_summary_text(digests) << "wrote " << a.get("out", "") << " (" << total
+            << " rows, indices " << range.first << " to " << range.last - 1 << ")\n";
+  return 0;
+}
+
+}  // namespace mm::cli
