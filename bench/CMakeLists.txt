@@ -4,6 +4,10 @@ find_package(benchmark REQUIRED)
 add_executable(step_bench step_bench.cpp)
 target_link_libraries(step_bench PRIVATE mm_core benchmark::benchmark)
 
+# Wall time of a short sweep on 1 and 2 threads; `make bench` runs it too.
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE mm_core benchmark::benchmark)
+
 # Cost of a rendered and encoded 1280x720 frame (OSMesa); `make bench` runs it too.
 if(TARGET mm_offscreen AND TARGET mm_scene)
   add_executable(render_bench render_bench.cpp)

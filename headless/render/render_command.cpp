@@ -17,6 +17,7 @@
 #include "core/scenario/input_error.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/progress.hpp"
 #include "headless/commands.hpp"
 #include "headless/render/frame_sink.hpp"
 #include "render/frames_manifest.hpp"
@@ -168,6 +169,7 @@ int render_command(const std::vector<std::string>& argv) {
   const double cpu0 = process_cpu_seconds();
   double sim_cpu_s = 0.0;  // stepping the sim, the world and the history
   headless::FrameSink sink(dir.path(), opt.width, opt.height, video.get());
+  Progress progress = Progress::for_stderr("render", opt.frame_count);
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
     const double sim0 = thread_cpu_seconds();
@@ -192,8 +194,10 @@ int render_command(const std::vector<std::string>& argv) {
     sink.submit();
     manifest.frames.push_back(
         {k, static_cast<double>(k) / opt.fps, sim.step_count(), sim.mode().mode});
+    progress.update(k + 1);
   }
   sink.finish();
+  progress.finish(opt.frame_count);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu_s = process_cpu_seconds() - cpu0;

@@ -43,6 +43,10 @@ Progress Progress::for_stderr(std::string label, long total) {
   return Progress(std::move(label), total, stderr, ::isatty(STDERR_FILENO) == 1);
 }
 
+Progress::~Progress() {
+  if (tty_ && printed_ && !finished_) std::fputc('\n', out_);
+}
+
 double Progress::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
@@ -65,6 +69,7 @@ void Progress::update(long done, double elapsed_s) {
 }
 
 void Progress::finish(long done, double elapsed_s) {
+  finished_ = true;
   if (tty_) {
     std::fprintf(out_, "\r%s\x1b[K\n", progress_text(label_, done, total_, elapsed_s, 30).c_str());
   } else if (printed_) {

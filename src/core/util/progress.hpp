@@ -22,6 +22,10 @@ class Progress {
   Progress(std::string label, long total, std::FILE* out, bool tty, double line_every_s = 10.0);
   // For a terminal on stderr, and plain lines otherwise.
   static Progress for_stderr(std::string label, long total);
+  // Ends a bar left unfinished (an error) with a newline, so the message
+  // that follows starts on its own line.
+  ~Progress();
+  Progress(Progress&&) = default;
 
   // done items so far; elapsed_s since the start (the steady clock by default).
   void update(long done);
@@ -40,6 +44,7 @@ class Progress {
   double every_s_;
   double last_s_ = -1e300;
   bool printed_ = false;
+  bool finished_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
