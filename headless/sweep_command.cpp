@@ -7,6 +7,7 @@
 // trace, and writes one CSV row per sample in index order.
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 #include "cli_args.hpp"
@@ -76,7 +77,13 @@ int sweep_command(const std::vector<std::string>& argv) {
   SweepResultsFile out(a.get("out", ""), header, range.first, a.has("resume"));
   std::vector<study::RowDigest> digests;
   for (const std::string& row : out.kept_rows()) {
-    digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+    try {
+      digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--resume", "cannot resume from '" + a.get("out", "") + ".partial': row " +
+                                       std::to_string(range.first + static_cast<long>(digests.size())) +
+                                       ": " + e.what() + "; remove the file to start again");
+    }
   }
   if (!out.kept_rows().empty()) {
     std::cerr << "sweep: resuming " << a.get("out", "") << ".partial at row " << out.next_index()
