@@ -25,7 +25,8 @@ void BM_Sweep(benchmark::State& state) {
       static_cast<double>(state.iterations() * spec.samples) * 1e4, benchmark::Counter::kIsRate);
 }
 // Wall time, and the CPU time of all threads (the process).
-BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(
+    benchmark::kMillisecond);
 
 }  // namespace
 

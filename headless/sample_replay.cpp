@@ -11,7 +11,9 @@ namespace mm::cli {
 std::optional<SampleReplay> sample_replay(const Args& a) {
   if (!a.values.count("sample")) {
     for (const char* name : {"seed", "margin", "target-radius", "samples"}) {
-      if (a.values.count(name)) throw InputError(std::string("--") + name, std::string("option '--") + name + "' needs --sample I");
+      if (a.values.count(name))
+        throw InputError(std::string("--") + name,
+                         std::string("option '--") + name + "' needs --sample I");
     }
     if (!a.varies.empty()) throw InputError("--vary", "option '--vary' needs --sample I");
     return std::nullopt;

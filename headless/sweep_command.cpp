@@ -34,7 +34,8 @@ Shard parse_shard(const Args& a) {
   const std::string& text = a.values.at("shard");
   const size_t slash = text.find('/');
   const auto whole = [](const std::string& t, long& out) {
-    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+      return false;
     out = std::stol(t);
     return true;
   };
@@ -80,9 +81,10 @@ int sweep_command(const std::vector<std::string>& argv) {
     try {
       digests.push_back(study::digest_row(column_names, study::split_csv(row)));
     } catch (const std::invalid_argument& e) {
-      throw InputError("--resume", "cannot resume from '" + a.get("out", "") + ".partial': row " +
-                                       std::to_string(range.first + static_cast<long>(digests.size())) +
-                                       ": " + e.what() + "; remove the file to start again");
+      throw InputError("--resume",
+                       "cannot resume from '" + a.get("out", "") + ".partial': row " +
+                           std::to_string(range.first + static_cast<long>(digests.size())) + ": " +
+                           e.what() + "; remove the file to start again");
     }
   }
   if (!out.kept_rows().empty()) {

@@ -51,8 +51,9 @@ ShardFile read_shard(const std::string& path) {
   }
   long shard = 0, count = 0;
   char tail = 0;
-  if (std::sscanf(shard_line.c_str(), "# shard: %ld/%ld rows [%ld, %ld%c", &shard, &count,
-                  &s.first, &s.last, &tail) != 5 || tail != ')') {
+  if (std::sscanf(shard_line.c_str(), "# shard: %ld/%ld rows [%ld, %ld%c", &shard, &count, &s.first,
+                  &s.last, &tail) != 5 ||
+      tail != ')') {
     fail(path, "its second line is not '# shard: I/M rows [FIRST, LAST)'");
   }
   const std::vector<std::string> names = study::split_csv(s.columns);
@@ -95,13 +96,16 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
       fail(s.path, "belongs to another sweep than '" + ref.path + "' (first lines differ:\n  " +
                        s.identity + "\n  " + ref.identity + ")");
     }
-    if (s.columns != ref.columns) fail(s.path, "its columns differ from those of '" + ref.path + "'");
+    if (s.columns != ref.columns)
+      fail(s.path, "its columns differ from those of '" + ref.path + "'");
   }
   const long samples = samples_of(ref);
   std::map<long, std::pair<const std::string*, const std::string*>> rows;  // index -> row, file
   for (const ShardFile& s : shards) {
     for (const auto& [index, line] : s.rows) {
-      if (index >= samples) fail(s.path, "row " + std::to_string(index) + " is past samples=" + std::to_string(samples));
+      if (index >= samples)
+        fail(s.path,
+             "row " + std::to_string(index) + " is past samples=" + std::to_string(samples));
       const auto [it, fresh] = rows.emplace(index, std::make_pair(&line, &s.path));
       if (!fresh) {
         fail(s.path, "row " + std::to_string(index) + " is also in '" + *it->second.second +
@@ -117,10 +121,11 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
     }
     std::string files;
     for (size_t i = 1; i < argv.size(); ++i) files += (i > 1 ? ", " : "") + argv[i];
-    throw InputError("", "sweep-merge: the shards (" + files + ") hold " + std::to_string(rows.size()) + " of the " +
-                      std::to_string(samples) + " rows; missing: " + missing +
-                      (samples - static_cast<long>(rows.size()) > 10 ? ", ..." : "") +
-                      "; every index must be in exactly one shard");
+    throw InputError("", "sweep-merge: the shards (" + files + ") hold " +
+                             std::to_string(rows.size()) + " of the " + std::to_string(samples) +
+                             " rows; missing: " + missing +
+                             (samples - static_cast<long>(rows.size()) > 10 ? ", ..." : "") +
+                             "; every index must be in exactly one shard");
   }
 
   AtomicFile out(argv[0]);

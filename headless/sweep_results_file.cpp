@@ -54,7 +54,8 @@ SweepResultsFile::SweepResultsFile(std::string path, const std::string& header, 
 
   const bool exists = ::stat(partial_.c_str(), &st) == 0;
   if (exists && !resume) {
-    throw IoError("'" + partial_ + "' exists from an interrupted sweep: continue it with "
+    throw IoError("'" + partial_ +
+                  "' exists from an interrupted sweep: continue it with "
                   "--resume (same arguments), or remove it");
   }
   std::string text;
@@ -73,15 +74,14 @@ SweepResultsFile::SweepResultsFile(std::string path, const std::string& header, 
     // Not a header cut short: another sweep's file.
     throw InputError("--resume", "cannot resume from '" + partial_ +
                                      "': it was written by a different sweep or shard (its "
-                                     "header differs; first line '" + first_line(text) +
-                                     "', expected '" + first_line(header) +
+                                     "header differs; first line '" +
+                                     first_line(text) + "', expected '" + first_line(header) +
                                      "'); run with the same arguments, or remove it");
   }
   fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw IoError("cannot write '" + partial_ + "': " + std::strerror(errno));
   // Drop what follows the last complete row, then append after it.
-  if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 ||
-      ::lseek(fd_, 0, SEEK_END) < 0) {
+  if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
     throw IoError("cannot write '" + partial_ + "': " + std::strerror(errno));
   }
   if (keep_bytes == 0) write_all(header);
@@ -98,19 +98,22 @@ void SweepResultsFile::write_all(const std::string& text) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
-      throw IoError("writing '" + partial_ + "' failed before row " + std::to_string(next_) +
-                    ": " + why + "; the rows before it are kept there, continue with --resume");
+      throw IoError("writing '" + partial_ + "' failed before row " + std::to_string(next_) + ": " +
+                    why + "; the rows before it are kept there, continue with --resume");
     }
     done += static_cast<size_t>(n);
   }
 }
 
 void SweepResultsFile::check_in_place() {
-  struct stat mine {}, there {};
+  struct stat mine {
+  }, there{};
   if (::fstat(fd_, &mine) != 0 || ::stat(partial_.c_str(), &there) != 0 ||
       mine.st_dev != there.st_dev || mine.st_ino != there.st_ino) {
-    throw IoError("'" + partial_ + "' is no longer there (its directory was moved, removed or "
-                  "replaced) after row " + std::to_string(next_ - 1) + "; stopping");
+    throw IoError("'" + partial_ +
+                  "' is no longer there (its directory was moved, removed or "
+                  "replaced) after row " +
+                  std::to_string(next_ - 1) + "; stopping");
   }
 }
 

@@ -66,7 +66,8 @@ size_t data_rows(const std::string& text) {
   size_t n = 0;
   std::istringstream in(text);
   std::string line;
-  while (std::getline(in, line)) n += !line.empty() && line[0] != '#' && line.rfind("index,", 0) != 0;
+  while (std::getline(in, line))
+    n += !line.empty() && line[0] != '#' && line.rfind("index,", 0) != 0;
   return n;
 }
 
@@ -83,7 +84,8 @@ struct Child {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
     std::vector<std::string> text = cat({kBin}, args);
     std::vector<char*> argv;
     for (std::string& s : text) argv.push_back(s.data());
@@ -144,9 +146,9 @@ class SweepCommandTest : public ::testing::Test {
 };
 
 // A short sweep with a --vary and a --set.
-const std::vector<std::string> kArgs = {"--samples", "12", "--duration", "3", "--seed", "5",
-                                        "--vary", "controller.k_e=0.5:2", "--set",
-                                        "controller.k_m=1.5"};
+const std::vector<std::string> kArgs = {
+    "--samples", "12",     "--duration",           "3",     "--seed",
+    "5",         "--vary", "controller.k_e=0.5:2", "--set", "controller.k_m=1.5"};
 
 TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
   const RunResult full = sweep(cat(kArgs, {"--threads", "2"}), "full.csv");
@@ -159,7 +161,8 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
   std::vector<std::string> merge = {"sweep-merge", path("merged.csv")};
   for (int i = 0; i < 3; ++i) {
     const std::string name = "shard" + std::to_string(i) + ".csv";
-    const RunResult r = sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3", "--threads", "1"}), name);
+    const RunResult r =
+        sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3", "--threads", "1"}), name);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(data_rows(read_file(path(name))), 4u);
     merge.push_back(path(name));
@@ -174,7 +177,10 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
 
 TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
   for (int i = 0; i < 3; ++i) {
-    ASSERT_EQ(sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3"}), "s" + std::to_string(i) + ".csv").exit_code, 0);
+    ASSERT_EQ(
+        sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3"}), "s" + std::to_string(i) + ".csv")
+            .exit_code,
+        0);
   }
   std::vector<std::string> other = kArgs;
   other[5] = "6";  // --seed 6
@@ -196,7 +202,8 @@ TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
     const RunResult r = run_binary(kBin, args);
     EXPECT_EQ(r.exit_code, 2) << c.says;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1 + (c.says == "another sweep" ? 2 : 0)) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1 + (c.says == "another sweep" ? 2 : 0))
+        << r.err;
     EXPECT_FALSE(fs::exists(path("m.csv")));
   }
 }
@@ -204,15 +211,18 @@ TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
 // The sweep runs without the Box2D world or a trace; run --sample I has
 // both (props_walls has props and walls), and gives the same row.
 TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
-  const std::vector<std::string> args = {"props_walls", "--samples", "4", "--duration", "8",
-                                         "--seed", "9", "--vary", "controller.rho_switch=3.5:4.2"};
+  const std::vector<std::string> args = {
+      "props_walls", "--samples", "4",
+      "--duration",  "8",         "--seed",
+      "9",           "--vary",    "controller.rho_switch=3.5:4.2"};
   ASSERT_EQ(sweep(args, "s.csv").exit_code, 0);
   const std::vector<std::string> rows = without_wall(read_file(path("s.csv")));
   ASSERT_EQ(rows.size(), 7u);
   for (const int i : {1, 3}) {
     const std::string trace = path("trace" + std::to_string(i) + ".csv");
     const RunResult r = run_binary(
-        kBin, cat(cat({"run"}, args), {"--sample", std::to_string(i), "--trace", trace, "--summary", "csv"}));
+        kBin, cat(cat({"run"}, args),
+                  {"--sample", std::to_string(i), "--trace", trace, "--summary", "csv"}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::vector<std::string> replay = without_wall(r.out);
     ASSERT_EQ(replay.size(), 2u) << r.out;
@@ -242,8 +252,8 @@ TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
 }
 
 TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
-  const std::vector<std::string> args = {"sweep", "--samples", "60", "--duration", "20", "--seed",
-                                         "2", "--threads", "1"};
+  const std::vector<std::string> args = {"sweep",  "--samples", "60",        "--duration", "20",
+                                         "--seed", "2",         "--threads", "1"};
   ASSERT_EQ(run_binary(kBin, cat(args, {"--out", path("ref.csv")})).exit_code, 0);
   {
     Child child(cat(args, {"--out", path("r.csv")}), path("err.txt"));
@@ -255,7 +265,8 @@ TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
   ASSERT_FALSE(fs::exists(path("r.csv"))) << "the sweep finished before it was killed";
   const size_t kept = data_rows(read_file(path("r.csv.partial")));
   EXPECT_LT(kept, 60u);
-  const RunResult r = run_binary(kBin, cat(cat(args, {"--out", path("r.csv")}), {"--resume", "--threads", "2"}));
+  const RunResult r =
+      run_binary(kBin, cat(cat(args, {"--out", path("r.csv")}), {"--resume", "--threads", "2"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("resuming"), std::string::npos) << r.err;
   EXPECT_EQ(without_wall(read_file(path("r.csv"))), without_wall(read_file(path("ref.csv"))));
@@ -279,7 +290,8 @@ TEST_F(SweepCommandTest, ResumeDropsAnIncompleteLineAndChecksTheArguments) {
   const RunResult wrong = sweep(cat(other, {"--resume"}), "r.csv");
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_NE(wrong.err.find("different sweep"), std::string::npos) << wrong.err;
-  EXPECT_EQ(read_file(path("r.csv.partial")), partial) << "a refused resume must not touch the file";
+  EXPECT_EQ(read_file(path("r.csv.partial")), partial)
+      << "a refused resume must not touch the file";
 
   const RunResult r = sweep(cat(kArgs, {"--resume"}), "r.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -293,10 +305,12 @@ TEST_F(SweepCommandTest, ResumeDropsAnIncompleteLineAndChecksTheArguments) {
 // ignores SIGXFSZ, so the write fails with EFBIG, as root too.
 TEST_F(SweepCommandTest, FullDiskEndsWithExit2AndResumes) {
   ASSERT_EQ(sweep(kArgs, "ref.csv").exit_code, 0);
-  std::vector<std::string> limited = {"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", kBin, "sweep"};
+  std::vector<std::string> limited = {"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", kBin,
+                                      "sweep"};
   const RunResult r = run_binary("/bin/sh", cat(cat(limited, kArgs), {"--out", path("r.csv")}));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("writing '" + path("r.csv.partial") + "' failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("writing '" + path("r.csv.partial") + "' failed"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(path("r.csv"))) << "no half-written results file";
@@ -338,10 +352,14 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"sweep", "--samples", "3", "--shard", "x", "--out", out}, "--shard x"},
       {{"sweep", "--samples", "3", "--threads", "0", "--out", out}, "--threads 0"},
       {{"sweep", "--samples", "3", "--seed", "-1", "--out", out}, "--seed -1"},
-      {{"sweep", "--samples", "3", "--vary", "controller.k_e=2:1", "--out", out}, "LO must be <= HI"},
-      {{"sweep", "--samples", "3", "--vary", "joints.1.q0=0:1", "--out", out}, "draws the initial joints"},
-      {{"sweep", "--samples", "3", "--set", "target.x=1", "--out", out}, "draws the initial joints"},
-      {{"sweep", "--samples", "3", "--vary", "controller.rho_swich=3:4", "--out", out}, "rho_swich"},
+      {{"sweep", "--samples", "3", "--vary", "controller.k_e=2:1", "--out", out},
+       "LO must be <= HI"},
+      {{"sweep", "--samples", "3", "--vary", "joints.1.q0=0:1", "--out", out},
+       "draws the initial joints"},
+      {{"sweep", "--samples", "3", "--set", "target.x=1", "--out", out},
+       "draws the initial joints"},
+      {{"sweep", "--samples", "3", "--vary", "controller.rho_swich=3:4", "--out", out},
+       "rho_swich"},
       {{"sweep", "--samples", "3", "--margin", "2.5", "--out", out}, "half its range"},
       {{"sweep", "--samples", "3", "--out", dir_}, "not a regular file"},
       {{"sweep", "--samples", "3", "--out", path("no/such/dir/x.csv")}, "cannot write"},
@@ -362,8 +380,10 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
   const RunResult rejected =
       run_binary(kBin, {"run", "--sample", "0", "--vary", "controller.rho_switch=3:6"});
   EXPECT_EQ(rejected.exit_code, 2) << rejected.err;
-  EXPECT_NE(rejected.err.find("sample 0 is rejected by the sweep: --vary controller.rho_switch=5.6"),
-            std::string::npos) << rejected.err;
+  EXPECT_NE(
+      rejected.err.find("sample 0 is rejected by the sweep: --vary controller.rho_switch=5.6"),
+      std::string::npos)
+      << rejected.err;
   EXPECT_NE(rejected.err.find("rho' < rho"), std::string::npos) << rejected.err;
 }
 

@@ -14,9 +14,7 @@ std::mt19937_64 sample_generator(std::uint64_t seed, std::uint64_t index, int st
   return std::mt19937_64(seq);
 }
 
-double unit_uniform(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
+double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
   std::mt19937_64 rng = sample_generator(seed, index, 0);

@@ -80,8 +80,8 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
     }
   }
   if (!draw_initial(s, spec.seed, static_cast<std::uint64_t>(index), spec.draw)) {
-    out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) +
-                 " found in 10000 draws";
+    out.reason =
+        "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;
   }
   // q0 is new: the conditions that involve it are checked again.
@@ -100,11 +100,12 @@ std::string sweep_identity(const SweepSpec& spec, const Scenario& base) {
   std::snprintf(hash, sizeof hash, "%016llx",
                 static_cast<unsigned long long>(fnv1a(scenario_to_toml(base))));
   // The hash, not the path: shards on other machines may keep the file elsewhere.
-  std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
-       " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
-       " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
-       " margin=" + exact_number(spec.draw.margin) +
-       " target_radius=" + exact_number(spec.draw.target_radius);
+  std::string id =
+      "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
+      " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
+      " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
+      " margin=" + exact_number(spec.draw.margin) +
+      " target_radius=" + exact_number(spec.draw.target_radius);
   for (const VaryRange& r : spec.varies) id += " --vary " + r.text;
   for (const Override& o : spec.sets) id += " --set " + o.key + "=" + o.value;
   return id;

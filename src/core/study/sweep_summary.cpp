@@ -52,15 +52,18 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   o.precision(4);
   o << "sweep: " << by_index.size() << " samples, " << run << " run, " << rejected << " rejected\n";
   o << "converged        " << converged << " of " << run;
-  if (run > 0) o << " (" << 100.0 * static_cast<double>(converged) / static_cast<double>(run) << "%)";
+  if (run > 0)
+    o << " (" << 100.0 * static_cast<double>(converged) / static_cast<double>(run) << "%)";
   o << "\n";
   if (!times.empty()) {
     o << "time to target   p50 " << percentile(times, 50) << " s, p90 " << percentile(times, 90)
       << " s, p99 " << percentile(times, 99) << " s, max " << times.back() << " s\n";
   }
   o << "violations       (10) ||J^+|| > rho: " << v_rho << ", (11) d(q, F^c) < eps_e: " << v_eps
-    << ", EE hold > " << kEeHoldTolerance << " m: " << v_hold << ", non-finite: " << nonfinite << "\n";
-  const auto list = [&](const char* title, const std::vector<const RowDigest*>& items, auto&& what) {
+    << ", EE hold > " << kEeHoldTolerance << " m: " << v_hold << ", non-finite: " << nonfinite
+    << "\n";
+  const auto list = [&](const char* title, const std::vector<const RowDigest*>& items,
+                        auto&& what) {
     if (items.empty()) return;
     o << title;
     for (size_t i = 0; i < items.size() && i < static_cast<size_t>(worst); ++i) {
@@ -83,8 +86,10 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   });
   std::vector<const RowDigest*> broke, refused;
   for (const RowDigest& r : by_index) {
-    if (r.status == "rejected") refused.push_back(&r);
-    else if (r.viol_rho || r.viol_eps_e || r.viol_ee_hold || r.status == "nonfinite") broke.push_back(&r);
+    if (r.status == "rejected")
+      refused.push_back(&r);
+    else if (r.viol_rho || r.viol_eps_e || r.viol_ee_hold || r.status == "nonfinite")
+      broke.push_back(&r);
   }
   list("violating       ", broke, [](const RowDigest& r) {
     std::string w;

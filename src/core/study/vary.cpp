@@ -64,7 +64,8 @@ std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_
 std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges,
                                      const std::vector<double>& values) {
   std::vector<Override> out;
-  for (size_t i = 0; i < ranges.size(); ++i) out.push_back({ranges[i].key, exact_number(values[i])});
+  for (size_t i = 0; i < ranges.size(); ++i)
+    out.push_back({ranges[i].key, exact_number(values[i])});
   return out;
 }
 

@@ -2,6 +2,8 @@
 // included), heading uniform, target uniform in the disc; sample i a
 // function of (seed, i) alone; --vary values in their ranges, from their own
 // stream.
+#include "core/study/sample_draw.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
-#include "core/study/sample_draw.hpp"
 #include "core/study/vary.hpp"
 
 namespace mm::study {
@@ -81,10 +82,12 @@ TEST(SampleDraw, IsUniform) {
 
 TEST(SampleDraw, LinearConstraintsHoldWithTheMargin) {
   // q2 + q3 <= 0.5 cuts off a large part of the box.
-  const Scenario base = load_scenario_arg(
-      "paper_3r", {{"constraints.A", "[[0.0, 1.0, 1.0]]"}, {"constraints.b", "[0.5]"},
-                   {"joints.1.q0", "0.0"}, {"joints.2.q0", "0.0"}, {"joints.1.q_star", "1.2"},
-                   {"joints.2.q_star", "-1.0"}});
+  const Scenario base = load_scenario_arg("paper_3r", {{"constraints.A", "[[0.0, 1.0, 1.0]]"},
+                                                       {"constraints.b", "[0.5]"},
+                                                       {"joints.1.q0", "0.0"},
+                                                       {"joints.2.q0", "0.0"},
+                                                       {"joints.1.q_star", "1.2"},
+                                                       {"joints.2.q_star", "-1.0"}});
   int box_draws_outside = 0;
   for (std::uint64_t i = 0; i < 500; ++i) {
     const Scenario s = drawn(base, 3, i);
@@ -112,10 +115,10 @@ TEST(Vary, ParsesAndRefuses) {
   EXPECT_EQ(r.key, "controller.rho_switch");
   EXPECT_EQ(r.lo, 3.0);
   EXPECT_EQ(r.hi, 4.5);
-  for (const char* bad : {"controller.rho_switch", "controller.rho_switch=3", "=1:2",
-                          "controller.rho_switch=a:2", "controller.rho_switch=4:3",
-                          "controller.rho_switch=1:inf", "joints.1.q0=0:1", "platform.theta=0:1",
-                          "target.x=0:1"}) {
+  for (const char* bad :
+       {"controller.rho_switch", "controller.rho_switch=3", "=1:2", "controller.rho_switch=a:2",
+        "controller.rho_switch=4:3", "controller.rho_switch=1:inf", "joints.1.q0=0:1",
+        "platform.theta=0:1", "target.x=0:1"}) {
     EXPECT_THROW(parse_vary(bad), InputError) << bad;
   }
   try {
@@ -151,7 +154,8 @@ TEST(Vary, OverridesReadBackExactly) {
   for (const double v : {0.1, 1.0 / 3.0, 3.0, -2.5e-7, 123456789.123}) {
     const std::string text = exact_number(v);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
-    EXPECT_NE(text.find_first_of(".eE"), std::string::npos) << text << " would read as a TOML integer";
+    EXPECT_NE(text.find_first_of(".eE"), std::string::npos)
+        << text << " would read as a TOML integer";
   }
   const Scenario s = load_scenario_arg(
       "paper_3r", vary_overrides({parse_vary("controller.k_e=0:1")}, {1.0 / 3.0}));
