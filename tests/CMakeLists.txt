@@ -59,3 +59,12 @@ target_link_libraries(coop_simulation_test PRIVATE mm_test_support)
 mm_test(coop_run_command_test headless/coop_run_command_test.cpp)
 target_compile_definitions(coop_run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(coop_run_command_test mmsim-headless)
+
+# Sweeps: the sample distribution, the runner, the CSV and summary (core),
+# the progress display, and the commands end to end.
+mm_test(sample_draw_test core/study/sample_draw_test.cpp)
+mm_test(sweep_test core/study/sweep_test.cpp)
+mm_test(progress_test core/util/progress_test.cpp)
+mm_test(sweep_command_test headless/sweep_command_test.cpp)
+target_compile_definitions(sweep_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(sweep_command_test mmsim-headless)
