@@ -13,6 +13,7 @@
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "world/push_task.hpp"
 #include "world/world.hpp"
 
 namespace mm::cli {
@@ -42,10 +43,13 @@ int run_command(const std::vector<std::string>& argv) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   Simulation sim(scenario);
-  // The Box2D world only matters when there is something to touch; it never
-  // changes the run, only counts robot-wall overlaps for the summary.
+  // The Box2D world only matters when there is something to touch; it
+  // changes the run only through a [push] task, and counts robot-wall
+  // overlaps for the summary.
   std::optional<World> world;
   if (!scenario.world.props.empty() || !scenario.world.walls.empty()) world.emplace(scenario);
+  // [push] moves the target from the prop's pose (it has a prop, so a world).
+  std::optional<PushTask> push = PushTask::from(scenario);
   RunMonitor monitor;
   monitor.observe(sim);
   if (trace) trace->write_row(sim);
@@ -53,6 +57,7 @@ int run_command(const std::vector<std::string>& argv) {
   for (long k = 1; k <= steps; ++k) {
     sim.step();
     if (world) world->advance(sim);
+    if (push) push->update(sim, *world);
     monitor.observe(sim);
     if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
     if (!sim.finite()) {
@@ -65,6 +70,7 @@ int run_command(const std::vector<std::string>& argv) {
 
   RunSummary summary = monitor.summary();
   if (world) summary.wall_overlap_steps = world->snapshot().overlap_steps;
+  if (push) push->report(*world, summary);
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (format == "json") {
     std::cout << summary_json(summary) << "\n";

@@ -24,6 +24,9 @@ target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 mm_test(simulation_test core/sim/simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
+mm_test(path_following_test core/sim/path_following_test.cpp)
+target_link_libraries(path_following_test PRIVATE mm_test_support)
+
 mm_test(mode_laws_test core/control/mode_laws_test.cpp)
 
 mm_test(controller_test core/control/controller_test.cpp)
@@ -32,6 +35,10 @@ mm_test(conditions_test core/control/conditions_test.cpp)
 mm_test(run_command_test headless/run_command_test.cpp)
 target_compile_definitions(run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(run_command_test mmsim-headless)
+
+mm_test(path_tracking_test headless/path_tracking_test.cpp)
+target_compile_definitions(path_tracking_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(path_tracking_test mmsim-headless)
 
 mm_test(no_allocation_test core/sim/no_allocation_test.cpp)
 # Exported symbols name the frames of the first-allocation backtrace.

@@ -32,6 +32,7 @@
 #include "scene/camera_fit.hpp"
 #include "scene/history.hpp"
 #include "scene/scene_builder.hpp"
+#include "world/push_task.hpp"
 #include "world/world.hpp"
 
 namespace mm::cli {
@@ -151,6 +152,7 @@ int render_command(const std::vector<std::string>& argv) {
   renderer.init();
 
   World world(scenario);
+  std::optional<PushTask> push = PushTask::from(scenario);
   scene::History history(scenario.sim.dt);
   const scene::Camera camera = frame_camera(sim, opt);
   const scene::SceneOptions scene_options;
@@ -174,6 +176,7 @@ int render_command(const std::vector<std::string>& argv) {
     while (sim.step_count() < target) {
       sim.step();
       world.advance(sim);
+      if (push) push->update(sim, world);
       history.record(sim);
       if (plot_file) series.record(sim);
       if (!sim.finite()) {

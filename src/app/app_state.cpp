@@ -9,7 +9,7 @@
 namespace mm::app {
 
 AppState::AppState(const Scenario& scenario, const std::string& scenario_path)
-    : sim(scenario), world(scenario), history(scenario.sim.dt) {
+    : sim(scenario), world(scenario), push(PushTask::from(scenario)), history(scenario.sim.dt) {
   panel.scenario_path = scenario_path.empty() ? scenario.source : scenario_path;
   ui::sync_drafts(sim, panel);
   history.record(sim);
@@ -43,6 +43,7 @@ void AppState::step() {
     return;
   }
   world.advance(sim);
+  if (push) push->update(sim, world);
   history.record(sim);
   if (++steps_since_plot_ >= kPlotEvery) {
     steps_since_plot_ = 0;
@@ -54,6 +55,8 @@ void AppState::step() {
 void AppState::reset() {
   sim.reset();
   world.reset(sim);
+  // A new scenario (Open) may have another [push], or none.
+  push = PushTask::from(sim.scenario());
   history.clear();
   history.record(sim);
   panel.plots.clear();

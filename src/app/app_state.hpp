@@ -14,6 +14,7 @@
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
 #include "ui/panel.hpp"
+#include "world/push_task.hpp"
 #include "world/world.hpp"
 
 namespace mm::app {
@@ -29,6 +30,7 @@ class AppState {
 
   Simulation sim;
   World world;
+  std::optional<PushTask> push;  // [push]: moves the target after each step
   scene::History history;
   ui::PanelModel panel;
   scene::Camera camera;

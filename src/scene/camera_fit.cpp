@@ -30,9 +30,17 @@ Bounds content(const Simulation& sim) {
   bb.add(k.p_m, body_r);
   for (int i = 0; i <= sim.scenario().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
   bb.add(sim.reference().p);
+  // [push]: the pushed prop where it starts, and its goal.
+  const PushSpec& push = sim.scenario().world.push;
+  if (push.enabled) {
+    const PropSpec& prop = sim.scenario().world.props.at(static_cast<std::size_t>(push.prop));
+    bb.add(prop.position, prop.shape == PropShape::Disc ? prop.radius : 0.5 * prop.size.norm());
+    bb.add(push.goal, push.tolerance);
+  }
   switch (path.kind) {
     case PathKind::SetPoint: bb.add(path.target); break;
     case PathKind::Circle: bb.add(path.center, path.radius); break;
+    case PathKind::Lemniscate: bb.add(path.center, path.size); break;
     case PathKind::Polyline:
       for (const Vec2& p : path.points) bb.add(p);
       break;

@@ -36,7 +36,34 @@ void add_path(const Path& path, Scene& out) {
       out.capsules.push_back(hairline(path.points[i], path.points[(i + 1) % m], 2.0f, palette::path, Layer::Path));
     }
     for (const Vec2& v : path.points) out.discs.push_back(disc(v, 0.025, palette::path, Layer::Path));
+  } else if (path.kind == PathKind::Lemniscate) {
+    // One lap as short chords (a lap is at most 2 pi size long: under
+    // 5 cm per chord for size <= 1.2 m).
+    constexpr int kChords = 160;
+    const double lap = path.total_length();
+    Vec2 a = point_on_lap(path, 0.0);
+    for (int i = 1; i <= kChords; ++i) {
+      const Vec2 b = point_on_lap(path, lap * i / kChords);
+      out.capsules.push_back(hairline(a, b, 2.0f, palette::path, Layer::Path));
+      a = b;
+    }
   }
+}
+
+void add_push_goal(const PushSpec& push, Scene& out) {
+  if (!push.enabled) return;
+  Arc a;
+  a.c = p2(push.goal);
+  a.r = static_cast<float>(std::max(push.tolerance, 0.02));
+  a.a0 = 0.0f;
+  a.a1 = static_cast<float>(2.0 * std::numbers::pi);
+  a.width = 0.012f;
+  a.color = palette::prop_edge;
+  a.layer = Layer::Path;
+  out.arcs.push_back(a);
+  const double h = 0.06;  // half length of the cross bars [m]
+  out.capsules.push_back(hairline(push.goal - Vec2(h, 0), push.goal + Vec2(h, 0), 2.0f, palette::prop_edge, Layer::Path));
+  out.capsules.push_back(hairline(push.goal - Vec2(0, h), push.goal + Vec2(0, h), 2.0f, palette::prop_edge, Layer::Path));
 }
 
 void add_trail(const Ring<TrailPoint>& trail, const Vec2& p_e, double now, double span, Scene& out) {

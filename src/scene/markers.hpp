@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/model/kinematics.hpp"
+#include "core/scenario/world_spec.hpp"
 #include "core/sim/reference.hpp"
 #include "scene/history.hpp"
 #include "scene/scene.hpp"
@@ -16,8 +17,12 @@ inline constexpr double kCrosshairRing = 0.09;  // ring radius [m]
 void add_target(const Vec2& p, Scene& out);
 
 // A circle as one full Arc; a polyline as 2 px capsules with vertex dots
-// (closed when it loops). Nothing for a set-point. Layer::Path.
+// (closed when it loops); a lemniscate as short chords. Nothing for a set-point. Layer::Path.
 void add_path(const Path& path, Scene& out);
+
+// [push]: the prop's goal as a ring of the push tolerance (at least 4 cm
+// across, to be seen) with a small cross, in the prop colour. Layer::Path.
+void add_push_goal(const PushSpec& push, Scene& out);
 
 // 2.5 px capsules through the trail points and on to the current EE at
 // time now [s], fading with age: alpha 0.9 at the EE down to 0.15 at

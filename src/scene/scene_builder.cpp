@@ -29,6 +29,7 @@ void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot
   if (opt.grid) add_grid(cam, opt.grid_min_px, out);
   if (world && opt.world) add_world(*world, out);
   if (opt.path) add_path(sc.path, out);
+  if (opt.path) add_push_goal(sc.world.push, out);
   if (opt.trail) add_trail(hist.trail(), k.p_e, sim.time(), hist.options().trail_seconds, out);
   if (opt.ghosts) {
     Kinematics gk;

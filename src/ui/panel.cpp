@@ -144,7 +144,7 @@ void reference_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
     changed |= param("y", "target.y", &m.draft_target.y(), m.interactive);
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
   } else {
-    ImGui::Text("%s path, %.2f m/s, s = %.3f m", path.kind == PathKind::Circle ? "circle" : "polyline",
+    ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(),
                 path.speed, sim.path_s());
     ImGui::TextWrapped("s advances only in e and in the first half of e -> t (Remark 3).");
   }

@@ -85,6 +85,8 @@ int World::num_links() const { return static_cast<int>(impl_->bodies.links.size(
 BodyPose World::platform_pose() const { return pose_of(impl_->bodies.platform); }
 BodyPose World::link_pose(int i) const { return pose_of(impl_->bodies.links.at(static_cast<std::size_t>(i)).body); }
 BodyPose World::ee_pose() const { return pose_of(impl_->bodies.ee); }
+int World::num_props() const { return static_cast<int>(impl_->props.size()); }
+BodyPose World::prop_pose(int i) const { return pose_of(impl_->props.at(static_cast<std::size_t>(i))); }
 double World::ee_radius() const { return impl_->bodies.ee_radius; }
 
 double World::link_length(int i) const {

@@ -57,6 +57,9 @@ class World {
   BodyPose platform_pose() const;
   BodyPose link_pose(int i) const;
   BodyPose ee_pose() const;
+  // Prop i's centre and angle, as Box2D has them now.
+  int num_props() const;
+  BodyPose prop_pose(int i) const;
   double link_length(int i) const;  // signed length of link i's shape now [m]
   double ee_radius() const;         // [m]
 

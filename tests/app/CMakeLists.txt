@@ -19,3 +19,6 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
+add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>
+         ${CMAKE_SOURCE_DIR}/assets/scenarios/obstacle_push.toml)
+set_tests_properties(app.push PROPERTIES TIMEOUT 60)

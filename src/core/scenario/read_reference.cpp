@@ -12,6 +12,14 @@ namespace {
 
 constexpr std::array<std::string_view, 2> kTargetKeys = {"x", "y"};
 
+// laps > 0: an open path of that many laps, whose reference stops at the
+// end; absent: the path repeats for ever.
+void read_laps(const TableReader& p, Path& path) {
+  if (!p.has("laps")) return;
+  path.laps = p.positive("laps", 1.0);
+  if (path.laps > 1e6) p.fail_value("laps", "must be <= 1e6");
+}
+
 void read_circle(const TableReader& p, Path& path) {
   if (!p.has("center")) p.fail_key("center", "missing; required: circle centre [x, y]");
   path.center = to_vec2(*p.get("center"), p.key_path("center"), p.source());
@@ -20,6 +28,19 @@ void read_circle(const TableReader& p, Path& path) {
   if (path.radius < 1e-3) p.fail_value("radius", "must be >= 0.001 m");
   path.start_angle = p.number("start_angle", 0.0);
   path.speed = p.positive("speed", path.speed);
+  read_laps(p, path);
+}
+
+// A figure-8 (Gerono's lemniscate), parametrised by arc length.
+void read_lemniscate(const TableReader& p, Path& path) {
+  if (!p.has("center")) p.fail_key("center", "missing; required: lemniscate centre [x, y]");
+  path.center = to_vec2(*p.get("center"), p.key_path("center"), p.source());
+  path.size = p.required_positive("size", "half-width of the figure-8 [m], > 0");
+  // Its tightest bend has radius about size / 4.79: a tiny one cannot be followed.
+  if (path.size < 1e-2) p.fail_value("size", "must be >= 0.01 m");
+  path.angle = p.number("angle", 0.0);
+  path.speed = p.positive("speed", path.speed);
+  read_laps(p, path);
 }
 
 void read_polyline(const TableReader& p, Path& path) {
@@ -48,8 +69,12 @@ const std::vector<PathType>& path_types() {
   static const std::vector<PathType> types = {
       {"circle",
        PathKind::Circle,
-       {"type", "center", "radius", "start_angle", "speed"},
+       {"type", "center", "radius", "start_angle", "speed", "laps"},
        read_circle},
+      {"lemniscate",
+       PathKind::Lemniscate,
+       {"type", "center", "size", "angle", "speed", "laps"},
+       read_lemniscate},
       {"polyline", PathKind::Polyline, {"type", "points", "speed", "loop"}, read_polyline},
   };
   return types;

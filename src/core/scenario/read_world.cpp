@@ -1,6 +1,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/scenario/sections.hpp"
 
@@ -8,8 +9,8 @@ namespace mm::scenario_io {
 
 namespace {
 
-constexpr std::array<std::string_view, 9> kPropKeys = {
-    "shape", "size", "radius", "x", "y", "angle", "density", "friction", "damping"};
+constexpr std::array<std::string_view, 10> kPropKeys = {
+    "name", "shape", "size", "radius", "x", "y", "angle", "density", "friction", "damping"};
 constexpr std::array<std::string_view, 7> kWallKeys = {"shape", "from", "to", "x", "y", "size", "angle"};
 
 // Calls read(table, index) for each table of the array at key.
@@ -45,6 +46,7 @@ Vec2 positive_size(const TableReader& t, Vec2 fallback) {
 PropSpec read_prop(const TableReader& t) {
   t.check_keys(kPropKeys, "a prop");
   PropSpec p;
+  p.name = t.optional_string("name").value_or("");
   const std::string shape = t.optional_string("shape").value_or("box");
   if (shape == "box") {
     p.shape = PropShape::Box;
@@ -91,7 +93,13 @@ WallSpec read_wall(const TableReader& t) {
 }  // namespace
 
 void read_world(const TableReader& root, Scenario& out) {
-  each_table(root, "props", "[[props]]", [&](const TableReader& t) { out.world.props.push_back(read_prop(t)); });
+  each_table(root, "props", "[[props]]", [&](const TableReader& t) {
+    PropSpec p = read_prop(t);
+    for (const PropSpec& other : out.world.props) {
+      if (!p.name.empty() && other.name == p.name) t.fail_value("name", "another prop has this name");
+    }
+    out.world.props.push_back(std::move(p));
+  });
   each_table(root, "walls", "[[walls]]", [&](const TableReader& t) { out.world.walls.push_back(read_wall(t)); });
 }
 

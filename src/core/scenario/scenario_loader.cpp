@@ -22,9 +22,9 @@ namespace {
 using scenario_io::TableReader;
 
 // Every top-level key; a new section is one entry here plus its reader.
-constexpr std::array<std::string_view, 10> kTopLevelKeys = {
+constexpr std::array<std::string_view, 11> kTopLevelKeys = {
     "name", "platform", "joints", "constraints", "target", "path", "controller", "sim",
-    "props", "walls"};
+    "props", "walls", "push"};
 
 toml::table parse_document(std::string_view text, const std::string& source) {
   try {
@@ -83,6 +83,7 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
   scenario_io::read_controller(root, joint_rates, s);
   scenario_io::read_sim(root, s);
   scenario_io::read_world(root, s);
+  scenario_io::read_push(root, s);
   check_path_speed(doc, s);
   check_paper_conditions(doc, s);
   return s;

@@ -89,6 +89,13 @@ void write_reference(Writer& w, const Path& p) {
     w.key("center", p.center);
     w.key("radius", p.radius);
     w.key("start_angle", p.start_angle);
+    if (p.laps > 0.0) w.key("laps", p.laps);
+  } else if (p.kind == PathKind::Lemniscate) {
+    w.key("type", std::string("lemniscate"));
+    w.key("center", p.center);
+    w.key("size", p.size);
+    w.key("angle", p.angle);
+    if (p.laps > 0.0) w.key("laps", p.laps);
   } else {
     w.key("type", std::string("polyline"));
     w.raw("points", list(static_cast<int>(p.points.size()), [&](int i) { return vec(p.points[i]); }));
@@ -122,6 +129,7 @@ void write_controller(Writer& w, const ControllerParams& c) {
 void write_world(Writer& w, const WorldSpec& world) {
   for (const PropSpec& p : world.props) {
     w.array_table("props");
+    if (!p.name.empty()) w.key("name", p.name);
     if (p.shape == PropShape::Box) {
       w.key("shape", std::string("box"));
       w.key("size", p.size);
@@ -149,6 +157,15 @@ void write_world(Writer& w, const WorldSpec& world) {
       w.key("size", wall.size);
       w.key("angle", wall.angle);
     }
+  }
+  if (world.push.enabled) {
+    const PushSpec& p = world.push;
+    w.table("push");
+    w.key("prop", world.props.at(static_cast<std::size_t>(p.prop)).name);
+    w.key("goal", p.goal);
+    w.key("tolerance", p.tolerance);
+    w.key("press", p.press);
+    w.key("target_speed", p.target_speed);
   }
 }
 

@@ -26,5 +26,7 @@ inline constexpr double kMaxSteps = 1e10;  // longest run, in steps of dt
 // [[props]] and [[walls]] -> out.world (the body outline is read with the
 // platform and the joints).
 void read_world(const TableReader& root, Scenario& out);
+// [push], after [[props]] (it names one of them) and the reference.
+void read_push(const TableReader& root, Scenario& out);
 
 }  // namespace mm::scenario_io

@@ -2,6 +2,7 @@
 // the Box2D world and the picture. Plain data: the core runs without them.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/model/types.hpp"
@@ -22,6 +23,7 @@ enum class PropShape { Box, Disc };
 
 // A dynamic body the robot can push ([[props]]).
 struct PropSpec {
+  std::string name;            // optional; [push] names its prop by it
   PropShape shape = PropShape::Box;
   Vec2 size = Vec2(0.3, 0.3);  // box: width x height [m]
   double radius = 0.15;        // disc [m]
@@ -43,10 +45,23 @@ struct WallSpec {
   double angle = 0.0;                           // box [rad]
 };
 
+// [push]: the EE pushes one prop to a goal. The core only carries the
+// numbers; the task that reads the prop's pose each step and moves the
+// EE's target lives above it (src/world/push_task.hpp).
+struct PushSpec {
+  bool enabled = false;
+  int prop = -1;               // index into WorldSpec::props
+  Vec2 goal = Vec2::Zero();    // where the prop's centre should end [m], world frame
+  double tolerance = 0.05;     // done: centre within this of the goal [m]
+  double press = 0.05;         // how far the target sits inside the prop's back face [m]
+  double target_speed = 0.3;   // the target moves at most this fast [m/s]
+};
+
 struct WorldSpec {
   BodySpec body;
   std::vector<PropSpec> props;
   std::vector<WallSpec> walls;
+  PushSpec push;
 };
 
 }  // namespace mm

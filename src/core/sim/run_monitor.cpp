@@ -1,6 +1,7 @@
 #include "core/sim/run_monitor.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mm {
 
@@ -31,6 +32,15 @@ void RunMonitor::observe(const Simulation& sim) {
   }
 
   const double err = sim.tracking_error();
+  if (m.mode == Mode::E && !sim.reference().finished) {
+    if (err <= sim.scenario().sim.tolerance) on_path_ = true;
+    if (on_path_) {
+      ++sum_.track_steps_e;
+      track_sum_sq_ += err * err;
+      sum_.track_max_e = sum_.track_steps_e == 1 ? err : std::max(sum_.track_max_e, err);
+      sum_.track_rms_e = std::sqrt(track_sum_sq_ / static_cast<double>(sum_.track_steps_e));
+    }
+  }
   const bool ok = m.mode == Mode::E && err <= sim.scenario().sim.tolerance;
   if (ok && !converged_now_) sum_.t_converged = sim.time();
   converged_now_ = ok;

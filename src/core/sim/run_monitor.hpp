@@ -17,7 +17,18 @@ struct RunSummary {
   double max_jpinv_e = 0.0;      // max ||J^+|| over e and first halves of t that left e
   double min_d_feas = std::numeric_limits<double>::infinity();  // min d(q, F^c) over the run
   double max_ee_drift_mp = 0.0;  // largest EE displacement within one m/p stretch [m]
+  // Path tracking in e: ||p_e - p_ref|| over the observed states in mode e
+  // (not t) while the reference still moves, from the first such state at
+  // which the EE was within sim.tolerance of it (it reached the path) on.
+  // NaN and 0 steps when there are none (a set-point, or never reached).
+  double track_max_e = std::numeric_limits<double>::quiet_NaN();  // [m]
+  double track_rms_e = std::numeric_limits<double>::quiet_NaN();  // [m]
+  long track_steps_e = 0;
   long steps = 0;
+  // [push]: distance of the prop's centre to its goal at the end [m], NaN
+  // without a push task; the caller fills it and clears converged unless
+  // the prop is within push.tolerance.
+  double push_distance = std::numeric_limits<double>::quiet_NaN();
   long wall_overlap_steps = 0;   // steps with a robot body inside a wall (Box2D world; caller fills)
   double wall_s = 0.0;           // filled by the caller
 };
@@ -35,6 +46,8 @@ class RunMonitor {
   bool in_still_ = false;      // inside a stretch of m, p and t between them
   Vec2 still_start_ = Vec2::Zero();
   bool converged_now_ = false;
+  bool on_path_ = false;       // the EE has reached the moving reference in e
+  double track_sum_sq_ = 0.0;  // [m^2]
 };
 
 }  // namespace mm

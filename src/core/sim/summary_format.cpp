@@ -23,7 +23,10 @@ std::string summary_json(const RunSummary& s) {
     << ", \"intervals\": {\"e\": " << s.intervals[0] << ", \"m\": " << s.intervals[1]
     << ", \"p\": " << s.intervals[2] << ", \"t\": " << s.intervals[3] << "}"
     << ", \"max_jpinv_e\": " << jnum(s.max_jpinv_e) << ", \"min_d_feas\": " << jnum(s.min_d_feas)
-    << ", \"max_ee_drift_mp\": " << jnum(s.max_ee_drift_mp) << ", \"steps\": " << s.steps
+    << ", \"max_ee_drift_mp\": " << jnum(s.max_ee_drift_mp)
+    << ", \"track_max_e\": " << jnum(s.track_max_e) << ", \"track_rms_e\": " << jnum(s.track_rms_e)
+    << ", \"track_steps_e\": " << s.track_steps_e << ", \"push_distance\": " << jnum(s.push_distance)
+    << ", \"steps\": " << s.steps
     << ", \"wall_overlap_steps\": " << s.wall_overlap_steps
     << ", \"wall_s\": " << jnum(s.wall_s) << "}";
   return o.str();
@@ -38,7 +41,13 @@ std::string summary_text(const RunSummary& s) {
     << "\nintervals        e " << s.intervals[0] << ", m " << s.intervals[1] << ", p "
     << s.intervals[2] << ", t " << s.intervals[3] << "\nmax ||J^+|| in e " << s.max_jpinv_e
     << "\nmin d(q, F^c)    " << s.min_d_feas << "\nmax EE drift m/p " << s.max_ee_drift_mp
-    << " m\nsteps            " << s.steps << "\nwall overlaps    " << s.wall_overlap_steps
+    << " m";
+  if (s.track_steps_e > 0) {
+    o << "\ntracking in e    max " << s.track_max_e << " m, rms " << s.track_rms_e << " m over "
+      << s.track_steps_e << " steps";
+  }
+  if (std::isfinite(s.push_distance)) o << "\nprop to goal     " << s.push_distance << " m";
+  o << "\nsteps            " << s.steps << "\nwall overlaps    " << s.wall_overlap_steps
     << " steps\nwall time        " << s.wall_s << " s\n";
   return o.str();
 }

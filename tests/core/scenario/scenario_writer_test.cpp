@@ -52,6 +52,12 @@ void expect_same(const Scenario& a, const Scenario& b) {
   if (a.path.kind == PathKind::Polyline) {
     EXPECT_EQ(a.path.points, b.path.points);
   }
+  if (a.path.kind == PathKind::Lemniscate) {
+    EXPECT_EQ(a.path.center, b.path.center);
+    EXPECT_EQ(a.path.size, b.path.size);
+    EXPECT_EQ(a.path.angle, b.path.angle);
+  }
+  EXPECT_EQ(a.path.laps, b.path.laps);
   EXPECT_EQ(a.sim.dt, b.sim.dt);
   EXPECT_EQ(a.sim.duration, b.sim.duration);
   EXPECT_EQ(a.sim.tolerance, b.sim.tolerance);
@@ -60,7 +66,14 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.world.props[i].position, b.world.props[i].position);
     EXPECT_EQ(a.world.props[i].size, b.world.props[i].size);
     EXPECT_EQ(a.world.props[i].density, b.world.props[i].density);
+    EXPECT_EQ(a.world.props[i].name, b.world.props[i].name);
   }
+  EXPECT_EQ(a.world.push.enabled, b.world.push.enabled);
+  EXPECT_EQ(a.world.push.prop, b.world.push.prop);
+  EXPECT_EQ(a.world.push.goal, b.world.push.goal);
+  EXPECT_EQ(a.world.push.tolerance, b.world.push.tolerance);
+  EXPECT_EQ(a.world.push.press, b.world.push.press);
+  EXPECT_EQ(a.world.push.target_speed, b.world.push.target_speed);
   ASSERT_EQ(a.world.walls.size(), b.world.walls.size());
   for (size_t i = 0; i < a.world.walls.size(); ++i) {
     EXPECT_EQ(a.world.walls[i].from, b.world.walls[i].from);
@@ -77,6 +90,8 @@ TEST_P(RoundTrip, ShippedScenarioReadsBackExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip, ::testing::Values("paper_3r", "prismatic_4", "props_walls"));
+INSTANTIATE_TEST_SUITE_P(ShippedPathsAndPush, RoundTrip,
+                         ::testing::Values("path_circle", "path_figure8", "obstacle_push"));
 
 TEST(ScenarioWriter, LiveEditsAndAwkwardNumbersSurvive) {
   Scenario a = load_scenario_arg("paper_3r");
@@ -106,6 +121,14 @@ TEST(ScenarioWriter, PathsReadBackExactly) {
   expect_same(a, b);
   EXPECT_TRUE(b.path.loop);
   EXPECT_EQ(b.path.points[2], Vec2(1, 1.5));
+  a.path.kind = PathKind::Lemniscate;
+  a.path.center = Vec2(0.1, 1.0 / 3.0);
+  a.path.size = 0.75;
+  a.path.angle = -0.4;
+  a.path.laps = 2.5;
+  const Scenario c = load_scenario_text(scenario_to_toml(a), "saved.toml");
+  expect_same(a, c);
+  EXPECT_EQ(c.path.laps, 2.5);
 }
 
 }  // namespace
