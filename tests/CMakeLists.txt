@@ -51,3 +51,31 @@ foreach(layer world scene render ui app)
   endif()
 endforeach()
 mm_test(scenario_writer_test core/scenario/scenario_writer_test.cpp)
+
+# Every scenario under assets/scenarios runs to convergence and renders: two
+# ctest tests per file, named after it. The binary lists the directory when
+# it runs; the glob here only names the tests, and CONFIGURE_DEPENDS makes
+# the next build re-run CMake when a scenario file is added or removed.
+add_executable(every_scenario_test headless/every_scenario_test.cpp)
+target_link_libraries(every_scenario_test PRIVATE GTest::gtest_main PNG::PNG)
+target_include_directories(every_scenario_test PRIVATE ${MM_TESTS_DIR})
+target_compile_definitions(every_scenario_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>"
+  MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(every_scenario_test mmsim-headless)
+file(GLOB MM_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/scenarios/*.toml)
+foreach(file ${MM_SCENARIO_FILES})
+  get_filename_component(stem ${file} NAME_WE)
+  string(MAKE_C_IDENTIFIER "${stem}" id)  # as the test's name generator spells it
+  foreach(kind run render)
+    set(case RunsToConvergenceWithinItsDuration)
+    if(kind STREQUAL render)
+      set(case FirstRenderedFrameShowsTheRobot)
+    endif()
+    add_test(NAME every_scenario_test.${kind}.${stem}
+             COMMAND every_scenario_test --gtest_filter=AssetScenarios/EveryScenario.${case}/${id})
+    # A filter that matches nothing passes in gtest: count that as a failure.
+    set_tests_properties(every_scenario_test.${kind}.${stem} PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "PASSED  \\] 0 tests")
+  endforeach()
+endforeach()
+add_test(NAME every_scenario_test.listing COMMAND every_scenario_test --gtest_filter=EveryScenarioListing.*)
