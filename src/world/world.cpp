@@ -88,6 +88,8 @@ BodyPose World::ee_pose() const { return pose_of(impl_->bodies.hands.front()); }
 int World::num_hands() const { return static_cast<int>(impl_->bodies.hands.size()); }
 BodyPose World::hand_pose(int h) const { return pose_of(impl_->bodies.hands[static_cast<std::size_t>(h)]); }
 int World::hand_joint(int h) const { return impl_->bodies.hand_joint[static_cast<std::size_t>(h)]; }
+int World::num_props() const { return static_cast<int>(impl_->props.size()); }
+BodyPose World::prop_pose(int i) const { return pose_of(impl_->props.at(static_cast<std::size_t>(i))); }
 double World::ee_radius() const { return impl_->bodies.ee_radius; }
 
 double World::link_length(int i) const {

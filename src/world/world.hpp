@@ -62,6 +62,9 @@ class World {
   int num_hands() const;
   BodyPose hand_pose(int h) const;
   int hand_joint(int h) const;  // the joint (0-based) whose tip hand h is on
+  // Prop i's centre and angle, as Box2D has them now.
+  int num_props() const;
+  BodyPose prop_pose(int i) const;
   double link_length(int i) const;  // signed length of link i's shape now [m]
   double ee_radius() const;         // radius of each hand disc [m]
 

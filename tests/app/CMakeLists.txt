@@ -21,3 +21,6 @@ set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
 add_test(NAME app.coop_refused COMMAND ${MM_APP_TESTS}/coop_refused_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.coop_refused PROPERTIES TIMEOUT 30)
+add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>
+         ${CMAKE_SOURCE_DIR}/assets/scenarios/obstacle_push.toml)
+set_tests_properties(app.push PROPERTIES TIMEOUT 60)

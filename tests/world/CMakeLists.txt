@@ -4,3 +4,8 @@ mm_test(tree_world_test tree_world_test.cpp)
 target_link_libraries(tree_world_test PRIVATE mm_world)
 mm_test(coop_world_test coop_world_test.cpp)
 target_link_libraries(coop_world_test PRIVATE mm_world)
+
+mm_test(push_task_test push_task_test.cpp)
+target_link_libraries(push_task_test PRIVATE mm_world mm_test_support)
+target_compile_definitions(push_task_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(push_task_test mmsim-headless)
