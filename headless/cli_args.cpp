@@ -1,3 +1,4 @@
+#include <cerrno>
 #include "cli_args.hpp"
 
 #include <algorithm>
@@ -102,10 +103,11 @@ long Args::get_count(const std::string& name, long fallback) const {
   const auto it = values.find(name);
   if (it == values.end()) return fallback;
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(it->second.c_str(), &end, 10);
-  if (end == it->second.c_str() || *end != '\0' || v < 1) {
+  if (end == it->second.c_str() || *end != '\0' || v < 1 || errno == ERANGE) {
     throw InputError("--" + name, "option '--" + name + " " + it->second +
-                                      "': expected a whole number >= 1");
+                                      "': expected a whole number >= 1 that fits in 64 bits");
   }
   return v;
 }

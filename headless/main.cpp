@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "  sweep   run N random samples on K threads, one CSV row each (see README)\n"
     "          --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
     "          [--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
+    "          [--margin M] [--target-radius R]: the draw of q and of the target\n"
     "  sweep-merge OUT.csv SHARD.csv...   join the shards of one sweep\n"
     "\n"
     "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"

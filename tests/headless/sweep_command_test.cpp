@@ -252,7 +252,9 @@ TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
 }
 
 TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
-  const std::vector<std::string> args = {"sweep",  "--samples", "60",        "--duration", "20",
+  // 400 samples take about a second: enough that a loaded machine cannot
+  // finish the sweep between seeing 3 rows and the kill.
+  const std::vector<std::string> args = {"sweep",  "--samples", "400",       "--duration", "20",
                                          "--seed", "2",         "--threads", "1"};
   ASSERT_EQ(run_binary(kBin, cat(args, {"--out", path("ref.csv")})).exit_code, 0);
   {
@@ -264,7 +266,7 @@ TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
   }
   ASSERT_FALSE(fs::exists(path("r.csv"))) << "the sweep finished before it was killed";
   const size_t kept = data_rows(read_file(path("r.csv.partial")));
-  EXPECT_LT(kept, 60u);
+  EXPECT_LT(kept, 400u);
   const RunResult r =
       run_binary(kBin, cat(cat(args, {"--out", path("r.csv")}), {"--resume", "--threads", "2"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;

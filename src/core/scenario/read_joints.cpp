@@ -124,7 +124,7 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
   }
   if (const std::optional<TreeError> e = check_tree(out.robot)) {
     const TableReader joint(*joints->get(static_cast<std::size_t>(e->joint))->as_table(),
-                            "joints." + std::to_string(e->joint), root.source());
+                            root.key_path("joints") + "." + std::to_string(e->joint), root.source());
     if (joint.has("parent")) joint.fail_value("parent", e->message);
     joint.fail_key("parent", e->message);
   }

@@ -24,7 +24,7 @@ double gerono_arc(double a, double t0, double t1) {
 }
 
 // The parameter t at arc length u in [0, lap) from the table: linear in the
-// table interval, then one Newton step on the arc length (|p'| >= a/sqrt(2)
+// table interval, then one Newton step on the arc length (|p'| >= a sqrt(7)/4
 // > 0 everywhere, the curve is regular), which leaves an error far below
 // 1e-9 m with 1024 intervals.
 double gerono_param(const Path& path, double u) {

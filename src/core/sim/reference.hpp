@@ -28,7 +28,7 @@ struct Path {
   double start_angle = 0.0;    // circle: polar angle of s = 0 [rad]
   // Lemniscate of Gerono, half-width a = size: (a sin t, a sin t cos t)
   // rotated by angle [rad] about the centre; s = 0 at the centre, heading
-  // along the rotated +x axis. Smooth: its largest curvature is about
+  // at 45 degrees to the rotated +x axis (p'(0) = (a, a)). Smooth: its largest curvature is about
   // 4.79 / a, on the inner bends of the lobes (1 / a at the tips).
   double size = 1.0;           // [m]
   double angle = 0.0;          // [rad]

@@ -24,12 +24,18 @@ bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const Sa
   for (int attempt = 0; attempt < kMaxDraws && !found; ++attempt) {
     for (int i = 0; i < r.n; ++i) {
       const Joint& j = r.joints[i];
-      if (!j.has_min() && !j.has_max()) {
-        s.initial.q[i] = std::numbers::pi * (2 * unit_uniform(rng) - 1);
-      } else {
-        const double lo = j.min + spec.margin, hi = j.max - spec.margin;
-        s.initial.q[i] = lo + (hi - lo) * unit_uniform(rng);
+      double lo = -std::numbers::pi, hi = std::numbers::pi;  // no limit: every angle once
+      if (j.has_min() && j.has_max()) {
+        lo = j.min + spec.margin;
+        hi = j.max - spec.margin;
+      } else if (j.has_min()) {  // one limit (revolute; load_sweep_base refuses prismatic):
+        lo = j.min + spec.margin;  // one turn of angles beyond it
+        hi = lo + 2 * std::numbers::pi;
+      } else if (j.has_max()) {
+        hi = j.max - spec.margin;
+        lo = hi - 2 * std::numbers::pi;
       }
+      s.initial.q[i] = lo + (hi - lo) * unit_uniform(rng);
     }
     // Within the shrunk box the box part of d(q, F^c) is >= margin, so
     // only the rows of A can reject a draw.

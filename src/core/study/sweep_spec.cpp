@@ -38,9 +38,20 @@ Scenario load_sweep_base(const SweepSpec& spec) {
     }
   }
   Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets);
+  if (base.world.push.enabled) {
+    throw InputError("push", base.source + ": [push]: a sweep draws each sample's target and runs without the "
+                             "Box2D world, while [push] moves the target from the world; sweep a scenario "
+                             "without [push]");
+  }
   for (int i = 0; i < base.robot.n; ++i) {
     const Joint& j = base.robot.joints[i];
-    if ((j.has_min() || j.has_max()) && !(j.max - j.min > 2 * spec.draw.margin)) {
+    if (j.type == JointType::Prismatic && j.has_min() != j.has_max()) {
+      throw InputError("joints." + std::to_string(i),
+                       "joint " + std::to_string(i + 1) + " (joints." + std::to_string(i) +
+                           "): a sweep draws a prismatic joint between its limits, so it needs both min and "
+                           "max");
+    }
+    if (j.has_min() && j.has_max() && !(j.max - j.min > 2 * spec.draw.margin)) {
       throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": joint " +
                                        std::to_string(i + 1) + " (joints." + std::to_string(i) +
                                        ") spans only " + exact_number(j.max - j.min) +

@@ -42,6 +42,10 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   std::sort(times.begin(), times.end());
   // Worst first: the largest final error, the latest convergence.
   std::stable_sort(failed.begin(), failed.end(), [](const RowDigest* a, const RowDigest* b) {
+    // NaN (a non-finite run) counts as the worst, and keeps the order strict.
+    if (std::isnan(a->final_error) || std::isnan(b->final_error)) {
+      return std::isnan(a->final_error) && !std::isnan(b->final_error);
+    }
     return a->final_error > b->final_error;
   });
   std::stable_sort(slow.begin(), slow.end(), [](const RowDigest* a, const RowDigest* b) {
