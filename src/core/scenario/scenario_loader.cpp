@@ -14,6 +14,7 @@
 #include "core/scenario/toml_overrides.hpp"
 #include "core/scenario/toml_path.hpp"
 #include "core/scenario/toml_reader.hpp"
+#include "core/scenario/toml_text_check.hpp"
 
 namespace mm {
 
@@ -27,6 +28,7 @@ constexpr std::array<std::string_view, 10> kTopLevelKeys = {
     "props", "walls"};
 
 toml::table parse_document(std::string_view text, const std::string& source) {
+  scenario_io::check_toml_text(text, source);  // before the parser, see there
   try {
     return toml::parse(text, std::string_view(source));
   } catch (const toml::parse_error& e) {

@@ -6,6 +6,7 @@
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/toml_path.hpp"
 #include "core/scenario/toml_reader.hpp"
+#include "core/scenario/toml_text_check.hpp"
 
 namespace mm {
 
@@ -55,6 +56,9 @@ bool is_bare_word(std::string_view s) {
 // follows TOML's rules exactly and remembers the --set argument as its source.
 toml::table parse_value(const Target& t, const std::string& value) {
   try {
+    if (const std::optional<UnsafeChar> c = find_unsafe_char(value)) {  // see there
+      fail(t, "character " + c->what + " " + c->rule + "; a text value needs quotes, e.g. \"text\"");
+    }
     toml::table parsed = toml::parse("v = " + value, std::string(t.label));
     if (parsed.size() != 1 || !parsed.contains("v")) fail(t, "the value must be one TOML value");
     return parsed;
