@@ -44,3 +44,8 @@ foreach(layer world scene render ui app)
   endif()
 endforeach()
 mm_test(scenario_writer_test core/scenario/scenario_writer_test.cpp)
+
+mm_test(soak_test core/sim/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE mm_test_support)
+mm_test(toml_text_check_test core/scenario/toml_text_check_test.cpp)
+target_compile_definitions(toml_text_check_test PRIVATE MMSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
