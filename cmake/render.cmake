@@ -35,10 +35,12 @@ endif()
 # Shared by mmsim-headless and the render tests; OSMesa is the GL provider.
 add_library(mm_offscreen STATIC
   ${CMAKE_SOURCE_DIR}/headless/render/atomic_write.cpp
+  ${CMAKE_SOURCE_DIR}/headless/render/finished_frames.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/frame_sink.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/osmesa_context.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/output_dir.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/plot.cpp
+  ${CMAKE_SOURCE_DIR}/headless/render/resume.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/video_pipe.cpp)
 target_include_directories(mm_offscreen PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mm_offscreen PUBLIC mm_render PkgConfig::OSMESA PNG::PNG Threads::Threads)

@@ -1,4 +1,5 @@
 // mmsim-headless: the simulator without a window. Subcommands: run, render.
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,7 +19,8 @@ constexpr const char* kUsage =
     "          [--trace-every N] [--summary text|json]\n"
     "  render  write one PNG frame per 1/fps of simulated time (off-screen GL)\n"
     "          --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
-    "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...\n"
+    "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--resume]\n"
+    "          [--set KEY=VALUE]...\n"
     "\n"
     "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
     "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
@@ -29,6 +31,9 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file size limit (ulimit -f) a write fails with EFBIG, reported
+  // like a full disk, instead of SIGXFSZ killing the process mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

@@ -33,8 +33,9 @@ void frame_path(const std::string& dir, long index, char (&out)[PATH_MAX]) {
 
 }  // namespace
 
-FrameSink::FrameSink(std::string dir, int width, int height, VideoPipe* video)
-    : dir_(std::move(dir)), width_(width), height_(height), video_(video) {
+FrameSink::FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index)
+    : dir_(std::move(dir)), width_(width), height_(height), video_(video),
+      next_index_(first_index), written_(first_index) {
   const size_t bytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 4;
   for (int i = 0; i < kDepth; ++i) {
     buffers_[static_cast<size_t>(i)].resize(bytes);
@@ -44,14 +45,15 @@ FrameSink::FrameSink(std::string dir, int width, int height, VideoPipe* video)
   worker_ = std::thread([this] { work(); });
 }
 
-FrameSink::~FrameSink() {
+FrameSink::~FrameSink() { abandon(); }
+
+void FrameSink::abandon() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   changed_.notify_all();
-  worker_.join();
-  if (!keep_) remove_written();
+  if (worker_.joinable()) worker_.join();
 }
 
 std::string FrameSink::frame_name(long index) { return render::frame_file_name(index); }
@@ -126,18 +128,6 @@ void FrameSink::write_frame(const Job& job) {
   }
   write_file_atomically(path, png_.data(), png_.size());
   if (video_ != nullptr) video_->write_frame(rgba.data());
-}
-
-void FrameSink::remove_written() {
-  char path[PATH_MAX];
-  for (long i = 0; i < written_; ++i) {
-    try {
-      frame_path(dir_, i, path);
-    } catch (const IoError&) {
-      return;
-    }
-    ::unlink(path);
-  }
 }
 
 }  // namespace mm::headless

@@ -24,10 +24,11 @@ class FrameSink {
  public:
   static constexpr int kDepth = 3;  // one rendering, up to two queued
 
-  // dir must exist. video may be null; it must outlive the sink.
-  FrameSink(std::string dir, int width, int height, VideoPipe* video);
-  // Stops the worker. Unless keep() was called, removes every frame this
-  // sink wrote, so that a failed run leaves no partial set.
+  // dir must exist. video may be null; it must outlive the sink. The first
+  // frame submitted gets first_index (render --resume starts past 0).
+  FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index = 0);
+  // Stops the worker. The frames written stay: each is a complete PNG under
+  // its final name, and render --resume can continue from them.
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
@@ -40,8 +41,11 @@ class FrameSink {
   long submit();
   // Waits until every queued frame is written; rethrows the worker's error.
   void finish();
-  // The run has succeeded: the frames stay.
-  void keep() { keep_ = true; }
+  // After a failure: waits for the frame being written (if any), drops the
+  // queued ones and stops the worker. Then frames first_index ..
+  // frames_written() - 1 are on disk, and nothing else.
+  void abandon();
+  long frames_written() const { return written_; }
 
   static std::string frame_name(long index);  // "frame_000042.png"
   // CPU time the worker spent encoding and writing [s]; read after finish().
@@ -54,7 +58,6 @@ class FrameSink {
   };
   void work();
   void write_frame(const Job& job);
-  void remove_written();
 
   std::string dir_;
   int width_, height_;
@@ -72,8 +75,7 @@ class FrameSink {
   std::exception_ptr error_;
   int acquired_ = -1;
   long next_index_ = 0;
-  long written_ = 0;  // frames 0 .. written_-1 are on disk
-  bool keep_ = false;
+  long written_ = 0;  // frames first_index .. written_-1 are on disk
   double worker_cpu_s_ = 0;
 
   std::vector<std::uint8_t> png_;  // the worker's encoding buffer

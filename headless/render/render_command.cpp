@@ -1,12 +1,17 @@
 // mmsim-headless render [SCENARIO] --frames DIR [--fps 30] [--size 1280x720]
-//   [--duration S] [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...
+//   [--duration S] [--panel] [--plot FILE.png] [--video FILE.mp4] [--resume]
+//   [--set KEY=VALUE]...
 //
 // Runs the simulation (with its Box2D world) and writes one PNG per 1/fps of
 // simulated time, from t = 0, rendered off-screen by OSMesa. Every input is
 // checked, and every output opened, before the first frame is rendered.
+// frames.json is written at the start (complete: false), again with the
+// finished frames if the run fails, and at the end (complete: true); with
+// --resume the frames a failed run left are kept (headless/render/resume.hpp).
 #include <sys/resource.h>
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,10 +20,12 @@
 #include <optional>
 
 #include "core/scenario/input_error.hpp"
+#include "core/scenario/scenario_writer.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/util/atomic_file.hpp"
 #include "headless/commands.hpp"
 #include "headless/render/frame_sink.hpp"
+#include "headless/render/finished_frames.hpp"
 #include "render/frames_manifest.hpp"
 #include "headless/render/osmesa_context.hpp"
 #include "headless/render/output_dir.hpp"
@@ -27,6 +34,7 @@
 #include "headless/render/plot.hpp"
 #include "render/png_encoder.hpp"
 #include "headless/render/render_options.hpp"
+#include "headless/render/resume.hpp"
 #include "headless/render/video_pipe.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/camera_fit.hpp"
@@ -79,16 +87,23 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const Scenario& 
   m.scenario_source = scenario.source;
   m.camera = camera;
   m.frames.reserve(static_cast<size_t>(opt.frame_count));
+  m.complete = false;
+  m.render = render::RenderKey{opt.duration, opt.panel,
+                               headless::text_digest(scenario_to_toml(scenario))};
   return m;
 }
 
 // Per frame [ms]: PNG is the worker's time, simulation the stepping; the
 // rest (scene, GL in llvmpipe's threads, read back) is the rendering.
-void print_summary(const RenderOptions& opt, const std::string& dir, double wall_s, double cpu_s,
-                   double png_cpu_s, double sim_cpu_s) {
-  const double n = static_cast<double>(opt.frame_count);
+void print_summary(const RenderOptions& opt, const std::string& dir, long first_frame,
+                   double wall_s, double cpu_s, double png_cpu_s, double sim_cpu_s) {
+  const double n = static_cast<double>(std::max(1L, opt.frame_count - first_frame));
+  if (first_frame > 0) {
+    std::printf("resumed          frames 0 .. %ld were already complete\n", first_frame - 1);
+  }
   const double cpu_ms = 1e3 * cpu_s / n, png_ms = 1e3 * png_cpu_s / n, sim_ms = 1e3 * sim_cpu_s / n;
-  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n", opt.frame_count,
+  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n",
+              opt.frame_count - first_frame,
               dir.c_str(), opt.width, opt.height, opt.fps,
               static_cast<double>(opt.frame_count - 1) / opt.fps);
   std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s, 1e3 * wall_s / n);
@@ -133,7 +148,6 @@ int render_command(const std::vector<std::string>& argv) {
 
   // Outputs, in the order they are checked; each removes itself on failure.
   headless::OutputDir dir(opt.frames_dir);
-  AtomicFile manifest_file(dir.file("frames.json"));
   std::unique_ptr<AtomicFile> plot_file;
   if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
   std::unique_ptr<headless::VideoPipe> video;
@@ -157,6 +171,9 @@ int render_command(const std::vector<std::string>& argv) {
   scene::Scene frame_scene;
 
   render::FramesManifest manifest = start_manifest(opt, scenario, camera);
+  const long first_frame =
+      opt.resume ? headless::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
+  if (first_frame == 0) headless::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
   headless::PlotSeries series;
   if (plot_file) {
     series.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
@@ -167,7 +184,8 @@ int render_command(const std::vector<std::string>& argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
   double sim_cpu_s = 0.0;  // stepping the sim, the world and the history
-  headless::FrameSink sink(dir.path(), opt.width, opt.height, video.get());
+  headless::FrameSink sink(dir.path(), opt.width, opt.height, video.get(), first_frame);
+  headless::FinishedFramesGuard keep_finished(dir.path(), manifest, sink);
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
     const double sim0 = thread_cpu_seconds();
@@ -178,20 +196,24 @@ int render_command(const std::vector<std::string>& argv) {
       if (plot_file) series.record(sim);
       if (!sim.finite()) {
         std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                  << sim.time() << " s; no frames were kept\n";
+                  << sim.time() << " s\n";
         return 1;
       }
     }
     sim_cpu_s += thread_cpu_seconds() - sim0;
+    manifest.frames.push_back(
+        {k, static_cast<double>(k) / opt.fps, sim.step_count(), sim.mode().mode});
+    if (k < first_frame && !panel) continue;  // already on disk
     const WorldSnapshot snapshot = world.snapshot();
     scene::build_scene(sim, history, &snapshot, camera, scene_options, frame_scene);
     renderer.draw(frame_scene, camera);
+    // The panel keeps plots and layout from frame to frame: it draws the
+    // frames already on disk too, so that the next ones come out the same.
     if (panel) panel(opt.width, opt.height);
+    if (k < first_frame) continue;
     std::vector<std::uint8_t>& pixels = sink.acquire();
     renderer.read_pixels(pixels);
     sink.submit();
-    manifest.frames.push_back(
-        {k, static_cast<double>(k) / opt.fps, sim.step_count(), sim.mode().mode});
   }
   sink.finish();
   const double wall_s =
@@ -207,12 +229,12 @@ int render_command(const std::vector<std::string>& argv) {
                               static_cast<std::streamsize>(png.size()));
     plot_file->commit();
   }
-  manifest_file.stream() << render::manifest_json(manifest);
-  manifest_file.commit();
-  sink.keep();
+  manifest.complete = true;
+  headless::save_manifest(dir.file("frames.json"), manifest);
+  keep_finished.dismiss();
   dir.keep();
 
-  print_summary(opt, dir.path(), wall_s, cpu_s, sink.worker_cpu_seconds(), sim_cpu_s);
+  print_summary(opt, dir.path(), first_frame, wall_s, cpu_s, sink.worker_cpu_seconds(), sim_cpu_s);
   return 0;
 }
 

@@ -15,7 +15,7 @@ constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
 
 const std::vector<std::string> kRenderValueOptions = {"frames",   "fps",  "size",
                                                       "duration", "plot", "video"};
-const std::vector<std::string> kRenderFlagOptions = {"panel"};
+const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
 long RenderOptions::step_of(long k) const {
   return std::lround(static_cast<double>(k) * steps_per_frame);
@@ -39,6 +39,11 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   }
   if (a.has("video") && o.video_path.empty()) {
     throw InputError("--video", "option '--video' needs a file name, e.g. --video run.mp4");
+  }
+  o.resume = a.has("resume");
+  if (o.resume && !o.video_path.empty()) {
+    throw InputError("--resume", "option '--resume' cannot be combined with '--video': a video "
+                                 "cannot be continued; encode the frames afterwards instead");
   }
   if (!o.video_path.empty() && (o.width % 2 != 0 || o.height % 2 != 0)) {
     throw InputError("--size", "option '--size " + std::to_string(o.width) + "x" +

@@ -18,6 +18,7 @@ struct RenderOptions {
   bool panel = false;
   std::string plot_path;   // "" without --plot
   std::string video_path;  // "" without --video
+  bool resume = false;     // keep the valid frames already in frames_dir
 
   // Frames at t_k = k / fps for k = 0 .. frame_count - 1, t_k <= duration.
   long frame_count = 0;

@@ -80,7 +80,18 @@ std::string manifest_json(const FramesManifest& m) {
   number(out, m.camera.center.y());
   out += "], \"pixels_per_meter\": ";
   number(out, m.camera.pixels_per_meter);
-  out += "},\n  \"frames\": [";
+  out += "},\n  \"complete\": ";
+  out += m.complete ? "true" : "false";
+  if (m.render) {
+    out += ",\n  \"render\": {\"duration\": ";
+    number(out, m.render->duration);
+    out += ", \"panel\": ";
+    out += m.render->panel ? "true" : "false";
+    out += ", \"scenario_key\": ";
+    string(out, m.render->scenario_key);
+    out += "}";
+  }
+  out += ",\n  \"frames\": [";
   for (size_t i = 0; i < m.frames.size(); ++i) {
     const FrameRecord& f = m.frames[i];
     out += i == 0 ? "\n    " : ",\n    ";

@@ -3,6 +3,7 @@
 // the renderer did (scene/camera.hpp: pixels from the top-left, y down).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@ struct FrameRecord {
   Mode mode = Mode::E;
 };
 
+// What `mmsim-headless render --resume` compares before it reuses frames:
+// the arguments that decide the pictures, beyond fps and size.
+struct RenderKey {
+  double duration = 0.0;     // [s]
+  bool panel = false;
+  std::string scenario_key;  // digest of the scenario in force (--set applied)
+};
+
 struct FramesManifest {
   double fps = 30.0;
   int width = 0, height = 0;  // [px]
@@ -25,6 +34,10 @@ struct FramesManifest {
   std::string scenario_name, scenario_source;
   scene::Camera camera;
   std::vector<FrameRecord> frames;
+  // false while a render is under way, or after it failed: frames lists
+  // the frames finished so far (each a complete PNG).
+  bool complete = true;
+  std::optional<RenderKey> render;  // written as "render" when set
 };
 
 // The name of frame index in a sequence: "frame_000042.png".

@@ -15,3 +15,9 @@ target_link_libraries(render_command_test PRIVATE PNG::PNG)
 target_compile_definitions(render_command_test PRIVATE MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(render_command_test mmsim-headless)
+
+mm_test(render_faults_test render_faults_test.cpp)
+target_link_libraries(render_faults_test PRIVATE PNG::PNG)
+target_compile_definitions(render_faults_test PRIVATE
+  MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(render_faults_test mmsim-headless)

@@ -369,23 +369,33 @@ TEST_F(RenderCommandTest, UnwritableDirectoryNamesThePathAndLeavesNothing) {
   EXPECT_NE(f.err.find("not a directory"), std::string::npos) << f.err;
 }
 
-TEST_F(RenderCommandTest, FullDiskNamesTheFrameAndLeavesNoPartialFrames) {
+// A full disk ends the run; the frames finished before it stay, each a
+// complete PNG (for --resume, render_faults_test), and nothing else does.
+TEST_F(RenderCommandTest, FullDiskNamesTheFrameAndKeepsOnlyCompleteFrames) {
   const fs::path mnt = tmp_ / "small_disk";
   fs::create_directories(mnt);
   if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=200k") != 0) {
     GTEST_SKIP() << "cannot mount a 200 KB tmpfs here (" << std::strerror(errno)
-                 << "); the full-disk case needs one";
+                 << "); the full-disk case needs one (render_faults_test covers EFBIG)";
   }
   const fs::path dir = mnt / "frames";
   const RunResult r = render({"--frames", dir.string(), "--duration", "1"});
-  const std::vector<std::string> left = files_in(dir);
-  const bool dir_left = fs::exists(dir);
+  std::vector<std::string> bad;
+  long frames = 0;
+  for (const std::string& name : files_in(dir)) {
+    if (name == "frames.json") continue;
+    const mm::test::Image img = mm::test::read_png((dir / name).string());
+    if (name.find(".tmp.") != std::string::npos || !img.error.empty()) bad.push_back(name);
+    ++frames;
+  }
+  const std::string manifest = read_text(dir / "frames.json");
   ::umount2(mnt.c_str(), MNT_DETACH);
   EXPECT_RUN(r, 2);
   EXPECT_NE(r.err.find(dir.string() + "/frame_0000"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
-  EXPECT_TRUE(left.empty()) << left.size() << " files left, e.g. " << left.front();
-  EXPECT_FALSE(dir_left);  // created by the run, removed with it
+  EXPECT_TRUE(bad.empty()) << bad.size() << " bad files, e.g. " << bad.front();
+  EXPECT_LT(frames, 31);
+  EXPECT_NE(manifest.find("\"complete\": false"), std::string::npos) << manifest;
 }
 
 // --panel draws the window's ImGui panel, docked on the right, into every
