@@ -54,6 +54,7 @@ class Scanner {
         ++line_;
         header_line_ = false;
         line_start_ = true;
+        prev_ = c;
         ++i_;
         continue;
       }
@@ -66,9 +67,11 @@ class Scanner {
       }
       if (c == '#') {
         skip_comment();
-      } else if (c == '"' || c == '\'') {
-        string(c);
+      } else if ((c == '"' || c == '\'') && starts_token()) {
+        string(c, prev_ == '.');
+        prev_ = c;
       } else {
+        prev_ = c;
         ++i_;
       }
     }
@@ -77,14 +80,21 @@ class Scanner {
  private:
   bool at(std::string_view s) const { return t_.substr(i_, s.size()) == s; }
 
+  // A quote opens a string only where a token starts; inside a bare token
+  // (2.x'y) the parser reads on through it to the next value terminator.
+  bool starts_token() const {
+    return prev_ == '\0' || is_blank(prev_) || prev_ == '\n' || prev_ == '\r' || prev_ == '=' ||
+           prev_ == '[' || prev_ == ',' || prev_ == '{' || prev_ == '.';
+  }
+
   void skip_comment() {
     while (i_ < t_.size() && t_[i_] != '\n') ++i_;
   }
 
   // From the opening quote to past the closing one. Non-ASCII inside is
-  // fine in a value; a key (followed by '=' or '.', or in a [table] header)
-  // must be ASCII.
-  void string(char quote) {
+  // fine in a value; a key (followed by '=' or '.', after a '.', or in a
+  // [table] header) must be ASCII.
+  void string(char quote, bool after_dot) {
     const bool multi = at(quote == '"' ? "\"\"\"" : "'''");
     const bool basic = quote == '"';
     std::size_t first_non_ascii = std::string_view::npos;
@@ -104,7 +114,7 @@ class Scanner {
       }
       if (c == quote && (!multi || at(quote == '"' ? "\"\"\"" : "'''"))) {
         i_ += multi ? 3 : 1;
-        if (first_non_ascii != std::string_view::npos && is_key()) {
+        if (first_non_ascii != std::string_view::npos && (after_dot || is_key())) {
           refuse(non_ascii_line, t_, first_non_ascii,
                  "in a quoted key: keys must be ASCII");
         }
@@ -152,6 +162,7 @@ class Scanner {
   std::size_t i_ = 0;
   int line_ = 1;
   bool header_line_ = false, line_start_ = true;
+  char prev_ = '\0';  // the last character outside strings and comments
 };
 
 }  // namespace

@@ -73,6 +73,16 @@ TEST(TomlTextCheck, NonAsciiInKeysAndAfterLineEndingBackslashesIsRefused) {
             std::string::npos);
 }
 
+// Inside a bare token the parser reads on through quotes to the next space,
+// comma or bracket (found by fuzz_set_overrides): no string starts there.
+TEST(TomlTextCheck, AQuoteInsideABareTokenStartsNoString) {
+  EXPECT_TRUE(find_unsafe_char("x = [2.m'é', 1]\n"));
+  EXPECT_TRUE(find_unsafe_char("x = 2'é'\n"));
+  EXPECT_TRUE(find_unsafe_char("x = 2.\"é\"\n"));
+  EXPECT_FALSE(find_unsafe_char("x = ['é', \"ü\"]\n"));
+  EXPECT_FALSE(find_unsafe_char("x = {a = 'é'}\n"));
+}
+
 TEST(TomlTextCheck, LoaderAndSetRefuseUnsafeTextWithAClearMessage) {
   const std::string paper = paper_text();
   EXPECT_EQ(load_error(paper + "\n\xEF\xB9\xBF\n").rfind("s.toml:", 0), 0u);
