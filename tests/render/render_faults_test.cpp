@@ -172,7 +172,8 @@ TEST_F(RenderFaultsTest, FileSizeLimitMidRunKeepsCompleteFramesAndResumeMatchesA
 }
 
 // The directory is moved away and a regular file put at its path while the
-// render runs: the next frame cannot be created.
+// render runs: the next frame cannot be created (or, caught between the
+// move and the new file, finds no directory).
 TEST_F(RenderFaultsTest, DirectoryReplacedByAFileMidRunEndsCleanlyAndResumes) {
   const fs::path dir = tmp_ / "frames", moved = tmp_ / "moved";
   const std::vector<std::string> opts = {"--size", "160x100", "--fps", "30", "--duration", "20"};
@@ -190,7 +191,10 @@ TEST_F(RenderFaultsTest, DirectoryReplacedByAFileMidRunEndsCleanlyAndResumes) {
   const RunResult r = mm::test::run_binary("/bin/sh", script);
   ASSERT_EQ(r.exit_code, 2) << describe(r);
   EXPECT_NE(r.err.find("cannot write '" + dir.string() + "/frame_"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("Not a directory"), std::string::npos) << r.err;
+  // ENOTDIR once the file is there; ENOENT if a frame came between the two.
+  EXPECT_TRUE(r.err.find("Not a directory") != std::string::npos ||
+              r.err.find("No such file or directory") != std::string::npos)
+      << r.err;
   EXPECT_EQ(read_text(dir), "x\n");  // the file put there is untouched
 
   // What the run wrote is in the moved directory: complete frames, and
