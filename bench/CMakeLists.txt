@@ -10,3 +10,9 @@ if(TARGET mm_offscreen AND TARGET mm_scene)
   target_link_libraries(render_bench PRIVATE mm_offscreen mm_render mm_scene mm_core
                         benchmark::benchmark)
 endif()
+
+# One step with the Box2D world, and Box2D's own cost; `make bench` runs it.
+if(TARGET mm_world)
+  add_executable(world_bench world_bench.cpp)
+  target_link_libraries(world_bench PRIVATE mm_world mm_core box2d::box2d benchmark::benchmark)
+endif()

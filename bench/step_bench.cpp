@@ -4,6 +4,8 @@
 //   BM_Step/paper_3r, BM_Step/prismatic_4  the shipped scenarios
 //   BM_Step_joints/N                       a generated N-joint revolute arm
 //   BM_Kinematics/3                        compute_kinematics for the 3R robot
+//   BM_Kinematics_joints/N                 compute_kinematics for the generated
+//                                          N-joint arm, N = 1 .. 8 (from scratch)
 //
 // A step's cost depends on the mode it runs in, so each sim is stepped
 // through its whole mode sequence: after sim.duration of simulated time it
@@ -140,12 +142,39 @@ void BM_Kinematics(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The generated arm's model without the loader, which refuses N = 1 (see
+// load_generated_arm): the kinematics are defined for every N.
+void BM_Kinematics_joints(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  mm::Robot robot;
+  robot.n = n;
+  for (int i = 0; i < n; ++i) {
+    mm::Joint& j = robot.joints[static_cast<size_t>(i)];
+    j.length = kArmReach / n;
+    if (i > 0) {
+      j.min = -2.0;
+      j.max = 2.0;
+    }
+  }
+  mm::State s;
+  s.q = mm::VecQ::Constant(n, 0.6);
+  mm::Kinematics kin;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    mm::compute_kinematics(robot, s, kin);
+    benchmark::DoNotOptimize(kin);
+  }
+  state.counters["calls/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
 // From 2 joints: with one, J J^T has rank 1, ||J^+|| is infinite and no q*
 // passes ||J^+(q*)|| < rho', so such a robot never reaches mode e.
 BENCHMARK(BM_Step_joints)->DenseRange(2, mm::kMaxJoints);
 BENCHMARK(BM_Kinematics)->Arg(3);
+BENCHMARK(BM_Kinematics_joints)->DenseRange(1, mm::kMaxJoints);
 
 }  // namespace
 
