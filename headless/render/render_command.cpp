@@ -161,6 +161,11 @@ int render_command(const std::vector<std::string>& argv) {
   }
 
   headless::OsMesaContext gl(opt.width, opt.height);
+  // The panel's GL objects live in gl's context: free them while it is current.
+  struct ReleasePanelFirst {
+    PanelHook& hook;
+    ~ReleasePanelFirst() { hook = nullptr; }
+  } release_panel_first{panel};
   render::Renderer renderer;
   renderer.init();
 
