@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test bench clean
+.PHONY: build run test bench clean test-asan fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -25,7 +25,43 @@ test: build
 
 bench: build
 	$(BUILD)/bench/step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(BUILD)/bench/world_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(BUILD)/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in its own build directory. Any report fails the test that triggered it; the
+# only suppressions are leaks inside third-party libraries (tests/sanitizers/).
+# Mesa renders with softpipe here, not llvmpipe: LLVM's JIT inside llvmpipe
+# frees with free() what its operator new allocated, an alloc-dealloc
+# mismatch in libLLVM that ASan reports and no suppression file can silence.
+ASAN_BUILD ?= build-asan
+SAN_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1
+SAN_ENV = GALLIUM_DRIVER=softpipe \
+  ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+test-asan:
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF \
+	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
+	$(SAN_ENV) cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'
+	# The window tests with every ASan and UBSan check but leaks: SDL dlopens
+	# and, at exit, dlcloses libraries (D-Bus and the GL driver) whose
+	# allocations it never frees, and LSan cannot name an unloaded library.
+	cd $(ASAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:strict_init_order=1 ctest --output-on-failure -j $(JOBS) -R '^app\.'
+
+# libFuzzer targets (clang, ASan + UBSan) for the scenario loader and --set,
+# built in their own directory. `make fuzz-ci` is CI's bounded run;
+# `make fuzz FUZZ_SECONDS=600` runs each target longer (README, "Hardening").
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 300
+fuzz-build:
+	cmake -S fuzz -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+fuzz-ci: fuzz-build
+	fuzz/run.sh $(FUZZ_BUILD) 60
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
