@@ -18,3 +18,9 @@ endif()
 # Per-step cost of a cooperative run against the number of robots.
 add_executable(coop_bench coop_bench.cpp)
 target_link_libraries(coop_bench PRIVATE mm_core benchmark::benchmark)
+
+# One step with the Box2D world, and Box2D's own cost; `make bench` runs it.
+if(TARGET mm_world)
+  add_executable(world_bench world_bench.cpp)
+  target_link_libraries(world_bench PRIVATE mm_world mm_core box2d::box2d benchmark::benchmark)
+endif()

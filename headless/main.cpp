@@ -1,5 +1,6 @@
 // mmsim-headless: the simulator without a window. Subcommands: run, render, sweep,
 // sweep-merge.
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -20,7 +21,8 @@ constexpr const char* kUsage =
     "          [--sample I]: sample I of the sweep with the same arguments\n"
     "  render  write one PNG frame per 1/fps of simulated time (off-screen GL)\n"
     "          --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
-    "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--set KEY=VALUE]...\n"
+    "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--resume]\n"
+    "          [--set KEY=VALUE]...\n"
     "  sweep   run N random samples on K threads, one CSV row each (see README)\n"
     "          --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
     "          [--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
@@ -37,6 +39,9 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file size limit (ulimit -f) a write fails with EFBIG, reported
+  // like a full disk, instead of SIGXFSZ killing the process mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

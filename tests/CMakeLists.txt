@@ -103,3 +103,8 @@ foreach(file ${MM_SCENARIO_FILES})
   endforeach()
 endforeach()
 add_test(NAME every_scenario_test.listing COMMAND every_scenario_test --gtest_filter=EveryScenarioListing.*)
+
+mm_test(soak_test core/sim/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE mm_test_support)
+mm_test(toml_text_check_test core/scenario/toml_text_check_test.cpp)
+target_compile_definitions(toml_text_check_test PRIVATE MMSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -20,3 +20,9 @@ mm_test(coop_render_test coop_render_test.cpp)
 target_link_libraries(coop_render_test PRIVATE PNG::PNG)
 target_compile_definitions(coop_render_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(coop_render_test mmsim-headless)
+
+mm_test(render_faults_test render_faults_test.cpp)
+target_link_libraries(render_faults_test PRIVATE PNG::PNG)
+target_compile_definitions(render_faults_test PRIVATE
+  MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(render_faults_test mmsim-headless)
