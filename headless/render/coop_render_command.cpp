@@ -54,6 +54,10 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
                      "cooperative scenario (" +
                          scenario.source + ")");
   }
+  if (opt.resume) {
+    throw InputError("--resume", "option '--resume': a cooperative render cannot resume yet; render " +
+                                     scenario.source + " again from t = 0");
+  }
   std::string ffmpeg;
   if (!opt.video_path.empty()) {
     ffmpeg = headless::find_ffmpeg();
@@ -108,7 +112,7 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
       for (int i = 0; i < sim.num_robots(); ++i) histories[static_cast<std::size_t>(i)].record(sim.robot(i));
       if (!sim.finite()) {
         std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << sim.time()
-                  << " s; no frames were kept\n";
+                  << " s\n";
         return 1;
       }
     }
@@ -126,7 +130,6 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
   if (video) video->commit();
   manifest_file.stream() << render::manifest_json(manifest);
   manifest_file.commit();
-  sink.keep();
   dir.keep();
   std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s, %d robots)\n", opt.frame_count,
               dir.path().c_str(), opt.width, opt.height, opt.fps,
