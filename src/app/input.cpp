@@ -7,7 +7,8 @@
 
 namespace mm::app {
 
-void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
+template <class App>
+void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app) {
   switch (event.type) {
     case SDL_MOUSEBUTTONDOWN:
       if (drag_ == Drag::None) press(event, gui, view, app);
@@ -37,7 +38,8 @@ void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& vi
   }
 }
 
-void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
+template <class App>
+void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app) {
   const SDL_MouseButtonEvent& b = event.button;
   if (gui.wants_mouse() || gui.window_at(Vec2(b.x, b.y))) return;
   const Vec2 px = view.to_pixels(b.x, b.y);
@@ -49,31 +51,42 @@ void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& vie
     return;
   }
   if (b.button != SDL_BUTTON_LEFT) return;
-  if (b.clicks >= 2) {
+  drag_ = grab(b.clicks, view, px, world, app);
+}
+
+Input::Drag Input::grab(int clicks, const View& view, const Vec2& px, const Vec2& world, AppState& app) {
+  if (clicks >= 2) {
     app.set_target(world);  // and keep dragging it while the button is held
-    drag_ = Drag::Target;
-    return;
+    return Drag::Target;
   }
   const Vec2 target_px = app.camera.to_pixels(app.sim.reference().p);
   const double pick = kTargetPickRadius * std::max(view.scale.x(), view.scale.y());
-  if ((target_px - px).norm() <= pick) {
-    drag_ = Drag::Target;
-    return;
-  }
+  if ((target_px - px).norm() <= pick) return Drag::Target;
   if (const std::optional<int> prop = app.world.prop_at(world)) {
     app.world.grab(*prop, world);
-    drag_ = Drag::Prop;
-    return;
+    return Drag::Prop;
   }
-  drag_ = Drag::Pan;
+  return Drag::Pan;
 }
 
-void Input::motion(const SDL_Event& event, const View& view, AppState& app) {
+Input::Drag Input::grab(int, const View&, const Vec2&, const Vec2&, CoopAppState&) { return Drag::Pan; }
+
+void Input::drag_grab(Drag drag, const Vec2& world, AppState& app) {
+  if (drag == Drag::Target) app.set_target(world);
+  if (drag == Drag::Prop) app.world.drag_to(world);
+}
+
+void Input::release_grab(Drag drag, AppState& app) {
+  if (drag == Drag::Prop) app.world.release();
+}
+
+template <class App>
+void Input::motion(const SDL_Event& event, const View& view, App& app) {
   const Vec2 px = view.to_pixels(event.motion.x, event.motion.y);
   const Vec2 world = app.camera.to_world(px);
   switch (drag_) {
-    case Drag::Target: app.set_target(world); break;
-    case Drag::Prop: app.world.drag_to(world); break;
+    case Drag::Target:
+    case Drag::Prop: drag_grab(drag_, world, app); break;
     case Drag::Pan:
       app.camera.pan_pixels(px - last_px_);
       app.view_moved = true;
@@ -84,13 +97,15 @@ void Input::motion(const SDL_Event& event, const View& view, AppState& app) {
   last_px_ = px;
 }
 
-void Input::release(AppState& app) {
-  if (drag_ == Drag::Prop) app.world.release();
+template <class App>
+void Input::release(App& app) {
+  release_grab(drag_, app);
   drag_ = Drag::None;
   button_ = 0;
 }
 
-void Input::key(const SDL_Event& event, const View& view, AppState& app) {
+template <class App>
+void Input::key(const SDL_Event& event, const View& view, App& app) {
   const SDL_Keycode k = event.key.keysym.sym;
   const bool repeat = event.key.repeat != 0;
   switch (k) {
@@ -133,5 +148,8 @@ void Input::key(const SDL_Event& event, const View& view, AppState& app) {
       break;
   }
 }
+
+template void Input::handle(const SDL_Event&, const ImGuiLayer&, const View&, AppState&);
+template void Input::handle(const SDL_Event&, const ImGuiLayer&, const View&, CoopAppState&);
 
 }  // namespace mm::app

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "app/app_state.hpp"
 #include "app/capture.hpp"
+#include "app/coop_window.hpp"
 #include "app/frame_stats.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
@@ -21,6 +23,7 @@
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
+#include "core/coop/coop_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/scene_builder.hpp"
@@ -33,16 +36,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-View current_view(const Window& window, bool panel_visible) {
-  View v;
-  window.drawable_size(v.width, v.height);
-  v.scale = window.pixel_scale();
-  int ww = 0, wh = 0;
-  window.window_size(ww, wh);
-  v.panel_px = panel_visible ? panel_width(ww) * v.scale.x() : 0.0;
-  return v;
 }
 
 // Runs the steps this frame owes, within the clock's wall-time budget.
@@ -87,6 +80,9 @@ void print_camera(const AppState& app, const View& view) {
 }  // namespace
 
 int run_window(const AppArgs& args) {
+  if (const std::optional<CoopScenario> coop = load_coop_arg(args.scenario, args.sets)) {
+    return run_coop_window(args, *coop);
+  }
   const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
   AppState app(scenario, args.scenario);
   app.panel.paused = args.paused;

@@ -25,4 +25,8 @@ inline float panel_width(int window_width) {
   return std::min(kPanelWidth, 0.45f * static_cast<float>(window_width));
 }
 
+class Window;
+// The window's view this frame (view.cpp).
+View current_view(const Window& window, bool panel_visible);
+
 }  // namespace mm::app

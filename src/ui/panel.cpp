@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/control/q_star_fit.hpp"
+#include "ui/mode_badge.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -14,28 +15,8 @@ namespace mm::ui {
 
 namespace {
 
-const ImVec4 kModeColors[4] = {
-    {0.16f, 0.42f, 0.85f, 1},  // e
-    {0.93f, 0.55f, 0.13f, 1},  // m
-    {0.20f, 0.62f, 0.30f, 1},  // p
-    {0.55f, 0.30f, 0.75f, 1},  // t
-};
 const ImVec4 kRed{0.85f, 0.15f, 0.15f, 1};
 const ImVec4 kGreen{0.15f, 0.6f, 0.25f, 1};
-
-void mode_badge(const ModeState& ms) {
-  char text[32];
-  if (ms.mode == Mode::T) {
-    std::snprintf(text, sizeof text, " t (%c -> %c) ", mode_char(ms.from), mode_char(ms.to));
-  } else {
-    std::snprintf(text, sizeof text, "  %c  ", mode_char(ms.mode));
-  }
-  ImGui::PushStyleColor(ImGuiCol_Button, kModeColors[static_cast<int>(ms.mode)]);
-  ImGui::PushStyleColor(ImGuiCol_ButtonHovered, kModeColors[static_cast<int>(ms.mode)]);
-  ImGui::PushStyleColor(ImGuiCol_ButtonActive, kModeColors[static_cast<int>(ms.mode)]);
-  ImGui::Button(text);
-  ImGui::PopStyleColor(3);
-}
 
 // A check mark or a cross drawn in the text line (the default font has no
 // such glyphs).

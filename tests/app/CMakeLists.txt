@@ -19,8 +19,10 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
-add_test(NAME app.coop_refused COMMAND ${MM_APP_TESTS}/coop_refused_test.sh $<TARGET_FILE:mmsim>)
-set_tests_properties(app.coop_refused PROPERTIES TIMEOUT 30)
+add_test(NAME app.coop_window
+         COMMAND ${MM_APP_TESTS}/coop_window_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
+add_test(NAME app.coop_keys COMMAND ${MM_APP_TESTS}/coop_keys_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.coop_window app.coop_keys PROPERTIES TIMEOUT 90)
 add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>
          ${CMAKE_SOURCE_DIR}/assets/scenarios/obstacle_push.toml)
 set_tests_properties(app.push PROPERTIES TIMEOUT 60)
