@@ -369,6 +369,10 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"run", "--sample", "5", "--samples", "3"}, "indices 0 to 2"},
       {{"run", "--summary", "csv"}, "csv, with --sample"},
       {{"sweep-merge", out}, "usage"},
+      {{"sweep", "--samples", "99999999999999999999", "--out", out}, "fits in 64 bits"},
+      {{"sweep", "coop_bar", "--samples", "3", "--out", out},
+       "sweep and run --sample take single-robot scenarios only"},
+      {{"sweep", "obstacle_push", "--samples", "3", "--out", out}, "[push]: a sweep draws"},
   };
   for (const Case& c : cases) {
     const RunResult r = run_binary(kBin, c.args);

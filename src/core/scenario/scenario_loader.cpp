@@ -76,8 +76,8 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
   const TableReader root(doc, "", source);
   // A cooperative file (core/coop/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
-    root.fail_key("robots", "a cooperative scenario ([[robots]]) has several robots: mmsim-headless run and "
-                            "render take it; the mmsim window opens single-robot scenarios only");
+    root.fail_key("robots", "a cooperative scenario ([[robots]]) has several robots: mmsim, mmsim-headless run "
+                            "and render take it; sweep and run --sample take single-robot scenarios only");
   }
   root.check_keys(kTopLevelKeys);
   Scenario s;

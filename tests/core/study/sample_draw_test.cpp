@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -62,6 +63,31 @@ TEST(SampleDraw, StaysInsideTheDocumentedRanges) {
 
 // Uniform, not just bounded: the means and the share of targets in the
 // inner half-radius disc (a quarter of the area) match within 5 sigma.
+// A revolute joint with one limit: one turn of angles beyond it, shrunk by
+// the margin at the limit's side; never an infinite bound.
+TEST(SampleDraw, OneSidedRevoluteLimitDrawsOneTurnBeyondIt) {
+  Scenario base = load_scenario_arg("paper_3r");
+  base.robot.joints[2].max = INFINITY;  // as a file that gives only min
+  base.robot.joints[1].min = -INFINITY;
+  ASSERT_FALSE(base.robot.joints[2].has_max());
+  ASSERT_FALSE(base.robot.joints[1].has_min());
+  const SampleSpec spec;
+  double lo2 = INFINITY, hi2 = -INFINITY;
+  for (std::uint64_t i = 0; i < 2000; ++i) {
+    const Scenario s = drawn(base, 3, i);
+    const double q2 = s.initial.q[2], q1 = s.initial.q[1];
+    ASSERT_TRUE(std::isfinite(q2) && std::isfinite(q1)) << i;
+    EXPECT_GE(q2, base.robot.joints[2].min + spec.margin);
+    EXPECT_LE(q2, base.robot.joints[2].min + spec.margin + 2 * std::numbers::pi);
+    EXPECT_LE(q1, base.robot.joints[1].max - spec.margin);
+    EXPECT_GE(q1, base.robot.joints[1].max - spec.margin - 2 * std::numbers::pi);
+    lo2 = std::min(lo2, q2);
+    hi2 = std::max(hi2, q2);
+  }
+  // It spreads over the whole turn, not a sliver of it.
+  EXPECT_GT(hi2 - lo2, 0.95 * 2 * std::numbers::pi);
+}
+
 TEST(SampleDraw, IsUniform) {
   const Scenario base = load_scenario_arg("paper_3r");
   const int n = 4000;
