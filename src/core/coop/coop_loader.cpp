@@ -49,15 +49,6 @@ std::string vec_text(const Vec2& v) {
   return text.append(short_text(v.x())).append(", ").append(short_text(v.y())).append(1, ')');
 }
 
-toml::table parse_document(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, std::string_view(source));
-  } catch (const toml::parse_error& e) {
-    throw InputError("", source + ":" + std::to_string(e.source().begin.line) +
-                             ": TOML syntax error: " + std::string(e.description()));
-  }
-}
-
 [[noreturn]] void fail_near(const toml::table& doc, const std::string& source, const std::string& key,
                             const std::string& rule) {
   const toml::node* where = scenario_io::find_nearest(doc, key);
@@ -213,7 +204,7 @@ std::string read_text_file(const std::string& path) {
 
 CoopScenario load_coop_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides) {
-  toml::table doc = parse_document(text, source);
+  toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
   return build_coop(doc, source);
 }
@@ -222,7 +213,7 @@ std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vec
   const std::string path = resolve_scenario_path(arg);
   if (path.empty()) return std::nullopt;  // the built-in paper_3r
   const std::string text = read_text_file(path);
-  if (!parse_document(text, path).contains("robots")) return std::nullopt;
+  if (!scenario_io::parse_document(text, path).contains("robots")) return std::nullopt;
   return load_coop_text(text, path, overrides);
 }
 

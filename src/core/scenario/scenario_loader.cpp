@@ -27,16 +27,6 @@ constexpr std::array<std::string_view, 12> kTopLevelKeys = {
     "name", "platform", "joints", "constraints", "target", "path", "controller", "sim",
     "props", "walls", "ee", "push"};
 
-toml::table parse_document(std::string_view text, const std::string& source) {
-  scenario_io::check_toml_text(text, source);  // before the parser, see there
-  try {
-    return toml::parse(text, std::string_view(source));
-  } catch (const toml::parse_error& e) {
-    throw InputError("", source + ":" + std::to_string(e.source().begin.line) +
-                             ": TOML syntax error: " + std::string(e.description()));
-  }
-}
-
 // The paper's conditions on the parameters, as the controller code states
 // them; only errors stop the load.
 void check_paper_conditions(const toml::table& doc, const Scenario& s) {
@@ -101,7 +91,7 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
 
 Scenario load_scenario_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides) {
-  toml::table doc = parse_document(text, source);
+  toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
   return build_scenario(doc, source);
 }

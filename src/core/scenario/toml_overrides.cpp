@@ -56,10 +56,12 @@ bool is_bare_word(std::string_view s) {
 // follows TOML's rules exactly and remembers the --set argument as its source.
 toml::table parse_value(const Target& t, const std::string& value) {
   try {
-    if (const std::optional<UnsafeChar> c = find_unsafe_char(value)) {  // see there
+    // The text exactly as the parser gets it, made ASCII (see there).
+    const ParserText text = to_parser_text("v = " + value);
+    if (const std::optional<UnsafeChar>& c = text.unsafe) {
       fail(t, "character " + c->what + " " + c->rule + "; a text value needs quotes, e.g. \"text\"");
     }
-    toml::table parsed = toml::parse("v = " + value, std::string(t.label));
+    toml::table parsed = toml::parse(text.text, std::string(t.label));
     if (parsed.size() != 1 || !parsed.contains("v")) fail(t, "the value must be one TOML value");
     return parsed;
   } catch (const toml::parse_error& e) {

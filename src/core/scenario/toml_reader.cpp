@@ -7,6 +7,7 @@
 
 #include "core/scenario/closest_key.hpp"
 #include "core/scenario/input_error.hpp"
+#include "core/scenario/toml_text_check.hpp"
 
 namespace mm::scenario_io {
 
@@ -48,6 +49,16 @@ const toml::node* with_source(const toml::node* node) {
 }
 
 }  // namespace
+
+toml::table parse_document(std::string_view text, const std::string& source) {
+  const std::string ascii = check_toml_text(text, source);
+  try {
+    return toml::parse(ascii, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw InputError("", source + ":" + std::to_string(e.source().begin.line) +
+                             ": TOML syntax error: " + std::string(e.description()));
+  }
+}
 
 std::string node_location(const toml::node* node, const std::string& fallback) {
   node = with_source(node);

@@ -14,6 +14,11 @@
 
 namespace mm::scenario_io {
 
+// A whole scenario file: its text checked and made ASCII for the parser
+// (toml_text_check.hpp), then parsed. Throws InputError naming the source,
+// the line and the syntax error.
+toml::table parse_document(std::string_view text, const std::string& source);
+
 // Overrides are parsed with a source path that starts with this, so every
 // node they put in the document says which --set argument it came from.
 inline constexpr std::string_view kOverrideSourcePrefix = "--set ";

@@ -1,6 +1,8 @@
 #include "core/scenario/toml_text_check.hpp"
 
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "core/scenario/input_error.hpp"
 
@@ -8,8 +10,13 @@ namespace mm::scenario_io {
 
 namespace {
 
-// "U+00E9", or "byte 0xFF" where the bytes are not UTF-8.
-std::string describe_char(std::string_view text, std::size_t i) {
+// The code point of the UTF-8 sequence at text[i] and its length in bytes;
+// length 0 where the bytes are not UTF-8.
+struct CodePoint {
+  unsigned long value = 0;
+  std::size_t length = 0;
+};
+CodePoint decode_utf8(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
   const int extra = lead >= 0xF0 && lead < 0xF8   ? 3
@@ -23,14 +30,27 @@ std::string describe_char(std::string_view text, std::size_t i) {
     ok = (b & 0xC0) == 0x80;
     cp = (cp << 6) | (b & 0x3Fu);
   }
+  return ok ? CodePoint{cp, static_cast<std::size_t>(extra) + 1} : CodePoint{};
+}
+
+// "U+00E9", or "byte 0xFF" where the bytes are not UTF-8.
+std::string describe_char(std::string_view text, std::size_t i) {
+  const CodePoint cp = decode_utf8(text, i);
   char out[24];
-  if (ok) {
-    std::snprintf(out, sizeof out, "U+%04lX", cp);
+  if (cp.length > 0) {
+    std::snprintf(out, sizeof out, "U+%04lX", cp.value);
   } else {
-    std::snprintf(out, sizeof out, "byte 0x%02X", lead);
+    std::snprintf(out, sizeof out, "byte 0x%02X", static_cast<unsigned char>(text[i]));
   }
   return out;
 }
+
+// A stretch of the text the scanner read as a comment or as the inside of
+// a basic ("...") string, [begin, end).
+struct Range {
+  std::size_t begin = 0, end = 0;
+  bool basic_string = false;
+};
 
 // Thrown inside the scanner, caught in find_unsafe_char.
 struct Found {
@@ -46,6 +66,7 @@ bool is_blank(char c) { return c == ' ' || c == '\t'; }
 class Scanner {
  public:
   explicit Scanner(std::string_view text) : t_(text) {}
+  const std::vector<Range>& ranges() const { return ranges_; }
 
   void run() {
     while (i_ < t_.size()) {
@@ -88,7 +109,9 @@ class Scanner {
   }
 
   void skip_comment() {
+    const std::size_t begin = i_;
     while (i_ < t_.size() && t_[i_] != '\n') ++i_;
+    ranges_.push_back({begin, i_, false});
   }
 
   // From the opening quote to past the closing one. Non-ASCII inside is
@@ -100,10 +123,21 @@ class Scanner {
     std::size_t first_non_ascii = std::string_view::npos;
     int non_ascii_line = 0;
     i_ += multi ? 3 : 1;
+    const std::size_t begin = i_;
+    // Where the string ends (at end, or unterminated): its inside is
+    // recorded, and a literal string, which cannot escape its characters,
+    // may hold no non-ASCII text at all (it would reach the parser as is).
+    const auto close = [&](std::size_t end) {
+      if (basic) ranges_.push_back({begin, end, true});
+      if (!basic && first_non_ascii != std::string_view::npos) {
+        refuse(non_ascii_line, t_, first_non_ascii,
+               "in a '...' literal string: write non-ASCII text in a \"...\" string");
+      }
+    };
     while (i_ < t_.size()) {
       const char c = t_[i_];
       if (c == '\n') {
-        if (!multi) return;  // unterminated: the parser reports it
+        if (!multi) return close(i_);  // unterminated: the parser reports it
         ++line_;
         ++i_;
         continue;
@@ -113,12 +147,13 @@ class Scanner {
         continue;
       }
       if (c == quote && (!multi || at(quote == '"' ? "\"\"\"" : "'''"))) {
+        const std::size_t end = i_;
         i_ += multi ? 3 : 1;
         if (first_non_ascii != std::string_view::npos && (after_dot || is_key())) {
           refuse(non_ascii_line, t_, first_non_ascii,
                  "in a quoted key: keys must be ASCII");
         }
-        return;
+        return close(end);
       }
       if (static_cast<unsigned char>(c) >= 0x80 && first_non_ascii == std::string_view::npos) {
         first_non_ascii = i_;
@@ -126,6 +161,7 @@ class Scanner {
       }
       ++i_;
     }
+    close(i_);
   }
 
   // At a backslash in a basic string: the escaped character, or a
@@ -159,6 +195,7 @@ class Scanner {
   }
 
   std::string_view t_;
+  std::vector<Range> ranges_;  // in text order
   std::size_t i_ = 0;
   int line_ = 1;
   bool header_line_ = false, line_start_ = true;
@@ -167,20 +204,66 @@ class Scanner {
 
 }  // namespace
 
-std::optional<UnsafeChar> find_unsafe_char(std::string_view text) {
+ParserText to_parser_text(std::string_view text) {
+  ParserText out;
+  Scanner scanner(text);
   try {
-    Scanner(text).run();
+    scanner.run();
   } catch (const Found& f) {
-    return f.c;
+    out.unsafe = f.c;
+    return out;
   }
-  return std::nullopt;
+  // Every non-ASCII character the scanner let through is in a comment or a
+  // basic string. Whatever the parser then makes of the text, it sees
+  // ASCII only: an escape in a string (the same value), '?' in a comment.
+  out.text.reserve(text.size());
+  const std::vector<Range>& ranges = scanner.ranges();
+  std::size_t r = 0;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (static_cast<unsigned char>(c) < 0x80) {
+      if (c == '\n') ++line;
+      out.text.push_back(c);
+      ++i;
+      continue;
+    }
+    while (r < ranges.size() && ranges[r].end <= i) ++r;
+    const bool inside = r < ranges.size() && ranges[r].begin <= i;
+    const CodePoint cp = decode_utf8(text, i);
+    if (cp.length == 0) {  // not UTF-8: TOML text must be
+      out.unsafe = UnsafeChar{line, describe_char(text, i), "is not UTF-8"};
+      return out;
+    }
+    if (!inside) {  // the scanner refuses these; kept as a guard
+      out.unsafe = UnsafeChar{line, describe_char(text, i), "outside a string or comment: TOML allows only ASCII there"};
+      return out;
+    }
+    if (ranges[r].basic_string) {
+      char escape[16];
+      if (cp.value <= 0xFFFF) {
+        std::snprintf(escape, sizeof escape, "\\u%04lX", cp.value);
+      } else {
+        std::snprintf(escape, sizeof escape, "\\U%08lX", cp.value);
+      }
+      out.text += escape;
+    } else {
+      out.text.push_back('?');
+    }
+    i += cp.length;
+  }
+  return out;
 }
 
-void check_toml_text(std::string_view text, const std::string& source) {
-  if (const std::optional<UnsafeChar> c = find_unsafe_char(text)) {
-    throw InputError("", source + ":" + std::to_string(c->line) + ": character " + c->what + " " +
-                             c->rule);
+std::optional<UnsafeChar> find_unsafe_char(std::string_view text) { return to_parser_text(text).unsafe; }
+
+std::string check_toml_text(std::string_view text, const std::string& source) {
+  ParserText p = to_parser_text(text);
+  if (p.unsafe) {
+    throw InputError("", source + ":" + std::to_string(p.unsafe->line) + ": character " + p.unsafe->what +
+                             " " + p.unsafe->rule);
   }
+  return std::move(p.text);
 }
 
 }  // namespace mm::scenario_io

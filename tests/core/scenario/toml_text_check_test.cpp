@@ -47,12 +47,14 @@ TEST(TomlTextCheck, NonAsciiOutsideStringsAndCommentsIsRefusedWithItsLine) {
   EXPECT_EQ(find_unsafe_char("x = \xC3")->what, "byte 0xC3");  // cut short
 }
 
-TEST(TomlTextCheck, NonAsciiInCommentsAndStringValuesIsAllowed) {
+TEST(TomlTextCheck, NonAsciiInCommentsAndBasicStringsIsAllowed) {
   EXPECT_FALSE(find_unsafe_char("# Über \xEF\xB9\xBF\nname = \"Über\"\n"));
-  EXPECT_FALSE(find_unsafe_char("name = 'Ünter'  # é\n"));
+  EXPECT_FALSE(find_unsafe_char("name = \"Ünter\"  # é\n"));
   EXPECT_FALSE(find_unsafe_char("name = \"\"\"a\nÜ\"\"\"\n"));
-  EXPECT_FALSE(find_unsafe_char("name = '''a\nÜ'''\n"));
   EXPECT_FALSE(find_unsafe_char("name = \"a\\\"é\"\n"));  // an escaped quote does not end it
+  // A literal string cannot escape it, so it would reach the parser raw.
+  EXPECT_NE(find_unsafe_char("name = 'Ünter'\n")->rule.find("literal string"), std::string::npos);
+  EXPECT_NE(find_unsafe_char("name = '''a\nÜ'''\n")->rule.find("literal string"), std::string::npos);
   // And such a scenario loads, with its name intact.
   std::string text = paper_text();
   const std::string name_line = "name = \"Paper example, section V\"";
@@ -79,8 +81,22 @@ TEST(TomlTextCheck, AQuoteInsideABareTokenStartsNoString) {
   EXPECT_TRUE(find_unsafe_char("x = [2.m'é', 1]\n"));
   EXPECT_TRUE(find_unsafe_char("x = 2'é'\n"));
   EXPECT_TRUE(find_unsafe_char("x = 2.\"é\"\n"));
-  EXPECT_FALSE(find_unsafe_char("x = ['é', \"ü\"]\n"));
-  EXPECT_FALSE(find_unsafe_char("x = {a = 'é'}\n"));
+  EXPECT_FALSE(find_unsafe_char("x = [\"é\", \"ü\"]\n"));
+  EXPECT_FALSE(find_unsafe_char("x = {a = \"é\"}\n"));
+}
+
+// What the parser gets is ASCII, whatever the scanner made of the text:
+// escapes in basic strings (the same value), '?' in comments. The second
+// input is one where toml++ reads a bare token on through a quote that the
+// scanner takes for a string (found by fuzz_set_overrides).
+TEST(TomlTextCheck, TheParserSeesOnlyAscii) {
+  using scenario_io::to_parser_text;
+  EXPECT_EQ(to_parser_text("name = \"\xC3\x9C \xF0\x9F\x98\x80\"  # \xC3\xA9\n").text,
+            "name = \"\\u00DC \\U0001F600\"  # ?\n");
+  const auto odd = to_parser_text("name = 2=\"\"\"1\xD2\x8F.a\n");
+  ASSERT_FALSE(odd.unsafe.has_value());
+  for (const char c : odd.text) EXPECT_LT(static_cast<unsigned char>(c), 0x80) << odd.text;
+  EXPECT_NE(load_error("name = 2=\"\"\"1\xD2\x8F.a\n").find("s.toml:1"), std::string::npos);
 }
 
 TEST(TomlTextCheck, LoaderAndSetRefuseUnsafeTextWithAClearMessage) {
