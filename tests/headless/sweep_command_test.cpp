@@ -373,6 +373,8 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"sweep", "coop_bar", "--samples", "3", "--out", out},
        "sweep and run --sample take single-robot scenarios only"},
       {{"sweep", "obstacle_push", "--samples", "3", "--out", out}, "[push]: a sweep draws"},
+      {{"sweep", "--samples", "3", "--duration", "60", "--vary", "sim.dt=1e-9:1e-3", "--out", out},
+       "more than 1e10 steps (duration 60.0 s at sim.dt 1e-09 s)"},
   };
   for (const Case& c : cases) {
     const RunResult r = run_binary(kBin, c.args);
