@@ -8,14 +8,7 @@
 namespace mm {
 
 namespace {
-// JSON has no inf/nan: print null for those.
-std::string jnum(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
+std::string jnum(double v) { return json_number(v); }
 }  // namespace
 
 std::string coop_summary_json(const CoopSummary& s) {

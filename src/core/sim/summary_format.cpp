@@ -5,15 +5,16 @@
 
 namespace mm {
 
-namespace {
-// JSON has no inf/nan: print null for those.
-std::string jnum(double v) {
+std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   std::ostringstream o;
   o.precision(10);
   o << v;
   return o.str();
 }
+
+namespace {
+std::string jnum(double v) { return json_number(v); }
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
