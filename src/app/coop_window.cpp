@@ -42,24 +42,17 @@ void refuse_single_robot_options(const AppArgs& args, const CoopScenario& scenar
 }
 
 // Runs the steps this frame owes, within the clock's wall-time budget
-// (as advance_sim in run_window.cpp). exit_steps < 0: no --exit-after.
+// (as advance_sim in run_window.cpp, through SimClock::pay). exit_steps < 0: no --exit-after.
 void advance(CoopAppState& app, SimClock& clock, double wall_dt, long exit_steps) {
   if (app.panel.paused || app.halted) {
     clock.clear();
     if (app.step_requested) app.step();
   } else {
-    long due = clock.advance(wall_dt, app.panel.speed);
-    if (exit_steps >= 0) due = std::min(due, std::max(0L, exit_steps - app.sim.step_count()));
-    const Clock::time_point t0 = Clock::now();
-    long taken = 0;
-    while (taken < due && !app.halted) {
+    const long limit = exit_steps >= 0 ? std::max(0L, exit_steps - app.sim.step_count()) : -1;
+    clock.pay(wall_dt, app.panel.speed, limit, [&] {
       app.step();
-      ++taken;
-      if ((taken & 63) == 0 && std::chrono::duration<double>(Clock::now() - t0).count() > SimClock::kStepBudget) {
-        break;
-      }
-    }
-    clock.settle(due, taken, wall_dt);
+      return !app.halted;
+    });
   }
   app.step_requested = false;
   app.panel.sim_lagging = clock.lagging();

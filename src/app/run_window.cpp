@@ -34,10 +34,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 // Runs the steps this frame owes, within the clock's wall-time budget.
 // exit_steps < 0: no --exit-after.
 void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double wall_dt,
@@ -50,16 +46,11 @@ void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double w
     const long due = props_clock.advance(wall_dt, 1.0);
     for (long i = 0; i < due; ++i) app.world.step_only(dt);
   } else {
-    long due = clock.advance(wall_dt, app.panel.speed);
-    if (exit_steps >= 0) due = std::min(due, std::max(0L, exit_steps - app.sim.step_count()));
-    const Clock::time_point t0 = Clock::now();
-    long taken = 0;
-    while (taken < due && !app.halted) {
+    const long limit = exit_steps >= 0 ? std::max(0L, exit_steps - app.sim.step_count()) : -1;
+    clock.pay(wall_dt, app.panel.speed, limit, [&] {
       app.step();
-      ++taken;
-      if ((taken & 63) == 0 && seconds_since(t0) > SimClock::kStepBudget) break;
-    }
-    clock.settle(due, taken, wall_dt);
+      return !app.halted;
+    });
     props_clock.clear();
   }
   app.step_requested = false;

@@ -5,6 +5,9 @@
 // of piling up into ever longer frames.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
+
 namespace mm::app {
 
 class SimClock {
@@ -28,6 +31,26 @@ class SimClock {
   bool lagging() const { return lagging_; }
   // Forget what is owed (pause, reset, single step).
   void clear() { owed_ = 0.0; }
+
+  // One running frame: advance(), then steps until they are paid, the
+  // budget is spent, or step() returns false (the sim halted); settle().
+  // limit >= 0 caps the steps (the rest of --exit-after); < 0: no cap.
+  template <class Step>
+  void pay(double wall_dt, double speed, long limit, Step step) {
+    using Clock = std::chrono::steady_clock;
+    long due = advance(wall_dt, speed);
+    if (limit >= 0) due = std::min(due, limit);
+    const Clock::time_point t0 = Clock::now();
+    long taken = 0;
+    while (taken < due) {
+      const bool go_on = step();
+      ++taken;
+      if (!go_on) break;
+      // The clock is read every 64 steps only: it costs more than a step.
+      if ((taken & 63) == 0 && std::chrono::duration<double>(Clock::now() - t0).count() > kStepBudget) break;
+    }
+    settle(due, taken, wall_dt);
+  }
 
  private:
   double dt_;

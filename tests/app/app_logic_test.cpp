@@ -42,6 +42,27 @@ TEST(SimClock, DroppedStepsFlagLaggingUntilASecondWithout) {
   EXPECT_FALSE(c.lagging());
 }
 
+// A running frame takes the steps due (20 ms at x1 with dt = 1 ms: 20), no
+// more than the --exit-after limit, and stops when the sim halts.
+TEST(SimClock, PayTakesTheDueStepsUpToTheLimitOrAHalt) {
+  long steps = 0;
+  SimClock all(0.001);
+  all.pay(0.02, 1.0, -1, [&] { return ++steps, true; });
+  EXPECT_EQ(steps, 20);
+  EXPECT_FALSE(all.lagging());
+
+  steps = 0;
+  SimClock capped(0.001);
+  capped.pay(0.02, 1.0, 5, [&] { return ++steps, true; });
+  EXPECT_EQ(steps, 5);
+
+  steps = 0;
+  SimClock halted(0.001);
+  halted.pay(0.02, 1.0, -1, [&] { return ++steps < 3; });  // halts on the third step
+  EXPECT_EQ(steps, 3);
+  EXPECT_TRUE(halted.lagging());  // the 17 steps not taken are dropped, and said so
+}
+
 TEST(AppArgs, ReadsEveryOption) {
   const AppArgs a = parse_app_args({"paper_3r", "--set", "controller.rho=6", "--exit-after", "2.5",
                                     "--trace", "t.csv", "--size", "800x600", "--screenshot-on-exit",
