@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "ui/mode_badge.hpp"
+#include "ui/run_controls.hpp"
 
 namespace mm::ui {
 
@@ -15,15 +16,7 @@ const ImVec4 kAmber{0.8f, 0.5f, 0.0f, 1};
 
 void simulation_section(const CoopSimulation& sim, CoopPanelModel& m, PanelRequests& r) {
   if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  if (ImGui::Button(m.paused ? "Run" : "Pause")) r.toggle_pause = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Step")) r.step = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Reset")) r.reset = true;
-  ImGui::SameLine();
-  float speed = static_cast<float>(m.speed);
-  ImGui::SetNextItemWidth(120);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "x%.1f", ImGuiSliderFlags_Logarithmic)) m.speed = speed;
+  run_controls(m.paused, m.speed, r);
   ImGui::Text("t = %.3f s   frame %.1f ms", sim.time(), m.frame_ms);
   if (m.sim_lagging) ImGui::TextColored(kRed, "the sim cannot keep up at x%.1f", m.speed);
 }

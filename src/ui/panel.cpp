@@ -8,6 +8,7 @@
 
 #include "core/control/q_star_fit.hpp"
 #include "ui/mode_badge.hpp"
+#include "ui/run_controls.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -99,15 +100,7 @@ void plot(const char* title, const PanelModel& m, int series, float lo, float hi
 void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
   if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (m.interactive) {
-    if (ImGui::Button(m.paused ? "Run" : "Pause")) r.toggle_pause = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Step")) r.step = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Reset")) r.reset = true;
-    ImGui::SameLine();
-    float speed = static_cast<float>(m.speed);
-    ImGui::SetNextItemWidth(120);
-    if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "x%.1f", ImGuiSliderFlags_Logarithmic)) m.speed = speed;
+    run_controls(m.paused, m.speed, r);
   }
   ImGui::Text("t = %.3f s", sim.time());
   ImGui::SameLine();

@@ -189,17 +189,6 @@ CoopScenario build_coop(const toml::table& doc, const std::string& source) {
   return c;
 }
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw InputError("", "scenario file '" + path + "': cannot be read");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 CoopScenario load_coop_text(std::string_view text, const std::string& source,
@@ -212,7 +201,7 @@ CoopScenario load_coop_text(std::string_view text, const std::string& source,
 std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vector<Override>& overrides) {
   const std::string path = resolve_scenario_path(arg);
   if (path.empty()) return std::nullopt;  // the built-in paper_3r
-  const std::string text = read_text_file(path);
+  const std::string text = scenario_io::read_text_file(path);
   if (!scenario_io::parse_document(text, path).contains("robots")) return std::nullopt;
   return load_coop_text(text, path, overrides);
 }

@@ -51,17 +51,6 @@ void check_path_speed(const toml::table& doc, const Scenario& s) {
                                      " (the EE could not keep up with the path)");
 }
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw InputError("", "scenario file '" + path + "': cannot be read");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Scenario build_scenario(const toml::table& doc, const std::string& source) {
   const TableReader root(doc, "", source);
   // A cooperative file (core/coop/coop_loader.hpp) is not one robot's.
@@ -97,7 +86,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& source,
 }
 
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
-  return load_scenario_text(read_text_file(path), path, overrides);
+  return load_scenario_text(scenario_io::read_text_file(path), path, overrides);
 }
 
 }  // namespace mm

@@ -18,6 +18,8 @@ namespace mm::scenario_io {
 // (toml_text_check.hpp), then parsed. Throws InputError naming the source,
 // the line and the syntax error.
 toml::table parse_document(std::string_view text, const std::string& source);
+// The whole of a scenario file; throws InputError naming it if it cannot be read.
+std::string read_text_file(const std::string& path);
 
 // Overrides are parsed with a source path that starts with this, so every
 // node they put in the document says which --set argument it came from.

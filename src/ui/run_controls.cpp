@@ -1,0 +1,19 @@
+#include "ui/run_controls.hpp"
+
+#include <imgui.h>
+
+namespace mm::ui {
+
+void run_controls(bool paused, double& speed, PanelRequests& r) {
+  if (ImGui::Button(paused ? "Run" : "Pause")) r.toggle_pause = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) r.step = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) r.reset = true;
+  ImGui::SameLine();
+  float value = static_cast<float>(speed);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::SliderFloat("speed", &value, 0.1f, 10.0f, "x%.1f", ImGuiSliderFlags_Logarithmic)) speed = value;
+}
+
+}  // namespace mm::ui
