@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test bench clean test-asan fuzz-build fuzz fuzz-ci
+.PHONY: build run test test-app-slow bench clean test-asan fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -22,6 +22,13 @@ run: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The window's end-to-end tests once more at about 2 frames per second: the
+# window waits MMSIM_TEST_FRAME_DELAY_MS after each frame (src/app/window.cpp).
+# Every test input is acknowledged (tests/app/xvfb_lib.sh, act), so they pass
+# as at full speed; bursts of inputs in one frame must all be taken.
+test-app-slow: build
+	cd $(BUILD) && MMSIM_TEST_FRAME_DELAY_MS=500 ctest --output-on-failure -j $(JOBS) -R '^app\.'
 
 bench: build
 	$(BUILD)/bench/step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

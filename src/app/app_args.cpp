@@ -23,7 +23,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     return out;
   }
   const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item", "record"},
-                                      {"paused", "print-target-pixel"});
+                                      {"paused", "print-target-pixel", "echo-input"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
@@ -34,6 +34,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   out.paused = a.has("paused");
   out.print_target_pixel = a.has("print-target-pixel");
   out.print_item = a.get("print-item", "");
+  out.echo_input = a.has("echo-input");
   return out;
 }
 
@@ -59,6 +60,8 @@ const char* app_usage() {
          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
          "                             controller.rho_switch (for scripted tests)\n"
+         "  --echo-input               print a line for every key, wheel notch, button and\n"
+         "                             mouse motion once its frame is drawn (scripted tests)\n"
          "\n"
          "mouse: drag the target crosshair to move it, double-click to set it, drag a prop\n"
          "       to pull it; right/middle drag (or left drag on empty space) pans, wheel zooms\n"

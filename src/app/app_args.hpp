@@ -1,7 +1,7 @@
 // Command line of the mmsim window:
 //   mmsim [SCENARIO] [--set KEY=VALUE]... [--exit-after S] [--trace FILE.csv]
 //         [--size WxH] [--screenshot-on-exit FILE.png] [--paused]
-//         [--print-target-pixel] [--print-item KEY]
+//         [--print-target-pixel] [--print-item KEY] [--echo-input]
 // Bad input throws InputError (exit code 2), like mmsim-headless.
 #pragma once
 
@@ -23,6 +23,7 @@ struct AppArgs {
   bool paused = false;             // start paused
   bool print_target_pixel = false; // print camera and target pixel at start (tests)
   std::string print_item;          // print where the panel draws this field (tests)
+  bool echo_input = false;         // a stdout line per input taken (tests, app/input_echo.hpp)
   bool help = false;
 };
 

@@ -33,7 +33,7 @@ class CoopAppState {
   bool view_moved = false;     // panned or zoomed by the user: a resize keeps the camera
   bool panel_visible = true;
   bool quit = false;
-  bool step_requested = false; // N or the panel's Step, taken by the next frame
+  bool step_requested = false; // the panel's Step, taken this frame (N steps at once, input.cpp)
   bool screenshot_requested = false;  // F12, taken after the next frame is drawn
   bool halted = false;         // the state went non-finite: no more steps until reset
 

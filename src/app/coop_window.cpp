@@ -16,6 +16,7 @@
 #include "app/frame_stats.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
+#include "app/input_echo.hpp"
 #include "app/panel_dock.hpp"
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
@@ -102,6 +103,7 @@ int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
   app.fit_camera(view.width, view.height, view.panel_px);
 
   Input input;
+  InputEcho echo(args.echo_input);
   PanelDock dock;
   FrameStats stats;
   SimClock clock(dt);
@@ -118,6 +120,7 @@ int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
       gui.process(event);
       if (event.type == SDL_QUIT) app.quit = true;
       input.handle(event, gui, view, app);
+      echo.event(event);
     }
     advance(app, clock, wall_dt, exit_steps);
     const bool finished = exit_steps >= 0 && app.sim.step_count() >= exit_steps;
@@ -154,6 +157,8 @@ int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
       }
     }
     window.swap();
+    echo.status(app.panel.status);
+    echo.flush();
 
     const Clock::time_point now = Clock::now();
     wall_dt = std::chrono::duration<double>(now - last).count();

@@ -113,8 +113,10 @@ void Input::key(const SDL_Event& event, const View& view, App& app) {
       if (!repeat) app.panel.paused = !app.panel.paused;
       break;
     case SDLK_n:
+      // Stepped here, in the order of the frame's events: at a low frame
+      // rate two presses (or N, R, N) can arrive in one frame.
       app.panel.paused = true;
-      app.step_requested = true;
+      app.step();
       break;
     case SDLK_r:
       if (!repeat) app.reset();

@@ -17,6 +17,7 @@
 #include "app/frame_stats.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
+#include "app/input_echo.hpp"
 #include "app/item_probe.hpp"
 #include "app/panel_actions.hpp"
 #include "app/panel_dock.hpp"
@@ -91,6 +92,7 @@ int run_window(const AppArgs& args) {
   if (args.print_target_pixel) print_camera(app, view);
 
   Input input;
+  InputEcho echo(args.echo_input);
   ItemProbe probe(args.print_item);
   PanelDock dock;
   FrameRecorder recorder;
@@ -115,6 +117,7 @@ int run_window(const AppArgs& args) {
       gui.process(event);
       if (event.type == SDL_QUIT) app.quit = true;
       input.handle(event, gui, view, app);
+      echo.event(event);
     }
     advance_sim(app, clock, props_clock, wall_dt, exit_steps);
     const bool finished = exit_steps >= 0 && app.sim.step_count() >= exit_steps;
@@ -155,6 +158,8 @@ int run_window(const AppArgs& args) {
       }
     }
     window.swap();
+    echo.status(app.panel.status);
+    echo.flush();
 
     const Clock::time_point now = Clock::now();
     wall_dt = std::chrono::duration<double>(now - last).count();

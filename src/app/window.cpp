@@ -3,6 +3,9 @@
 #include <SDL.h>
 
 #include <cstdlib>
+#include <string>
+
+#include "core/scenario/input_error.hpp"
 
 namespace mm::app {
 
@@ -18,9 +21,23 @@ void choose_video_drivers() {
   SDL_SetHint(SDL_HINT_VIDEODRIVER, wayland != nullptr && wayland[0] != '\0' ? "x11,wayland,KMSDRM" : "x11,KMSDRM");
 }
 
+// MMSIM_TEST_FRAME_DELAY_MS: a test-only wait after every frame [ms], to
+// prove that the window takes every input at a low frame rate (the app.*
+// tests run once more with it, see Makefile, test-app-slow).
+int test_frame_delay_ms() {
+  const char* text = std::getenv("MMSIM_TEST_FRAME_DELAY_MS");
+  if (text == nullptr || text[0] == '\0') return 0;
+  const std::string s(text);
+  if (s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos || std::stoi(s) > 10000) {
+    throw InputError("MMSIM_TEST_FRAME_DELAY_MS", "environment variable MMSIM_TEST_FRAME_DELAY_MS = '" + s +
+                                                      "': must be a whole number of milliseconds in [0, 10000]");
+  }
+  return std::stoi(s);
+}
+
 }  // namespace
 
-Window::Window(const std::string& title, int width, int height) {
+Window::Window(const std::string& title, int width, int height) : frame_delay_ms_(test_frame_delay_ms()) {
   choose_video_drivers();
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
     throw NoDisplay(std::string("no display available (SDL: ") + SDL_GetError() + ")");
@@ -58,7 +75,10 @@ Window::~Window() {
   SDL_Quit();
 }
 
-void Window::swap() { SDL_GL_SwapWindow(window_); }
+void Window::swap() {
+  SDL_GL_SwapWindow(window_);
+  if (frame_delay_ms_ > 0) SDL_Delay(static_cast<Uint32>(frame_delay_ms_));
+}
 
 void Window::window_size(int& w, int& h) const { SDL_GetWindowSize(window_, &w, &h); }
 

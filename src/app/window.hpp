@@ -28,6 +28,7 @@ class Window {
 
   SDL_Window* sdl() const { return window_; }
   void* gl_context() const { return context_; }
+  // Shows the frame (then waits MMSIM_TEST_FRAME_DELAY_MS, a test-only slow motion).
   void swap();
 
   // Current sizes: window in points (mouse events), drawable in pixels (GL).
@@ -39,6 +40,7 @@ class Window {
  private:
   SDL_Window* window_ = nullptr;
   void* context_ = nullptr;
+  int frame_delay_ms_ = 0;  // [ms]
 };
 
 }  // namespace mm::app

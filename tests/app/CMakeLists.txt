@@ -15,8 +15,9 @@ add_test(NAME app.no_display COMMAND ${MM_APP_TESTS}/no_display_test.sh $<TARGET
 add_test(NAME app.drag_target
          COMMAND ${MM_APP_TESTS}/drag_target_test.sh $<TARGET_FILE:mmsim> ${MM_APP_TESTS}/data/drag_target.toml)
 add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.sh $<TARGET_FILE:mmsim>)
-# Real-time runs of 14 and 2 simulated seconds, plus start-up.
-set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 120)
+# Real-time runs of 14 and 2 simulated seconds, plus start-up; at 2 frames
+# per second (make test-app-slow) the sim gets 0.1 s per frame, 5x slower.
+set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 300)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
 add_test(NAME app.coop_window

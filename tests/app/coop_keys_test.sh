@@ -5,6 +5,8 @@
 # (-150, +100) points (F12 again: the object's bounding box in the object's
 # colour is about 1.15^4 times as large, its centre moved by the drag); N steps
 # three times, R resets, N steps once, Space runs to --exit-after 0.2.
+# Every input waits for the window to acknowledge it (--echo-input, act in
+# xvfb_lib.sh); the wheel notches and two of the N presses go as bursts.
 # The trace must read t = 0, 1, 2, 3 ms, then 0 (the reset) and every step
 # from 1 ms to 200 ms.
 #   coop_keys_test.sh MMSIM
@@ -16,15 +18,13 @@ MMSIM=$1
 
 start_xvfb 1280x720
 cd "$WORK" || fail "cannot enter $WORK"  # F12 writes mmsim-screenshot-N.png here
-"$MMSIM" coop_bar --size 1280x720 --paused --exit-after 0.2 --trace "$WORK/trace.csv" \
+"$MMSIM" coop_bar --size 1280x720 --paused --exit-after 0.2 --trace "$WORK/trace.csv" --echo-input \
   >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 wid=$(find_window) || true
 [ -n "$wid" ] || fail "no mmsim window appeared"
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
-xdotool mousemove --window "$wid" 300 600
-sleep 1
-kill -0 "$APP_PID" 2>/dev/null || fail "mmsim exited while paused"
+act 'input motion 300 600' xdotool mousemove --window "$wid" 300 600
 
 # The object's bounding box in a screenshot: W H X Y [px], from the pixels
 # of its fill colour (8B5A2B, see coop_window_test.sh) left of the panel.
@@ -32,11 +32,9 @@ object_box() {
   convert "$1" -crop 880x720+0+0 +repage -fuzz 10% -fill black +opaque '#8B5A2B' -fill white -opaque '#8B5A2B' \
     -format '%@' info: | tr 'x+' '  '
 }
+# F12; the status line names the file once it is written (renamed into place).
 shot() {
-  xdotool key F12
-  local _
-  for _ in $(seq 50); do [ -s "$1" ] && break; sleep 0.1; done
-  sleep 0.3  # written and renamed into place
+  act "status saved $1" xdotool key F12
   [ -s "$1" ] || fail "F12 wrote no $1"
 }
 
@@ -45,20 +43,14 @@ read -r w1 h1 x1 y1 < <(object_box mmsim-screenshot-1.png)
 [ -n "${y1:-}" ] || fail "no object in the first screenshot"
 cx=$((x1 + w1 / 2))
 cy=$((y1 + h1 / 2))
-xdotool mousemove --window "$wid" "$cx" "$cy"
-sleep 0.3
-for _ in 1 2 3 4; do
-  xdotool click 4
-  sleep 0.15
-done
-xdotool mousedown 3
-sleep 0.1
-xdotool mousemove --window "$wid" $((cx - 75)) $((cy + 50))
-sleep 0.1
-xdotool mousemove --window "$wid" $((cx - 150)) $((cy + 100))
-sleep 0.1
-xdotool mouseup 3
-sleep 0.3
+act "input motion $cx $cy" xdotool mousemove --window "$wid" "$cx" "$cy"
+# The four notches as one burst: at a low frame rate they land in one frame,
+# and each must still zoom one step.
+act_all 4 'input wheel 1' xdotool click --repeat 4 --delay 1 4
+act 'input button 3 down' xdotool mousedown 3
+act "input motion $((cx - 75)) $((cy + 50))" xdotool mousemove --window "$wid" $((cx - 75)) $((cy + 50))
+act "input motion $((cx - 150)) $((cy + 100))" xdotool mousemove --window "$wid" $((cx - 150)) $((cy + 100))
+act 'input button 3 up' xdotool mouseup 3
 shot mmsim-screenshot-2.png
 read -r w2 h2 x2 y2 < <(object_box mmsim-screenshot-2.png)
 [ -n "${y2:-}" ] || fail "no object in the second screenshot"
@@ -73,17 +65,14 @@ awk -v w1="$w1" -v w2="$w2" -v x1="$x1" -v y1="$y1" -v h1="$h1" -v x2="$x2" -v y
   printf "zoom %.3f (4 notches: %.3f), centre moved (%.1f, %.1f) (expected (-150, 100))\n", w2 / w1, zoom, dx, dy
   exit !ok }' || fail "the wheel or the right-drag did not zoom and pan as expected"
 
-mmsim_key() {
-  xdotool key "$1"
-  sleep 0.25
-}
-mmsim_key n
-mmsim_key n
-mmsim_key n
-mmsim_key r
-mmsim_key n
-kill -0 "$APP_PID" 2>/dev/null || fail "mmsim exited before Space"
-xdotool key space
+# N, then two N at once (one frame when frames are slow: still two steps),
+# R, N; each acknowledged before the next. (The two presses are 40 ms apart:
+# closer, X reports the second as an auto-repeat.)
+act 'input key N' xdotool key n
+act_all 2 'input key N' xdotool key --delay 40 n n
+act 'input key R' xdotool key r
+act 'input key N' xdotool key n
+act 'input key Space' xdotool key space
 wait_app 60
 [ "$APP_RC" -eq 0 ] || fail "mmsim exited with $APP_RC"
 

@@ -17,7 +17,7 @@ SCENARIO=$2
 
 start_xvfb 1280x720
 "$MMSIM" "$SCENARIO" --size 1280x720 --exit-after 14 --print-target-pixel \
-  --trace "$WORK/trace.csv" --screenshot-on-exit "$WORK/shot.png" >"$WORK/out.txt" 2>"$WORK/err.txt" &
+  --trace "$WORK/trace.csv" --screenshot-on-exit "$WORK/shot.png" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
 camera=$(wait_for_line "$WORK/out.txt" '^mmsim: camera ' 20) || fail "mmsim printed no camera line"
@@ -34,18 +34,16 @@ read -r wx wy < <(awk -v cx="$cx" -v cy="$cy" -v p="$ppm" -v w="$vw" -v h="$vh" 
   -v x="$x1" -v y="$y1" 'BEGIN { printf "%.6f %.6f\n", cx + (x * sx - 0.5 * w) / p, cy - (y * sy - 0.5 * h) / p }')
 echo "$TEST_NAME: target at pixel ($tx, $ty), dragging to ($x1, $y1) = world ($wx, $wy)"
 
-xdotool mousemove --window "$wid" "$tx" "$ty"
-sleep 0.3
-xdotool mousedown 1
-sleep 0.2
+# Each input waits for the window's acknowledgement (--echo-input, act in xvfb_lib.sh).
+act "input motion $tx $ty" xdotool mousemove --window "$wid" "$tx" "$ty"
+act 'input button 1 down' xdotool mousedown 1
 for i in $(seq 1 20); do
-  xdotool mousemove --window "$wid" $((tx + dx * i / 20)) $((ty + dy * i / 20))
-  sleep 0.03
+  x=$((tx + dx * i / 20)) y=$((ty + dy * i / 20))
+  act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
 done
-sleep 0.2
-xdotool mouseup 1
+act 'input button 1 up' xdotool mouseup 1
 
-wait_app 90
+wait_app 240
 [ "$APP_RC" -eq 0 ] || fail "mmsim exited with $APP_RC"
 grep -E '^mmsim: [0-9]+ frames, ' "$WORK/err.txt" | sed "s/^/$TEST_NAME: /"
 

@@ -17,7 +17,7 @@ MMSIM=$1
 
 start_xvfb 1280x720
 "$MMSIM" --size 1280x720 --paused --exit-after 2 --print-item controller.rho_switch \
-  --trace "$WORK/trace.csv" --screenshot-on-exit "$WORK/shot.png" >"$WORK/out.txt" 2>"$WORK/err.txt" &
+  --trace "$WORK/trace.csv" --screenshot-on-exit "$WORK/shot.png" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
 item=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller.rho_switch ' 20) ||
@@ -29,20 +29,17 @@ read -r fx fy < <(echo "$item" | awk '{printf "%d %d\n", ($5 + $7) / 2, ($6 + $8
 echo "$TEST_NAME: rho' field at ($fx, $fy)"
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
-xdotool mousemove --window "$wid" "$fx" "$fy"
-sleep 0.3
-xdotool click 1
-sleep 0.3
-xdotool key ctrl+a
-sleep 0.1
-xdotool type --delay 50 "3.0"
-sleep 0.1
-xdotool key Return
-sleep 0.3
+# Each input waits for the window's acknowledgement (--echo-input, act in xvfb_lib.sh).
+act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+act 'input button 1 up' xdotool click 1
+act 'input key ctrl\+A' xdotool key ctrl+a
+for c in 3 . 0; do
+  act "input text [$c]" xdotool type "$c"
+done
+act 'input key Return' xdotool key Return
 # Off the panel before running, so Space goes to the scene's keys.
-xdotool mousemove --window "$wid" 300 400
-sleep 0.3
-xdotool key space
+act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
+act 'input key Space' xdotool key space
 
 wait_app 60
 [ "$APP_RC" -eq 0 ] || fail "mmsim exited with $APP_RC"

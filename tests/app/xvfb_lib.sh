@@ -56,6 +56,33 @@ wait_for_line() {
   return 1
 }
 
+# How long one input may take to be acknowledged [s]: generous, for a slow
+# machine under the sanitizers, or MMSIM_TEST_FRAME_DELAY_MS (Makefile).
+INPUT_TIMEOUT=${INPUT_TIMEOUT:-60}
+
+# act REGEX COMMAND...: sends one input with COMMAND (xdotool ...) and waits
+# until mmsim, started with --echo-input and its stdout in $WORK/out.txt,
+# prints a line matching "^mmsim: REGEX$" after those it had printed before.
+# The window prints it once the frame that took the input is drawn
+# (src/app/input_echo.hpp), so the next input reaches a later frame.
+act() { act_all 1 "$@"; }
+
+# act_all N REGEX COMMAND...: as act, for a COMMAND that sends a burst of
+# inputs at once (they may land in one frame): waits for N such lines.
+act_all() {
+  local count=$1 regex=$2 before _ seen=0
+  shift 2
+  before=$(wc -l <"$WORK/out.txt")
+  "$@" || fail "'$*' failed"
+  for _ in $(seq $((INPUT_TIMEOUT * 20))); do
+    seen=$(tail -n +"$((before + 1))" "$WORK/out.txt" | grep -c -E "^mmsim: ($regex)\$")
+    [ "$seen" -ge "$count" ] && return 0
+    kill -0 "$APP_PID" 2>/dev/null || fail "mmsim exited while waiting for '$regex' after '$*'"
+    sleep 0.05
+  done
+  fail "mmsim acknowledged $seen of $count inputs of '$*' within $INPUT_TIMEOUT s (lines '$regex')"
+}
+
 # The X window id of mmsim's window (waits up to 20 s).
 find_window() {
   timeout 20 xdotool search --sync --onlyvisible --name '^mmsim' 2>/dev/null | head -1
