@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
 #include "core/scenario/input_error.hpp"
 
@@ -34,7 +35,8 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
       value = name.substr(eq + 1);
       name = name.substr(0, eq);
     }
-    if (contains(flag_options, name) && !inline_value) {
+    // --strict belongs to every command: warnings become refusals.
+    if ((name == "strict" || contains(flag_options, name)) && !inline_value) {
       a.flags.push_back(name);
       continue;
     }
@@ -54,6 +56,13 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
     }
   }
   return a;
+}
+
+void show_warnings(const Args& a, const std::vector<std::string>& warnings, const char* program) {
+  if (a.has("strict") && !warnings.empty()) {
+    throw InputError("--strict", warnings.front() + " [a warning, refused under --strict]");
+  }
+  for (const std::string& w : warnings) std::cerr << program << ": warning: " << w << "\n";
 }
 
 void parse_size(const std::string& text, int min_side, int max_side, int& width, int& height) {

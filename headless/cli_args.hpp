@@ -28,7 +28,12 @@ struct Args {
 // throws InputError naming the option and the rule.
 void parse_size(const std::string& text, int min_side, int max_side, int& width, int& height);
 
-// value_options / flag_options: the names this command accepts, without "--".
+// Prints each of a loaded scenario's warnings once on stderr, as
+// "PROGRAM: warning: FILE:LINE: key 'K': RULE (NUMBERS)"; with --strict
+// (a flag of every command) throws InputError for the first instead.
+void show_warnings(const Args& a, const std::vector<std::string>& warnings, const char* program);
+
+// value_options / flag_options (--strict is always accepted): the names this command accepts, without "--".
 Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
                 const std::vector<std::string>& flag_options);
 

@@ -15,6 +15,12 @@ constexpr int kMinSide = 64, kMaxSide = 16384;
 
 }  // namespace
 
+void show_scenario_warnings(const AppArgs& args, const std::vector<std::string>& warnings) {
+  cli::Args flags;
+  if (args.strict) flags.flags.push_back("strict");
+  cli::show_warnings(flags, warnings, "mmsim");
+}
+
 AppArgs parse_app_args(const std::vector<std::string>& argv) {
   AppArgs out;
   if (std::find_if(argv.begin(), argv.end(),
@@ -35,6 +41,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   out.print_target_pixel = a.has("print-target-pixel");
   out.print_item = a.get("print-item", "");
   out.echo_input = a.has("echo-input");
+  out.strict = a.has("strict");
   return out;
 }
 
@@ -57,6 +64,8 @@ const char* app_usage() {
          "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
          "                             second, as mmsim-headless render (with frames.json)\n"
          "  --paused                   start paused (Space runs)\n"
+         "  --strict                   refuse a scenario that the load-time conditions warn\n"
+         "                             about (they are printed on stderr otherwise)\n"
          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
          "                             controller.rho_switch (for scripted tests)\n"

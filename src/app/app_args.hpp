@@ -23,11 +23,16 @@ struct AppArgs {
   bool paused = false;             // start paused
   bool print_target_pixel = false; // print camera and target pixel at start (tests)
   std::string print_item;          // print where the panel draws this field (tests)
+  bool strict = false;             // --strict: refuse the scenario's warnings
   bool echo_input = false;         // a stdout line per input taken (tests, app/input_echo.hpp)
   bool help = false;
 };
 
 AppArgs parse_app_args(const std::vector<std::string>& argv);
+
+// The scenario's warnings on stderr, or with --strict the first as an
+// InputError (as mmsim-headless does).
+void show_scenario_warnings(const AppArgs& args, const std::vector<std::string>& warnings);
 
 // The --help text.
 const char* app_usage();

@@ -88,6 +88,7 @@ void take_screenshot(CoopAppState& app, int width, int height, std::vector<std::
 
 int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
   refuse_single_robot_options(args, scenario);
+  for (const CoopRobot& r : scenario.robots) show_scenario_warnings(args, r.scenario.warnings);
   CoopAppState app(scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

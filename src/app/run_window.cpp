@@ -76,6 +76,7 @@ int run_window(const AppArgs& args) {
     return run_coop_window(args, *coop);
   }
   const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
+  show_scenario_warnings(args, scenario.warnings);
   AppState app(scenario, args.scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

@@ -272,12 +272,13 @@ void sync_drafts(const Simulation& sim, PanelModel& m) {
 }
 
 void validate_drafts(const Simulation& sim, PanelModel& m) {
-  m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt);
+  m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt,
+                                  sim.scenario().sim.duration);
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {
-    // q outside F after a narrowed limit is not the edit's fault: m brings it back.
-    const bool about_q0 = c.rule.rfind("q0 in F", 0) == 0;
-    if (!c.ok && c.severity == Severity::Error && !about_q0) m.draft_valid = false;
+    // The live state outside F (or (11)) after a narrowed limit is not the
+    // edit's fault: m brings it back.
+    if (!c.ok && c.severity == Severity::Error && !c.about_q0) m.draft_valid = false;
   }
 }
 

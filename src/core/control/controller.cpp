@@ -35,7 +35,7 @@ void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref
   ms_ = ModeState{};
   // No step has been taken yet: measure the rates along the e command
   // instead, over one step (||J^+|| and d(q, F^c) depend on q only).
-  const Controls u = e_law(LawInput{*robot_, params_, s, k}, ref, path_speed, 1.0, r_star_);
+  const Controls u = e_law(LawInput{*robot_, params_, s, k, guard_horizon()}, ref, path_speed, 1.0, r_star_);
   State ahead = s;
   ahead.q += dt_ * u.u_q;
   Kinematics ka;
@@ -113,7 +113,7 @@ bool Controller::in_rho_guarantee() const {
 
 Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefSample& ref,
                          double path_speed, double ref_moving) const {
-  const LawInput in{*robot_, params_, s, k};
+  const LawInput in{*robot_, params_, s, k, guard_horizon()};
   switch (m) {
     case Mode::E: return e_law(in, ref, path_speed, ref_moving, r_star_);
     case Mode::M: return m_law(in);

@@ -44,6 +44,9 @@ class Controller {
   const ControllerParams& params() const { return params_; }
   int half_steps() const { return half_steps_; }  // steps in one half of t
   double dtau() const { return half_steps_ * dt_; }  // effective dtau^t [s]
+  // T of the e-law guard [s] (e_guard.hpp): half a transition plus a step,
+  // the time the e law can run on after (12) is last found clear.
+  double guard_horizon() const { return 0.5 * dtau() + dt_; }
   // True when (10) applies: in e, and in the first half of a t that left e.
   bool in_rho_guarantee() const;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/control/e_guard.hpp"
 #include "core/control/input_bounds.hpp"
 #include "core/control/switching.hpp"
 
@@ -68,6 +69,12 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
     c.u_q.noalias() = k.J.transpose() * y;
   }
   apply_input_bounds(c, p);
+  if (in.guard_horizon > 0.0) {
+    const double s = e_guard_scale(in.robot, p, in.state, k, c.u_q, in.guard_horizon);
+    c.u_v *= s;
+    c.u_w *= s;
+    c.u_q *= s;
+  }
   return c;
 }
 

@@ -14,13 +14,17 @@ struct LawInput {
   const ControllerParams& params;
   const State& state;
   const Kinematics& kin;
+  // T [s] of the e-law guard (e_guard.hpp); 0: no guard (unit tests of the
+  // bare law).
+  double guard_horizon = 0.0;
 };
 
 // e (13): u_q = J^+ (u_e - u_v R e1 - u_w S p_em), so that p_e' = u_e, with
 //   u_e = sat(path_rate * speed * tangent + k_e (p_ref - p_e), v_e_max).
 // path_rate is ds/dt over the path speed (1 in e, g in the first half of
 // e -> t, 0 when s is frozen). u_v = u_w = 0 unless platform_assist.
-// r_star: body-frame p_em at q* (for platform_assist).
+// r_star: body-frame p_em at q* (for platform_assist). With
+// in.guard_horizon > 0 the command is then scaled by the guard (e_guard.hpp).
 Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate,
                const Vec2& r_star);
 

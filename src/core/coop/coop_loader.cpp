@@ -55,11 +55,17 @@ std::string vec_text(const Vec2& v) {
   throw InputError(key, scenario_io::node_location(where, source) + ": key '" + key + "': " + rule);
 }
 
-// The paper's conditions on one robot's parameters, named under its prefix.
-void check_robot_conditions(const toml::table& doc, const Scenario& s, const std::string& prefix) {
-  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
-    if (c.ok || c.severity != Severity::Error) continue;
-    fail_near(doc, s.source, prefix + c.key, c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")"));
+// The load-time conditions on one robot's parameters, named under its
+// prefix: a failed error stops the load, a failed warning is kept in
+// s.warnings for the front end.
+void check_robot_conditions(const toml::table& doc, Scenario& s, const std::string& prefix, const SimParams& sim) {
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, sim.dt, sim.duration)) {
+    if (c.ok) continue;
+    const std::string key = prefix + c.key;
+    const std::string rule = c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
+    if (c.severity == Severity::Error) fail_near(doc, s.source, key, rule);
+    s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" +
+                         key + "': " + rule);
   }
 }
 
@@ -91,7 +97,7 @@ CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_
   scenario_io::read_controller(r, rates, s);
   if (!r.has("grasp")) r.fail_key("grasp", "missing; required: the grasp point [x, y] in the object frame");
   out.grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
-  check_robot_conditions(doc, s, prefix + ".");
+  check_robot_conditions(doc, s, prefix + ".", c.sim);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/control/params.hpp"
 #include "core/model/robot.hpp"
@@ -26,6 +27,10 @@ struct Scenario {
   Path path;           // reference: set-point ([target]) or [path]
   SimParams sim;
   WorldSpec world;     // body outline, [[props]], [[walls]]
+  // The failed warning conditions (control/conditions.hpp), each a message
+  // that names the file, line, key and rule. The front ends print each once
+  // on stderr; --strict refuses them.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace mm

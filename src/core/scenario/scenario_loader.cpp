@@ -27,16 +27,46 @@ constexpr std::array<std::string_view, 12> kTopLevelKeys = {
     "name", "platform", "joints", "constraints", "target", "path", "controller", "sim",
     "props", "walls", "ee", "push"};
 
-// The paper's conditions on the parameters, as the controller code states
-// them; only errors stop the load.
-void check_paper_conditions(const toml::table& doc, const Scenario& s) {
-  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
-    if (c.ok || c.severity != Severity::Error) continue;
-    const toml::node* where = scenario_io::find_nearest(doc, c.key);
-    std::string message =
-        scenario_io::node_location(where, s.source) + ": key '" + c.key + "': " + c.rule;
+// Whether a condition's key pattern names an override's key: the same key,
+// or "joints.X" for any "joints.N.X" (a rule on the whole q* or q0).
+bool names(const std::string& pattern, const std::string& key) {
+  if (pattern == key) return true;
+  const std::string prefix = "joints.";
+  if (pattern.rfind(prefix, 0) != 0 || key.rfind(prefix, 0) != 0) return false;
+  const std::size_t dot = key.find('.', prefix.size());
+  if (dot == std::string::npos || dot == prefix.size()) return false;
+  for (std::size_t i = prefix.size(); i < dot; ++i) {
+    if (key[i] < '0' || key[i] > '9') return false;
+  }
+  return pattern.substr(prefix.size()) == key.substr(dot + 1);
+}
+
+}  // namespace
+
+std::string reported_key(const Condition& c, const std::vector<Override>& overrides) {
+  // The last override wins, as it does for the value.
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
+    if (names(c.key, o->key)) return o->key;
+    for (const std::string& r : c.related) {
+      if (names(r, o->key)) return o->key;
+    }
+  }
+  return c.key;
+}
+
+namespace {
+
+// The load-time conditions (control/conditions.hpp): a failed error stops
+// the load; a failed warning is kept in s.warnings for the front end.
+void check_paper_conditions(const toml::table& doc, const std::vector<Override>& overrides, Scenario& s) {
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt, s.sim.duration)) {
+    if (c.ok) continue;
+    const std::string key = reported_key(c, overrides);
+    const toml::node* where = scenario_io::find_nearest(doc, key);
+    std::string message = scenario_io::node_location(where, s.source) + ": key '" + key + "': " + c.rule;
     if (!c.detail.empty()) message += " (" + c.detail + ")";
-    throw InputError(c.key, message);
+    if (c.severity == Severity::Error) throw InputError(key, message);
+    s.warnings.push_back(message);
   }
 }
 
@@ -51,7 +81,7 @@ void check_path_speed(const toml::table& doc, const Scenario& s) {
                                      " (the EE could not keep up with the path)");
 }
 
-Scenario build_scenario(const toml::table& doc, const std::string& source) {
+Scenario build_scenario(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
   const TableReader root(doc, "", source);
   // A cooperative file (core/coop/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
@@ -72,7 +102,7 @@ Scenario build_scenario(const toml::table& doc, const std::string& source) {
   scenario_io::read_world(root, s);
   scenario_io::read_push(root, s);
   check_path_speed(doc, s);
-  check_paper_conditions(doc, s);
+  check_paper_conditions(doc, overrides, s);
   return s;
 }
 
@@ -82,7 +112,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  return build_scenario(doc, source);
+  return build_scenario(doc, source, overrides);
 }
 
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/control/conditions.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace mm {
@@ -24,6 +25,11 @@ Override parse_override(std::string_view arg);
 Scenario load_scenario_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides = {});
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The key a failed condition is reported against: the override (--set)
+// that sets one of the keys the rule reads, if any (the last such), else
+// the condition's own key.
+std::string reported_key(const Condition& c, const std::vector<Override>& overrides);
 
 // The compiled-in text of assets/scenarios/paper_3r.toml.
 std::string_view default_scenario_text();

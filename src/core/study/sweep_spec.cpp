@@ -96,7 +96,7 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
     return out;
   }
   // q0 is new: the conditions that involve it are checked again.
-  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt)) {
+  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt, s.sim.duration)) {
     if (c.ok || c.severity != Severity::Error) continue;
     out.reason = "key '" + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
     return out;

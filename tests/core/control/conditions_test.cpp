@@ -1,79 +1,184 @@
-// The paper's conditions on the parameters: the paper's own values pass,
-// and each broken rule is reported against its key.
+// The load-time conditions (docs/controller.md, "Load-time conditions"):
+// the paper's values pass on the shipped robots, each rule broken alone
+// (the others holding) is reported against its key with its severity, a
+// message names the key the user set, and L_J bounds the true slope of
+// sigma_min, prismatic joints included.
 #include "core/control/conditions.hpp"
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <random>
+
+#include "core/model/kinematics.hpp"
+#include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 
 namespace mm {
 namespace {
 
-std::vector<Condition> failed_errors(const Scenario& sc) {
+std::vector<Condition> failed(const Scenario& sc) {
   std::vector<Condition> out;
-  for (const Condition& c : check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt)) {
-    if (!c.ok && c.severity == Severity::Error) out.push_back(c);
+  for (const Condition& c : check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt, sc.sim.duration)) {
+    if (!c.ok) out.push_back(c);
   }
   return out;
 }
 
-TEST(Conditions, PaperValuesAreAccepted) {
-  const Scenario sc = load_scenario_arg("paper_3r");
-  EXPECT_TRUE(failed_errors(sc).empty());
-  EXPECT_DOUBLE_EQ(sc.controller.rho, 5.0);
-  EXPECT_DOUBLE_EQ(sc.controller.rho_switch, 4.0);
-  EXPECT_DOUBLE_EQ(sc.controller.dtau_t, 0.05);
+TEST(Conditions, PaperValuesAreAcceptedOnThePaperRobots) {
+  for (const char* name : {"paper_3r", "pr_arm", "prismatic_4", "dual_arm"}) {
+    const Scenario sc = load_scenario_arg(name);
+    EXPECT_DOUBLE_EQ(sc.controller.rho, 5.0) << name;
+    EXPECT_DOUBLE_EQ(sc.controller.rho_switch, 4.0) << name;
+    EXPECT_DOUBLE_EQ(sc.controller.dtau_t, 0.05) << name;
+    for (const Condition& c : failed(sc)) ADD_FAILURE() << name << ": " << c.key << ": " << c.rule << " " << c.detail;
+  }
 }
 
 struct Broken {
-  const char* key;
-  const char* value;
-  const char* reported_key;
+  const char* name;
+  std::vector<Override> sets;
+  const char* key;       // reported key
+  const char* rule_has;  // a piece of the rule that fails
+  Severity severity;
 };
 
-class BrokenCondition : public ::testing::TestWithParam<Broken> {};
+class BrokenAlone : public ::testing::TestWithParam<Broken> {};
 
-TEST_P(BrokenCondition, IsAnErrorNamingTheKey) {
-  Scenario sc = load_scenario_arg("paper_3r");
-  const Broken b = GetParam();
-  const std::string key = b.key;
-  const double v = std::stod(b.value);
-  if (key == "rho_switch") sc.controller.rho_switch = v;
-  if (key == "eps_e") sc.controller.eps_e = v;
-  if (key == "eps_m_switch") sc.controller.eps_m_switch = v;
-  if (key == "dtau_t") sc.controller.dtau_t = v;
-  if (key == "q_star_straight") sc.controller.q_star[1] = sc.controller.q_star[2] = v;
-  if (key == "q_star2") sc.controller.q_star[1] = v;
-  if (key == "q0_2") sc.initial.q[1] = v;
-  const auto errors = failed_errors(sc);
-  ASSERT_FALSE(errors.empty());
-  EXPECT_EQ(errors.front().key, b.reported_key) << errors.front().rule;
-  EXPECT_FALSE(errors.front().detail.empty());
+// Exactly one condition fails, with its key and severity: the loader
+// refuses an error (exit 2 in the front ends) and keeps a warning.
+TEST_P(BrokenAlone, FailsAloneWithItsKeyAndSeverity) {
+  const Broken& b = GetParam();
+  std::vector<Override> sets = b.sets;
+  Scenario sc;
+  try {
+    sc = load_scenario_arg("paper_3r", sets);
+    ASSERT_EQ(b.severity, Severity::Warning) << b.name << ": the loader accepted an error";
+    ASSERT_EQ(sc.warnings.size(), 1u) << b.name;
+    EXPECT_NE(sc.warnings.front().find(std::string("key '") + b.key + "'"), std::string::npos) << sc.warnings.front();
+    EXPECT_NE(sc.warnings.front().find(b.rule_has), std::string::npos) << sc.warnings.front();
+  } catch (const InputError& e) {
+    ASSERT_EQ(b.severity, Severity::Error) << b.name << ": refused a warning: " << e.what();
+    EXPECT_EQ(e.key(), b.key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(b.rule_has), std::string::npos) << e.what();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Rules, BrokenCondition,
-    ::testing::Values(Broken{"rho_switch", "5.0", "controller.rho_switch"},     // rho' < rho
-                      Broken{"eps_e", "0.2", "controller.eps_e_switch"},         // eps^e < eps^e'
-                      Broken{"eps_m_switch", "0.5", "controller.eps_m_switch"},  // eps^m' < delta^p
-                      Broken{"dtau_t", "0.0001", "controller.dtau_t"},           // dtau >= dt
-                      Broken{"q_star_straight", "0.01", "joints.q_star"},        // ||J^+(q*)|| < rho'
-                      Broken{"q_star2", "2.0", "joints.1.q_star"},               // d(q*, F^c) > eps^e'
-                      Broken{"q0_2", "2.5", "joints.1.q0"}));                    // q0 in F
+    Rules, BrokenAlone,
+    ::testing::Values(
+        Broken{"rho_order", {{"controller.rho_switch", "5.0"}}, "controller.rho_switch", "rho' < rho", Severity::Error},
+        Broken{"rho_order_named", {{"controller.rho", "3.9"}}, "controller.rho", "rho' < rho", Severity::Error},
+        Broken{"eps_e_order", {{"controller.eps_e", "0.2"}}, "controller.eps_e", "eps^e < eps^e'", Severity::Error},
+        Broken{"eps_m_order", {{"controller.eps_m", "0.2"}}, "controller.eps_m", "eps^m < eps^m'", Severity::Error},
+        Broken{"dtau_dt", {{"sim.dt", "0.2"}}, "sim.dt", "dtau^t >= dt", Severity::Error},
+        Broken{"dtau_10s", {{"controller.dtau_t", "6"}, {"sim.duration", "100"}}, "controller.dtau_t",
+               "at most 10 s", Severity::Error},
+        Broken{"dtau_run", {{"sim.duration", "0.09"}}, "sim.duration", "fits in the run", Severity::Error},
+        Broken{"q_star_singular", {{"joints.1.q_star", "0.0"}, {"joints.2.q_star", "0.0"}}, "joints.2.q_star",
+               "||J^+(q*)|| < rho'", Severity::Error},
+        Broken{"q_star_limit", {{"joints.1.q_star", "2.0"}}, "joints.1.q_star", "d(q*, F^c) > eps^e'",
+               Severity::Error},
+        // The ball about q* clears eps^e' by less than the e-law travel:
+        // d(q*) = 0.25, 0.25 - 0.05 - 0.026 * 2 = 0.148 <= 0.15.
+        Broken{"dwell_d", {{"joints.1.min", "1.25"}}, "joints.1.min",
+               "dwell time in e", Severity::Error},
+        // 0.594 - 0.05 - 0.026 * 20 = 0.024 <= 0.15.
+        Broken{"dwell_d_speed", {{"controller.u_q_max", "20.0"}}, "controller.u_q_max", "dwell time in e",
+               Severity::Error},
+        Broken{"delta_p", {{"controller.delta_p", "5"}}, "controller.delta_p", "p exit reachable", Severity::Warning},
+        Broken{"q0_eps", {{"joints.1.q0", "2.06"}}, "joints.1.q0", "(11) holds from t = 0", Severity::Error}),
+    [](const ::testing::TestParamInfo<Broken>& i) { return std::string(i.param.name); });
 
-TEST(Conditions, MarginConditionIsAWarningWhilePredictiveSwitchingIsOn) {
+// Each limit plane travels at its own joint's bound: a fast q1, which has
+// no limit, does not shorten the dwell time; a fast q2 does.
+TEST(Conditions, DwellRuleUsesEachLimitsOwnSpeedBound) {
   Scenario sc = load_scenario_arg("paper_3r");
-  sc.controller.u_q_max.setConstant(50.0);
-  bool warned = false;
-  for (const Condition& c : check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt)) {
-    if (!c.ok && c.rule.find("margin") != std::string::npos) {
-      EXPECT_EQ(c.severity, Severity::Warning);
-      warned = true;
+  sc.controller.u_q_max[0] = 50.0;  // q1 has no limit: no plane to travel to
+  for (const Condition& c : failed(sc)) {
+    EXPECT_EQ(c.rule.find("min over limits"), std::string::npos) << c.rule << " " << c.detail;
+  }
+  sc.controller.u_q_max[1] = 50.0;  // q2 is 0.594 from its limit
+  bool dwell = false;
+  for (const Condition& c : failed(sc)) dwell = dwell || c.rule.find("min over limits") != std::string::npos;
+  EXPECT_TRUE(dwell);
+}
+
+TEST(Conditions, SigmaDwellIsAWarningNamingLJ) {
+  Scenario sc = load_scenario_arg("paper_3r");
+  sc.controller.delta_m_switch = 0.2;  // d(q*) - 0.2 - 0.052 > 0.15 still; the sigma ball is not
+  const std::vector<Condition> f = failed(sc);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f.front().severity, Severity::Warning);
+  EXPECT_NE(f.front().detail.find("L_J"), std::string::npos);
+}
+
+TEST(Conditions, QStarWithFZeroIsRefusedForP) {
+  // Three equal links turned by 2 pi / 3 each close a triangle: the EE is
+  // on the first joint (f(q*) = 0), so align is 0 at every heading and p
+  // could never hand back to m.
+  Scenario sc = load_scenario_arg("paper_3r");
+  for (int i : {1, 2}) {
+    sc.robot.joints[i].min = -2.6;
+    sc.robot.joints[i].max = 2.6;
+  }
+  sc.controller.q_star << 0.8, 2.0 * std::numbers::pi / 3, 2.0 * std::numbers::pi / 3;
+  bool f_rule = false;
+  for (const Condition& c : failed(sc)) {
+    if (c.rule.find("||f(q*)|| > eps^m'") == std::string::npos) continue;
+    f_rule = true;
+    EXPECT_EQ(c.key, "joints.q_star");
+    EXPECT_EQ(c.severity, Severity::Error);
+  }
+  EXPECT_TRUE(f_rule);
+}
+
+// L_J is a true Lipschitz constant of sigma_min: no pair of configurations
+// in the joints' ranges changes sigma_min by more than L_J ||q - q'||; on
+// robots with prismatic joints too, where reach alone underestimates it.
+TEST(Conditions, LipschitzConstantBoundsSigmaMin) {
+  for (const char* name : {"paper_3r", "pr_arm", "prismatic_4", "dual_arm", "linear_limits"}) {
+    const Scenario sc = load_scenario_arg(name);
+    const Robot& r = sc.robot;
+    const double lip = sigma_min_lipschitz(r);
+    ASSERT_TRUE(std::isfinite(lip)) << name;
+    std::mt19937_64 rng(7);
+    double worst = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+      State a = sc.initial, b = sc.initial;
+      for (int i = 0; i < r.n; ++i) {
+        const Joint& j = r.joints[i];
+        const double lo = j.has_min() ? j.min : -3.14, hi = j.has_max() ? j.max : 3.14;
+        a.q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+        b.q[i] = a.q[i] + std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
+      }
+      Kinematics ka, kb;
+      compute_kinematics(r, a, ka);
+      compute_kinematics(r, b, kb);
+      const double dq = (a.q - b.q).norm();
+      const double ds = std::abs(std::sqrt(ka.sigma_min_sq) - std::sqrt(kb.sigma_min_sq));
+      worst = std::max(worst, ds / dq);
+    }
+    EXPECT_LE(worst, lip) << name;
+    EXPECT_GT(worst, 0.1 * lip) << name << ": L_J = " << lip << " is far above the steepest slope " << worst;
+    std::cout << "  " << name << ": L_J " << lip << ", steepest sampled slope " << worst << "\n";
+  }
+}
+
+// A prismatic joint after a revolute one (not joint 1): its column turns
+// 1 rad per rad of that joint, whatever the reach, so a robot shrunk to a
+// tiny reach still gets L_J >= 1 from that term.
+TEST(Conditions, LipschitzConstantCountsPrismaticColumnsAtOnePerRadian) {
+  Scenario sc = load_scenario_arg("prismatic_4");
+  Robot r = sc.robot;
+  for (int i = 0; i < r.n; ++i) {
+    r.joints[i].length *= 1e-3;
+    if (r.joints[i].type == JointType::Prismatic) {
+      r.joints[i].min *= 1e-3;
+      r.joints[i].max *= 1e-3;
     }
   }
-  EXPECT_TRUE(warned);
-  sc.controller.predictive_switch = false;
-  EXPECT_FALSE(failed_errors(sc).empty());
+  EXPECT_GE(sigma_min_lipschitz(r), 1.0);
 }
 
 }  // namespace

@@ -96,20 +96,27 @@ TEST(ConvergenceStudy, PolytopeLimits150Samples) {
   EXPECT_GE(r.worst_d, base.controller.eps_e);
 }
 
-// NOTES 7: at high speed bounds, switching at rho' alone lets ||J^+|| pass
-// rho in the first half of e -> t; the predicted switch prevents it.
-TEST(PredictiveSwitch, KeepsTenAtHighSpeedBounds) {
+// At high speed bounds, switching at rho' alone used to let ||J^+|| pass
+// rho in the first half of e -> t. The e-law guard (docs/controller.md,
+// "The e-law guard") keeps (10) by construction, with the predicted switch
+// and without it.
+TEST(EGuard, KeepsTenAtHighSpeedBoundsWithAndWithoutPrediction) {
   Scenario base = load_scenario_arg("paper_3r");
   base.controller.u_q_max.setConstant(8.0);
   base.controller.v_e_max = 2.0;
   const StudyResult on = run_study(base, 200, 4);
   base.controller.predictive_switch = false;
   const StudyResult off = run_study(base, 200, 4);
-  std::cout << "  runs breaking (10): " << off.rho_violations << " of 200 without prediction, "
-            << on.rho_violations << " with it\n";
+  std::cout << "  max ||J^+|| in e and the first half of e -> t: " << off.worst_jpinv
+            << " without prediction, " << on.worst_jpinv << " with it (rho = " << base.controller.rho << ")\n";
   EXPECT_EQ(on.rho_violations, 0) << on.first_failure;
   EXPECT_EQ(on.with_violations, 0) << on.first_failure;
-  EXPECT_GT(off.rho_violations, 0) << "the scenario no longer exercises the prediction";
+  EXPECT_EQ(off.rho_violations, 0) << off.first_failure;
+  EXPECT_EQ(off.with_violations, 0) << off.first_failure;
+  // Past rho', the e law runs on unchecked by (12): there only the guard
+  // stands between ||J^+|| and rho.
+  EXPECT_GT(off.worst_jpinv, base.controller.rho_switch + 0.1)
+      << "the runs no longer pass rho': the guard is not exercised";
 }
 
 // platform_assist moves the platform in e as well, so that the arm stays

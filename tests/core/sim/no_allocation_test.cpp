@@ -277,7 +277,7 @@ TEST(NoAllocation, BacktraceNamesTheAllocatingFunction) {
   AllocationCounter counter;
   counter.start();
   const std::vector<Condition> conditions =
-      check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt);
+      check_conditions(sc.robot, sc.controller, sc.initial, sc.sim.dt, sc.sim.duration);
   counter.stop();
   EXPECT_FALSE(conditions.empty());
   EXPECT_GT(counter.total(), 0);

@@ -221,7 +221,7 @@ TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
   const std::string message = fit_q_star_to_limits(narrowed, p);
   EXPECT_NE(message.find("q*2"), std::string::npos) << message;
   // The fitted q* passes the paper's conditions for the new limits.
-  for (const Condition& c : check_conditions(narrowed, p, sim.state(), sc.sim.dt)) {
+  for (const Condition& c : check_conditions(narrowed, p, sim.state(), sc.sim.dt, sc.sim.duration)) {
     if (c.key.find("q_star") != std::string::npos) {
       EXPECT_TRUE(c.ok) << c.rule << " " << c.detail;
     }

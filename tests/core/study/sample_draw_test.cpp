@@ -112,7 +112,7 @@ TEST(SampleDraw, LinearConstraintsHoldWithTheMargin) {
                                                        {"constraints.b", "[0.5]"},
                                                        {"joints.1.q0", "0.0"},
                                                        {"joints.2.q0", "0.0"},
-                                                       {"joints.1.q_star", "1.2"},
+                                                       {"joints.1.q_star", "0.8"},
                                                        {"joints.2.q_star", "-1.0"}});
   int box_draws_outside = 0;
   for (std::uint64_t i = 0; i < 500; ++i) {

@@ -1,0 +1,59 @@
+#include "core/control/e_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mm {
+
+namespace {
+
+// Tightens s so that s * rate >= -margin / horizon for a quantity whose
+// margin above its barrier is `margin` and whose rate under the unscaled
+// command is `rate`. A quantity moving away (rate >= 0) does not limit s.
+void limit(double& s, double margin, double rate, double horizon) {
+  if (rate >= 0.0) return;
+  s = std::min(s, std::max(0.0, margin) / (horizon * -rate));
+}
+
+}  // namespace
+
+double guard_sigma_sq_bound(const ControllerParams& p) {
+  const double hard = 1.0 / (p.rho * p.rho), sw = 1.0 / (p.rho_switch * p.rho_switch);
+  return hard + kGuardFraction * (sw - hard);
+}
+
+double guard_distance_bound(const ControllerParams& p) {
+  return p.eps_e + kGuardFraction * (p.eps_e_switch - p.eps_e);
+}
+
+double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s,
+                     const Kinematics& k, const VecQ& u_q, double horizon) {
+  double scale = 1.0;
+  // (11): every limit plane on its own. Each distance is affine in q, so
+  // its rate is exact, and the minimum over planes is continuous in q.
+  const double db = guard_distance_bound(p);
+  for (int i = 0; i < robot.n; ++i) {
+    const Joint& j = robot.joints[i];
+    if (j.has_min()) limit(scale, s.q[i] - j.min - db, u_q[i], horizon);
+    if (j.has_max()) limit(scale, j.max - s.q[i] - db, -u_q[i], horizon);
+  }
+  for (int r = 0; r < robot.num_constraints(); ++r) {
+    const double norm = robot.A.row(r).stableNorm();
+    limit(scale, (robot.b[r] - robot.A.row(r).dot(s.q)) / norm - db, -robot.A.row(r).dot(u_q) / norm,
+          horizon);
+  }
+  // (10): the rate of sigma_min^2 along u_q, as a secant over a short step
+  // (sigma_min^2 does not depend on the platform pose, so the arm alone
+  // moves). The secant is continuous in q and u_q even where the two
+  // singular values cross, where the derivative is not.
+  const double lambda = min_eigenvalue_sym2(k.JJt);
+  const double h = 1e-2 * horizon;
+  State ahead = s;
+  ahead.q.noalias() += h * u_q;
+  Kinematics ka;
+  compute_kinematics_near(robot, s, k, ahead, ka, Scope::All);
+  limit(scale, lambda - guard_sigma_sq_bound(p), (ka.sigma_min_sq - lambda) / h, horizon);
+  return scale;
+}
+
+}  // namespace mm
