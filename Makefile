@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test test-app-slow bench clean test-asan fuzz-build fuzz fuzz-ci
+.PHONY: build run test test-app-slow mutate bench clean test-asan fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -29,6 +29,11 @@ test: build
 # as at full speed; bursts of inputs in one frame must all be taken.
 test-app-slow: build
 	cd $(BUILD) && MMSIM_TEST_FRAME_DELAY_MS=500 ctest --output-on-failure -j $(JOBS) -R '^app\.'
+
+# Semantic mutants of the core (tests/mutants/mutants.txt): reports which
+# ones the core tests kill, in a copy of the tree (build-mutate/).
+mutate:
+	scripts/mutate.sh build-mutate
 
 bench: build
 	$(BUILD)/bench/step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -73,4 +78,4 @@ fuzz-ci: fuzz-build
 	fuzz/run.sh $(FUZZ_BUILD) 60
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) build-mutate

@@ -7,6 +7,11 @@
 
 namespace mm::cli {
 
+// `run` exits with this when the run broke one of the paper's guarantees
+// (the summary lists which, when and by how much); 0 when it kept them
+// all, whether it converged or not.
+inline constexpr int kExitGuaranteeBroken = 4;
+
 int run_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);

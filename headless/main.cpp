@@ -33,8 +33,11 @@ constexpr const char* kUsage =
     "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
     "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
     "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
+    "--strict (any command): refuse a scenario the load-time conditions warn about;\n"
+    "without it each warning is printed once on stderr\n"
     "\n"
-    "exit status: 0 success, 2 bad input or unwritable output, 1 internal error\n";
+    "exit status: 0 success, 2 bad input or unwritable output, 1 internal error,\n"
+    "             4 run: a guarantee of the paper was broken (the summary says which)\n";
 
 }  // namespace
 

@@ -97,7 +97,8 @@ int run_command(const std::vector<std::string>& argv) {
   }
   std::cout.flush();
   if (!std::cout) throw IoError("writing the summary to standard output failed");
-  return 0;
+  // A broken guarantee is its own outcome, whatever the convergence.
+  return summary.guarantees_kept() ? 0 : kExitGuaranteeBroken;
 }
 
 }  // namespace mm::cli

@@ -32,6 +32,8 @@ mm_test(mode_laws_test core/control/mode_laws_test.cpp)
 
 mm_test(controller_test core/control/controller_test.cpp)
 mm_test(conditions_test core/control/conditions_test.cpp)
+mm_test(parameter_edge_test core/control/parameter_edge_test.cpp)
+target_link_libraries(parameter_edge_test PRIVATE mm_test_support)
 
 mm_test(run_command_test headless/run_command_test.cpp)
 target_compile_definitions(run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -13,7 +13,8 @@ bool joint_space(Mode m) { return m == Mode::M || m == Mode::P; }
 GuaranteeChecker::GuaranteeChecker(const Scenario& scenario) : scenario_(scenario) {
   const ControllerParams& p = scenario.controller;
   const double u_max = std::max({p.u_v_max, p.u_w_max, p.u_q_max.maxCoeff()});
-  jump_limit_ = 3.0 * u_max / p.dtau_t * scenario.sim.dt;
+  const double half = std::max(1.0, std::round(p.dtau_t / scenario.sim.dt)) * scenario.sim.dt;
+  jump_limit_ = 3.0 * u_max / half * scenario.sim.dt;
 }
 
 void GuaranteeChecker::fail(double t, std::string what) {
@@ -50,7 +51,9 @@ void GuaranteeChecker::observe(const Simulation& sim) {
         fail(t, std::string("direct switch ") + mode_char(last_mode_) + "->" + mode_char(ms.mode));
       } else {
         if (ms.mode != t_to_) fail(t, "t announced " + std::string(1, mode_char(t_to_)) + ", went to " + mode_char(ms.mode));
-        const double err = std::abs((t - t_start_) - 2 * p.dtau_t);
+        // t lasts 2 dtau^t rounded to whole steps (at least one each half).
+        const double half = std::max(1.0, std::round(p.dtau_t / dt)) * dt;
+        const double err = std::abs((t - t_start_) - 2 * half);
         max_transition_error = std::max(max_transition_error, err);
         if (err > dt * 0.5 + 1e-9) fail(t, "t lasted " + num(t - t_start_) + " s");
       }
@@ -60,8 +63,9 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   }
 
   // (10) in e and in the first half of a t that left e.
+  const double half_t = std::max(1.0, std::round(p.dtau_t / dt)) * dt;
   const bool guarded = ms.mode == Mode::E ||
-                       (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= p.dtau_t + 1e-9);
+                       (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= half_t + 1e-9);
   if (guarded) {
     max_jpinv_guarded = std::max(max_jpinv_guarded, k.jpinv());
     if (!(k.jpinv() <= p.rho)) fail(t, "(10): ||J^+|| = " + num(k.jpinv()) + " > rho");
@@ -73,7 +77,10 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   if (!(d >= p.eps_e)) fail(t, "(11): d(q, F^c) = " + num(d) + " < eps_e");
 
   // EE still through every stretch of m, p and the transitions between them.
-  const bool still = ms.mode == Mode::T ? joint_space(ms.from) && joint_space(ms.to) : joint_space(ms.mode);
+  // Where ||f|| < eps^m the EE is released on purpose (docs/controller.md,
+  // "f = 0"): a stretch there starts afresh.
+  const bool still = (ms.mode == Mode::T ? joint_space(ms.from) && joint_space(ms.to) : joint_space(ms.mode)) &&
+                     (k.p_e - k.p_j).norm() >= p.eps_m;
   if (still) {
     if (!still_) still_origin_ = k.p_e;
     const double drift = (k.p_e - still_origin_).norm();

@@ -83,16 +83,43 @@ Controls m_law(const LawInput& in) {
   const ControllerParams& p = in.params;
   const VecQ u0 = p.k_m * joint_error_to_star(in.state.q, p.q_star);
   const double a = k.align;
-  // scale = s(align); inv = s(align) / align, finite at align = 0.
+  // h = weight of the EE-holding law (1 unless ||f|| < eps^m): the arm
+  // part is h s(align) u0 + (1 - h) u0, the platform part h times the
+  // solve of (9). h = 0 exactly when ||f|| = 0, and then nothing divides.
+  const double h = ee_hold_weight(k, p);
+  Controls c;
+  if (h == 0.0) {
+    c.u_q = u0;
+    c.u_v = c.u_w = 0.0;
+    apply_input_bounds(c, p);
+    return c;
+  }
+  // scale = s(align); inv = s(align) / align, finite at align = 0; eps > 0
+  // here since ||f|| > 0.
   const double eps = effective_eps_m_switch(k, p);
   const double e2 = eps * eps;
   const double scale = std::abs(a) >= eps ? 1.0 : (a * a) / e2;
-  const double inv = std::abs(a) >= eps ? 1.0 / a : (e2 > 0.0 ? a / e2 : 0.0);
+  const double inv = std::abs(a) >= eps ? 1.0 / a : a / e2;
   const Vec2 w = k.J * u0;
-  Controls c;
-  c.u_q = scale * u0;
-  c.u_v = -inv * k.p_em.dot(w);
-  c.u_w = -inv * k.lateral.dot(w);
+  c.u_q = (h * scale + (1.0 - h)) * u0;
+  c.u_v = -h * inv * k.p_em.dot(w);
+  c.u_w = -h * inv * k.lateral.dot(w);
+  // The m-law guard (docs/controller.md, "The m-law guard"): d align/dt =
+  // <R e1, J u_q> whatever the platform does, so scaling the whole command
+  // keeps |align| above a barrier between eps^m and eps^m' (both shrunk for
+  // a folded arm), as the e-law guard does for (10) and (11). It matters in
+  // the first half of m -> t -> p, where m runs on past (17).
+  if (in.guard_horizon > 0.0 && h >= 1.0) {
+    const double hard = p.eps_m * eps / p.eps_m_switch;
+    const double barrier = hard + kGuardFraction * (eps - hard);
+    const double rate = (a >= 0.0 ? 1.0 : -1.0) * k.heading.dot(k.J * c.u_q);  // d|align|/dt
+    if (rate < 0.0) {
+      const double s = std::min(1.0, std::max(0.0, std::abs(a) - barrier) / (in.guard_horizon * -rate));
+      c.u_q *= s;
+      c.u_v *= s;
+      c.u_w *= s;
+    }
+  }
   apply_input_bounds(c, p);
   return c;
 }

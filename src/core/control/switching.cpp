@@ -26,8 +26,14 @@ double effective_eps_m_switch(const Kinematics& k, const ControllerParams& p) {
   return std::min(p.eps_m_switch, 0.4 * k.f_norm());
 }
 
+double ee_hold_weight(const Kinematics& k, const ControllerParams& p) {
+  const double r = k.f_norm() / p.eps_m;
+  return r >= 1.0 ? 1.0 : r * r;
+}
+
 bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
                        double horizon) {
+  if (k.f_norm() < p.eps_m) return false;
   const double a = std::abs(k.align);
   const double eps_switch = effective_eps_m_switch(k, p);
   if (a <= eps_switch) return true;

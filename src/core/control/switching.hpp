@@ -31,7 +31,15 @@ bool reached_q_star(const VecQ& q, const ControllerParams& p);
 // in ||f||, and equal to eps^m' whenever ||f|| >= 2.5 eps^m'.
 double effective_eps_m_switch(const Kinematics& k, const ControllerParams& p);
 
-// (17): |align| <= eps^m' (effective). With predictive_switch, also when |align|,
+// How much of the m law holds the EE still, in [0, 1]: min(1, (||f|| /
+// eps^m)^2). Near f = 0 (the EE on the first joint's axis) align is small
+// at every heading and the platform cannot hold the EE (docs/controller.md,
+// "f = 0"): there m moves the arm toward q* with the platform held, and
+// the weight blends the two laws so that the controls stay continuous.
+double ee_hold_weight(const Kinematics& k, const ControllerParams& p);
+
+// (17): |align| <= eps^m' (effective); never while ||f|| < eps^m, where p
+// could not raise |align| and m moves the arm off f = 0 instead. With predictive_switch, also when |align|,
 // extrapolated at its measured rate abs_align_rate [m/s] over horizon [s],
 // would fall below eps^m: section IV-C needs |align| >= eps^m through the
 // first half of m -> t -> p, where the m law still divides by align.

@@ -15,11 +15,31 @@ std::string json_number(double v) {
 
 namespace {
 std::string jnum(double v) { return json_number(v); }
+
+// Each broken guarantee: {"guarantee": NAME, "t_first": T, "worst": V, "steps": N}.
+std::string breaches_json(const RunSummary& s) {
+  std::ostringstream o;
+  o << "[";
+  bool first = true;
+  for (int g = 0; g < static_cast<int>(Guarantee::Count); ++g) {
+    const Breach& b = s.broken[g];
+    if (b.steps == 0) continue;
+    o << (first ? "" : ", ") << "{\"guarantee\": \"" << guarantee_name(static_cast<Guarantee>(g))
+      << "\", \"t_first\": " << jnum(b.t_first) << ", \"worst\": " << jnum(b.worst)
+      << ", \"steps\": " << b.steps << "}";
+    first = false;
+  }
+  o << "]";
+  return o.str();
+}
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
   std::ostringstream o;
-  o << "{\"converged\": " << (s.converged ? "true" : "false")
+  o << "{\"ok\": " << (s.ok() ? "true" : "false")
+    << ", \"guarantees_kept\": " << (s.guarantees_kept() ? "true" : "false")
+    << ", \"violations\": " << breaches_json(s)
+    << ", \"converged\": " << (s.converged ? "true" : "false")
     << ", \"t_converged\": " << jnum(s.t_converged) << ", \"final_error\": " << jnum(s.final_error)
     << ", \"intervals\": {\"e\": " << s.intervals[0] << ", \"m\": " << s.intervals[1]
     << ", \"p\": " << s.intervals[2] << ", \"t\": " << s.intervals[3] << "}"
@@ -36,7 +56,17 @@ std::string summary_json(const RunSummary& s) {
 std::string summary_text(const RunSummary& s) {
   std::ostringstream o;
   o.precision(6);
-  o << "converged        " << (s.converged ? "yes" : "no");
+  o << "result           "
+    << (s.ok() ? "ok: converged, every guarantee kept"
+               : s.guarantees_kept() ? "not converged (every guarantee kept)"
+                                     : "GUARANTEE BROKEN (see below)");
+  for (int g = 0; g < static_cast<int>(Guarantee::Count); ++g) {
+    const Breach& b = s.broken[g];
+    if (b.steps == 0) continue;
+    o << "\nbroken           " << guarantee_name(static_cast<Guarantee>(g)) << ": first at t = " << b.t_first
+      << " s, worst " << b.worst << ", " << b.steps << " steps";
+  }
+  o << "\nconverged        " << (s.converged ? "yes" : "no");
   if (s.converged) o << " (at t = " << s.t_converged << " s)";
   o << "\nfinal error      " << s.final_error << " m"
     << "\nintervals        e " << s.intervals[0] << ", m " << s.intervals[1] << ", p "

@@ -5,10 +5,11 @@
 
 namespace mm::study {
 
-void flag_violations(const Scenario& s, SampleResult& r) {
-  r.viol_rho = r.summary.max_jpinv_e > s.controller.rho;
-  r.viol_eps_e = r.summary.min_d_feas < s.controller.eps_e;
-  r.viol_ee_hold = r.summary.max_ee_drift_mp > kEeHoldTolerance;
+void flag_violations(const Scenario&, SampleResult& r) {
+  const auto broken = [&](Guarantee g) { return r.summary.broken[static_cast<int>(g)].steps > 0; };
+  r.viol_rho = broken(Guarantee::Rho);
+  r.viol_eps_e = broken(Guarantee::EpsE);
+  r.viol_ee_hold = broken(Guarantee::EeHold);
 }
 
 SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration) {

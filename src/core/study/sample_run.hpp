@@ -13,11 +13,6 @@
 
 namespace mm::study {
 
-// The EE hold is counted as broken past this drift within one m/p stretch
-// [m], the bound of the tests' guarantee checker. Integration errors stay
-// well below it at dt = 1 ms (at most 1.8e-6 m over 1000 samples of 60 s).
-inline constexpr double kEeHoldTolerance = 1e-5;
-
 struct SampleResult {
   long index = 0;
   bool rejected = false;

@@ -1,0 +1,22 @@
+// Whether this test binary runs under a sanitizer, whose runtime makes a
+// step several times slower: the heavy sample studies draw fewer samples
+// there (docs: README, "Tests").
+#pragma once
+
+namespace mm::testing {
+
+constexpr bool under_sanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
+}
+
+}  // namespace mm::testing
