@@ -14,7 +14,7 @@ class Controller {
  public:
   Controller(const Robot& robot, const ControllerParams& params, double dt);
 
-  // Chooses the first mode by the switching conditions (NOTES 3): e, else m,
+  // Chooses the first mode by the switching conditions (docs/controller.md, "Where mmsim departs": the first mode): e, else m,
   // else p. ref and path_speed: the reference at t = 0.
   void reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed);
 

@@ -1,4 +1,4 @@
-// Input bounds (8) by uniform scaling (NOTES 8): every mode's command is
+// Input bounds (8) by uniform scaling (docs/controller.md, "Input bounds (8)"): every mode's command is
 // linear in its joint or EE part, so scaling (u_v, u_w, u_q) by one factor
 // keeps the mode's constraint exact (EE still in m and p, EE direction in e)
 // while |u_v| <= U_v, |u_w| <= U_w and |u_qi| <= U_qi. The factor is a

@@ -29,9 +29,9 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
                const Vec2& r_star);
 
 // m: u_q = s(align) k_m (q* - q) with q1 wrapped, and (u_v, u_w) solving (9)
-// with u_e = 0 (NOTES 1): u_v = -<p_em, J u_q> / align, u_w = -<R e2, J u_q> / align.
+// with u_e = 0 (docs/controller.md, "m (18), with the sign corrected"): u_v = -<p_em, J u_q> / align, u_w = -<R e2, J u_q> / align.
 // s(align) = min(1, (align / eps^m')^2) keeps u_v, u_w bounded and
-// continuous through align = 0 (NOTES 4) and the EE exactly still. It is 1
+// continuous through align = 0 (docs/controller.md, "m (18)") and the EE exactly still. It is 1
 // wherever m itself runs (|align| > eps^m', else m hands over to p); below
 // eps^m' (transitions only) it ramps the law down with a slope of at most
 // 1 / eps^m'^2, which keeps the controls' rate of change moderate.
@@ -41,7 +41,7 @@ Controls m_law(const LawInput& in);
 // the arm fixed in the world, the other joints hold.
 Controls p_law(const LawInput& in, double dir);
 
-// q* - q with only q1 wrapped (NOTES 2).
+// q* - q with only q1 wrapped (docs/controller.md, "Where mmsim departs": only q1 wraps).
 VecQ joint_error_to_star(const VecQ& q, const VecQ& q_star);
 
 }  // namespace mm

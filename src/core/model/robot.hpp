@@ -1,6 +1,6 @@
 // The constant model of a planar mobile manipulator: a unicycle platform
 // carrying a kinematic tree of revolute and prismatic joints (a serial
-// chain by default; NOTES "Conventions"). Nothing here changes during a
+// chain by default; docs/controller.md, "Conventions"). Nothing here changes during a
 // run; see State for that.
 #pragma once
 

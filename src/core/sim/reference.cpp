@@ -61,6 +61,50 @@ Progress progress(const Path& path, double s) {
   return {start + u - u * u / (4.0 * L), 1.0 - u / (2.0 * L), false};
 }
 
+// Half-length [m] of the stretch over which a polyline's tangent turns
+// from one segment's direction to the next, at most; a quarter of either
+// segment if that is shorter, so two blends never overlap.
+constexpr double kCornerBlend = 0.05;
+
+// Polyline segment j: its unit direction and length.
+Vec2 segment_dir(const Path& path, size_t j) {
+  const size_t m = path.points.size();
+  const Vec2 d = path.points[(j + 1) % m] - path.points[j];
+  const double len = d.norm();
+  return len > 0 ? Vec2(d / len) : Vec2::Zero();
+}
+double segment_len(const Path& path, size_t j) { return path.cumulative[j + 1] - path.cumulative[j]; }
+
+// The tangent at arc length u on segment k of a polyline, turned linearly
+// from one segment's direction to the next over [c - b, c + b] about each
+// inner vertex c (and vertex 0 of a loop). The point stays on the
+// polyline; only the feed-forward direction eases through the corner, so
+// it is Lipschitz in s (at most |t_in - t_out| / 2b per metre).
+Vec2 polyline_tangent(const Path& path, size_t k, double u) {
+  const size_t segs = path.cumulative.size() - 1;
+  const Vec2 here = segment_dir(path, k);
+  const double start = path.cumulative[k], end = path.cumulative[k + 1];
+  // The vertex at the end of segment k, joining it to the next one.
+  if (k + 1 < segs || path.loop) {
+    const size_t next = (k + 1) % segs;
+    const double b = std::min({kCornerBlend, 0.25 * segment_len(path, k), 0.25 * segment_len(path, next)});
+    if (b > 0 && u > end - b) {
+      const double lambda = (u - (end - b)) / (2 * b);
+      return (1 - lambda) * here + lambda * segment_dir(path, next);
+    }
+  }
+  // The vertex at its start.
+  if (k > 0 || path.loop) {
+    const size_t prev = (k + segs - 1) % segs;
+    const double b = std::min({kCornerBlend, 0.25 * segment_len(path, k), 0.25 * segment_len(path, prev)});
+    if (b > 0 && u < start + b) {
+      const double lambda = (u - (start - b)) / (2 * b);
+      return (1 - lambda) * segment_dir(path, prev) + lambda * here;
+    }
+  }
+  return here;
+}
+
 // Point and unit tangent at arc length sigma along one lap (wrapped).
 void on_lap(const Path& path, double sigma, Vec2& p, Vec2& tangent) {
   const double lap = path.total_length();
@@ -95,7 +139,7 @@ void on_lap(const Path& path, double sigma, Vec2& p, Vec2& tangent) {
       const double len = cum[k + 1] - cum[k];
       const double w = len > 0 ? (u - cum[k]) / len : 0.0;
       p = a + w * (b - a);
-      tangent = len > 0 ? Vec2((b - a) / len) : Vec2::Zero();
+      tangent = len > 0 ? polyline_tangent(path, k, u) : Vec2::Zero();
       return;
     }
     case PathKind::SetPoint:

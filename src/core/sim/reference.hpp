@@ -59,7 +59,9 @@ inline constexpr int kLemniscateTable = 1024;
 
 struct RefSample {
   Vec2 p = Vec2::Zero();        // reference point [m]
-  Vec2 tangent = Vec2::Zero();  // d p / d s: unit along the path, shorter while stopping, 0 at rest
+  // d p / d s: unit along the path, shorter while stopping, 0 at rest; on a
+  // polyline it turns linearly through each corner over +-5 cm (reference.cpp)
+  Vec2 tangent = Vec2::Zero();
   bool finished = true;         // the reference no longer moves (set-point, or end of an open path)
 };
 

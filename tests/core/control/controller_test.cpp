@@ -1,5 +1,5 @@
-// The mode machine: the first mode (NOTES 3), the t timing and the p
-// rotation direction that keeps q1 moving the way m moved it (NOTES 5).
+// The mode machine: the first mode (docs/controller.md, "Where mmsim departs": the first mode), the t timing and the p
+// rotation direction that keeps q1 moving the way m moved it (docs/controller.md, "Where mmsim departs": p's turning direction).
 #include "core/control/controller.hpp"
 
 #include <gtest/gtest.h>

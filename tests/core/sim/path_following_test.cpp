@@ -202,6 +202,51 @@ TEST(PathScenarios, Figure8KeepsEveryGuaranteeFreezesSOutsideEAndConverges) {
 }
 
 // The new path keys are checked like the others: the key named, the rule said.
+// A polyline's tangent eases through each corner: sampled every 0.1 mm of
+// s it never turns faster than |t_in - t_out| / (2 b) per metre, with the
+// blend b = 5 cm, including the loop's closing vertex; away from the
+// corners it is the segment's unit direction.
+TEST(Polyline, TangentIsLipschitzThroughCorners) {
+  Path p;
+  p.kind = PathKind::Polyline;
+  p.points = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0.3, 0.2)};
+  p.loop = true;
+  p.speed = 0.2;
+  p.prepare();
+  const double ds = 1e-4, b = 0.05;
+  double worst = 0.0;
+  Vec2 last = sample_path(p, 0.0).tangent;
+  for (double s = ds; s < 2 * p.total_length(); s += ds) {
+    const Vec2 t = sample_path(p, s).tangent;
+    worst = std::max(worst, (t - last).norm() / ds);
+    last = t;
+  }
+  // The sharpest corner turns by 180 - 48.8 degrees: |t_in - t_out| < 2.
+  EXPECT_LE(worst, 2.0 / (2 * b) + 1e-6);
+  EXPECT_GT(worst, 0.5 / (2 * b)) << "no corner was sampled";
+  EXPECT_NEAR(sample_path(p, 0.5).tangent.x(), 1.0, 1e-12);
+  EXPECT_NEAR(sample_path(p, 1.5).tangent.y(), 1.0, 1e-12);
+}
+
+// A whole run along a polyline with sharp corners keeps every guarantee
+// under the checker, continuity within L dt included.
+TEST(Polyline, RunThroughCornersKeepsControlsContinuous) {
+  // The paper's robot with its [target] replaced by a polyline from p_e(0).
+  std::string text(default_scenario_text());
+  const std::size_t at = text.find("[target]");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("[target]").size(),
+               "[path]\ntype = \"polyline\"\npoints = [[2.0, 2.0], [1.6, 2.0], [1.6, 1.6], [1.9, 1.3]]\n"
+               "speed = 0.2\n[unused_target]");
+  const std::size_t t0 = text.find("[unused_target]");
+  const std::size_t t1 = text.find("\n[", t0 + 1);
+  text.erase(t0, t1 - t0);
+  const Scenario sc = load_scenario_text(text, "<polyline>");
+  const PathRun r = run_path(sc);
+  EXPECT_TRUE(r.check.violations().empty()) << r.check.report();
+  EXPECT_GT(r.summary.track_steps_e, 1000);
+}
+
 TEST(PathKeys, BadLemniscateAndLapsKeysAreRefusedNamingTheKey) {
   struct Case {
     std::vector<Override> sets;

@@ -62,7 +62,7 @@ TEST(PaperScenario, KeepsEveryGuaranteeAndConverges) {
 }
 
 // Fig. 8: the arm reaches out until ||J^+|| = rho' = 4 at about t = 1.1-1.2 s
-// (NOTES), ||J^+|| then approaches 5 in m, the platform turns twice (two p
+// (docs/controller.md), ||J^+|| then approaches 5 in m, the platform turns twice (two p
 // intervals), and the EE converges after three e intervals.
 TEST(PaperScenario, ReproducesFigure8Pattern) {
   const Scenario sc = load_scenario_arg("");
@@ -195,7 +195,7 @@ TEST(LiveEdits, NewTargetIsReachedWithoutViolations) {
 }
 
 // An arm folded so far that |align| <= ||f|| < eps^m': p could never reach
-// its exit with the configured thresholds (NOTES 6); the effective eps^m'
+// its exit with the configured thresholds (docs/controller.md, "Folded arms and p"); the effective eps^m'
 // keeps both p and m moving, and the run converges with every guarantee.
 TEST(FoldedArm, ConvergesWithoutStickingInP) {
   Scenario sc = load_scenario_arg("", {{"joints.1.q0", "2.0"}, {"joints.2.q0", "2.0"}});
