@@ -3,6 +3,7 @@
 //
 //   BM_Step/paper_3r, BM_Step/prismatic_4  the shipped scenarios
 //   BM_Step/dual_arm                       a shipped tree (5 joints, two tips)
+//   BM_StepMonitored/paper_3r              a step plus the run monitor's checks
 //   BM_Step_joints/N                       a generated N-joint revolute arm
 //   BM_Kinematics/3                        compute_kinematics for the 3R robot
 //   BM_Kinematics_joints/N                 compute_kinematics for the generated
@@ -25,6 +26,7 @@
 
 #include "core/model/kinematics.hpp"
 #include "core/scenario/scenario_loader.hpp"
+#include "core/sim/run_monitor.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace {
@@ -106,6 +108,32 @@ void BM_Step(benchmark::State& state, const char* scenario_name) {
   step_loop(state, scenario);
 }
 
+// A step plus the run monitor's guarantee checks (run_monitor.hpp), as
+// `run` and `sweep` do every step: the price of keeping the checks on.
+void BM_StepMonitored(benchmark::State& state, const char* scenario_name) {
+  mm::Scenario scenario;
+  try {
+    scenario = mm::load_scenario_arg(scenario_name);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  mm::Simulation sim(scenario);
+  mm::RunMonitor monitor;
+  const long cycle = std::max(1L, std::lround(scenario.sim.duration / scenario.sim.dt));
+  long k = 0;
+  for (auto _ : state) {
+    sim.step();
+    monitor.observe(sim);
+    benchmark::DoNotOptimize(monitor.summary());
+    if (++k == cycle) {
+      sim.reset();
+      monitor = mm::RunMonitor();
+      k = 0;
+    }
+  }
+}
+
 void BM_Step_joints(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   GeneratedArm arm;
@@ -170,6 +198,7 @@ void BM_Kinematics_joints(benchmark::State& state) {
 }
 
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
+BENCHMARK_CAPTURE(BM_StepMonitored, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
 // A tree: the torso and two arms of Fig. 2, the midpoint of the hands as EE.
 BENCHMARK_CAPTURE(BM_Step, dual_arm, "dual_arm");

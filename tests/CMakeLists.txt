@@ -23,6 +23,7 @@ mm_test(convergence_study_test core/sim/convergence_study_test.cpp)
 target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 
 mm_test(simulation_test core/sim/simulation_test.cpp)
+mm_test(run_monitor_test core/sim/run_monitor_test.cpp)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
 mm_test(path_following_test core/sim/path_following_test.cpp)

@@ -258,6 +258,50 @@ TEST_F(RunCommandTest, JsonSummaryIsOneObjectWithEveryKey) {
   }
 }
 
+// The guarantee fields: ok, guarantees_kept and an empty violations list
+// on the paper's run; converged alone is not success.
+TEST_F(RunCommandTest, JsonSummarySaysEveryGuaranteeWasKept) {
+  const std::vector<std::string> args = {"run", "--summary", "json"};
+  const RunResult r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << describe(args, r);
+  EXPECT_EQ(json_field(r.out, "ok"), "true") << r.out;
+  EXPECT_EQ(json_field(r.out, "guarantees_kept"), "true") << r.out;
+  EXPECT_NE(r.out.find("\"violations\": []"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << describe(args, r);
+}
+
+// A warning (an unreachable delta^p) is printed once on stderr, naming the
+// key and the rule, and the run goes on; --strict refuses it with exit 2.
+TEST_F(RunCommandTest, WarningsArePrintedOnceAndStrictRefusesThem) {
+  const std::vector<std::string> args = {"run", "--set", "controller.delta_p=5", "--summary", "json"};
+  const RunResult r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << describe(args, r);
+  EXPECT_NE(r.err.find("mmsim-headless: warning: --set controller.delta_p=5: key 'controller.delta_p': "
+                       "delta^p < ||f(q*)|| (p exit reachable)"),
+            std::string::npos)
+      << describe(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << describe(args, r);
+  std::vector<std::string> strict = args;
+  strict.push_back("--strict");
+  const RunResult s = run(strict);
+  EXPECT_EQ(s.exit_code, 2) << describe(strict, s);
+  EXPECT_NE(s.err.find("refused under --strict"), std::string::npos) << describe(strict, s);
+  EXPECT_TRUE(s.out.empty()) << describe(strict, s);
+}
+
+// Absurd transitions are refused with the rule, naming the key the user set.
+TEST_F(RunCommandTest, AbsurdTransitionsAreRefusedNamingTheKey) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "--set", "controller.dtau_t=1000"},
+        std::vector<std::string>{"run", "--set", "sim.dt=0.2"},
+        std::vector<std::string>{"run", "--set", "controller.eps_m=0.2"}}) {
+    const RunResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << describe(args, r);
+    const std::string key = args[2].substr(0, args[2].find('='));
+    EXPECT_NE(r.err.find("key '" + key + "'"), std::string::npos) << describe(args, r);
+  }
+}
+
 // ---- 2. Traces ----
 
 TEST_F(RunCommandTest, TraceHasHeaderAndOneRowPerStep) {
