@@ -246,3 +246,35 @@ TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
 
 }  // namespace
 }  // namespace mm
+
+namespace mm {
+namespace {
+
+// f = 0 at t = 0 (docs/controller.md, "f = 0"): the PR arm starts with its
+// slide at 0, the EE on the first joint's axis, where align = 0 at every
+// heading. m moves the arm off it with the platform held; the run stays
+// finite, never enters p, keeps every other guarantee and converges.
+TEST(FZero, StartOnTheFirstJointsAxisLeavesItByMovingTheArm) {
+  const Scenario sc = load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}});
+  Simulation sim(sc);
+  ASSERT_LT(sim.kinematics().f_norm(), 1e-12);
+  testing::GuaranteeChecker check(sc);
+  check.observe(sim);
+  bool entered_p = false;
+  double f_after_1s = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    check.observe(sim);
+    ASSERT_TRUE(sim.finite()) << "t = " << sim.time();
+    entered_p = entered_p || sim.mode().mode == Mode::P;
+    if (k == 999) f_after_1s = sim.kinematics().f_norm();
+  }
+  EXPECT_FALSE(entered_p);
+  EXPECT_GT(f_after_1s, sc.controller.eps_m);
+  EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_EQ(sim.mode().mode, Mode::E);
+  EXPECT_LT(sim.tracking_error(), sc.sim.tolerance);
+}
+
+}  // namespace
+}  // namespace mm
