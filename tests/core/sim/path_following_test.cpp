@@ -247,6 +247,35 @@ TEST(Polyline, RunThroughCornersKeepsControlsContinuous) {
   EXPECT_GT(r.summary.track_steps_e, 1000);
 }
 
+// Through the first half of e -> t the e law is scaled by g and its
+// feed-forward divided by g, so the EE keeps pace with the reference, which
+// slows with the path rate: their velocities differ by the feedback on a
+// small error only. Without the division the EE would move at g times the
+// reference's speed (0.05 m/s behind at g = 1/2 on path_circle).
+TEST(PathScenarios, EEKeepsPaceWithTheReferenceAsETRampsDown) {
+  const Scenario sc = load_scenario_arg("path_circle");
+  Simulation sim(sc);
+  const double dt = sc.sim.dt;
+  double worst = 0.0;
+  long counted = 0;
+  for (int k = 0; k < 60000; ++k) {
+    const ModeState before = sim.mode();
+    const Vec2 ee0 = sim.kinematics().p_e;
+    const Vec2 ref0 = sample_path(sim.scenario().path, sim.path_s()).p;
+    const double err0 = sim.tracking_error();
+    sim.step();
+    const bool ramp_down = before.mode == Mode::T && before.from == Mode::E &&
+                           before.t_step < sim.controller().half_steps() - 1;
+    if (!ramp_down || err0 > 2 * sc.sim.tolerance) continue;
+    const Vec2 v_ee = (sim.kinematics().p_e - ee0) / dt;
+    const Vec2 v_ref = (sample_path(sim.scenario().path, sim.path_s()).p - ref0) / dt;
+    worst = std::max(worst, (v_ee - v_ref).norm());
+    ++counted;
+  }
+  ASSERT_GT(counted, 20) << "no e -> t ramp-down on the path";
+  EXPECT_LT(worst, 0.01) << "m/s";
+}
+
 TEST(PathKeys, BadLemniscateAndLapsKeysAreRefusedNamingTheKey) {
   struct Case {
     std::vector<Override> sets;
