@@ -8,6 +8,35 @@ namespace mm::testing {
 
 namespace {
 bool joint_space(Mode m) { return m == Mode::M || m == Mode::P; }
+
+// The paper's allowed sequences (section IV-A), written out here rather
+// than read from the controller's own table (control/mode.hpp).
+bool allowed(Mode from, Mode to) {
+  const char pair[3] = {mode_char(from), mode_char(to), '\0'};
+  for (const char* ok : {"em", "me", "mp", "pm"}) {
+    if (pair[0] == ok[0] && pair[1] == ok[1]) return true;
+  }
+  return false;
+}
+
+// d(q, F^c) from the limits and the rows of A q <= b, computed here rather
+// than by the model's feasible_distance.
+double distance_to_limits(const Robot& r, const VecQ& q) {
+  double d = 1e300;
+  for (int i = 0; i < r.n; ++i) {
+    if (r.joints[i].has_min()) d = std::min(d, q[i] - r.joints[i].min);
+    if (r.joints[i].has_max()) d = std::min(d, r.joints[i].max - q[i]);
+  }
+  for (int k = 0; k < r.num_constraints(); ++k) {
+    double dot = 0.0, norm = 0.0;
+    for (int j = 0; j < r.n; ++j) {
+      dot += r.A(k, j) * q[j];
+      norm += r.A(k, j) * r.A(k, j);
+    }
+    d = std::min(d, (r.b[k] - dot) / std::sqrt(norm));
+  }
+  return d;
+}
 }  // namespace
 
 GuaranteeChecker::GuaranteeChecker(const Scenario& scenario) : scenario_(scenario) {
@@ -41,7 +70,7 @@ void GuaranteeChecker::observe(const Simulation& sim) {
     if (!first_) {
       if (ms.mode == Mode::T) {
         if (ms.from != last_mode_) fail(t, "t from " + std::string(1, mode_char(ms.from)) + " after " + mode_char(last_mode_));
-        if (!transition_allowed(ms.from, ms.to)) {
+        if (!allowed(ms.from, ms.to)) {
           fail(t, std::string("transition ") + mode_char(ms.from) + "->" + mode_char(ms.to) + " not allowed");
         }
         t_from_ = ms.from;
@@ -72,7 +101,7 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   }
 
   // (11) at every step.
-  const double d = feasible_distance(scenario_.robot, sim.state().q);
+  const double d = distance_to_limits(scenario_.robot, sim.state().q);
   min_d_feas = std::min(min_d_feas, d);
   if (!(d >= p.eps_e)) fail(t, "(11): d(q, F^c) = " + num(d) + " < eps_e");
 

@@ -1,7 +1,9 @@
 // Watches a whole run and checks the paper's guarantees from the outside:
-// it recomputes the kinematics from the state, keeps its own account of the
-// mode sequence and of where each transition stands, and never asks the
-// controller whether a guarantee applies.
+// it recomputes the kinematics from the state (compute_kinematics, itself
+// tested against finite differences and an independent forward kinematics),
+// computes d(q, F^c) itself, keeps its own table of allowed sequences and
+// its own account of where each transition stands, and never asks the
+// controller whether a guarantee applies or calls its rules.
 #pragma once
 
 #include <string>
