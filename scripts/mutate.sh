@@ -5,6 +5,7 @@
 # exits 1 if any mutant survives (or does not apply). The working tree is
 # never touched.
 #   scripts/mutate.sh [BUILD_DIR]   (default build-mutate)
+#   MUTANTS="name1 name2" scripts/mutate.sh   only those mutants
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -14,17 +15,18 @@ work=$(cd "$work" && pwd)
 src="$work/src-copy"
 list="$root/tests/mutants/mutants.txt"
 # The core tests: the controller, its conditions, the simulation and the studies.
-tests='^(conditions_test|switching_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test)\.'
-targets="conditions_test switching_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test"
+tests='^(conditions_test|switching_test|e_guard_test|run_monitor_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test)\.'
+targets="conditions_test switching_test e_guard_test run_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test"
 jobs=$(nproc 2>/dev/null || echo 2)
 
-rm -rf "$src"
+# The tracked files as they are now (uncommitted edits included), with their
+# times, so that a second run rebuilds only what changed.
 mkdir -p "$src"
-git ls-files -z | xargs -0 -I{} cp --parents {} "$src"
+git ls-files -z | xargs -0 -I{} cp -p --parents {} "$src"
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF >"$work/cmake.log" 2>&1 ||
   { echo "mutate: cmake failed (see $work/cmake.log)"; exit 2; }
 
-names=$(grep '^== ' "$list" | cut -c4-)
+names=${MUTANTS:-$(grep '^== ' "$list" | cut -c4-)}
 killed=0 total=0 survived=""
 for name in $names; do
   total=$((total + 1))

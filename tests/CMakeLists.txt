@@ -34,6 +34,7 @@ mm_test(mode_laws_test core/control/mode_laws_test.cpp)
 mm_test(controller_test core/control/controller_test.cpp)
 mm_test(conditions_test core/control/conditions_test.cpp)
 mm_test(switching_test core/control/switching_test.cpp)
+mm_test(e_guard_test core/control/e_guard_test.cpp)
 mm_test(parameter_edge_test core/control/parameter_edge_test.cpp)
 target_link_libraries(parameter_edge_test PRIVATE mm_test_support)
 

@@ -1,0 +1,70 @@
+// The e-law guard (src/core/control/e_guard.hpp, docs/controller.md "The
+// e-law guard"): where its barriers sit, and the factor it returns for a
+// command that approaches a limit plane or a singularity.
+#include "core/control/e_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/scenario/scenario_loader.hpp"
+
+namespace mm {
+namespace {
+
+TEST(EGuard, BarriersSitATenthOfTheWayToTheSwitchingThresholds) {
+  const Scenario sc = load_scenario_arg("paper_3r");
+  const ControllerParams& p = sc.controller;
+  EXPECT_DOUBLE_EQ(guard_sigma_sq_bound(p), 1.0 / 25 + 0.1 * (1.0 / 16 - 1.0 / 25));
+  EXPECT_DOUBLE_EQ(guard_distance_bound(p), 0.05 + 0.1 * (0.15 - 0.05));
+}
+
+// A joint heading for its limit: the factor lets its distance above the
+// barrier fall at most at the rate margin / T.
+TEST(EGuard, LimitPlaneFactorIsMarginOverHorizonAndRate) {
+  const Scenario sc = load_scenario_arg("paper_3r");
+  State s = sc.initial;
+  Kinematics k;
+  compute_kinematics(sc.robot, s, k);
+  VecQ u = VecQ::Zero(3);
+  u[1] = 100.0;  // q2 = 1.5 toward its max 2.0944
+  const double T = 0.026;
+  const double margin = sc.robot.joints[1].max - s.q[1] - guard_distance_bound(sc.controller);
+  const double scale = e_guard_scale(sc.robot, sc.controller, s, k, u, T);
+  // sigma_min^2 may limit it further, never less.
+  EXPECT_LE(scale, margin / (T * 100.0) + 1e-12);
+  u[1] = -100.0;  // away from the max, toward the min (3.59 away)
+  const double away = e_guard_scale(sc.robot, sc.controller, s, k, u, T);
+  EXPECT_GT(away, scale);
+  u.setZero();
+  EXPECT_DOUBLE_EQ(e_guard_scale(sc.robot, sc.controller, s, k, u, T), 1.0);
+}
+
+// Between 1/rho^2 and the barrier, a command that lowers sigma_min^2 is
+// stopped (factor 0); one that raises it is not.
+TEST(EGuard, StopsACommandTowardTheSingularityInsideTheBarrier) {
+  const Scenario sc = load_scenario_arg("paper_3r");
+  const ControllerParams& p = sc.controller;
+  const double lo = 1.0 / (p.rho * p.rho), barrier = guard_sigma_sq_bound(p);
+  // Straightening q2 = q3 toward 0 lowers sigma_min (0 when stretched out):
+  // bisect for sigma^2 in (lo, barrier).
+  State s = sc.initial;
+  Kinematics k;
+  double a = 0.0, b = 0.5;
+  const double want = 0.5 * (lo + barrier);
+  for (int i = 0; i < 60; ++i) {
+    s.q[1] = s.q[2] = 0.5 * (a + b);
+    compute_kinematics(sc.robot, s, k);
+    (k.sigma_min_sq > want ? b : a) = s.q[2];
+  }
+  s.q[1] = s.q[2] = 0.5 * (a + b);
+  compute_kinematics(sc.robot, s, k);
+  ASSERT_GT(k.sigma_min_sq, lo);
+  ASSERT_LT(k.sigma_min_sq, barrier);
+  VecQ u = VecQ::Zero(3);
+  u[1] = u[2] = -1.0;  // straighter: lower sigma_min^2
+  EXPECT_EQ(e_guard_scale(sc.robot, p, s, k, u, 0.026), 0.0);
+  u[1] = u[2] = 1.0;
+  EXPECT_EQ(e_guard_scale(sc.robot, p, s, k, u, 0.026), 1.0);
+}
+
+}  // namespace
+}  // namespace mm
