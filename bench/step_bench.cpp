@@ -97,27 +97,27 @@ void step_loop(benchmark::State& state, const mm::Scenario& scenario) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Step(benchmark::State& state, const char* scenario_name) {
-  mm::Scenario scenario;
+// Loads a shipped scenario; false (and the benchmark skipped) if it fails.
+bool load_or_skip(benchmark::State& state, const char* scenario_name, mm::Scenario& scenario) {
   try {
     scenario = mm::load_scenario_arg(scenario_name);
+    return true;
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
-    return;
+    return false;
   }
-  step_loop(state, scenario);
+}
+
+void BM_Step(benchmark::State& state, const char* scenario_name) {
+  mm::Scenario scenario;
+  if (load_or_skip(state, scenario_name, scenario)) step_loop(state, scenario);
 }
 
 // A step plus the run monitor's guarantee checks (run_monitor.hpp), as
 // `run` and `sweep` do every step: the price of keeping the checks on.
 void BM_StepMonitored(benchmark::State& state, const char* scenario_name) {
   mm::Scenario scenario;
-  try {
-    scenario = mm::load_scenario_arg(scenario_name);
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
+  if (!load_or_skip(state, scenario_name, scenario)) return;
   mm::Simulation sim(scenario);
   mm::RunMonitor monitor;
   const long cycle = std::max(1L, std::lround(scenario.sim.duration / scenario.sim.dt));
