@@ -54,8 +54,11 @@ SAN_ENV = GALLIUM_DRIVER=softpipe \
   ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+# -O1: the sanitizer build is most of CI's time, and gcc compiles it about
+# 1.5x faster at -O1 than at Release's -O3 (docs/testing.md).
 test-asan:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF \
+	  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
 	$(SAN_ENV) cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'

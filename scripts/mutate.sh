@@ -19,10 +19,13 @@ tests='^(conditions_test|switching_test|e_guard_test|run_monitor_test|parameter_
 targets="conditions_test switching_test e_guard_test run_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test"
 jobs=$(nproc 2>/dev/null || echo 2)
 
-# The tracked files as they are now (uncommitted edits included), with their
-# times, so that a second run rebuilds only what changed.
+# The tracked files as they are now (uncommitted edits included). Only the
+# ones that differ from the copy are written, so that a second run
+# rebuilds only what changed (and a file a mutant left is always rewritten).
 mkdir -p "$src"
-git ls-files -z | xargs -0 -I{} cp -p --parents {} "$src"
+git ls-files -z | while IFS= read -r -d '' f; do
+  cmp -s "$f" "$src/$f" 2>/dev/null || { mkdir -p "$src/$(dirname "$f")" && cp "$f" "$src/$f"; }
+done
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF >"$work/cmake.log" 2>&1 ||
   { echo "mutate: cmake failed (see $work/cmake.log)"; exit 2; }
 
