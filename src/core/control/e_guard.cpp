@@ -5,14 +5,20 @@
 
 namespace mm {
 
+double barrier_factor(double margin, double rate, double horizon, double eta) {
+  // (m+ + eta) / (T r- + eta): continuous in margin and rate everywhere,
+  // also below the barrier (m < 0), where m+ / (T r-) would jump from 0 to
+  // 1 as the rate changes sign; >= 1 for a quantity moving away.
+  const double f = (std::max(0.0, margin) + eta) / (horizon * std::max(0.0, -rate) + eta);
+  return std::min(1.0, f);
+}
+
 namespace {
 
-// Tightens s so that s * rate >= -margin / horizon for a quantity whose
-// margin above its barrier is `margin` and whose rate under the unscaled
-// command is `rate`. A quantity moving away (rate >= 0) does not limit s.
-void limit(double& s, double margin, double rate, double horizon) {
-  if (rate >= 0.0) return;
-  s = std::min(s, std::max(0.0, margin) / (horizon * -rate));
+// Tightens s by the barrier factor of one guarded quantity; eta is a
+// hundredth of the gap between its hard bound and its switching threshold.
+void limit(double& s, double margin, double rate, double horizon, double eta) {
+  s = std::min(s, barrier_factor(margin, rate, horizon, eta));
 }
 
 }  // namespace
@@ -32,15 +38,16 @@ double e_guard_scale(const Robot& robot, const ControllerParams& p, const State&
   // (11): every limit plane on its own. Each distance is affine in q, so
   // its rate is exact, and the minimum over planes is continuous in q.
   const double db = guard_distance_bound(p);
+  const double eta_d = kGuardSoftening * (p.eps_e_switch - p.eps_e);
   for (int i = 0; i < robot.n; ++i) {
     const Joint& j = robot.joints[i];
-    if (j.has_min()) limit(scale, s.q[i] - j.min - db, u_q[i], horizon);
-    if (j.has_max()) limit(scale, j.max - s.q[i] - db, -u_q[i], horizon);
+    if (j.has_min()) limit(scale, s.q[i] - j.min - db, u_q[i], horizon, eta_d);
+    if (j.has_max()) limit(scale, j.max - s.q[i] - db, -u_q[i], horizon, eta_d);
   }
   for (int r = 0; r < robot.num_constraints(); ++r) {
     const double norm = robot.A.row(r).stableNorm();
     limit(scale, (robot.b[r] - robot.A.row(r).dot(s.q)) / norm - db, -robot.A.row(r).dot(u_q) / norm,
-          horizon);
+          horizon, eta_d);
   }
   // (10): the rate of sigma_min^2 along u_q, as a secant over a short step
   // (sigma_min^2 does not depend on the platform pose, so the arm alone
@@ -52,7 +59,8 @@ double e_guard_scale(const Robot& robot, const ControllerParams& p, const State&
   ahead.q.noalias() += h * u_q;
   Kinematics ka;
   compute_kinematics_near(robot, s, k, ahead, ka, Scope::All);
-  limit(scale, lambda - guard_sigma_sq_bound(p), (ka.sigma_min_sq - lambda) / h, horizon);
+  const double eta_s = kGuardSoftening * (1.0 / (p.rho_switch * p.rho_switch) - 1.0 / (p.rho * p.rho));
+  limit(scale, lambda - guard_sigma_sq_bound(p), (ka.sigma_min_sq - lambda) / h, horizon, eta_s);
   return scale;
 }
 

@@ -4,9 +4,10 @@
 // e, and in the first half of e -> t. The guard scales the e command
 // uniformly by a factor s in [0, 1] so that each guarded quantity h with
 // its barrier b never falls faster than
-//     dh/dt >= -(h - b) / T,
-// so h - b can only decay exponentially, and never reaches 0, whatever the
-// parameters. The quantities: sigma_min^2 of J against a barrier between
+//     dh/dt >= -(h - b + eta) / T,
+// so h - b only decays exponentially, and below b it creeps at eta / T at
+// most: within the e law's committed time it cannot reach the hard bound,
+// whatever the parameters (docs/controller.md derives it). The quantities: sigma_min^2 of J against a barrier between
 // 1/rho^2 and 1/rho'^2, and the distance to each joint limit and each row
 // of A q <= b against one between eps^e and eps^e'. Uniform scaling keeps
 // the EE's direction of motion, as the input bounds do (input_bounds.hpp).
@@ -23,6 +24,19 @@ namespace mm {
 // switching threshold, so (12) still fires; above the hard bound by a
 // margin that covers the sampling error of a step.
 inline constexpr double kGuardFraction = 0.1;
+// The softening eta of the factor, as a fraction of the same gap. With it
+// the factor is continuous everywhere (also below the barrier, where a
+// hard barrier would jump as the rate changes sign); the price is a creep
+// of at most eta / T per second below the barrier. The e law runs at most
+// dtau^t + dt past a check of (12) that fails, so the creep stays within
+// 2 eta, a fifth of the margin b keeps above the hard bound.
+inline constexpr double kGuardSoftening = 0.01;
+
+// The factor for one guarded quantity with margin h - b above its barrier
+// and rate dh/dt under the unscaled command: min(1, (max(0, margin) + eta)
+// / (horizon max(0, -rate) + eta)). Above the barrier it keeps
+// d(h - b)/dt >= -(h - b + eta) / horizon; below it, |dh/dt| <= eta / T.
+double barrier_factor(double margin, double rate, double horizon, double eta);
 
 // sigma_min^2 barrier [m^2] and d(q, F^c) barrier [rad or m].
 double guard_sigma_sq_bound(const ControllerParams& p);

@@ -113,6 +113,8 @@ Controls m_law(const LawInput& in) {
     const double hard = p.eps_m * eps / p.eps_m_switch;
     const double barrier = hard + kGuardFraction * (eps - hard);
     const double rate = (a >= 0.0 ? 1.0 : -1.0) * k.heading.dot(k.J * c.u_q);  // d|align|/dt
+    // Unsoftened (eta = 0): the m law stays in m for as long as (17) lets
+    // it, where a creep below the barrier would add up.
     if (rate < 0.0) {
       const double s = std::min(1.0, std::max(0.0, std::abs(a) - barrier) / (in.guard_horizon * -rate));
       c.u_q *= s;

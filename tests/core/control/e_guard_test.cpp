@@ -30,7 +30,9 @@ TEST(EGuard, LimitPlaneFactorIsMarginOverHorizonAndRate) {
   const double margin = sc.robot.joints[1].max - s.q[1] - guard_distance_bound(sc.controller);
   const double scale = e_guard_scale(sc.robot, sc.controller, s, k, u, T);
   // sigma_min^2 may limit it further, never less.
-  EXPECT_LE(scale, margin / (T * 100.0) + 1e-12);
+  const double eta = kGuardSoftening * (sc.controller.eps_e_switch - sc.controller.eps_e);
+  EXPECT_LE(scale, (margin + eta) / (T * 100.0 + eta) + 1e-12);
+  EXPECT_GT(scale, 0.5 * margin / (T * 100.0));
   u[1] = -100.0;  // away from the max, toward the min (3.59 away)
   const double away = e_guard_scale(sc.robot, sc.controller, s, k, u, T);
   EXPECT_GT(away, scale);
@@ -39,7 +41,8 @@ TEST(EGuard, LimitPlaneFactorIsMarginOverHorizonAndRate) {
 }
 
 // Between 1/rho^2 and the barrier, a command that lowers sigma_min^2 is
-// stopped (factor 0); one that raises it is not.
+// all but stopped (only the softening eta lets it creep); one that raises
+// it is not slowed.
 TEST(EGuard, StopsACommandTowardTheSingularityInsideTheBarrier) {
   const Scenario sc = load_scenario_arg("paper_3r");
   const ControllerParams& p = sc.controller;
@@ -61,9 +64,27 @@ TEST(EGuard, StopsACommandTowardTheSingularityInsideTheBarrier) {
   ASSERT_LT(k.sigma_min_sq, barrier);
   VecQ u = VecQ::Zero(3);
   u[1] = u[2] = -1.0;  // straighter: lower sigma_min^2
-  EXPECT_EQ(e_guard_scale(sc.robot, p, s, k, u, 0.026), 0.0);
+  EXPECT_LT(e_guard_scale(sc.robot, p, s, k, u, 0.026), 0.1);
   u[1] = u[2] = 1.0;
   EXPECT_EQ(e_guard_scale(sc.robot, p, s, k, u, 0.026), 1.0);
+}
+
+// The factor is continuous in the margin and the rate, also below the
+// barrier where the rate changes sign. Under a steady pull the quantity
+// decays toward the barrier and creeps below it at eta / T at most.
+TEST(EGuard, BarrierFactorIsContinuousAndKeepsAboveMinusEta) {
+  const double T = 0.03, eta = 1e-3;
+  for (double margin : {-0.5e-3, 0.0, 1e-3, 0.05}) {
+    const double below = barrier_factor(margin, -1e-9, T, eta), above = barrier_factor(margin, 1e-9, T, eta);
+    EXPECT_NEAR(below, above, 1e-6) << margin;
+  }
+  EXPECT_DOUBLE_EQ(barrier_factor(0.05, 2.0, T, eta), 1.0);
+  // Integrate dh/dt = f rate with a steady pull rate = -10 for 4 T.
+  double h = 0.05;
+  const double dt = 1e-6;
+  for (int k = 0; k < static_cast<int>(4 * T / dt); ++k) h += dt * barrier_factor(h, -10.0, T, eta) * -10.0;
+  EXPECT_GT(h, -4.0 * eta);
+  EXPECT_LT(h, 0.05 * std::exp(-2.0)) << "the pull is not slowed to nothing";
 }
 
 }  // namespace
