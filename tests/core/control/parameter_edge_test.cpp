@@ -221,7 +221,9 @@ TEST(ParameterEdge, EveryAcceptedSetKeepsEveryGuarantee) {
   run_family("pr_arm", per_robot, 12, all);
   run_family("prismatic_4", per_robot, 13, all);
   run_family("mix8", per_robot, 14, all);
-  if (!testing::under_sanitizer()) EXPECT_GE(all.accepted, 300);
+  if (!testing::under_sanitizer()) {
+    EXPECT_GE(all.accepted, 300);
+  }
 }
 
 }  // namespace
