@@ -58,8 +58,8 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
   return a;
 }
 
-void show_warnings(const Args& a, const std::vector<std::string>& warnings, const char* program) {
-  if (a.has("strict") && !warnings.empty()) {
+void show_warnings(const std::vector<std::string>& warnings, bool strict, const char* program) {
+  if (strict && !warnings.empty()) {
     throw InputError("--strict", warnings.front() + " [a warning, refused under --strict]");
   }
   for (const std::string& w : warnings) std::cerr << program << ": warning: " << w << "\n";

@@ -30,8 +30,8 @@ void parse_size(const std::string& text, int min_side, int max_side, int& width,
 
 // Prints each of a loaded scenario's warnings once on stderr, as
 // "PROGRAM: warning: FILE:LINE: key 'K': RULE (NUMBERS)"; with --strict
-// (a flag of every command) throws InputError for the first instead.
-void show_warnings(const Args& a, const std::vector<std::string>& warnings, const char* program);
+// (strict: the flag every command takes) throws InputError for the first instead.
+void show_warnings(const std::vector<std::string>& warnings, bool strict, const char* program);
 
 // value_options / flag_options (--strict is always accepted): the names this command accepts, without "--".
 Args parse_args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,

@@ -17,7 +17,7 @@
 namespace mm::cli {
 
 int run_coop(const Args& a, const CoopScenario& scenario) {
-  for (const CoopRobot& r : scenario.robots) show_warnings(a, r.scenario.warnings, "mmsim-headless");
+  for (const CoopRobot& r : scenario.robots) show_warnings(r.scenario.warnings, a.has("strict"), "mmsim-headless");
   const double duration = a.get_positive("duration", scenario.sim.duration);
   if (duration / scenario.sim.dt > 1e10) {
     throw InputError("--duration",

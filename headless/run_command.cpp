@@ -33,7 +33,7 @@ int run_command(const std::vector<std::string>& argv) {
     if (auto coop = load_coop_arg(a.scenario, a.sets)) return run_coop(a, *coop);
   }
   const Scenario scenario = replay ? replay->scenario : load_scenario_arg(a.scenario, a.sets);
-  show_warnings(a, scenario.warnings, "mmsim-headless");
+  show_warnings(scenario.warnings, a.has("strict"), "mmsim-headless");
   const double duration = a.get_positive("duration", scenario.sim.duration);
   if (duration / scenario.sim.dt > 1e10) {
     throw InputError("--duration", "option '--duration " + a.get("duration", "") +

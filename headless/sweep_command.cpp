@@ -64,7 +64,7 @@ int sweep_command(const std::vector<std::string>& argv) {
 
   const study::SweepSpec spec = sweep_spec_from(a, samples);
   const Scenario base = study::load_sweep_base(spec);
-  show_warnings(a, base.warnings, "mmsim-headless");
+  show_warnings(base.warnings, a.has("strict"), "mmsim-headless");
   check_step_count(spec, base);
   const study::IndexRange range = study::shard_range(samples, shard.index, shard.count);
 

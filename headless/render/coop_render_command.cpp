@@ -38,7 +38,7 @@ Mode frame_mode(const CoopSimulation& sim) {
 }  // namespace
 
 int render_coop(const Args& a, const CoopScenario& scenario) {
-  for (const CoopRobot& r : scenario.robots) show_warnings(a, r.scenario.warnings, "mmsim-headless");
+  for (const CoopRobot& r : scenario.robots) show_warnings(r.scenario.warnings, a.has("strict"), "mmsim-headless");
   // The option reader needs only the shared [sim] keys.
   Scenario timing = scenario.robots.front().scenario;
   timing.sim = scenario.sim;

@@ -134,7 +134,7 @@ int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   if (auto coop = load_coop_arg(a.scenario, a.sets)) return render_coop(a, *coop);
   const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
-  show_warnings(a, scenario.warnings, "mmsim-headless");
+  show_warnings(scenario.warnings, a.has("strict"), "mmsim-headless");
   const RenderOptions opt = read_render_options(a, scenario);
 
   Simulation sim(scenario);

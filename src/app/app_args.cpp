@@ -15,12 +15,6 @@ constexpr int kMinSide = 64, kMaxSide = 16384;
 
 }  // namespace
 
-void show_scenario_warnings(const AppArgs& args, const std::vector<std::string>& warnings) {
-  cli::Args flags;
-  if (args.strict) flags.flags.push_back("strict");
-  cli::show_warnings(flags, warnings, "mmsim");
-}
-
 AppArgs parse_app_args(const std::vector<std::string>& argv) {
   AppArgs out;
   if (std::find_if(argv.begin(), argv.end(),

@@ -30,10 +30,6 @@ struct AppArgs {
 
 AppArgs parse_app_args(const std::vector<std::string>& argv);
 
-// The scenario's warnings on stderr, or with --strict the first as an
-// InputError (as mmsim-headless does).
-void show_scenario_warnings(const AppArgs& args, const std::vector<std::string>& warnings);
-
 // The --help text.
 const char* app_usage();
 

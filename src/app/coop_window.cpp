@@ -21,6 +21,7 @@
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
+#include "headless/cli_args.hpp"
 #include "core/scenario/input_error.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/coop_scene.hpp"
@@ -88,7 +89,7 @@ void take_screenshot(CoopAppState& app, int width, int height, std::vector<std::
 
 int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
   refuse_single_robot_options(args, scenario);
-  for (const CoopRobot& r : scenario.robots) show_scenario_warnings(args, r.scenario.warnings);
+  for (const CoopRobot& r : scenario.robots) cli::show_warnings(r.scenario.warnings, args.strict, "mmsim");
   CoopAppState app(scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

@@ -24,6 +24,7 @@
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
+#include "headless/cli_args.hpp"
 #include "core/coop/coop_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "render/gl_renderer.hpp"
@@ -76,7 +77,7 @@ int run_window(const AppArgs& args) {
     return run_coop_window(args, *coop);
   }
   const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
-  show_scenario_warnings(args, scenario.warnings);
+  cli::show_warnings(scenario.warnings, args.strict, "mmsim");
   AppState app(scenario, args.scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

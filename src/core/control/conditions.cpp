@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/control/transition.hpp"
 #include "core/model/kinematics.hpp"
 
 namespace mm {
@@ -183,7 +184,7 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   // (1-Lipschitz) plus T_in times its own speed bound (U_qi for a box limit,
   // sum_j |A_kj| U_qj / ||A_k|| for a row of A). If every plane then still
   // clears eps^e', e lasts a positive time before (12) can fire on d.
-  const double half = std::max(1.0, std::round(p.dtau_t / dt)) * dt;  // effective dtau^t
+  const double half = transition_half_steps(p.dtau_t, dt) * dt;  // effective dtau^t
   const double t_in = 0.5 * half + dt;
   double dwell_margin = std::numeric_limits<double>::infinity();
   const auto plane = [&](double dist, double speed) {

@@ -16,7 +16,7 @@ Controller::Controller(const Robot& robot, const ControllerParams& params, doubl
 void Controller::set_params(const ControllerParams& params) {
   params_ = params;
   const int old_half = half_steps_;
-  half_steps_ = std::max(1, static_cast<int>(std::lround(params.dtau_t / dt_)));
+  half_steps_ = transition_half_steps(params.dtau_t, dt_);
   // A new dtau^t during t keeps the transition at the same fraction of its
   // length, so g does not jump.
   if (ms_.mode == Mode::T && half_steps_ != old_half) {

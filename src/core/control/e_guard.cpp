@@ -13,16 +13,6 @@ double barrier_factor(double margin, double rate, double horizon, double eta) {
   return std::min(1.0, f);
 }
 
-namespace {
-
-// Tightens s by the barrier factor of one guarded quantity; eta is a
-// hundredth of the gap between its hard bound and its switching threshold.
-void limit(double& s, double margin, double rate, double horizon, double eta) {
-  s = std::min(s, barrier_factor(margin, rate, horizon, eta));
-}
-
-}  // namespace
-
 double guard_sigma_sq_bound(const ControllerParams& p) {
   const double hard = 1.0 / (p.rho * p.rho), sw = 1.0 / (p.rho_switch * p.rho_switch);
   return hard + kGuardFraction * (sw - hard);
@@ -35,19 +25,21 @@ double guard_distance_bound(const ControllerParams& p) {
 double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s,
                      const Kinematics& k, const VecQ& u_q, double horizon) {
   double scale = 1.0;
+  // Each guarded quantity tightens the factor; its eta is a hundredth of
+  // the gap between its hard bound and its switching threshold.
   // (11): every limit plane on its own. Each distance is affine in q, so
   // its rate is exact, and the minimum over planes is continuous in q.
   const double db = guard_distance_bound(p);
   const double eta_d = kGuardSoftening * (p.eps_e_switch - p.eps_e);
   for (int i = 0; i < robot.n; ++i) {
     const Joint& j = robot.joints[i];
-    if (j.has_min()) limit(scale, s.q[i] - j.min - db, u_q[i], horizon, eta_d);
-    if (j.has_max()) limit(scale, j.max - s.q[i] - db, -u_q[i], horizon, eta_d);
+    if (j.has_min()) scale = std::min(scale, barrier_factor(s.q[i] - j.min - db, u_q[i], horizon, eta_d));
+    if (j.has_max()) scale = std::min(scale, barrier_factor(j.max - s.q[i] - db, -u_q[i], horizon, eta_d));
   }
   for (int r = 0; r < robot.num_constraints(); ++r) {
     const double norm = robot.A.row(r).stableNorm();
-    limit(scale, (robot.b[r] - robot.A.row(r).dot(s.q)) / norm - db, -robot.A.row(r).dot(u_q) / norm,
-          horizon, eta_d);
+    const double margin = (robot.b[r] - robot.A.row(r).dot(s.q)) / norm - db;
+    scale = std::min(scale, barrier_factor(margin, -robot.A.row(r).dot(u_q) / norm, horizon, eta_d));
   }
   // (10): the rate of sigma_min^2 along u_q, as a secant over a short step
   // (sigma_min^2 does not depend on the platform pose, so the arm alone
@@ -58,9 +50,10 @@ double e_guard_scale(const Robot& robot, const ControllerParams& p, const State&
   State ahead = s;
   ahead.q.noalias() += h * u_q;
   Kinematics ka;
-  compute_kinematics_near(robot, s, k, ahead, ka, Scope::All);
+  compute_kinematics_near(robot, s, k, ahead, ka, Scope::Laws);  // J J^T is all it needs
   const double eta_s = kGuardSoftening * (1.0 / (p.rho_switch * p.rho_switch) - 1.0 / (p.rho * p.rho));
-  limit(scale, lambda - guard_sigma_sq_bound(p), (ka.sigma_min_sq - lambda) / h, horizon, eta_s);
+  const double rate = (min_eigenvalue_sym2(ka.JJt) - lambda) / h;
+  scale = std::min(scale, barrier_factor(lambda - guard_sigma_sq_bound(p), rate, horizon, eta_s));
   return scale;
 }
 
