@@ -55,7 +55,7 @@ SAN_ENV = GALLIUM_DRIVER=softpipe \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 # -O1: the sanitizer build is most of CI's time, and gcc compiles it about
-# 1.5x faster at -O1 than at Release's -O3 (docs/testing.md).
+# 1.4x to 2x faster at -O1 than at -O2 (docs/testing.md); Release uses -O3.
 test-asan:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF \
 	  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
