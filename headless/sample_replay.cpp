@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/scenario/input_error.hpp"
+#include "core/sim/interval_budget.hpp"
 #include "core/study/sweep_csv.hpp"
 
 namespace mm::cli {
@@ -36,6 +37,14 @@ std::optional<SampleReplay> sample_replay(const Args& a) {
                                      " is rejected by the sweep: " + r.setup.reason);
   }
   r.scenario = *r.setup.scenario;
+  // The sweep rejects a sample whose own run chatters (study/sample_run.cpp).
+  Scenario as_swept = r.scenario;
+  if (r.spec.duration) as_swept.sim.duration = *r.spec.duration;
+  const IntervalCount count = count_mode_intervals(as_swept);
+  if (!as_swept.world.push.enabled && count.over()) {
+    throw InputError("--sample", "sample " + std::to_string(index) +
+                                     " is rejected by the sweep: " + chatter_message(count));
+  }
   return r;
 }
 

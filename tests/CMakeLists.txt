@@ -24,6 +24,7 @@ target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 
 mm_test(simulation_test core/sim/simulation_test.cpp)
 mm_test(run_monitor_test core/sim/run_monitor_test.cpp)
+mm_test(interval_budget_test core/sim/interval_budget_test.cpp)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
 mm_test(path_following_test core/sim/path_following_test.cpp)

@@ -524,6 +524,11 @@ std::vector<BadInput> bad_inputs() {
       bad_args("set_unknown_key", {"run", "--set", "controller.rhoo=3"}, {"controller.rhoo"}),
       bad_args("set_not_a_number", {"run", "--set", "controller.rho=abc"},
                {"controller.rho", "abc"}),
+      // The chattering rule's dry run (docs/controller.md, "Chattering").
+      bad_args("chattering_run",
+               {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set", "target.x=-4",
+                "--set", "target.y=3", "--set", "sim.duration=60"},
+               {"<built-in paper_3r> (with --set joints.1.min=1.2", "the run chatters", "more than 30"}),
       // Options.
       bad_args("duration_negative", {"run", "--duration", "-3"}, {"--duration", "-3"}),
       bad_args("duration_not_a_number", {"run", "--duration", "abc"}, {"--duration", "abc"}),

@@ -69,10 +69,10 @@ std::string resolve_scenario_path(const std::string& arg) {
                            known_names(dirs) + ")");
 }
 
-Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides) {
+Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides, DryRun dry_run) {
   const std::string path = resolve_scenario_path(arg);
-  if (path.empty()) return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides);
-  return load_scenario_file(path, overrides);
+  if (path.empty()) return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides, dry_run);
+  return load_scenario_file(path, overrides, dry_run);
 }
 
 }  // namespace mm

@@ -15,6 +15,7 @@
 #include "core/scenario/toml_path.hpp"
 #include "core/scenario/toml_reader.hpp"
 #include "core/scenario/toml_text_check.hpp"
+#include "core/sim/interval_budget.hpp"
 
 namespace mm {
 
@@ -81,7 +82,31 @@ void check_path_speed(const toml::table& doc, const Scenario& s) {
                                      " (the EE could not keep up with the path)");
 }
 
-Scenario build_scenario(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
+// The chattering rule (sim/interval_budget.hpp), checked by a dry run once
+// every other rule holds. Not for [push]: its target follows a Box2D prop.
+void check_interval_budget(const std::vector<Override>& overrides, const Scenario& s) {
+  if (s.world.push.enabled) return;
+  const IntervalCount n = count_mode_intervals(s);
+  // No one key breaks this rule, so the message names every --set instead.
+  std::string where = s.source;
+  if (!overrides.empty()) {
+    where += " (with";
+    for (const Override& o : overrides) where += " --set " + o.key + "=" + o.value;
+    where += ")";
+  }
+  if (!n.finite) {
+    throw InputError("", where + ": the state became non-finite in the load-time dry run; "
+                                 "please report this scenario as a bug");
+  }
+  if (!n.over()) return;
+  throw InputError("", where + ": " + chatter_message(n) +
+                           ", found by a dry run at load (docs/controller.md, \"Chattering\"). Wider joint "
+                           "ranges around joints.q_star, a nearer target or controller.platform_assist = true "
+                           "make fewer switches");
+}
+
+Scenario build_scenario(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides,
+                        DryRun dry_run) {
   const TableReader root(doc, "", source);
   // A cooperative file (core/coop/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
@@ -103,20 +128,21 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
   scenario_io::read_push(root, s);
   check_path_speed(doc, s);
   check_paper_conditions(doc, overrides, s);
+  if (dry_run == DryRun::Check) check_interval_budget(overrides, s);
   return s;
 }
 
 }  // namespace
 
 Scenario load_scenario_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides) {
+                            const std::vector<Override>& overrides, DryRun dry_run) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  return build_scenario(doc, source, overrides);
+  return build_scenario(doc, source, overrides, dry_run);
 }
 
-Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
-  return load_scenario_text(scenario_io::read_text_file(path), path, overrides);
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides, DryRun dry_run) {
+  return load_scenario_text(scenario_io::read_text_file(path), path, overrides, dry_run);
 }
 
 }  // namespace mm

@@ -21,10 +21,16 @@ struct Override {
 // Parses "KEY=VALUE"; throws InputError on a malformed argument.
 Override parse_override(std::string_view arg);
 
+// Whether the load ends with the chattering rule's dry run
+// (sim/interval_budget.hpp). A sweep skips it: it draws q0 and the target
+// per sample after the load, and applies the rule to each sample's own run.
+enum class DryRun { Check, Skip };
+
 // text: TOML document; source: name used in messages (a path or "<built-in paper_3r>").
 Scenario load_scenario_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides = {});
-Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
+                            const std::vector<Override>& overrides = {}, DryRun dry_run = DryRun::Check);
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {},
+                            DryRun dry_run = DryRun::Check);
 
 // The key a failed condition is reported against: the override (--set)
 // that sets one of the keys the rule reads, if any (the last such), else
@@ -39,6 +45,7 @@ std::string_view default_scenario_text();
 std::string resolve_scenario_path(const std::string& arg);
 // Resolves a CLI scenario argument: an existing path, or a name in
 // assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
-Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {});
+Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {},
+                           DryRun dry_run = DryRun::Check);
 
 }  // namespace mm

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
+
+#include "core/sim/interval_budget.hpp"
 
 namespace mm::study {
 
@@ -31,18 +34,26 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
   Simulation sim(s);
   RunMonitor monitor;
   monitor.observe(sim);
-  const long steps = std::lround(duration.value_or(s.sim.duration) / s.sim.dt);
+  const double run_s = duration.value_or(s.sim.duration);
+  const long steps = std::lround(run_s / s.sim.dt);
+  // The chattering rule (sim/interval_budget.hpp) on the sample's own run:
+  // the loader's dry run would have refused it, so the sweep rejects it.
+  IntervalCounter chatter(sim.mode().mode, run_s, s.sim.dt);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a
   // fraction of the cost of a check per step.
   for (long k = 1; k <= steps && r.finite; ++k) {
     sim.step();
     monitor.observe(sim);
+    chatter.observe(k, sim.mode().mode);
     if ((k & 255) == 0 || k == steps) r.finite = sim.finite();
   }
   r.summary = monitor.summary();
   r.summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   flag_violations(s, r);
+  if (s.world.push.enabled || !chatter.count().over()) return r;
+  r.rejected = true;
+  r.reason = chatter_message(chatter.count());
   return r;
 }
 

@@ -37,7 +37,7 @@ Scenario load_sweep_base(const SweepSpec& spec) {
                                   "itself, so this key would be ignored");
     }
   }
-  Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets);
+  Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
   if (base.world.push.enabled) {
     throw InputError("push", base.source + ": [push]: a sweep draws each sample's target and runs without the "
                              "Box2D world, while [push] moves the target from the world; sweep a scenario "
@@ -62,7 +62,7 @@ Scenario load_sweep_base(const SweepSpec& spec) {
     std::vector<double> mid;
     for (const VaryRange& r : spec.varies) mid.push_back(0.5 * (r.lo + r.hi));
     try {
-      (void)load_scenario_arg(spec.scenario_arg, with_vary(spec, mid));
+      (void)load_scenario_arg(spec.scenario_arg, with_vary(spec, mid), DryRun::Skip);
     } catch (const InputError& e) {
       std::string ranges;
       for (const VaryRange& r : spec.varies) ranges += " --vary " + r.text;
@@ -79,7 +79,7 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
   Scenario s = base;
   if (!spec.varies.empty()) {
     try {
-      s = load_scenario_arg(spec.scenario_arg, with_vary(spec, out.vary_values));
+      s = load_scenario_arg(spec.scenario_arg, with_vary(spec, out.vary_values), DryRun::Skip);
     } catch (const InputError& e) {
       // The loader names the override "--set"; here it came from --vary.
       out.reason = e.what();

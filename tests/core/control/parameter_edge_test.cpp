@@ -18,6 +18,7 @@
 
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
+#include "core/sim/interval_budget.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/sanitizer.hpp"
@@ -147,7 +148,7 @@ std::vector<Override> draw_edge(const Scenario& base, std::mt19937_64& rng) {
 }
 
 struct Tally {
-  int accepted = 0, refused = 0, broken = 0, converged = 0, over_30_intervals = 0, max_intervals = 0;
+  int accepted = 0, refused = 0, chatter = 0, broken = 0, converged = 0, over_budget = 0, max_intervals = 0;
   std::string first_failure;
 };
 
@@ -155,20 +156,28 @@ void run_family(const std::string& name, int want_accepted, std::uint64_t seed, 
   const Scenario base = base_of(name);
   std::mt19937_64 rng(seed);
   Tally t;
+  // The loader's dry run (the chattering rule) covers the same 60 s as the run.
+  const double duration = testing::under_sanitizer() ? 20.0 : 60.0;
   for (int attempt = 0; attempt < 40 * want_accepted && t.accepted < want_accepted; ++attempt) {
-    const std::vector<Override> sets = draw_edge(base, rng);
+    std::vector<Override> sets = draw_edge(base, rng);
+    sets.push_back({"sim.duration", num(duration)});
     Scenario sc;
     try {
       sc = load_with(name, sets);
     } catch (const InputError& e) {
       ++t.refused;
       const std::string what = e.what();
+      if (what.find("the run chatters: ") != std::string::npos) {
+        // Not one key's rule: the message names the source and every --set.
+        ++t.chatter;
+        EXPECT_NE(what.find("(with --set "), std::string::npos) << what;
+        continue;
+      }
       EXPECT_FALSE(e.key().empty()) << what;
       EXPECT_NE(what.find("key '"), std::string::npos) << what;
       continue;
     }
     ++t.accepted;
-    sc.sim.duration = testing::under_sanitizer() ? 20.0 : 60.0;
     Simulation sim(sc);
     testing::GuaranteeChecker check(sc);
     RunMonitor monitor;
@@ -182,15 +191,17 @@ void run_family(const std::string& name, int want_accepted, std::uint64_t seed, 
       ASSERT_TRUE(sim.finite()) << name << " attempt " << attempt;
     }
     const RunSummary& sum = monitor.summary();
+    // e, m and p intervals, counted by the monitor (not by the loader's
+    // counter); the t between every two of them is not counted again.
     int intervals = 0;
-    for (int n : sum.intervals) intervals += n;
+    for (Mode m : {Mode::E, Mode::M, Mode::P}) intervals += sum.intervals[static_cast<int>(m)];
     if (intervals > t.max_intervals && std::getenv("MMSIM_SHOW_CHATTER") != nullptr) {
       std::cout << "  " << name << " " << intervals << " intervals:";
       for (const Override& ov : sets) std::cout << " --set " << ov.key << "=" << ov.value;
       std::cout << "\n";
     }
     t.max_intervals = std::max(t.max_intervals, intervals);
-    t.over_30_intervals += intervals > 30;
+    t.over_budget += intervals > kMaxModeIntervals;
     t.converged += sum.converged;
     if (!check.violations().empty() || !sum.guarantees_kept()) {
       ++t.broken;
@@ -206,11 +217,13 @@ void run_family(const std::string& name, int want_accepted, std::uint64_t seed, 
       }
     }
   }
-  std::cout << "  " << name << ": " << t.accepted << " accepted, " << t.refused << " refused, " << t.broken
-            << " broke a guarantee, " << t.converged << " converged; mode intervals: max " << t.max_intervals
-            << ", " << t.over_30_intervals << " runs over 30\n";
+  std::cout << "  " << name << ": " << t.accepted << " accepted, " << t.refused << " refused (" << t.chatter
+            << " as chattering), " << t.broken << " broke a guarantee, " << t.converged
+            << " converged; e/m/p intervals: max " << t.max_intervals << ", " << t.over_budget << " runs over "
+            << kMaxModeIntervals << "\n";
   EXPECT_EQ(t.accepted, want_accepted) << name << ": too few accepted sets to test";
   EXPECT_EQ(t.broken, 0) << t.first_failure;
+  EXPECT_EQ(t.over_budget, 0) << name << ": an accepted set chattered";
   all.accepted += t.accepted;
 }
 
