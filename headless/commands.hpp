@@ -16,5 +16,6 @@ int run_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int sweep_merge_command(const std::vector<std::string>& args);
+int keys_command(const std::vector<std::string>& args);
 
 }  // namespace mm::cli

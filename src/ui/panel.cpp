@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/control/q_star_fit.hpp"
+#include "core/scenario/param_table.hpp"
 #include "ui/mode_badge.hpp"
 #include "ui/run_controls.hpp"
 #include <cmath>
@@ -36,8 +37,10 @@ void verdict(bool ok) {
   ImGui::SameLine();
 }
 
-// An input for one parameter, labelled "symbol  key". Returns true on edit.
-bool param(const char* symbol, const char* key, double* v, bool interactive, const char* fmt = "%.4g") {
+// An input for one parameter, labelled "symbol  key", with a tooltip when
+// given. Returns true on edit.
+bool param(const char* symbol, const char* key, double* v, bool interactive, const char* fmt = "%.4g",
+           const char* tooltip = nullptr) {
   ImGui::PushID(key);
   ImGui::SetNextItemWidth(90);
   bool changed = false;
@@ -46,9 +49,43 @@ bool param(const char* symbol, const char* key, double* v, bool interactive, con
   } else {
     ImGui::Text(fmt, *v);
   }
+  if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
   ImGui::SameLine();
-  ImGui::Text("%-6s %s", symbol, key);
+  ImGui::Text("%-8s %s", symbol, key);
+  if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
   ImGui::PopID();
+  return changed;
+}
+
+// One row of the parameter table (core/scenario/param_table.hpp) as an
+// editor of the draft. Returns true on edit.
+bool param_row(const ParamInfo& row, ControllerParams& p, int n_joints, bool interactive) {
+  const std::string key = row.key(), label(row.label), tip(row.meaning);
+  const std::string tooltip = tip + (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
+  if (row.type == ParamType::Number) {
+    return param(label.c_str(), key.c_str(), &(p.*row.controller_number), interactive, "%.4g", tooltip.c_str());
+  }
+  if (row.type == ParamType::Flag) {
+    bool& value = p.*row.controller_flag;
+    bool changed = false;
+    ImGui::PushID(key.c_str());
+    if (interactive) {
+      changed = ImGui::Checkbox(label.c_str(), &value);
+    } else {
+      ImGui::Text("%s: %s", label.c_str(), value ? "on" : "off");
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip.c_str());
+    ImGui::PopID();
+    return changed;
+  }
+  // JointNumbers: one editor per joint, keyed as --set would name it.
+  bool changed = false;
+  VecQ& values = p.*row.joint_numbers;
+  for (int i = 0; i < n_joints && i < values.size(); ++i) {
+    const std::string joint_key = key + "." + std::to_string(i);
+    const std::string joint_label = label + std::to_string(i + 1);
+    changed |= param(joint_label.c_str(), joint_key.c_str(), &values[i], interactive, "%.4g", tooltip.c_str());
+  }
   return changed;
 }
 
@@ -107,6 +144,9 @@ void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) 
   mode_badge(sim.mode());
   ImGui::SameLine();
   ImGui::Text("frame %.1f ms", m.frame_ms);
+  // [sim] is fixed for a run (a new dt or duration takes a reload).
+  const SimParams& sp = sim.scenario().sim;
+  ImGui::Text("dt %.4g s, duration %.4g s, tolerance %.3g m", sp.dt, sp.duration, sp.tolerance);
   if (m.sim_lagging) ImGui::TextColored(kRed, "the sim cannot keep up at x%.1f", m.speed);
 }
 
@@ -130,28 +170,14 @@ void switching_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
   if (!ImGui::CollapsingHeader("Switching", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ControllerParams& p = m.draft;
   bool c = false;
-  c |= param("rho", "controller.rho", &p.rho, m.interactive);
-  c |= param("rho'", "controller.rho_switch", &p.rho_switch, m.interactive);
-  c |= param("eps^e", "controller.eps_e", &p.eps_e, m.interactive);
-  c |= param("eps^e'", "controller.eps_e_switch", &p.eps_e_switch, m.interactive);
-  c |= param("dlt^m'", "controller.delta_m_switch", &p.delta_m_switch, m.interactive);
-  c |= param("eps^m", "controller.eps_m", &p.eps_m, m.interactive);
-  c |= param("eps^m'", "controller.eps_m_switch", &p.eps_m_switch, m.interactive);
-  c |= param("dlt^p", "controller.delta_p", &p.delta_p, m.interactive);
-  c |= param("dtau^t", "controller.dtau_t", &p.dtau_t, m.interactive);
-  ImGui::Separator();
-  c |= param("k_e", "controller.k_e", &p.k_e, m.interactive);
-  c |= param("v_e", "controller.v_e_max", &p.v_e_max, m.interactive);
-  c |= param("k_m", "controller.k_m", &p.k_m, m.interactive);
-  c |= param("w_p", "controller.w_p", &p.w_p, m.interactive);
-  c |= param("U_v", "controller.u_v_max", &p.u_v_max, m.interactive);
-  c |= param("U_w", "controller.u_w_max", &p.u_w_max, m.interactive);
-  if (m.interactive) {
-    c |= ImGui::Checkbox("platform_assist", &p.platform_assist);
-    c |= ImGui::Checkbox("predictive_switch", &p.predictive_switch);
-  } else {
-    ImGui::Text("platform_assist %s, predictive_switch %s", p.platform_assist ? "on" : "off",
-                p.predictive_switch ? "on" : "off");
+  ParamGroup group = ParamGroup::Switching;
+  for (const ParamInfo& row : param_table()) {
+    if (row.group == ParamGroup::Sim) continue;  // fixed for a run: shown in "Simulation"
+    if (row.group != group) {
+      ImGui::Separator();
+      group = row.group;
+    }
+    c |= param_row(row, p, m.draft_robot.n, m.interactive);
   }
   if (c) {
     validate_drafts(sim, m);
@@ -272,8 +298,13 @@ void sync_drafts(const Simulation& sim, PanelModel& m) {
 }
 
 void validate_drafts(const Simulation& sim, PanelModel& m) {
-  m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt,
-                                  sim.scenario().sim.duration);
+  // The loader's value rules first (a bad value makes the rules after it
+  // meaningless), then the load-time conditions.
+  m.conditions = check_param_values(m.draft, m.draft_robot.n);
+  if (m.conditions.empty()) {
+    m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt,
+                                    sim.scenario().sim.duration);
+  }
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {
     // The live state outside F (or (11)) after a narrowed limit is not the

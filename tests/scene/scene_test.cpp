@@ -334,17 +334,21 @@ TEST(Manipulability, AxesAreTheScaledSingularValuesOfJ) {
     const Scene s = run.build(nullptr, opt);
     const Kinematics& k = run.sim.kinematics();
     const Eigen::MatrixXd J = k.J;
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
+    // J's left singular vectors and squared singular values are those of
+    // the 2x2 J J^T (a fixed-size SVD compiles far faster than a dynamic one).
+    const Eigen::Matrix2d JJt = J * J.transpose();
+    Eigen::JacobiSVD<Eigen::Matrix2d> svd(JJt, Eigen::ComputeFullU);
+    const Eigen::Vector2d sigma = svd.singularValues().cwiseSqrt();
     ASSERT_EQ(s.ellipses.size(), 2u);  // fill and outline
     for (const Ellipse& e : s.ellipses) {
       EXPECT_TRUE(near(e.c, k.p_e));
-      EXPECT_NEAR(e.axes.x, 0.2 * svd.singularValues()(0), 1e-6) << name;
-      EXPECT_NEAR(e.axes.y, 0.2 * svd.singularValues()(1), 1e-6) << name;
+      EXPECT_NEAR(e.axes.x, 0.2 * sigma(0), 1e-6) << name;
+      EXPECT_NEAR(e.axes.y, 0.2 * sigma(1), 1e-6) << name;
       // The first axis lies along the first left singular vector (either sign).
       const Vec2 u = svd.matrixU().col(0);
       EXPECT_NEAR(std::abs(cross(Vec2(std::cos(e.angle), std::sin(e.angle)), u)), 0.0, 1e-5) << name;
     }
-    EXPECT_NEAR(k.jpinv(), 1.0 / svd.singularValues()(1), 1e-9);
+    EXPECT_NEAR(k.jpinv(), 1.0 / sigma(1), 1e-9);
   }
 }
 

@@ -1,56 +1,21 @@
 #include <string_view>
 #include <vector>
 
+#include "core/scenario/param_table.hpp"
 #include "core/scenario/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
 
-// Every number under [controller] is a threshold, gain or bound that only
-// makes sense > 0. Adding a key is one line in these tables.
-struct NumberKey {
-  std::string_view name;
-  double ControllerParams::*field;
-};
-
-constexpr NumberKey kNumberKeys[] = {
-    {"rho", &ControllerParams::rho},
-    {"rho_switch", &ControllerParams::rho_switch},
-    {"eps_e", &ControllerParams::eps_e},
-    {"eps_e_switch", &ControllerParams::eps_e_switch},
-    {"delta_m_switch", &ControllerParams::delta_m_switch},
-    {"eps_m", &ControllerParams::eps_m},
-    {"eps_m_switch", &ControllerParams::eps_m_switch},
-    {"delta_p", &ControllerParams::delta_p},
-    {"dtau_t", &ControllerParams::dtau_t},
-    {"k_e", &ControllerParams::k_e},
-    {"v_e_max", &ControllerParams::v_e_max},
-    {"k_m", &ControllerParams::k_m},
-    {"w_p", &ControllerParams::w_p},
-    {"k_assist", &ControllerParams::k_assist},
-    {"u_v_max", &ControllerParams::u_v_max},
-    {"u_w_max", &ControllerParams::u_w_max},
-};
-
-struct BoolKey {
-  std::string_view name;
-  bool ControllerParams::*field;
-};
-
-constexpr BoolKey kBoolKeys[] = {
-    {"platform_assist", &ControllerParams::platform_assist},
-    {"predictive_switch", &ControllerParams::predictive_switch},
-};
-
 constexpr std::string_view kJointRateKey = "u_q_max";
-constexpr double kDefaultJointRate = 2.0;  // U_qi [rad/s or m/s] when nothing is given
 
+// Every [controller] key, from the parameter table.
 std::vector<std::string_view> controller_keys() {
   std::vector<std::string_view> keys;
-  for (const NumberKey& k : kNumberKeys) keys.push_back(k.name);
-  for (const BoolKey& k : kBoolKeys) keys.push_back(k.name);
-  keys.push_back(kJointRateKey);
+  for (const ParamInfo& k : param_table()) {
+    if (k.section == "controller") keys.push_back(k.name);
+  }
   return keys;
 }
 
@@ -81,10 +46,12 @@ void read_controller(const TableReader& root, const JointRateLimits& joint_limit
   const TableReader controller = root.child_or_empty("controller");
   controller.check_keys(controller_keys());
   ControllerParams& p = out.controller;
-  for (const NumberKey& k : kNumberKeys) p.*k.field = controller.positive(k.name, p.*k.field);
-  for (const BoolKey& k : kBoolKeys) p.*k.field = controller.boolean(k.name, p.*k.field);
-
-  p.u_q_max = read_joint_rates(controller, out.robot.n);
+  for (const ParamInfo& k : param_table()) {
+    if (k.section != "controller") continue;
+    if (k.type == ParamType::Number) p.*k.controller_number = controller.positive(k.name, p.*k.controller_number);
+    if (k.type == ParamType::Flag) p.*k.controller_flag = controller.boolean(k.name, p.*k.controller_flag);
+    if (k.type == ParamType::JointNumbers) p.*k.joint_numbers = read_joint_rates(controller, out.robot.n);
+  }
   // A joint's own u_q_max is the more specific setting, so it wins.
   for (int i = 0; i < out.robot.n; ++i) {
     const std::optional<double>& own = joint_limits[static_cast<std::size_t>(i)];

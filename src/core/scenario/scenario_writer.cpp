@@ -2,6 +2,9 @@
 
 #include <charconv>
 #include <sstream>
+#include <string_view>
+
+#include "core/scenario/param_table.hpp"
 
 namespace mm {
 
@@ -115,26 +118,16 @@ void write_reference(Writer& w, const Path& p) {
   w.key("speed", p.speed);
 }
 
-void write_controller(Writer& w, const ControllerParams& c) {
-  w.table("controller");
-  w.key("rho", c.rho);
-  w.key("rho_switch", c.rho_switch);
-  w.key("eps_e", c.eps_e);
-  w.key("eps_e_switch", c.eps_e_switch);
-  w.key("delta_m_switch", c.delta_m_switch);
-  w.key("eps_m", c.eps_m);
-  w.key("eps_m_switch", c.eps_m_switch);
-  w.key("delta_p", c.delta_p);
-  w.key("dtau_t", c.dtau_t);
-  w.key("k_e", c.k_e);
-  w.key("v_e_max", c.v_e_max);
-  w.key("k_m", c.k_m);
-  w.key("w_p", c.w_p);
-  w.key("platform_assist", c.platform_assist);
-  w.key("k_assist", c.k_assist);
-  w.key("predictive_switch", c.predictive_switch);
-  w.key("u_v_max", c.u_v_max);
-  w.key("u_w_max", c.u_w_max);
+// [controller] or [sim], from the parameter table. u_q_max is written per
+// joint with [[joints]] (write_joints), which the reader lets win.
+void write_section(Writer& w, std::string_view section, const ControllerParams& c, const SimParams& sim) {
+  w.table(std::string(section).c_str());
+  for (const ParamInfo& k : param_table()) {
+    if (k.section != section) continue;
+    const std::string name(k.name);
+    if (k.type == ParamType::Number) w.key(name.c_str(), k.value(c, sim));
+    if (k.type == ParamType::Flag) w.key(name.c_str(), c.*k.controller_flag);
+  }
 }
 
 void write_world(Writer& w, const WorldSpec& world) {
@@ -197,11 +190,8 @@ std::string scenario_to_toml(const Scenario& s) {
   w.key("link_width", s.world.body.link_width);
   write_joints(w, s);
   write_reference(w, s.path);
-  write_controller(w, s.controller);
-  w.table("sim");
-  w.key("dt", s.sim.dt);
-  w.key("duration", s.sim.duration);
-  w.key("tolerance", s.sim.tolerance);
+  write_section(w, "controller", s.controller, s.sim);
+  write_section(w, "sim", s.controller, s.sim);
   write_world(w, s.world);
   return "# Written by mmsim: the scenario with the parameters in force when saved.\n" + w.str();
 }

@@ -109,13 +109,19 @@ TEST_P(ChainTest, PseudoInverseNormMatchesSvd) {
     Kinematics k;
     compute_kinematics(robot, s, k);
     const Eigen::MatrixXd J = k.J;
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-    const double smin = svd.singularValues()(svd.singularValues().size() - 1);
     if (robot.n < 2) continue;
+    // sigma_i(J)^2 = sigma_i(J J^T): a Jacobi SVD of the 2x2 product (a
+    // fixed-size SVD: one of a dynamic 2xn J costs the sanitizer build over
+    // 20 s to compile, for the same check).
+    const Eigen::Matrix2d JJt = J * J.transpose();
+    Eigen::JacobiSVD<Eigen::Matrix2d> svd(JJt);
+    const double smin = std::sqrt(svd.singularValues()(1));
     EXPECT_NEAR(k.jpinv(), 1.0 / smin, 1e-9 * std::max(1.0, 1.0 / smin));
-    // And as the operator norm of J^T (J J^T)^-1.
-    const Eigen::MatrixXd pinv = J.transpose() * (J * J.transpose()).inverse();
-    EXPECT_NEAR(k.jpinv(), pinv.jacobiSvd().singularValues()(0), 1e-7 * k.jpinv());
+    // And as the operator norm of J^T (J J^T)^-1: sigma_max(P)^2 is the
+    // largest singular value of the 2x2 P^T P.
+    const Eigen::MatrixXd pinv = J.transpose() * JJt.inverse();
+    const Eigen::Matrix2d PtP = pinv.transpose() * pinv;
+    EXPECT_NEAR(k.jpinv(), std::sqrt(Eigen::JacobiSVD<Eigen::Matrix2d>(PtP).singularValues()(0)), 1e-7 * k.jpinv());
   }
 }
 
