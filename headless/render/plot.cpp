@@ -73,10 +73,11 @@ void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_e
   const auto level_y = [&](int lv) {
     return p.y1 - (static_cast<float>(lv) + 0.5f) * p.height() / 4;
   };
-  const char* names[4] = {"e", "m", "p", "t"};
   for (int lv = 0; lv < 4; ++lv) {
     cv.line(p.x0, level_y(lv), p.x1, level_y(lv), 1.0f, palette::grid_minor, Layer::Grid);
-    cv.text(names[lv], p.x0 - 8.0f, level_y(lv), 1.0f, 0.5f, palette::ink);
+  }
+  for (const ModeInfo& m : kModeTable) {
+    cv.text(std::string(1, m.letter), p.x0 - 8.0f, level_y(level(m.mode)), 1.0f, 0.5f, palette::ink);
   }
   if (series.size() == 0) return;
   const auto x_of = [&](double t) { return p.x0 + static_cast<float>(t / t_end) * p.width(); };
@@ -161,11 +162,10 @@ void legend(Canvas& cv, float x, float y, const PlotInfo& info) {
     cv.text(name, x + kSwatch + 8.0f, y + kRow * static_cast<float>(row), 0.0f, 0.5f, palette::ink);
     return y + kRow * static_cast<float>(row);
   };
-  const Mode modes[4] = {Mode::E, Mode::M, Mode::P, Mode::T};
-  const char* names[4] = {"mode e", "mode m", "mode p", "mode t (switch)"};
   for (int i = 0; i < 4; ++i) {
-    const float ry = entry(i, names[i]);
-    cv.line(x, ry, x + kSwatch, ry, 2.5f, scene::mode_color(modes[i]), Layer::Markers);
+    const ModeInfo& m = kModeTable[i];
+    const float ry = entry(i, std::string("mode ") + m.letter);  // the full legend does not fit
+    cv.line(x, ry, x + kSwatch, ry, 2.5f, scene::mode_color(m.mode), Layer::Markers);
   }
   float ry = entry(5, "||J+|| [1/m]");
   cv.line(x, ry, x + kSwatch, ry, kLine, palette::ink, Layer::Markers);

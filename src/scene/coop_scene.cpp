@@ -107,24 +107,6 @@ void add_object_path(const CoopScenario& sc, Scene& out) {
   add_outline(v, n, 0.0f, kRefPx, palette::path, Layer::Path, out);
 }
 
-// The four mode colours, none marked current (each robot has its own).
-void add_mode_key(float y, Scene& out, LabelWriter& labels) {
-  static constexpr const char* kText[] = {"e  end-effector task", "m  arm reconfigures", "p  platform turns",
-                                          "t  transition"};
-  static constexpr Mode kModes[] = {Mode::E, Mode::M, Mode::P, Mode::T};
-  const float line = std::round(kLegendText * 1.45f);
-  const float pad = 8.0f, swatch = kLegendText, gap = 8.0f;
-  const float x0 = kOverlayMargin, y0 = y + kOverlayMargin;
-  const float x1 = x0 + 2.0f * pad + swatch + gap + text_width_px(std::strlen(kText[0]), kLegendText);
-  out.screen_rects.push_back({{x0, y0}, {x1, y0 + 2.0f * pad + 4 * line}, palette::panel});
-  for (int i = 0; i < 4; ++i) {
-    const float row = y0 + pad + i * line;
-    const float sy = row + 0.5f * (line - swatch) - 2.0f;
-    out.screen_rects.push_back({{x0 + pad, sy}, {x0 + pad + swatch, sy + swatch}, mode_color(kModes[i])});
-    labels.add(kText[i], {x0 + pad + swatch + gap, row}, true, kLegendText, palette::ink);
-  }
-}
-
 void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels) {
   constexpr int kMaxLines = 2 + kMaxCoopRobots;
   char text[kMaxLines][96];
@@ -159,7 +141,7 @@ void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels
       {{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
   for (int i = 0; i < n; ++i)
     labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
-  add_mode_key(bottom, out, labels);
+  add_legend(std::nullopt, bottom, out, labels);  // each robot has its own mode
 }
 
 }  // namespace

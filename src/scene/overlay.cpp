@@ -75,33 +75,26 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   return bottom;
 }
 
-void add_legend(Mode current, float y, Scene& out, LabelWriter& labels) {
-  struct Entry {
-    Mode mode;
-    const char* text;
-  };
-  static constexpr Entry kEntries[] = {{Mode::E, "e  end-effector task"},
-                                       {Mode::M, "m  arm reconfigures"},
-                                       {Mode::P, "p  platform turns"},
-                                       {Mode::T, "t  transition"}};
+void add_legend(std::optional<Mode> current, float y, Scene& out, LabelWriter& labels) {
   const float line = std::round(kLegendText * 1.45f);
   const float pad = 8.0f, swatch = kLegendText, gap = 8.0f;
   const float marker = text_width_px(2, kLegendText);  // room for "> "
   const float x0 = kOverlayMargin, y0 = y + kOverlayMargin;
   float widest = 0.0f;
-  for (const Entry& e : kEntries) widest = std::max(widest, text_width_px(std::strlen(e.text), kLegendText));
+  for (const ModeInfo& e : kModeTable) widest = std::max(widest, text_width_px(std::strlen(e.legend), kLegendText));
   const float x1 = x0 + 2.0f * pad + marker + swatch + gap + widest;
   out.screen_rects.push_back({{x0, y0}, {x1, y0 + 2.0f * pad + 4 * line}, palette::panel});
   float row = y0 + pad;
-  for (const Entry& e : kEntries) {
-    const bool now = e.mode == current;
+  for (const ModeInfo& e : kModeTable) {
+    const bool now = current && e.mode == *current;
+    const bool muted = current && !now;
     const Color& col = mode_color(e.mode);
     if (now) out.screen_rects.push_back({{x0 + 2.0f, row - 2.0f}, {x1 - 2.0f, row + line - 2.0f}, with_alpha(col, 0.2f)});
     const float sx = x0 + pad + marker;
     const float sy = row + 0.5f * (line - swatch) - 2.0f;
     out.screen_rects.push_back({{sx, sy}, {sx + swatch, sy + swatch}, col});
     if (now) labels.add(">", {x0 + pad, row}, true, kLegendText, palette::ink);
-    labels.add(e.text, {sx + swatch + gap, row}, true, kLegendText, now ? palette::ink : palette::ink_muted);
+    labels.add(e.legend, {sx + swatch + gap, row}, true, kLegendText, muted ? palette::ink_muted : palette::ink);
     row += line;
   }
 }

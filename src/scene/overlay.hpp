@@ -2,6 +2,8 @@
 // it. Both sit on the left, clear of the panel the window docks on the right.
 #pragma once
 
+#include <optional>
+
 #include "core/sim/simulation.hpp"
 #include "scene/label_writer.hpp"
 #include "scene/scene.hpp"
@@ -19,8 +21,9 @@ inline constexpr float kLegendText = kTextSize;   // [px]
 // with a world, the robot-wall overlap. Returns the bottom of its panel [px].
 float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels);
 
-// The four mode colours with their meanings, from y [px] down; the current
-// mode marked with ">" on a tinted row, the others muted.
-void add_legend(Mode current, float y, Scene& out, LabelWriter& labels);
+// The four mode colours with their meanings (the mode table), from y [px]
+// down; the current mode marked with ">" on a tinted row, the others muted.
+// No current mode (several robots, each with its own): none marked or muted.
+void add_legend(std::optional<Mode> current, float y, Scene& out, LabelWriter& labels);
 
 }  // namespace mm::scene

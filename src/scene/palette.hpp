@@ -1,8 +1,7 @@
 // The colours of the picture. Scene colours are linear (scene.hpp), so the
 // palette is written as the familiar sRGB hex codes and converted once.
 //
-// Modes use the Okabe-Ito colour-blind-safe set: e blue, m orange,
-// p bluish green, t reddish purple. A transition is drawn in the t colour
+// Modes use the mode table's colours (core/control/mode.hpp). A transition is drawn in the t colour
 // for its whole 2 dtau^t (about 0.1 s), not blended between its two modes:
 // a blend would read as "some other mode" for a few frames, while a flash
 // of purple reads as "switching", which is what the overlay says too.
@@ -32,10 +31,11 @@ inline Color with_alpha(Color c, float a) {
 
 namespace palette {
 
-inline const Color mode_e = srgb(0x0072B2);
-inline const Color mode_m = srgb(0xE69F00);
-inline const Color mode_p = srgb(0x009E73);
-inline const Color mode_t = srgb(0xCC79A7);
+// The mode colours, from the mode table (core/control/mode.hpp).
+inline const Color mode_e = srgb(mode_info(Mode::E).srgb);
+inline const Color mode_m = srgb(mode_info(Mode::M).srgb);
+inline const Color mode_p = srgb(mode_info(Mode::P).srgb);
+inline const Color mode_t = srgb(mode_info(Mode::T).srgb);
 
 inline const Color grid_minor = srgb(0xDCDCDA);
 inline const Color grid_major = srgb(0xBDBDBA);

@@ -2,19 +2,18 @@
 
 #include <imgui.h>
 
+#include <cstdint>
 #include <cstdio>
 
 namespace mm::ui {
 
 namespace {
 
-// Indexed by Mode: e, m, p, t.
-const ImVec4 kModeColors[4] = {
-    {0.16f, 0.42f, 0.85f, 1},  // e
-    {0.93f, 0.55f, 0.13f, 1},  // m
-    {0.20f, 0.62f, 0.30f, 1},  // p
-    {0.55f, 0.30f, 0.75f, 1},  // t
-};
+// The mode table's sRGB colour (core/control/mode.hpp); ImGui colours are sRGB.
+ImVec4 mode_colour(Mode m) {
+  const std::uint32_t c = mode_info(m).srgb;
+  return {((c >> 16) & 0xff) / 255.0f, ((c >> 8) & 0xff) / 255.0f, (c & 0xff) / 255.0f, 1.0f};
+}
 
 }  // namespace
 
@@ -25,9 +24,10 @@ void mode_badge(const ModeState& ms) {
   } else {
     std::snprintf(text, sizeof text, "  %c  ", mode_char(ms.mode));
   }
-  ImGui::PushStyleColor(ImGuiCol_Button, kModeColors[static_cast<int>(ms.mode)]);
-  ImGui::PushStyleColor(ImGuiCol_ButtonHovered, kModeColors[static_cast<int>(ms.mode)]);
-  ImGui::PushStyleColor(ImGuiCol_ButtonActive, kModeColors[static_cast<int>(ms.mode)]);
+  const ImVec4 colour = mode_colour(ms.mode);
+  ImGui::PushStyleColor(ImGuiCol_Button, colour);
+  ImGui::PushStyleColor(ImGuiCol_ButtonHovered, colour);
+  ImGui::PushStyleColor(ImGuiCol_ButtonActive, colour);
   ImGui::Button(text);
   ImGui::PopStyleColor(3);
 }

@@ -7,15 +7,28 @@ namespace mm {
 
 enum class Mode : std::uint8_t { E, M, P, T };
 
-inline char mode_char(Mode m) {
-  switch (m) {
-    case Mode::E: return 'e';
-    case Mode::M: return 'm';
-    case Mode::P: return 'p';
-    case Mode::T: return 't';
-  }
-  return '?';
-}
+// The one table of the modes, read by the trace, frames.json, the scene,
+// the overlay's legend, the plots and the panel's badge. Colours are the
+// Okabe-Ito colour-blind-safe set (e blue, m orange, p bluish green, t
+// reddish purple) as sRGB hex; the scene converts them to linear once
+// (scene/palette.hpp), ImGui takes them as they are.
+struct ModeInfo {
+  Mode mode;
+  char letter;         // the trace's and the overlay's name: 'e'
+  const char* name;    // "end-effector task"
+  const char* legend;  // the legend's line: "e  end-effector task"
+  std::uint32_t srgb;  // 0xRRGGBB
+};
+
+inline constexpr ModeInfo kModeTable[4] = {
+    {Mode::E, 'e', "end-effector task", "e  end-effector task", 0x0072B2},
+    {Mode::M, 'm', "arm reconfigures", "m  arm reconfigures", 0xE69F00},
+    {Mode::P, 'p', "platform turns", "p  platform turns", 0x009E73},
+    {Mode::T, 't', "transition", "t  transition", 0xCC79A7},
+};
+
+inline const ModeInfo& mode_info(Mode m) { return kModeTable[static_cast<int>(m) & 3]; }
+inline char mode_char(Mode m) { return mode_info(m).letter; }
 
 // Where the controller is in its switching sequence.
 struct ModeState {
