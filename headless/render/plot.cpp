@@ -7,6 +7,7 @@
 #include "core/sim/simulation.hpp"
 #include "headless/render/plot_canvas.hpp"
 #include "scene/palette.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm::headless {
 
@@ -32,11 +33,7 @@ std::string tick_text(double v, double step) {
   return text;
 }
 
-std::string number_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
+std::string number_text(double v) { return mm::number_text(v, NumberStyle::Digits6); }
 
 int level(Mode m) {  // bottom to top: e, m, p, t
   switch (m) {

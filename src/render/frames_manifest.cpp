@@ -1,4 +1,5 @@
 #include "render/frames_manifest.hpp"
+#include "core/util/number_text.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -23,8 +24,7 @@ void number(std::string& out, double v) {
     return;
   }
   char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, v);
-  out.append(text, result.ptr);
+  out.append(text, write_number(text, v, NumberStyle::Shortest));
 }
 
 void string(std::string& out, const std::string& s) {

@@ -9,17 +9,13 @@
 
 #include "core/control/transition.hpp"
 #include "core/model/kinematics.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
+std::string fmt(double v) { return number_text(v, NumberStyle::Digits6); }
 
 // Longest transition the controller accepts [s]: 2 dtau^t above this is a
 // typing error, not a controller.

@@ -17,6 +17,7 @@
 #include "core/scenario/toml_overrides.hpp"
 #include "core/scenario/toml_path.hpp"
 #include "core/scenario/toml_reader.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm {
 
@@ -37,12 +38,7 @@ std::string robot_key(std::size_t i) {
 }
 
 // Positions and distances in messages, to 6 digits: 2.1, not 2.0999999999999996.
-std::string short_text(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
+std::string short_text(double v) { return number_text(v, NumberStyle::Digits6); }
 
 std::string vec_text(const Vec2& v) {
   std::string text(1, '(');

@@ -1,4 +1,5 @@
 #include "core/coop/coop_trace_writer.hpp"
+#include "core/util/number_text.hpp"
 
 #include <charconv>
 
@@ -19,15 +20,14 @@ void CoopTraceWriter::write_header() {
 
 void CoopTraceWriter::num(double v) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  const std::size_t n = write_number(buf, v, NumberStyle::Digits10);
   out_.put(',');
-  out_.write(buf, res.ptr - buf);
+  out_.write(buf, static_cast<std::streamsize>(n));
 }
 
 void CoopTraceWriter::write_row(const CoopSimulation& sim) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 10);
-  out_.write(buf, res.ptr - buf);
+  out_.write(buf, static_cast<std::streamsize>(write_number(buf, sim.time(), NumberStyle::Digits10)));
   num(sim.path_s());
   num(sim.path_rate());
   const Pose2 ref = sim.reference_pose();

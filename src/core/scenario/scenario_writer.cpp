@@ -5,20 +5,14 @@
 #include <string_view>
 
 #include "core/scenario/param_table.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm {
 
 namespace {
 
-// Shortest text that reads back as the same double (TOML needs a '.' or an
-// exponent to keep it a float, which to_chars may leave out).
-std::string num(double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, r.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // n: nan / inf never get here
-  return s;
-}
+// Shortest text that reads back as the same double, and as a float.
+std::string num(double v) { return number_text(v, NumberStyle::TomlFloat); }
 
 // Built with append: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
 std::string vec(const Vec2& v) {

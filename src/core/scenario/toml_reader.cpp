@@ -8,6 +8,7 @@
 #include "core/scenario/closest_key.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/toml_text_check.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm::scenario_io {
 
@@ -66,12 +67,6 @@ std::string node_location(const toml::node* node, const std::string& fallback) {
   const std::string& path = *node->source().path;
   if (path.starts_with(kOverrideSourcePrefix)) return path;
   return path + ":" + std::to_string(node->source().begin.line);
-}
-
-std::string number_text(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
 }
 
 std::string value_text(const toml::node& node) {

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/model/types.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm::scenario_io {
 
@@ -29,8 +30,8 @@ inline constexpr std::string_view kOverrideSourcePrefix = "--set ";
 // override, fallback when the node is null or has no source.
 std::string node_location(const toml::node* node, const std::string& fallback);
 
-// Shortest text that reads back as the same double: 0.1, 2.0944, inf.
-std::string number_text(double v);
+// Numbers in messages: mm::number_text (core/util/number_text.hpp).
+using ::mm::number_text;
 // A node's value as TOML-like text (5, "five", [1, 2]); empty for tables.
 std::string value_text(const toml::node& node);
 

@@ -1,4 +1,5 @@
 #include "core/sim/summary_format.hpp"
+#include "core/util/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -7,10 +8,7 @@ namespace mm {
 
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
+  return number_text(v, NumberStyle::Digits10);
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "core/sim/trace_writer.hpp"
+#include "core/util/number_text.hpp"
 
 #include <charconv>
 #include <string>
@@ -23,15 +24,14 @@ void TraceWriter::write_header_columns(std::string_view p) {
 
 void TraceWriter::num(double v) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  const std::size_t n = write_number(buf, v, NumberStyle::Digits10);
   out_.put(',');
-  out_.write(buf, res.ptr - buf);
+  out_.write(buf, static_cast<std::streamsize>(n));
 }
 
 void TraceWriter::write_row(const Simulation& sim) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 10);
-  out_.write(buf, res.ptr - buf);
+  out_.write(buf, static_cast<std::streamsize>(write_number(buf, sim.time(), NumberStyle::Digits10)));
   write_fields(sim);
   out_.put('\n');
 }

@@ -1,4 +1,5 @@
 #include "core/study/sweep_csv.hpp"
+#include "core/util/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,13 +10,7 @@ namespace mm::study {
 
 namespace {
 
-std::string num10(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string num10(double v) { return number_text(v, NumberStyle::Digits10); }
 
 std::string quoted(const std::string& s) {
   std::string out = "\"";

@@ -6,6 +6,7 @@
 
 #include "core/scenario/input_error.hpp"
 #include "core/study/sample_draw.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm::study {
 
@@ -69,15 +70,6 @@ std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges,
   return out;
 }
 
-std::string exact_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, res.ptr);
-  // A TOML float needs a '.' or an exponent; "3" would read as an integer.
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
-  return s;
-}
+std::string exact_number(double v) { return number_text(v, NumberStyle::TomlFloat); }
 
 }  // namespace mm::study
