@@ -34,7 +34,6 @@ endif()
 # ---- mm_offscreen: OSMesa context, PNG frames, video pipe, plot ----
 # Shared by mmsim-headless and the render tests; OSMesa is the GL provider.
 add_library(mm_offscreen STATIC
-  ${CMAKE_SOURCE_DIR}/headless/render/atomic_write.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/finished_frames.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/frame_sink.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/osmesa_context.cpp

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "core/util/atomic_file.hpp"
-#include "headless/render/atomic_write.hpp"
+#include "core/util/atomic_file.hpp"
 #include "headless/render/frame_sink.hpp"
 
 namespace mm::headless {

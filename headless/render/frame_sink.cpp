@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "core/util/atomic_file.hpp"
-#include "headless/render/atomic_write.hpp"
+#include "core/util/atomic_file.hpp"
 #include "render/frames_manifest.hpp"
 #include "render/png_encoder.hpp"
 #include "headless/render/video_pipe.hpp"

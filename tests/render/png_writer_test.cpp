@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "core/util/atomic_file.hpp"
-#include "headless/render/atomic_write.hpp"
+#include "core/util/atomic_file.hpp"
 #include "png_read.hpp"
 
 namespace {
@@ -47,7 +47,7 @@ TEST_F(PngWriterTest, RoundTripsAndFlipsToTopRowFirst) {
   std::vector<std::uint8_t> png;
   mm::render::encode_png(pattern(w, h).data(), w, h, png);
   const std::string path = (dir_ / "a.png").string();
-  mm::headless::write_file_atomically(path.c_str(), png.data(), png.size());
+  mm::write_file_atomically(path.c_str(), png.data(), png.size());
 
   const mm::test::Image img = mm::test::read_png(path);
   ASSERT_TRUE(img.error.empty()) << img.error;
@@ -83,7 +83,7 @@ TEST_F(PngWriterTest, AnUnwritablePlaceNamesThePathAndLeavesNothing) {
   const std::string path = (file / "b.png").string();
   const std::vector<std::uint8_t> bytes(100, 7);
   try {
-    mm::headless::write_file_atomically(path.c_str(), bytes.data(), bytes.size());
+    mm::write_file_atomically(path.c_str(), bytes.data(), bytes.size());
     FAIL() << "no error";
   } catch (const mm::IoError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -95,7 +95,7 @@ TEST_F(PngWriterTest, ReplacesAnOldFileWholeAndLeavesNoTemporary) {
   const std::string path = (dir_ / "c.bin").string();
   std::ofstream(path) << "old contents that are longer";
   const std::vector<std::uint8_t> bytes = {1, 2, 3};
-  mm::headless::write_file_atomically(path.c_str(), bytes.data(), bytes.size());
+  mm::write_file_atomically(path.c_str(), bytes.data(), bytes.size());
   EXPECT_EQ(fs::file_size(path), 3u);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
