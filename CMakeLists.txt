@@ -11,6 +11,13 @@ endif()
 
 option(MMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MMSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The libFuzzer targets (fuzz/), on the same mm_core: clang only. The
+# sanitizer build turns this on, so one build serves the sanitizer suite and
+# the fuzzers (Makefile, test-asan and fuzz-ci).
+option(MMSIM_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MMSIM_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MMSIM_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
 
 include(cmake/embed_text.cmake)
 
@@ -27,10 +34,21 @@ mm_embed_text(${CMAKE_SOURCE_DIR}/assets/scenarios/paper_3r.toml
 add_library(mm_core STATIC ${MM_CORE_SOURCES}
             ${CMAKE_CURRENT_BINARY_DIR}/default_scenario_text.cpp)
 target_include_directories(mm_core PUBLIC src)
-target_link_libraries(mm_core PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
-# Debian builds toml++ as a shared library: use it, not the header-only mode.
-target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=0 TOML_SHARED_LIB=1
-  MMSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+target_link_libraries(mm_core PUBLIC Eigen3::Eigen)
+target_compile_definitions(mm_core PRIVATE MMSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+if(MMSIM_BUILD_FUZZ)
+  # The TOML parser compiled in (header-only: its headers, not Debian's
+  # library target, which says otherwise), so that the fuzzers' coverage and
+  # the sanitizers see inside it; the core carries the coverage hooks.
+  get_target_property(MM_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(mm_core SYSTEM PRIVATE ${MM_TOML_INCLUDE})
+  target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=1)
+  target_compile_options(mm_core PRIVATE -fsanitize=fuzzer-no-link)
+else()
+  # Debian builds toml++ as a shared library: use it, not the header-only mode.
+  target_link_libraries(mm_core PRIVATE tomlplusplus::tomlplusplus)
+  target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=0 TOML_SHARED_LIB=1)
+endif()
 
 # ---- mmsim-headless: run (this layer needs no GL) ----
 file(GLOB MM_HEADLESS_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
@@ -50,4 +68,7 @@ if(MMSIM_BUILD_TESTS)
 endif()
 if(MMSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MMSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

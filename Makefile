@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test test-app-slow mutate bench clean test-asan fuzz-build fuzz fuzz-ci
+.PHONY: build run test test-app-slow mutate bench clean san-build test-asan fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -48,37 +48,35 @@ bench: build
 # Mesa renders with softpipe here, not llvmpipe: LLVM's JIT inside llvmpipe
 # frees with free() what its operator new allocated, an alloc-dealloc
 # mismatch in libLLVM that ASan reports and no suppression file can silence.
-ASAN_BUILD ?= build-asan
+# One build serves the sanitizer suite and the libFuzzer targets: clang,
+# whose sanitizer builds compile 1.3x to 1.8x faster than gcc's here, and -O1
+# (docs/testing.md, "How long CI takes").
+SAN_BUILD ?= build-san
 SAN_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1
 SAN_ENV = GALLIUM_DRIVER=softpipe \
   ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
-# -O1: the sanitizer build is most of CI's time, and gcc compiles it about
-# 1.4x to 2x faster at -O1 than at -O2 (docs/testing.md); Release uses -O3.
-test-asan:
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF \
-	  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+san-build:
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF -DMMSIM_BUILD_FUZZ=ON \
+	  -DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
-	$(SAN_ENV) cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'
+	$(SAN_ENV) cmake --build $(SAN_BUILD) -j $(JOBS)
+test-asan: san-build
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'
 	# The window tests with every ASan and UBSan check but leaks: SDL dlopens
 	# and, at exit, dlcloses libraries (D-Bus and the GL driver) whose
 	# allocations it never frees, and LSan cannot name an unloaded library.
-	cd $(ASAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:strict_init_order=1 ctest --output-on-failure -j $(JOBS) -R '^app\.'
+	cd $(SAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:strict_init_order=1 ctest --output-on-failure -j $(JOBS) -R '^app\.'
 
-# libFuzzer targets (clang, ASan + UBSan) for the scenario loader and --set,
-# built in their own directory. `make fuzz-ci` is CI's bounded run;
-# `make fuzz FUZZ_SECONDS=600` runs each target longer (README, "Hardening").
-FUZZ_BUILD ?= build-fuzz
+# The libFuzzer targets for the scenario loader and --set, from the same
+# build. `make fuzz-ci` is CI's bounded run; `make fuzz FUZZ_SECONDS=600`
+# runs each target longer (docs/testing.md).
 FUZZ_SECONDS ?= 300
-fuzz-build:
-	cmake -S fuzz -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++
-	cmake --build $(FUZZ_BUILD) -j $(JOBS)
-fuzz: fuzz-build
-	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
-fuzz-ci: fuzz-build
-	fuzz/run.sh $(FUZZ_BUILD) 60
+fuzz: san-build
+	fuzz/run.sh $(SAN_BUILD)/fuzz $(FUZZ_SECONDS)
+fuzz-ci: san-build
+	fuzz/run.sh $(SAN_BUILD)/fuzz 60
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) build-mutate
+	rm -rf $(BUILD) $(SAN_BUILD) build-mutate
