@@ -43,7 +43,12 @@ if(MMSIM_BUILD_FUZZ)
   get_target_property(MM_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
   target_include_directories(mm_core SYSTEM PRIVATE ${MM_TOML_INCLUDE})
   target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=1)
-  target_compile_options(mm_core PRIVATE -fsanitize=fuzzer-no-link)
+  # Coverage hooks on the input paths only (the loader and the TOML parser
+  # it compiles in): on the simulation's hot loops they made the sanitizer
+  # suite 2.5x slower.
+  file(GLOB MM_FUZZED_SOURCES CONFIGURE_DEPENDS src/core/scenario/*.cpp)
+  set_source_files_properties(${MM_FUZZED_SOURCES} TARGET_DIRECTORY mm_core
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 else()
   # Debian builds toml++ as a shared library: use it, not the header-only mode.
   target_link_libraries(mm_core PRIVATE tomlplusplus::tomlplusplus)
