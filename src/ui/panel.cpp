@@ -5,10 +5,13 @@
 #include <imgui_stdlib.h>    // InputText on std::string
 
 #include <algorithm>
+#include <vector>
 
 #include "core/control/q_star_fit.hpp"
 #include "core/scenario/param_table.hpp"
+#include "core/util/number_text.hpp"
 #include "ui/mode_badge.hpp"
+#include "ui/panel_edit.hpp"
 #include "ui/run_controls.hpp"
 #include <cmath>
 #include <cstdio>
@@ -37,6 +40,15 @@ void verdict(bool ok) {
   ImGui::SameLine();
 }
 
+// The rule a rejected edit of this field broke, in red under it.
+void rejection(const PanelModel& m, const char* key) {
+  if (m.rejected_key == key) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+    ImGui::TextWrapped("%s", m.rejected_message.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
 // An input for one parameter, labelled "symbol  key", with a tooltip when
 // given. Returns true on edit.
 bool param(const char* symbol, const char* key, double* v, bool interactive, const char* fmt = "%.4g",
@@ -57,93 +69,203 @@ bool param(const char* symbol, const char* key, double* v, bool interactive, con
   return changed;
 }
 
+// Validates the edit of `key` (now in the drafts) and asks to apply it, or
+// puts the drafts back to what runs (ui/panel_edit.hpp).
+void commit(const Simulation& sim, PanelModel& m, PanelRequests& r, const std::string& key, const std::string& shown) {
+  if (accept_edit(sim, m, key, shown)) {
+    r.apply_params = true;
+  } else {
+    m.status = m.rejected_message;
+  }
+}
+
+// One number field of the drafts: edited, validated, applied or reverted.
+void number_field(const Simulation& sim, PanelModel& m, PanelRequests& r, const std::string& label,
+                  const std::string& key, double* v, const std::string& tooltip) {
+  if (param(label.c_str(), key.c_str(), v, m.interactive, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
+    commit(sim, m, r, key, number_text(*v));
+  }
+  rejection(m, key.c_str());
+}
+
 // One row of the parameter table (core/scenario/param_table.hpp) as an
-// editor of the draft. Returns true on edit.
-bool param_row(const ParamInfo& row, ControllerParams& p, int n_joints, bool interactive) {
+// editor of the drafts.
+void param_row(const Simulation& sim, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
+  ControllerParams& p = m.draft;
   const std::string key = row.key(), label(row.label), tip(row.meaning);
   const std::string tooltip = tip + (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
   if (row.type == ParamType::Number) {
-    return param(label.c_str(), key.c_str(), &(p.*row.controller_number), interactive, "%.4g", tooltip.c_str());
+    number_field(sim, m, r, label, key, &(p.*row.controller_number), tooltip);
+    return;
   }
   if (row.type == ParamType::Flag) {
     bool& value = p.*row.controller_flag;
-    bool changed = false;
     ImGui::PushID(key.c_str());
-    if (interactive) {
+    bool changed = false;
+    if (m.interactive) {
       changed = ImGui::Checkbox(label.c_str(), &value);
     } else {
       ImGui::Text("%s: %s", label.c_str(), value ? "on" : "off");
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip.c_str());
     ImGui::PopID();
-    return changed;
+    if (changed) commit(sim, m, r, key, value ? "true" : "false");
+    rejection(m, key.c_str());
+    return;
   }
   // JointNumbers: one editor per joint, keyed as --set would name it.
-  bool changed = false;
   VecQ& values = p.*row.joint_numbers;
-  for (int i = 0; i < n_joints && i < values.size(); ++i) {
-    const std::string joint_key = key + "." + std::to_string(i);
-    const std::string joint_label = label + std::to_string(i + 1);
-    changed |= param(joint_label.c_str(), joint_key.c_str(), &values[i], interactive, "%.4g", tooltip.c_str());
+  for (int i = 0; i < m.draft_robot.n && i < values.size(); ++i) {
+    number_field(sim, m, r, label + std::to_string(i + 1), key + "." + std::to_string(i), &values[i], tooltip);
   }
-  return changed;
 }
 
-// A plot with horizontal threshold lines, drawn with the draw list: the
-// last window_s seconds of one series.
+// The plots' colours: a hard bound solid red, a switching threshold dashed
+// red (as in render --plot), a reference line grey, the series ink.
+const ImU32 kBoundCol = IM_COL32(214, 39, 40, 255);
+const ImU32 kZeroCol = IM_COL32(160, 160, 160, 255);
+const ImU32 kInkCol = IM_COL32(30, 30, 30, 255);
+const ImU32 kAxisText = IM_COL32(90, 90, 90, 255);
+
+// A horizontal line across the plot: a bound, a threshold or zero.
 struct Threshold {
   float value;
   ImU32 color;
+  bool dashed = false;
 };
 
+// The plot area of one plot: a left margin for the y axis's numbers, and
+// the value range padded by 8 % so that no line sits on the border.
+struct PlotArea {
+  ImVec2 p0, p1;  // inner rectangle [px]
+  float lo, hi;   // value range shown
+  float y(float v) const { return p1.y - (std::clamp(v, lo, hi) - lo) / (hi - lo) * (p1.y - p0.y); }
+};
+
+PlotArea plot_frame(const char* title, float lo, float hi, float height) {
+  ImGui::TextUnformatted(title);
+  constexpr float kAxis = 34.0f;  // room for "-1.5"
+  const ImVec2 c = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x;
+  const float pad = 0.08f * (hi - lo);
+  PlotArea a{{c.x + kAxis, c.y}, {c.x + w, c.y + height}, lo - pad, hi + pad};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(a.p0, a.p1, IM_COL32(250, 250, 250, 255));
+  dl->AddRect(a.p0, a.p1, IM_COL32(180, 180, 180, 255));
+  ImGui::Dummy(ImVec2(w, height));
+  return a;
+}
+
+// A y-axis number at value v, right-aligned left of the plot.
+void y_label(const PlotArea& a, float v) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddText(ImVec2(a.p0.x - size.x - 4.0f, a.y(v) - 0.5f * size.y), kAxisText, text);
+  dl->AddLine(ImVec2(a.p0.x - 3.0f, a.y(v)), ImVec2(a.p0.x, a.y(v)), kAxisText);
+}
+
+void h_line(const PlotArea& a, const Threshold& th) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float y = a.y(th.value);
+  if (!th.dashed) {
+    dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), th.color, 1.0f);
+    return;
+  }
+  for (float x = a.p0.x; x < a.p1.x; x += 8.0f) {
+    dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4.0f, a.p1.x), y), th.color, 1.0f);
+  }
+}
+
+// The last window_s seconds of one series, with its thresholds, the range's
+// ends and every threshold numbered on the y axis.
 void plot(const char* title, const PanelModel& m, int series, float lo, float hi,
           std::initializer_list<Threshold> lines, float height = 70) {
-  ImGui::TextUnformatted(title);
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x;
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + height), IM_COL32(250, 250, 250, 255));
-  dl->AddRect(p0, ImVec2(p0.x + w, p0.y + height), IM_COL32(180, 180, 180, 255));
-  const int n = m.plots.size();
-  if (n > 1) {
-    const double t1 = m.plots.time(n - 1), t0 = t1 - m.plot_window_s;
-    auto px = [&](double t, float v) {
-      const float x = p0.x + static_cast<float>((t - t0) / m.plot_window_s) * w;
-      const float y = p0.y + height - (std::clamp(v, lo, hi) - lo) / (hi - lo) * height;
-      return ImVec2(x, y);
-    };
-    for (const Threshold& th : lines) {
-      const ImVec2 a = px(t0, th.value), b = px(t1, th.value);
-      dl->AddLine(a, b, th.color, 1.0f);
+  const PlotArea a = plot_frame(title, lo, hi, height);
+  // Numbers at the range's ends and at each line, none within 11 px of
+  // another (the font is 13 px high).
+  std::vector<float> labelled;
+  const auto label = [&](float v) {
+    for (float y : labelled) {
+      if (std::abs(y - a.y(v)) < 11.0f) return;
     }
-    ImVec2 prev{};
-    bool have = false;
-    for (int i = 0; i < n; ++i) {
-      if (m.plots.time(i) < t0) continue;
-      const float v = m.plots.value(series, i);
-      if (!std::isfinite(v)) {
-        have = false;
-        continue;
-      }
-      const ImVec2 q = px(m.plots.time(i), v);
-      if (have) dl->AddLine(prev, q, IM_COL32(30, 30, 30, 255), 1.2f);
-      prev = q;
-      have = true;
-    }
+    labelled.push_back(a.y(v));
+    y_label(a, v);
+  };
+  label(lo);
+  label(hi);
+  for (const Threshold& th : lines) {
+    h_line(a, th);
+    label(th.value);
   }
-  ImGui::Dummy(ImVec2(w, height));
+  const int n = m.plots.size();
+  if (n < 2) return;
+  const double t1 = m.plots.time(n - 1), t0 = t1 - m.plot_window_s;
+  const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImVec2 prev{};
+  bool have = false;
+  for (int i = 0; i < n; ++i) {
+    if (m.plots.time(i) < t0) continue;
+    const float v = m.plots.value(series, i);
+    if (!std::isfinite(v)) {
+      have = false;
+      continue;
+    }
+    const ImVec2 q(x_of(m.plots.time(i)), a.y(v));
+    if (have) dl->AddLine(prev, q, kInkCol, 1.2f);
+    prev = q;
+    have = true;
+  }
+}
+
+// The mode over the window: one row per mode, labelled e m p t on the y
+// axis, each stretch drawn in its mode's colour (the mode table).
+void mode_plot(const PanelModel& m) {
+  const PlotArea a = plot_frame("mode", 0.0f, 3.0f, 48.0f);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (const ModeInfo& mi : kModeTable) {
+    const char text[2] = {mi.letter, 0};
+    const float y = a.y(static_cast<float>(static_cast<int>(mi.mode)));
+    dl->AddText(ImVec2(a.p0.x - 12.0f, y - 0.5f * ImGui::GetTextLineHeight()), kAxisText, text);
+    dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), IM_COL32(225, 225, 225, 255));
+  }
+  const int n = m.plots.size();
+  if (n < 2) return;
+  const double t1 = m.plots.time(n - 1), t0 = t1 - m.plot_window_s;
+  const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
+  for (int i = 1; i < n; ++i) {
+    if (m.plots.time(i) < t0) continue;
+    const int mode = static_cast<int>(m.plots.value(kMode, i - 1));
+    const std::uint32_t c = mode_info(static_cast<Mode>(mode)).srgb;
+    const ImU32 col = IM_COL32((c >> 16) & 0xff, (c >> 8) & 0xff, c & 0xff, 255);
+    const float y = a.y(static_cast<float>(mode));
+    dl->AddLine(ImVec2(x_of(std::max(t0, m.plots.time(i - 1))), y), ImVec2(x_of(m.plots.time(i)), y), col, 3.0f);
+  }
+}
+
+// A section header. The window opens every section but the last; a frame
+// rendered offline (render --panel, not interactive) has no scroll bar, so
+// there the long editor sections start closed and the conditions and plots
+// fit in a 720-pixel frame.
+bool section(const char* name, const PanelModel& m, bool open_offline = true) {
+  if (!m.interactive) ImGui::SetNextItemOpen(open_offline, ImGuiCond_Always);
+  return ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
 }
 
 void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
-  if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!section("Simulation", m)) return;
   if (m.interactive) {
     run_controls(m.paused, m.speed, r);
   }
   ImGui::Text("t = %.3f s", sim.time());
   ImGui::SameLine();
   mode_badge(sim.mode());
-  ImGui::SameLine();
-  ImGui::Text("frame %.1f ms", m.frame_ms);
+  if (m.interactive) {  // offline, a frame's wall time means nothing
+    ImGui::SameLine();
+    ImGui::Text("frame %.1f ms", m.frame_ms);
+  }
   // [sim] is fixed for a run (a new dt or duration takes a reload).
   const SimParams& sp = sim.scenario().sim;
   ImGui::Text("dt %.4g s, duration %.4g s, tolerance %.3g m", sp.dt, sp.duration, sp.tolerance);
@@ -151,7 +273,7 @@ void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) 
 }
 
 void reference_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
-  if (!ImGui::CollapsingHeader("Reference", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!section("Reference", m)) return;
   const Path& path = sim.scenario().path;
   if (path.kind == PathKind::SetPoint) {
     bool changed = param("x", "target.x", &m.draft_target.x(), m.interactive);
@@ -166,10 +288,7 @@ void reference_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
 }
 
 void switching_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
-  (void)sim;
-  if (!ImGui::CollapsingHeader("Switching", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ControllerParams& p = m.draft;
-  bool c = false;
+  if (!section("Switching", m, false)) return;
   ParamGroup group = ParamGroup::Switching;
   for (const ParamInfo& row : param_table()) {
     if (row.group == ParamGroup::Sim) continue;  // fixed for a run: shown in "Simulation"
@@ -177,38 +296,38 @@ void switching_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
       ImGui::Separator();
       group = row.group;
     }
-    c |= param_row(row, p, m.draft_robot.n, m.interactive);
-  }
-  if (c) {
-    validate_drafts(sim, m);
-    r.apply_params = m.draft_valid;
+    param_row(sim, row, m, r);
   }
 }
 
 void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
-  if (!ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!section("Joints", m, false)) return;
   const Robot& robot = sim.scenario().robot;
   const State& s = sim.state();
   for (int i = 0; i < robot.n; ++i) {
-    ImGui::PushID(i);
+    // No PushID: the fields' keys are unique, and --print-item finds them
+    // by key alone (src/app/item_probe.cpp).
     Joint& j = m.draft_robot.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
-    ImGui::Text("q%d %s  q = %+.3f  q* = %+.3f", i + 1, prismatic ? "P" : "R", s.q[i],
-                m.draft.q_star[i]);
+    ImGui::Text("q%d %s  q = %+.4f %s", i + 1, prismatic ? "P" : "R", s.q[i], prismatic ? "m" : "rad");
+    const std::string base = "joints." + std::to_string(i) + ".";
+    const std::string unit = prismatic ? " [m]" : " [rad]";
+    number_field(sim, m, r, "q*", base + "q_star", &m.draft.q_star[i],
+                 "The configuration m reconfigures the arm to (joints.q_star)" + unit);
     if (j.has_min() && j.has_max()) {
-      bool c = false;
-      if (m.interactive) {
-        float lim[2] = {static_cast<float>(j.min), static_cast<float>(j.max)};
-        ImGui::SetNextItemWidth(200);
-        const float span = prismatic ? 2.0f : 3.1416f;
-        if (ImGui::DragFloat2("min / max", lim, 0.01f, -span, span, "%.3f")) {
-          j.min = lim[0];
-          j.max = lim[1];
-          c = true;
-        }
-      } else {
-        ImGui::Text("limits [%.3f, %.3f]", j.min, j.max);
+      const double min0 = j.min;
+      const bool edited = param("min", (base + "min").c_str(), &j.min, m.interactive, "%.4g") |
+                          param("max", (base + "max").c_str(), &j.max, m.interactive, "%.4g");
+      if (edited) {
+        // q* is kept inside narrowed limits (core/control/q_star_fit.hpp).
+        const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
+        const bool min_edited = j.min != min0;
+        const std::string key = base + (min_edited ? "min" : "max");
+        commit(sim, m, r, key, number_text(min_edited ? j.min : j.max));
+        if (!fitted.empty() && m.rejected_key.empty()) m.status = fitted;
       }
+      rejection(m, (base + "min").c_str());
+      rejection(m, (base + "max").c_str());
       // Margin to the nearer limit, as a fraction of the half range.
       const double margin = std::min(s.q[i] - j.min, j.max - s.q[i]);
       const float frac = static_cast<float>(std::clamp(margin / (0.5 * (j.max - j.min)), 0.0, 1.0));
@@ -217,22 +336,24 @@ void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
       std::snprintf(overlay, sizeof overlay, "margin %.3f", margin);
       ImGui::ProgressBar(frac, ImVec2(200, 0), overlay);
       ImGui::PopStyleColor();
-      if (c) {
-        const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
-        if (!fitted.empty()) m.status = fitted;
-        validate_drafts(sim, m);
-        r.apply_params = m.draft_valid;
-      }
     } else {
       ImGui::TextDisabled(i == 0 ? "unconstrained (on the circle)" : "no limits");
     }
-    ImGui::PopID();
   }
 }
 
 void conditions_section(PanelModel& m) {
-  if (!ImGui::CollapsingHeader("Conditions", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!section("Conditions", m)) return;
+  // Offline (render --panel) a frame cannot scroll: the conditions that
+  // hold are counted, and only those that fail are listed.
+  int holding = 0;
+  for (const Condition& c : m.conditions) holding += c.ok;
+  if (!m.interactive) {
+    verdict(holding == static_cast<int>(m.conditions.size()));
+    ImGui::Text("%d of %d conditions hold", holding, static_cast<int>(m.conditions.size()));
+  }
   for (const Condition& c : m.conditions) {
+    if (!m.interactive && c.ok) continue;
     verdict(c.ok);
     const ImVec4 col = c.ok ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
                             : (c.severity == Severity::Error ? kRed : ImVec4(0.8f, 0.5f, 0.0f, 1));
@@ -241,28 +362,32 @@ void conditions_section(PanelModel& m) {
                        !c.ok && c.severity == Severity::Warning ? " - warning" : "");
     ImGui::PopStyleColor();
   }
-  if (!m.draft_valid) ImGui::TextColored(kRed, "not applied: fix the rules in red first");
+  // The drafts are always the running set (ui/panel_edit.hpp); the last
+  // rejected edit is named here too, in case its field is scrolled away.
+  if (!m.rejected_message.empty()) ImGui::TextColored(kRed, "%s", m.rejected_message.c_str());
 }
 
 void plots_section(const Simulation& sim, PanelModel& m) {
-  if (!ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!section("Plots", m)) return;
   const ControllerParams& p = sim.controller().params();
   if (m.interactive) {
     ImGui::SetNextItemWidth(160);
     ImGui::SliderFloat("window [s]", &m.plot_window_s, 2.0f, 60.0f, "%.0f");
   }
-  const ImU32 red = IM_COL32(220, 40, 40, 255), orange = IM_COL32(230, 140, 20, 255);
-  plot("mode (e m p t) and ||J+||: rho (red), rho' (orange)", m, kJpinv, 0.0f,
-       static_cast<float>(p.rho * 1.2), {{static_cast<float>(p.rho), red}, {static_cast<float>(p.rho_switch), orange}});
-  plot("mode: e=0 m=1 p=2 t=3", m, kMode, -0.2f, 3.2f, {}, 40);
-  plot("d(q,F^c): eps^e (red), eps^e' (orange)", m, kDFeas, 0.0f, 1.0f,
-       {{static_cast<float>(p.eps_e), red}, {static_cast<float>(p.eps_e_switch), orange}});
-  plot("align [m]: +-eps^m' (orange), +-delta^p (green)", m, kAlign, -2.0f, 2.0f,
-       {{static_cast<float>(p.eps_m_switch), orange}, {static_cast<float>(-p.eps_m_switch), orange},
-        {static_cast<float>(p.delta_p), IM_COL32(40, 160, 60, 255)},
-        {static_cast<float>(-p.delta_p), IM_COL32(40, 160, 60, 255)}});
-  plot("u_v [m/s]", m, kUv, static_cast<float>(-p.u_v_max), static_cast<float>(p.u_v_max), {{0.0f, IM_COL32(160, 160, 160, 255)}}, 50);
-  plot("u_w [rad/s]", m, kUw, static_cast<float>(-p.u_w_max), static_cast<float>(p.u_w_max), {{0.0f, IM_COL32(160, 160, 160, 255)}}, 50);
+  mode_plot(m);
+  const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
+  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f,
+       {{rho, kBoundCol}, {rho_s, kBoundCol, true}});
+  const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
+  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}});
+  const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
+              dp = static_cast<float>(p.delta_p);
+  plot("align [m]: eps_m, eps_m' (dashed), delta_p (grey)", m, kAlign, -2.0f, 2.0f,
+       {{em, kBoundCol}, {-em, kBoundCol}, {em_s, kBoundCol, true}, {-em_s, kBoundCol, true}, {dp, kZeroCol, true},
+        {-dp, kZeroCol, true}});
+  const float uv = static_cast<float>(p.u_v_max), uw = static_cast<float>(p.u_w_max);
+  plot("u_v [m/s]: +-U_v", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
+  plot("u_w [rad/s]: +-U_w", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);
 }
 
 void files_section(PanelModel& m, PanelRequests& r) {
@@ -301,6 +426,7 @@ void validate_drafts(const Simulation& sim, PanelModel& m) {
   // The loader's value rules first (a bad value makes the rules after it
   // meaningless), then the load-time conditions.
   m.conditions = check_param_values(m.draft, m.draft_robot.n);
+  if (m.conditions.empty()) m.conditions = check_joint_limits(m.draft_robot);
   if (m.conditions.empty()) {
     m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt,
                                     sim.scenario().sim.duration);
@@ -332,7 +458,15 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", key_help());
   ImGui::PopStyleColor();
+  // The status line has a fixed height (three lines, the rest clipped), so
+  // that a message never moves the fields under the user's pointer.
+  // Offline there is no pointer, and no room to spare.
+  if (m.interactive) {
+    ImGui::BeginChild("##status", ImVec2(0.0f, 3.0f * ImGui::GetTextLineHeightWithSpacing()), false,
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  }
   if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
+  if (m.interactive) ImGui::EndChild();
   simulation_section(sim, m, r);
   reference_section(sim, m, r);
   switching_section(sim, m, r);

@@ -21,13 +21,18 @@ struct PanelModel {
   double frame_ms = 0.0;    // last frame's wall time [ms]
   bool sim_lagging = false; // the sim cannot keep up at this speed
 
-  // Drafts of the live edits; they apply only when every condition holds.
+  // Drafts of the live edits: the running values, with at most the one
+  // field being edited changed (ui/panel_edit.hpp).
   ControllerParams draft;
   Robot draft_robot;        // joint limits
   Vec2 draft_target = Vec2::Zero();
   bool draft_valid = true;
   std::vector<Condition> conditions;  // of the draft, evaluated live
   std::string status;       // last message for the user (applied, rejected, saved, ...)
+  // The last rejected edit (ui/panel_edit.hpp): its field's key, and the
+  // rule it broke, shown in red under that field until the next edit.
+  std::string rejected_key;
+  std::string rejected_message;
 
   PlotBuffer plots{8192};
   float plot_window_s = 10.0f;

@@ -4,8 +4,10 @@
 # The path a user takes: mmsim starts paused on the built-in paper_3r
 # scenario; the test clicks into the panel's rho' field (its rectangle is
 # printed by --print-item controller.rho_switch, so no pixel offsets are
-# hard-coded), selects its text (Ctrl+A), types 3.0 and Enter, then presses
-# Space to run. Checks in the trace that the first e -> t -> m switch comes
+# hard-coded), selects its text (Ctrl+A), types 10 and Enter: rho' = 10 >
+# rho = 5 must be refused with the rule, in the status line, and the field
+# go back to 4 (src/ui/panel_edit.hpp). Then it types 3.0 and Enter, which
+# must be taken although the last edit was bad, and presses Space to run. Checks in the trace that the first e -> t -> m switch comes
 # at ||J+|| between 2.9 and 3.01 (rho' = 3; the predicted switch fires just
 # before it) and earlier than with the default rho' = 4 (t = 1.219 s,
 # ||J+|| = 3.86).
@@ -31,6 +33,12 @@ echo "$TEST_NAME: rho' field at ($fx, $fy)"
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 # Each input waits for the window's acknowledgement (--echo-input, act in xvfb_lib.sh).
 act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+act 'input button 1 up' xdotool click 1
+act 'input key ctrl\+A' xdotool key ctrl+a
+for c in 1 0; do
+  act "input text [$c]" xdotool type "$c"
+done
+act "status controller\.rho_switch = 10 not applied: 0 < rho' < rho .*" xdotool key Return
 act 'input button 1 up' xdotool click 1
 act 'input key ctrl\+A' xdotool key ctrl+a
 for c in 3 . 0; do

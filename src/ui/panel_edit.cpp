@@ -1,0 +1,46 @@
+#include "ui/panel_edit.hpp"
+
+#include "core/scenario/param_table.hpp"
+#include "core/util/number_text.hpp"
+
+namespace mm::ui {
+
+std::vector<Condition> check_joint_limits(const Robot& robot) {
+  std::vector<Condition> out;
+  for (int i = 0; i < robot.n; ++i) {
+    const Joint& j = robot.joints[i];
+    if (!j.has_min() || !j.has_max() || j.min < j.max) continue;
+    Condition bad;
+    bad.key = "joints." + std::to_string(i) + ".min";
+    bad.related = {"joints." + std::to_string(i) + ".max"};
+    bad.rule = "min must be < max";
+    bad.detail = "min = " + number_text(j.min) + ", max = " + number_text(j.max);
+    bad.ok = false;
+    out.push_back(std::move(bad));
+  }
+  return out;
+}
+
+bool accept_edit(const Simulation& sim, PanelModel& m, const std::string& key, const std::string& shown) {
+  validate_drafts(sim, m);
+  if (m.draft_valid) {
+    m.rejected_key.clear();
+    m.rejected_message.clear();
+    return true;
+  }
+  const Condition* broken = nullptr;
+  for (const Condition& c : m.conditions) {
+    if (!c.ok && c.severity == Severity::Error && !c.about_q0) {
+      broken = &c;
+      break;
+    }
+  }
+  m.rejected_key = key;
+  m.rejected_message = key + " = " + shown + " not applied: " + (broken ? broken->rule : std::string("a rule failed"));
+  if (broken && !broken->detail.empty()) m.rejected_message += " (" + broken->detail + ")";
+  // Back to what runs, and its conditions.
+  sync_drafts(sim, m);
+  return false;
+}
+
+}  // namespace mm::ui

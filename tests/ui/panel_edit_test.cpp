@@ -1,0 +1,81 @@
+// Live edits in the panel (src/ui/panel_edit.hpp): an edit that breaks a
+// rule is refused with the rule, and the drafts go back to what runs; a
+// good edit after it is taken.
+#include "ui/panel_edit.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/scenario/scenario_loader.hpp"
+
+namespace mm::ui {
+namespace {
+
+struct Fixture {
+  Simulation sim{load_scenario_arg("paper_3r")};
+  PanelModel m;
+  Fixture() { sync_drafts(sim, m); }
+};
+
+TEST(PanelEdit, ARejectedThresholdGoesBackToTheRunningValue) {
+  Fixture f;
+  f.m.draft.rho_switch = 10.0;
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "controller.rho_switch", "10"));
+  EXPECT_EQ(f.m.rejected_key, "controller.rho_switch");
+  EXPECT_NE(f.m.rejected_message.find("controller.rho_switch = 10 not applied: 0 < rho' < rho"), std::string::npos)
+      << f.m.rejected_message;
+  EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, f.sim.controller().params().rho_switch);
+  EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, 4.0);
+  // The conditions shown are those of what runs: all hold.
+  for (const Condition& c : f.m.conditions) EXPECT_TRUE(c.ok || c.severity == Severity::Warning) << c.rule;
+}
+
+TEST(PanelEdit, OneBadFieldDoesNotBlockTheNext) {
+  Fixture f;
+  f.m.draft.eps_e_switch = 0.01;  // below eps_e = 0.05
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "controller.eps_e_switch", "0.01"));
+  f.m.draft.rho_switch = 3.5;
+  EXPECT_TRUE(accept_edit(f.sim, f.m, "controller.rho_switch", "3.5"));
+  EXPECT_TRUE(f.m.rejected_key.empty());
+  EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, 3.5);
+  EXPECT_DOUBLE_EQ(f.m.draft.eps_e_switch, 0.15);
+}
+
+TEST(PanelEdit, AnInvertedJointLimitIsRefusedWithTheLoadersRule) {
+  Fixture f;
+  const double max_before = f.sim.scenario().robot.joints[2].max;
+  f.m.draft_robot.joints[2].max = -3.142;  // below min = -2.0944
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.2.max", "-3.142"));
+  EXPECT_NE(f.m.rejected_message.find("min must be < max"), std::string::npos) << f.m.rejected_message;
+  EXPECT_DOUBLE_EQ(f.m.draft_robot.joints[2].max, max_before);
+}
+
+TEST(PanelEdit, ValuesObeyTheParameterTablesRule) {
+  Fixture f;
+  f.m.draft.k_e = -1.0;
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "controller.k_e", "-1"));
+  EXPECT_NE(f.m.rejected_message.find("must be > 0"), std::string::npos) << f.m.rejected_message;
+  EXPECT_DOUBLE_EQ(f.m.draft.k_e, 1.0);
+}
+
+TEST(PanelEdit, QStarIsEditableAndChecked) {
+  Fixture f;
+  f.m.draft.q_star[1] = 1.2;
+  EXPECT_TRUE(accept_edit(f.sim, f.m, "joints.1.q_star", "1.2"));
+  f.m.draft.q_star[1] = 2.09;  // within eps_e' of max = 2.0944
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.1.q_star", "2.09"));
+  EXPECT_NE(f.m.rejected_message.find("d(q*, F^c) > eps^e'"), std::string::npos) << f.m.rejected_message;
+}
+
+TEST(PanelEdit, JointLimitRuleNamesEveryInvertedJoint) {
+  Robot r = load_scenario_arg("paper_3r").robot;
+  EXPECT_TRUE(check_joint_limits(r).empty());
+  r.joints[1].min = 3.0;
+  r.joints[2].max = -3.0;
+  const std::vector<Condition> bad = check_joint_limits(r);
+  ASSERT_EQ(bad.size(), 2u);
+  EXPECT_EQ(bad[0].key, "joints.1.min");
+  EXPECT_EQ(bad[1].key, "joints.2.min");
+}
+
+}  // namespace
+}  // namespace mm::ui
