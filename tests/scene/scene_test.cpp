@@ -338,7 +338,8 @@ TEST(Manipulability, AxesAreTheScaledSingularValuesOfJ) {
     // the 2x2 J J^T (a fixed-size SVD compiles far faster than a dynamic one).
     const Eigen::Matrix2d JJt = J * J.transpose();
     Eigen::JacobiSVD<Eigen::Matrix2d> svd(JJt, Eigen::ComputeFullU);
-    const Eigen::Vector2d sigma = svd.singularValues().cwiseSqrt();
+    const double s0 = svd.singularValues()(0), s1 = svd.singularValues()(1);
+    const Eigen::Vector2d sigma(std::sqrt(s0), std::sqrt(s1));
     ASSERT_EQ(s.ellipses.size(), 2u);  // fill and outline
     for (const Ellipse& e : s.ellipses) {
       EXPECT_TRUE(near(e.c, k.p_e));

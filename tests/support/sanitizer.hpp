@@ -19,4 +19,9 @@ constexpr bool under_sanitizer() {
 #endif
 }
 
+// A heavy study's sample count: n in the normal build, a fifth of it under
+// a sanitizer, where the run is about memory and undefined behaviour, not
+// statistics (docs/testing.md, "How long CI takes").
+constexpr int study_samples(int n) { return under_sanitizer() ? (n >= 5 ? n / 5 : 1) : n; }
+
 }  // namespace mm::testing

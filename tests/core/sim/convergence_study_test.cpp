@@ -9,6 +9,7 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/sampling.hpp"
+#include "support/sanitizer.hpp"
 
 namespace mm {
 namespace {
@@ -74,15 +75,17 @@ void expect_all_good(const StudyResult& r, int samples) {
 
 TEST(ConvergenceStudy, PaperRobot500Samples) {
   const Scenario base = load_scenario_arg("paper_3r");
-  const StudyResult r = run_study(base, 500, 1);
-  expect_all_good(r, 500);
+  const int n = testing::study_samples(500);
+  const StudyResult r = run_study(base, n, 1);
+  expect_all_good(r, n);
 }
 
 TEST(ConvergenceStudy, PrismaticOffsetRobot500Samples) {
   const Scenario base = load_scenario_arg("prismatic_4");
   ASSERT_NE(base.robot.joint_offset, 0.0);
-  const StudyResult r = run_study(base, 500, 2);
-  expect_all_good(r, 500);
+  const int n = testing::study_samples(500);
+  const StudyResult r = run_study(base, n, 2);
+  expect_all_good(r, n);
 }
 
 // F a general polytope A q <= b (linear_limits): q0 uniform in F with the
@@ -91,8 +94,9 @@ TEST(ConvergenceStudy, PrismaticOffsetRobot500Samples) {
 TEST(ConvergenceStudy, PolytopeLimits150Samples) {
   const Scenario base = load_scenario_arg("linear_limits");
   ASSERT_GT(base.robot.num_constraints(), 0);
-  const StudyResult r = run_study(base, 150, 5);
-  expect_all_good(r, 150);
+  const int n = testing::study_samples(150);
+  const StudyResult r = run_study(base, n, 5);
+  expect_all_good(r, n);
   EXPECT_GE(r.worst_d, base.controller.eps_e);
 }
 
@@ -104,9 +108,10 @@ TEST(EGuard, KeepsTenAtHighSpeedBoundsWithAndWithoutPrediction) {
   Scenario base = load_scenario_arg("paper_3r");
   base.controller.u_q_max.setConstant(8.0);
   base.controller.v_e_max = 2.0;
-  const StudyResult on = run_study(base, 200, 4);
+  const int n = testing::study_samples(200);
+  const StudyResult on = run_study(base, n, 4);
   base.controller.predictive_switch = false;
-  const StudyResult off = run_study(base, 200, 4);
+  const StudyResult off = run_study(base, n, 4);
   std::cout << "  max ||J^+|| in e and the first half of e -> t: " << off.worst_jpinv
             << " without prediction, " << on.worst_jpinv << " with it (rho = " << base.controller.rho << ")\n";
   EXPECT_EQ(on.rho_violations, 0) << on.first_failure;
@@ -124,12 +129,13 @@ TEST(EGuard, KeepsTenAtHighSpeedBoundsWithAndWithoutPrediction) {
 TEST(PlatformAssist, NeedsFewerSwitchesAndLessTime) {
   for (const char* name : {"paper_3r", "prismatic_4"}) {
     Scenario base = load_scenario_arg(name);
-    const StudyResult off = run_study(base, 200, 3);
+    const int n = testing::study_samples(200);
+    const StudyResult off = run_study(base, n, 3);
     base.controller.platform_assist = true;
-    const StudyResult on = run_study(base, 200, 3);
-    EXPECT_EQ(on.converged, 200) << on.first_failure;
+    const StudyResult on = run_study(base, n, 3);
+    EXPECT_EQ(on.converged, n) << on.first_failure;
     EXPECT_EQ(on.with_violations, 0) << on.first_failure;
-    const double sw_off = off.transitions / 200.0, sw_on = on.transitions / 200.0;
+    const double sw_off = off.transitions / static_cast<double>(n), sw_on = on.transitions / static_cast<double>(n);
     const double t_off = off.time_to_target / off.converged, t_on = on.time_to_target / on.converged;
     std::cout << "  " << name << ": transitions per run " << sw_off << " -> " << sw_on
               << ", mean time to target " << t_off << " s -> " << t_on << " s\n";

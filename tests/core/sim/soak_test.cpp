@@ -26,11 +26,13 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "support/guarantee_checker.hpp"
+#include "support/sanitizer.hpp"
 
 namespace mm {
 namespace {
 
-constexpr long kSteps = 10'000'000;
+// 10 million steps; 2 million under a sanitizer (support/sanitizer.hpp).
+constexpr long kSteps = testing::under_sanitizer() ? 2'000'000 : 10'000'000;
 constexpr long kCheckpointEvery = 1'000'000;  // steps between RSS readings
 constexpr long kWarmupCheckpoints = 1;        // readings before the baseline
 // Allowed RSS growth after the warm-up [bytes]. A step allocates nothing
