@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test test-app-slow mutate bench clean san-build test-asan fuzz fuzz-ci
+.PHONY: build run test test-app-slow mutate bench clean san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -57,10 +57,11 @@ SAN_ENV = GALLIUM_DRIVER=softpipe \
   ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
-san-build:
+san-configure:
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF -DMMSIM_BUILD_FUZZ=ON \
 	  -DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
+san-build: san-configure
 	$(SAN_ENV) cmake --build $(SAN_BUILD) -j $(JOBS)
 test-asan: san-build
 	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'
@@ -69,13 +70,22 @@ test-asan: san-build
 	# allocations it never frees, and LSan cannot name an unloaded library.
 	cd $(SAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1:strict_init_order=1 ctest --output-on-failure -j $(JOBS) -R '^app\.'
 
-# The libFuzzer targets for the scenario loader and --set, from the same
+# The core's tests only (ctest label "core": the model, the controller, the
+# sim, the scenario loader and the studies) under the sanitizers: what CI
+# runs on a machine too slow for the whole of test-asan in its budget.
+test-asan-core: san-configure
+	$(SAN_ENV) cmake --build $(SAN_BUILD) -j $(JOBS) --target core-tests
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -L core
+
+# The libFuzzer targets for the scenario loader and --set, in the same
 # build. `make fuzz-ci` is CI's bounded run; `make fuzz FUZZ_SECONDS=600`
 # runs each target longer (docs/testing.md).
 FUZZ_SECONDS ?= 300
-fuzz: san-build
+fuzz-build: san-configure
+	$(SAN_ENV) cmake --build $(SAN_BUILD) -j $(JOBS) --target fuzz_scenario_loader fuzz_set_overrides
+fuzz: fuzz-build
 	fuzz/run.sh $(SAN_BUILD)/fuzz $(FUZZ_SECONDS)
-fuzz-ci: san-build
+fuzz-ci: fuzz-build
 	fuzz/run.sh $(SAN_BUILD)/fuzz 60
 
 clean:

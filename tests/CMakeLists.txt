@@ -3,12 +3,21 @@ include(GoogleTest)
 
 # One test binary per source file, mirroring src/. Each links the lowest
 # layer it needs.
+# The tests of the core (sources under tests/core/) carry the ctest label
+# "core" and are built by the target core-tests: CI's sanitizer stage on a
+# slow machine runs those only (.ci/run, docs/testing.md).
 set(MM_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_custom_target(core-tests)
 function(mm_test name source)
   add_executable(${name} ${source} ${ARGN})
   target_link_libraries(${name} PRIVATE mm_core GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${MM_TESTS_DIR})
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  if(source MATCHES "^core/")
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+    add_dependencies(core-tests ${name})
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 mm_test(kinematics_test core/model/kinematics_test.cpp)

@@ -8,22 +8,17 @@
 #include <string>
 
 #include "core/scenario/param_table.hpp"
+#include "support/read_file.hpp"
 #include "support/run_binary.hpp"
 
 namespace mm {
 namespace {
 
+using test::read_file;
 using test::run_binary;
 using test::RunResult;
 
 const std::string kBin = MMSIM_HEADLESS_BIN;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(KeysCommand, TheCheckedInReferenceIsCurrent) {
   const RunResult r = run_binary(kBin, {"keys", "--markdown"});

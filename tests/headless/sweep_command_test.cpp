@@ -18,23 +18,18 @@
 #include <thread>
 
 #include "core/study/sweep_csv.hpp"
+#include "support/read_file.hpp"
 #include "support/run_binary.hpp"
 
 namespace mm {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_file;
 using test::run_binary;
 using test::RunResult;
 
 const std::string kBin = MMSIM_HEADLESS_BIN;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

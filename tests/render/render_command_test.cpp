@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "png_read.hpp"
+#include "support/read_file.hpp"
 #include "support/run_binary.hpp"
 
 namespace {
@@ -25,13 +26,6 @@ namespace fs = std::filesystem;
 using mm::test::RunResult;
 
 const std::string kBin = MMSIM_HEADLESS_BIN;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string describe(const std::vector<std::string>& args, const RunResult& r) {
   std::string cmd = "mmsim-headless";
@@ -73,7 +67,7 @@ double number_after(const std::string& text, const std::string& key) {
 }
 
 Manifest read_manifest(const fs::path& path) {
-  const std::string text = read_text(path);
+  const std::string text = mm::test::read_file(path);
   Manifest m;
   m.fps = number_after(text, "fps");
   m.count = static_cast<long>(number_after(text, "count"));
@@ -273,7 +267,7 @@ TEST_F(RenderCommandTest, TwoRendersAreByteIdentical) {
   ASSERT_EQ(names, files_in(b));
   ASSERT_EQ(names.size(), 17u);  // 16 frames and the manifest
   for (const std::string& n : names) {
-    EXPECT_TRUE(read_text(a / n) == read_text(b / n)) << n << " differs";
+    EXPECT_TRUE(mm::test::read_file(a / n) == mm::test::read_file(b / n)) << n << " differs";
   }
 }
 
@@ -361,7 +355,7 @@ TEST_F(RenderCommandTest, UnwritableDirectoryNamesThePathAndLeavesNothing) {
   EXPECT_RUN(r, 2);
   EXPECT_NE(r.err.find(dir.string()), std::string::npos) << r.err;
   EXPECT_EQ(files_in(tmp_), std::vector<std::string>{"afile"});
-  EXPECT_EQ(read_text(afile), "not a directory");
+  EXPECT_EQ(mm::test::read_file(afile), "not a directory");
 
   // --frames naming an existing regular file.
   const RunResult f = render({"--frames", afile.string(), "--duration", "0.1"});
@@ -388,7 +382,7 @@ TEST_F(RenderCommandTest, FullDiskNamesTheFrameAndKeepsOnlyCompleteFrames) {
     if (name.find(".tmp.") != std::string::npos || !img.error.empty()) bad.push_back(name);
     ++frames;
   }
-  const std::string manifest = read_text(dir / "frames.json");
+  const std::string manifest = mm::test::read_file(dir / "frames.json");
   ::umount2(mnt.c_str(), MNT_DETACH);
   EXPECT_RUN(r, 2);
   EXPECT_NE(r.err.find(dir.string() + "/frame_0000"), std::string::npos) << r.err;
@@ -445,7 +439,7 @@ TEST_F(RenderCommandTest, VideoThroughFfmpeg) {
   const RunResult r = render({"--frames", dir.string(), "--size", "320x200", "--duration", "0.5",
                               "--video", video.string()});
   EXPECT_RUN(r, 0);
-  const std::string bytes = read_text(video);
+  const std::string bytes = mm::test::read_file(video);
   ASSERT_GT(bytes.size(), 1000u);
   EXPECT_EQ(bytes.substr(4, 4), "ftyp");  // an MP4 box
   EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"clip.mp4", "f"}));

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "png_read.hpp"
+#include "support/read_file.hpp"
 #include "support/run_binary.hpp"
 
 namespace {
@@ -26,13 +27,6 @@ namespace fs = std::filesystem;
 using mm::test::RunResult;
 
 const std::string kBin = MMSIM_HEADLESS_BIN;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string frame_name(long k) {
   char name[32];
@@ -57,7 +51,7 @@ struct Listing {
 };
 
 Listing read_listing(const fs::path& path) {
-  const std::string text = read_text(path);
+  const std::string text = mm::test::read_file(path);
   Listing l;
   std::smatch m;
   // Written in one piece by manifest_json: it starts with '{' and ends "}\n".
@@ -109,7 +103,7 @@ class RenderFaultsTest : public ::testing::Test {
     const std::vector<std::string> names = files_in(a);
     ASSERT_EQ(names, files_in(b));
     for (const std::string& n : names) {
-      EXPECT_TRUE(read_text(a / n) == read_text(b / n)) << n << " differs";
+      EXPECT_TRUE(mm::test::read_file(a / n) == mm::test::read_file(b / n)) << n << " differs";
     }
   }
 
@@ -151,12 +145,12 @@ TEST_F(RenderFaultsTest, FileSizeLimitMidRunKeepsCompleteFramesAndResumeMatchesA
   EXPECT_EQ(check_frames_complete(dir, 160, 100), cut);
   for (const std::string& name : files_in(dir)) EXPECT_FALSE(is_temporary(name)) << name;
   for (long k = 0; k < cut; ++k) {
-    EXPECT_TRUE(read_text(dir / frame_name(k)) == read_text(ref / frame_name(k))) << k;
+    EXPECT_TRUE(mm::test::read_file(dir / frame_name(k)) == mm::test::read_file(ref / frame_name(k))) << k;
   }
   // frames.json is whole, says the render is incomplete, and lists only
   // frames that are there (all of them if it still fitted under the limit).
   const Listing listing = read_listing(dir / "frames.json");
-  ASSERT_TRUE(listing.parsed) << read_text(dir / "frames.json");
+  ASSERT_TRUE(listing.parsed) << mm::test::read_file(dir / "frames.json");
   EXPECT_FALSE(listing.complete);
   EXPECT_LE(static_cast<long>(listing.files.size()), cut);
   for (const std::string& f : listing.files) EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -195,7 +189,7 @@ TEST_F(RenderFaultsTest, DirectoryReplacedByAFileMidRunEndsCleanlyAndResumes) {
   EXPECT_TRUE(r.err.find("Not a directory") != std::string::npos ||
               r.err.find("No such file or directory") != std::string::npos)
       << r.err;
-  EXPECT_EQ(read_text(dir), "x\n");  // the file put there is untouched
+  EXPECT_EQ(mm::test::read_file(dir), "x\n");  // the file put there is untouched
 
   // What the run wrote is in the moved directory: complete frames, and
   // frames.json from the start (the rewrite after the fault could not reach
@@ -206,7 +200,7 @@ TEST_F(RenderFaultsTest, DirectoryReplacedByAFileMidRunEndsCleanlyAndResumes) {
   const std::vector<std::string> names = files_in(moved);
   EXPECT_LE(std::count_if(names.begin(), names.end(), is_temporary), 1);
   const Listing listing = read_listing(moved / "frames.json");
-  ASSERT_TRUE(listing.parsed) << read_text(moved / "frames.json");
+  ASSERT_TRUE(listing.parsed) << mm::test::read_file(moved / "frames.json");
   EXPECT_FALSE(listing.complete);
 
   fs::remove(dir);
@@ -228,7 +222,7 @@ TEST_F(RenderFaultsTest, ResumeRendersAgainFromTheFirstDamagedFrame) {
   const fs::path ref = tmp_ / "ref", dir = tmp_ / "dir";
   ASSERT_EQ(mm::test::run_binary(kBin, render_args(ref, opts)).exit_code, 0);
   fs::copy(ref, dir);
-  const std::string frame7 = read_text(dir / frame_name(7));
+  const std::string frame7 = mm::test::read_file(dir / frame_name(7));
   std::ofstream(dir / frame_name(7), std::ios::binary | std::ios::trunc)
       << frame7.substr(0, frame7.size() / 2);
   fs::remove(dir / frame_name(9));
@@ -261,7 +255,7 @@ TEST_F(RenderFaultsTest, ResumeRefusesOtherArgumentsAndSaysWhich) {
   const fs::path dir = tmp_ / "dir";
   const std::vector<std::string> opts = {"--size", "160x100", "--fps", "10", "--duration", "0.5"};
   ASSERT_EQ(mm::test::run_binary(kBin, render_args(dir, opts)).exit_code, 0);
-  const std::string manifest = read_text(dir / "frames.json");
+  const std::string manifest = mm::test::read_file(dir / "frames.json");
 
   struct Case {
     std::vector<std::string> args;
@@ -286,7 +280,7 @@ TEST_F(RenderFaultsTest, ResumeRefusesOtherArgumentsAndSaysWhich) {
         << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
   }
-  EXPECT_EQ(read_text(dir / "frames.json"), manifest);  // untouched
+  EXPECT_EQ(mm::test::read_file(dir / "frames.json"), manifest);  // untouched
   EXPECT_EQ(check_frames_complete(dir, 160, 100), 6);
 
   // Nothing to resume from; and a video cannot be continued.
