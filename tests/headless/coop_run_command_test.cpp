@@ -130,6 +130,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSetup{"condition",
                                {"robots.1.controller.rho_switch=6"},
                                {"key 'robots.1.controller.rho_switch'", "rho' < rho"}},
+                      // The key the user set, not the rule's own (reported_key).
+                      BadSetup{"condition_names_the_set_key",
+                               {"robots.0.controller.eps_m=0.2"},
+                               {"key 'robots.0.controller.eps_m'", "eps^m < eps^m'"}},
+                      BadSetup{"shared_sim_key_named",
+                               {"sim.dt=0.2"},
+                               {"key 'sim.dt'", "dtau^t >= dt"}},
                       BadSetup{"unknown_robot_key",
                                {"robots.0.target.x=1"},
                                {"unknown key 'robots.0.target'", "a [[robots]] entry"}},

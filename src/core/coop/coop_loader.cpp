@@ -54,10 +54,20 @@ std::string vec_text(const Vec2& v) {
 // The load-time conditions on one robot's parameters, named under its
 // prefix: a failed error stops the load, a failed warning is kept in
 // s.warnings for the front end.
-void check_robot_conditions(const toml::table& doc, Scenario& s, const std::string& prefix, const SimParams& sim) {
+// The key named is the --set the user gave, if it is one the rule reads
+// (scenario_loader.hpp, reported_key): robots.I.KEY for this robot's keys,
+// sim.* for the shared ones.
+void check_robot_conditions(const toml::table& doc, Scenario& s, const std::string& prefix, const SimParams& sim,
+                            const std::vector<Override>& overrides) {
+  std::vector<Override> own;  // this robot's --set, without the prefix, and the shared sim.*
+  for (const Override& o : overrides) {
+    if (o.key.rfind(prefix, 0) == 0) own.push_back({o.key.substr(prefix.size()), o.value});
+    if (o.key.rfind("sim.", 0) == 0) own.push_back(o);
+  }
   for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, sim.dt, sim.duration)) {
     if (c.ok) continue;
-    const std::string key = prefix + c.key;
+    const std::string named = reported_key(c, own);
+    const std::string key = named.rfind("sim.", 0) == 0 ? named : prefix + named;
     const std::string rule = c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
     if (c.severity == Severity::Error) fail_near(doc, s.source, key, rule);
     s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" +
@@ -65,7 +75,8 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
   }
 }
 
-CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const CoopScenario& c) {
+CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const CoopScenario& c,
+                     const std::vector<Override>& overrides) {
   const toml::array& robots = *root.optional_array("robots");
   const std::string prefix = robot_key(i);
   const toml::table* table = robots.get(i)->as_table();
@@ -93,7 +104,7 @@ CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_
   scenario_io::read_controller(r, rates, s);
   if (!r.has("grasp")) r.fail_key("grasp", "missing; required: the grasp point [x, y] in the object frame");
   out.grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
-  check_robot_conditions(doc, s, prefix + ".", c.sim);
+  check_robot_conditions(doc, s, prefix + ".", c.sim, overrides);
   return out;
 }
 
@@ -156,7 +167,7 @@ void check_start(const toml::table& doc, const CoopScenario& c) {
   }
 }
 
-CoopScenario build_coop(const toml::table& doc, const std::string& source) {
+CoopScenario build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
   const TableReader root(doc, "", source);
   root.check_keys(kTopLevelKeys);
   CoopScenario c;
@@ -171,7 +182,7 @@ CoopScenario build_coop(const toml::table& doc, const std::string& source) {
     root.fail_value("robots", std::to_string(robots->size()).append(" robots given") +
                                   "; cooperative transport takes 2 to " + std::to_string(kMaxCoopRobots));
   }
-  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c));
+  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c, overrides));
   coop_io::read_object(root, c.object);
   coop_io::read_object_path(root, c.object_path);
   // A turn of the object moves the farthest grasp point by this much per radian.
@@ -197,7 +208,7 @@ CoopScenario load_coop_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  return build_coop(doc, source);
+  return build_coop(doc, source, overrides);
 }
 
 std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vector<Override>& overrides) {
