@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "core/control/conditions.hpp"
+#include "core/coop/coop_simulation.hpp"
+#include "core/sim/interval_budget.hpp"
 #include "core/coop/coop_sections.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/scenario/input_error.hpp"
@@ -204,11 +206,39 @@ CoopScenario build_coop(const toml::table& doc, const std::string& source, const
 
 }  // namespace
 
+namespace {
+
+// The chattering rule (sim/interval_budget.hpp) for each robot of the
+// cooperative run, by one dry run of the whole run (the robots share the
+// object path's rate, so none can be run alone).
+void check_coop_interval_budget(const CoopScenario& c, const std::vector<Override>& overrides) {
+  CoopSimulation sim(c);
+  std::vector<IntervalCounter> counters;
+  for (int i = 0; i < sim.num_robots(); ++i) counters.emplace_back(sim.robot(i).mode().mode, c.sim.duration, c.sim.dt);
+  const long steps = std::lround(std::min(c.sim.duration, kIntervalWindow) / c.sim.dt);
+  for (long k = 1; k <= steps; ++k) {
+    sim.step();
+    for (int i = 0; i < sim.num_robots(); ++i) counters[static_cast<std::size_t>(i)].observe(k, sim.robot(i).mode().mode);
+    if ((k & 255) == 0 && !sim.finite()) break;  // the run itself reports it
+  }
+  for (int i = 0; i < sim.num_robots(); ++i) {
+    const IntervalCount& n = counters[static_cast<std::size_t>(i)].count();
+    if (!n.over()) continue;
+    throw InputError(robot_key(static_cast<std::size_t>(i)),
+                     source_with_sets(c.source, overrides) + ": " + robot_key(static_cast<std::size_t>(i)) + ": " + chatter_message(n) +
+                         ", found by a dry run at load (docs/controller.md, \"Chattering\")");
+  }
+}
+
+}  // namespace
+
 CoopScenario load_coop_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  return build_coop(doc, source, overrides);
+  CoopScenario c = build_coop(doc, source, overrides);
+  check_coop_interval_budget(c, overrides);
+  return c;
 }
 
 std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vector<Override>& overrides) {

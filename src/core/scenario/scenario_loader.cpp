@@ -44,6 +44,13 @@ bool names(const std::string& pattern, const std::string& key) {
 
 }  // namespace
 
+std::string source_with_sets(const std::string& source, const std::vector<Override>& overrides) {
+  if (overrides.empty()) return source;
+  std::string where = source + " (with";
+  for (const Override& o : overrides) where += " --set " + o.key + "=" + o.value;
+  return where + ")";
+}
+
 std::string reported_key(const Condition& c, const std::vector<Override>& overrides) {
   // The last override wins, as it does for the value.
   for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
@@ -88,12 +95,7 @@ void check_interval_budget(const std::vector<Override>& overrides, const Scenari
   if (s.world.push.enabled) return;
   const IntervalCount n = count_mode_intervals(s);
   // No one key breaks this rule, so the message names every --set instead.
-  std::string where = s.source;
-  if (!overrides.empty()) {
-    where += " (with";
-    for (const Override& o : overrides) where += " --set " + o.key + "=" + o.value;
-    where += ")";
-  }
+  const std::string where = source_with_sets(s.source, overrides);
   if (!n.finite) {
     throw InputError("", where + ": the state became non-finite in the load-time dry run; "
                                  "please report this scenario as a bug");

@@ -37,6 +37,10 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 // the condition's own key.
 std::string reported_key(const Condition& c, const std::vector<Override>& overrides);
 
+// "FILE (with --set A=1 --set B=2)": where a rule that no one key breaks
+// (the chattering rule) was broken; just FILE without overrides.
+std::string source_with_sets(const std::string& source, const std::vector<Override>& overrides);
+
 // The compiled-in text of assets/scenarios/paper_3r.toml.
 std::string_view default_scenario_text();
 // The file a CLI scenario argument names: an existing path, or a name in
