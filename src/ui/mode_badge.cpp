@@ -7,15 +7,11 @@
 
 namespace mm::ui {
 
-namespace {
-
-// The mode table's sRGB colour (core/control/mode.hpp); ImGui colours are sRGB.
+// ImGui colours are sRGB, as the table's are.
 ImVec4 mode_colour(Mode m) {
   const std::uint32_t c = mode_info(m).srgb;
   return {((c >> 16) & 0xff) / 255.0f, ((c >> 8) & 0xff) / 255.0f, (c & 0xff) / 255.0f, 1.0f};
 }
-
-}  // namespace
 
 void mode_badge(const ModeState& ms) {
   char text[32];

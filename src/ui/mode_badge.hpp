@@ -3,9 +3,14 @@
 // the single-robot panel and the cooperative one.
 #pragma once
 
+#include <imgui.h>
+
 #include "core/control/mode.hpp"
 
 namespace mm::ui {
+
+// The mode table's sRGB colour (core/control/mode.hpp) as ImGui takes it.
+ImVec4 mode_colour(Mode m);
 
 void mode_badge(const ModeState& ms);
 

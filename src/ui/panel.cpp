@@ -238,8 +238,7 @@ void mode_plot(const PanelModel& m) {
   for (int i = 1; i < n; ++i) {
     if (m.plots.time(i) < t0) continue;
     const int mode = static_cast<int>(m.plots.value(kMode, i - 1));
-    const std::uint32_t c = mode_info(static_cast<Mode>(mode)).srgb;
-    const ImU32 col = IM_COL32((c >> 16) & 0xff, (c >> 8) & 0xff, c & 0xff, 255);
+    const ImU32 col = ImGui::GetColorU32(mode_colour(static_cast<Mode>(mode)));
     const float y = a.y(static_cast<float>(mode));
     dl->AddLine(ImVec2(x_of(std::max(t0, m.plots.time(i - 1))), y), ImVec2(x_of(m.plots.time(i)), y), col, 3.0f);
   }
