@@ -13,8 +13,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/coop/coop_loader.hpp"
-#include "core/coop/coop_simulation.hpp"
+#include "core/coop/run_loader.hpp"
+#include "core/sim/run.hpp"
 #include "core/model/kinematics.hpp"
 
 namespace {
@@ -22,35 +22,37 @@ namespace {
 constexpr double kGraspRadius = 0.6;  // [m] from the object's centre
 
 // N robots like coop_triangle's robot 0, robot k at the angle 2 pi k / N.
-mm::CoopScenario replicated(int n) {
-  const mm::CoopScenario base = *mm::load_coop_arg("coop_triangle");
-  mm::CoopScenario c = base;
+mm::RunSpec replicated(int n) {
+  const mm::RunSpec base = mm::load_run_arg("coop_triangle");
+  mm::RunSpec c = base;
   c.robots.clear();
-  const mm::CoopRobot& model = base.robots.front();
+  c.transport->grasps.clear();
+  const mm::Scenario& model = base.robots.front();
   // The EE in the platform frame at q0 (platform at the origin, heading 0).
-  mm::State home = model.scenario.initial;
+  mm::State home = model.initial;
   home.x = home.y = home.theta = 0.0;
   mm::Kinematics k;
-  mm::compute_kinematics(model.scenario.robot, home, k);
-  const mm::Pose2& start = base.object_path.poses.front();
+  mm::compute_kinematics(model.robot, home, k);
+  const mm::Pose2& start = base.transport->object_path.poses.front();
   for (int i = 0; i < n; ++i) {
     const double a = 2.0 * std::numbers::pi * i / n + 0.5 * std::numbers::pi;
-    mm::CoopRobot r = model;
-    r.grasp = kGraspRadius * mm::Vec2(std::cos(a), std::sin(a));
+    mm::Scenario r = model;
+    const mm::Vec2 g = kGraspRadius * mm::Vec2(std::cos(a), std::sin(a));
     const double theta = a + std::numbers::pi;
     const mm::Vec2 ee_offset(std::cos(theta) * k.p_e.x() - std::sin(theta) * k.p_e.y(),
                              std::sin(theta) * k.p_e.x() + std::cos(theta) * k.p_e.y());
-    const mm::Vec2 grasp = mm::object_point(start, r.grasp);
-    r.scenario.initial.theta = theta;
-    r.scenario.initial.x = grasp.x() - ee_offset.x();
-    r.scenario.initial.y = grasp.y() - ee_offset.y();
+    const mm::Vec2 grasp = mm::object_point(start, g);
+    r.initial.theta = theta;
+    r.initial.x = grasp.x() - ee_offset.x();
+    r.initial.y = grasp.y() - ee_offset.y();
     c.robots.push_back(r);
+    c.transport->grasps.push_back(g);
   }
   return c;
 }
 
-void step_loop(benchmark::State& state, const mm::CoopScenario& scenario) {
-  mm::CoopSimulation sim(scenario);
+void step_loop(benchmark::State& state, const mm::RunSpec& scenario) {
+  mm::Run sim(scenario);
   const long reset_every = std::lround(40.0 / scenario.sim.dt);
   for (auto _ : state) {
     sim.step();
@@ -63,10 +65,10 @@ void step_loop(benchmark::State& state, const mm::CoopScenario& scenario) {
 void BM_CoopStep(benchmark::State& state) { step_loop(state, replicated(static_cast<int>(state.range(0)))); }
 BENCHMARK(BM_CoopStep)->DenseRange(1, 6);
 
-void BM_CoopStep_triangle(benchmark::State& state) { step_loop(state, *mm::load_coop_arg("coop_triangle")); }
+void BM_CoopStep_triangle(benchmark::State& state) { step_loop(state, mm::load_run_arg("coop_triangle")); }
 BENCHMARK(BM_CoopStep_triangle);
 
-void BM_CoopStep_bar(benchmark::State& state) { step_loop(state, *mm::load_coop_arg("coop_bar")); }
+void BM_CoopStep_bar(benchmark::State& state) { step_loop(state, mm::load_run_arg("coop_bar")); }
 BENCHMARK(BM_CoopStep_bar);
 
 }  // namespace

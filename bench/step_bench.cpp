@@ -3,6 +3,7 @@
 //
 //   BM_Step/paper_3r, BM_Step/prismatic_4  the shipped scenarios
 //   BM_Step/dual_arm                       a shipped tree (5 joints, two tips)
+//   BM_RunStep/paper_3r                    the same step through the N = 1 Run
 //   BM_StepMonitored/paper_3r              a step plus the run monitor's checks
 //   BM_Step_joints/N                       a generated N-joint revolute arm
 //   BM_Kinematics/3                        compute_kinematics for the 3R robot
@@ -23,10 +24,12 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "core/model/kinematics.hpp"
 #include "core/scenario/scenario_loader.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
+#include "core/sim/run.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace {
@@ -81,13 +84,19 @@ std::string bend_label(double bend) {
   return o.str();
 }
 
+// Sim: mm::Simulation, or mm::Run (the N = 1 run every front end steps).
+template <class Sim>
 void step_loop(benchmark::State& state, const mm::Scenario& scenario) {
-  mm::Simulation sim(scenario);
+  Sim sim(scenario);
   const long cycle = std::max(1L, std::lround(scenario.sim.duration / scenario.sim.dt));
   long k = 0;
   for (auto _ : state) {
     sim.step();
-    benchmark::DoNotOptimize(sim.state());
+    if constexpr (std::is_same_v<Sim, mm::Run>) {
+      benchmark::DoNotOptimize(sim.robot(0).state());
+    } else {
+      benchmark::DoNotOptimize(sim.state());
+    }
     if (++k == cycle) {  // amortised, see the top of the file
       sim.reset();
       k = 0;
@@ -110,16 +119,24 @@ bool load_or_skip(benchmark::State& state, const char* scenario_name, mm::Scenar
 
 void BM_Step(benchmark::State& state, const char* scenario_name) {
   mm::Scenario scenario;
-  if (load_or_skip(state, scenario_name, scenario)) step_loop(state, scenario);
+  if (load_or_skip(state, scenario_name, scenario)) step_loop<mm::Simulation>(state, scenario);
 }
 
-// A step plus the run monitor's guarantee checks (run_monitor.hpp), as
+// The same step through the N = 1 run (sim/run.hpp), as run, render and
+// the window step it: its cost over BM_Step's is the price of one loop for
+// N robots.
+void BM_RunStep(benchmark::State& state, const char* scenario_name) {
+  mm::Scenario scenario;
+  if (load_or_skip(state, scenario_name, scenario)) step_loop<mm::Run>(state, scenario);
+}
+
+// A step plus the run monitor's guarantee checks (robot_monitor.hpp), as
 // `run` and `sweep` do every step: the price of keeping the checks on.
 void BM_StepMonitored(benchmark::State& state, const char* scenario_name) {
   mm::Scenario scenario;
   if (!load_or_skip(state, scenario_name, scenario)) return;
   mm::Simulation sim(scenario);
-  mm::RunMonitor monitor;
+  mm::RobotMonitor monitor;
   const long cycle = std::max(1L, std::lround(scenario.sim.duration / scenario.sim.dt));
   long k = 0;
   for (auto _ : state) {
@@ -128,7 +145,7 @@ void BM_StepMonitored(benchmark::State& state, const char* scenario_name) {
     benchmark::DoNotOptimize(monitor.summary());
     if (++k == cycle) {
       sim.reset();
-      monitor = mm::RunMonitor();
+      monitor = mm::RobotMonitor();
       k = 0;
     }
   }
@@ -144,7 +161,7 @@ void BM_Step_joints(benchmark::State& state) {
     return;
   }
   state.SetLabel(bend_label(arm.bend));
-  step_loop(state, arm.scenario);
+  step_loop<mm::Simulation>(state, arm.scenario);
 }
 
 // range(0) = 3: the paper's 3R robot at its initial state.
@@ -198,6 +215,7 @@ void BM_Kinematics_joints(benchmark::State& state) {
 }
 
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");
+BENCHMARK_CAPTURE(BM_RunStep, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_StepMonitored, paper_3r, "paper_3r");
 BENCHMARK_CAPTURE(BM_Step, prismatic_4, "prismatic_4");
 // A tree: the torso and two arms of Fig. 2, the midpoint of the hands as EE.

@@ -2,13 +2,12 @@
 // outputs and exit codes as on a single-robot one.
 #pragma once
 
-#include "core/coop/coop_scenario.hpp"
+#include "core/sim/run_spec.hpp"
 #include "headless/cli_args.hpp"
 
 namespace mm::cli {
 
 // a: the parsed arguments of run; scenario loaded from a.scenario, a.sets.
-int run_coop(const Args& a, const CoopScenario& scenario);
-int render_coop(const Args& a, const CoopScenario& scenario);
+int render_coop(const Args& a, const RunSpec& scenario);
 
 }  // namespace mm::cli

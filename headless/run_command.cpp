@@ -1,6 +1,9 @@
 // mmsim-headless run [SCENARIO] [--set KEY=VALUE]... [--duration S]
 //                    [--trace FILE.csv] [--trace-every N] [--summary text|json|csv]
 //                    [--sample I [--seed S] [--vary KEY=LO:HI]... [--margin M] [--target-radius R]]
+// One loop for any run: a single robot (N = 1) or robots that carry an
+// object. The trace and the summary take their form from the run
+// (core/sim/trace_writer.hpp, core/sim/summary_format.hpp).
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -9,8 +12,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
-#include "core/coop/coop_loader.hpp"
-#include "headless/coop_commands.hpp"
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "core/sim/summary_format.hpp"
@@ -29,13 +31,10 @@ int run_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, options, {});
   // --sample I: sample I of the sweep with the same arguments.
   const std::optional<SampleReplay> replay = sample_replay(a);
-  if (!replay) {
-    if (auto coop = load_coop_arg(a.scenario, a.sets)) return run_coop(a, *coop);
-  }
-  const Scenario scenario = replay ? replay->scenario : load_scenario_arg(a.scenario, a.sets);
-  show_warnings(scenario.warnings, a.has("strict"), "mmsim-headless");
-  const double duration = a.get_positive("duration", scenario.sim.duration);
-  if (duration / scenario.sim.dt > 1e10) {
+  const RunSpec spec = replay ? single_robot_run(replay->scenario) : load_run_arg(a.scenario, a.sets);
+  for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
+  const double duration = a.get_positive("duration", spec.sim.duration);
+  if (duration / spec.sim.dt > 1e10) {
     throw InputError("--duration", "option '--duration " + a.get("duration", "") +
                                        "': more than 1e10 steps of sim.dt");
   }
@@ -51,47 +50,56 @@ int run_command(const std::vector<std::string>& argv) {
   std::optional<TraceWriter> trace;
   if (a.has("trace")) {
     trace_file = std::make_unique<AtomicFile>(a.get("trace", ""));
-    trace.emplace(trace_file->stream(), scenario.robot.n);
+    trace.emplace(trace_file->stream(), spec);
     trace->write_header();
   }
 
   const auto wall0 = std::chrono::steady_clock::now();
-  Simulation sim(scenario);
-  // The Box2D world only matters when there is something to touch; it
-  // changes the run only through a [push] task, and counts robot-wall
-  // overlaps for the summary.
+  Run run(spec);
+  // The Box2D world only matters when there is something to touch: props
+  // and walls belong to a single robot's scenario. It changes the run only
+  // through a [push] task, and counts robot-wall overlaps for the summary.
+  const Scenario& first = spec.robots.front();
   std::optional<World> world;
-  if (!scenario.world.props.empty() || !scenario.world.walls.empty()) world.emplace(scenario);
+  if (!spec.cooperative() && (!first.world.props.empty() || !first.world.walls.empty())) world.emplace(first);
   // [push] moves the target from the prop's pose (it has a prop, so a world).
-  std::optional<PushTask> push = PushTask::from(scenario);
-  RunMonitor monitor;
-  monitor.observe(sim);
-  if (trace) trace->write_row(sim);
-  const long steps = std::lround(duration / scenario.sim.dt);
+  std::optional<PushTask> push;
+  if (world) push = PushTask::from(first);
+  RunMonitor monitor(run);
+  monitor.observe(run);
+  if (trace) trace->write_row(run);
+  const long steps = std::lround(duration / spec.sim.dt);
   for (long k = 1; k <= steps; ++k) {
-    sim.step();
-    if (world) world->advance(sim);
-    if (push) push->update(sim, *world);
-    monitor.observe(sim);
-    if (trace && (k % every == 0 || k == steps)) trace->write_row(sim);
-    if (!sim.finite()) {
+    run.step();
+    if (world) world->advance(run.robot(0));
+    if (push) push->update(run.robot(0), *world);
+    monitor.observe(run);
+    if (trace && (k % every == 0 || k == steps)) trace->write_row(run);
+    if (!run.finite()) {
       std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                << sim.time() << " s; no trace was written\n";
+                << run.time() << " s; no trace was written\n";
       return 1;
     }
   }
   if (trace_file) trace_file->commit();
 
   RunSummary summary = monitor.summary();
-  if (world) summary.wall_overlap_steps = world->snapshot().overlap_steps;
-  if (push) push->report(*world, summary);
+  if (world) summary.robots.front().wall_overlap_steps = world->snapshot().overlap_steps;
+  if (push) {
+    push->report(*world, summary.robots.front());  // clears converged unless the prop got to its goal
+    summary.converged = summary.robots.front().converged;
+  }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (format == "csv") {
-    std::cout << sample_csv(*replay, summary);
+    RobotSummary row = summary.robots.front();
+    row.wall_s = summary.wall_s;
+    std::cout << sample_csv(*replay, row);
   } else if (format == "json") {
     std::cout << summary_json(summary) << "\n";
   } else {
-    std::cout << "scenario         " << scenario.name << " (" << scenario.source << ")\n";
+    std::cout << "scenario         " << spec.name << " (" << spec.source;
+    if (spec.num_robots() > 1) std::cout << ", " << spec.num_robots() << " robots";
+    std::cout << ")\n";
     if (replay) std::cout << sample_text(*replay);
     std::cout << summary_text(summary);
   }

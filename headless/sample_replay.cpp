@@ -48,7 +48,7 @@ std::optional<SampleReplay> sample_replay(const Args& a) {
   return r;
 }
 
-std::string sample_csv(const SampleReplay& r, const RunSummary& summary) {
+std::string sample_csv(const SampleReplay& r, const RobotSummary& summary) {
   study::SampleResult res;
   res.index = r.setup.index;
   res.vary_values = r.setup.vary_values;

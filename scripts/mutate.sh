@@ -15,8 +15,8 @@ work=$(cd "$work" && pwd)
 src="$work/src-copy"
 list="$root/tests/mutants/mutants.txt"
 # The core tests: the controller, its conditions, the simulation and the studies.
-tests='^(conditions_test|switching_test|e_guard_test|run_monitor_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test)\.'
-targets="conditions_test interval_budget_test switching_test e_guard_test run_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test"
+tests='^(conditions_test|switching_test|e_guard_test|robot_monitor_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test)\.'
+targets="conditions_test interval_budget_test switching_test e_guard_test robot_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test"
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # The tracked files as they are now (uncommitted edits included). Only the

@@ -32,7 +32,7 @@ mm_test(convergence_study_test core/sim/convergence_study_test.cpp)
 target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 
 mm_test(simulation_test core/sim/simulation_test.cpp)
-mm_test(run_monitor_test core/sim/run_monitor_test.cpp)
+mm_test(robot_monitor_test core/sim/robot_monitor_test.cpp)
 mm_test(interval_budget_test core/sim/interval_budget_test.cpp)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
@@ -77,8 +77,8 @@ add_dependencies(tree_input_test mmsim-headless)
 
 # Cooperative transport (core/coop).
 mm_test(pose_path_test core/coop/pose_path_test.cpp)
-mm_test(coop_simulation_test core/coop/coop_simulation_test.cpp)
-target_link_libraries(coop_simulation_test PRIVATE mm_test_support)
+mm_test(run_test core/sim/run_test.cpp)
+target_link_libraries(run_test PRIVATE mm_test_support)
 mm_test(coop_run_command_test headless/coop_run_command_test.cpp)
 target_compile_definitions(coop_run_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(coop_run_command_test mmsim-headless)

@@ -28,7 +28,7 @@ namespace {
 
 // frames.json has one mode per frame: e when every robot is in e, else the
 // mode of the first robot that is not.
-Mode frame_mode(const CoopSimulation& sim) {
+Mode frame_mode(const Run& sim) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     if (sim.robot(i).mode().mode != Mode::E) return sim.robot(i).mode().mode;
   }
@@ -37,10 +37,10 @@ Mode frame_mode(const CoopSimulation& sim) {
 
 }  // namespace
 
-int render_coop(const Args& a, const CoopScenario& scenario) {
-  for (const CoopRobot& r : scenario.robots) show_warnings(r.scenario.warnings, a.has("strict"), "mmsim-headless");
+int render_coop(const Args& a, const RunSpec& scenario) {
+  for (const Scenario& r : scenario.robots) show_warnings(r.warnings, a.has("strict"), "mmsim-headless");
   // The option reader needs only the shared [sim] keys.
-  Scenario timing = scenario.robots.front().scenario;
+  Scenario timing = scenario.robots.front();
   timing.sim = scenario.sim;
   const RenderOptions opt = read_render_options(a, timing);
   if (opt.panel) {
@@ -68,7 +68,7 @@ int render_coop(const Args& a, const CoopScenario& scenario) {
     }
   }
 
-  CoopSimulation sim(scenario);
+  Run sim(scenario);
   headless::OutputDir dir(opt.frames_dir);
   AtomicFile manifest_file(dir.file("frames.json"));
   std::unique_ptr<headless::VideoPipe> video;

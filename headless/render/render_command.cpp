@@ -19,7 +19,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/coop/coop_loader.hpp"
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_writer.hpp"
 #include "core/sim/simulation.hpp"
@@ -132,8 +132,9 @@ scene::Camera frame_camera(const Simulation& sim, const RenderOptions& opt) {
 
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
-  if (auto coop = load_coop_arg(a.scenario, a.sets)) return render_coop(a, *coop);
-  const Scenario scenario = load_scenario_arg(a.scenario, a.sets);
+  const RunSpec spec = load_run_arg(a.scenario, a.sets);
+  if (spec.cooperative()) return render_coop(a, spec);
+  const Scenario& scenario = spec.robots.front();
   show_warnings(scenario.warnings, a.has("strict"), "mmsim-headless");
   const RenderOptions opt = read_render_options(a, scenario);
 

@@ -9,7 +9,7 @@
 namespace mm::app {
 
 AppState::AppState(const Scenario& scenario, const std::string& scenario_path)
-    : sim(scenario), world(scenario), push(PushTask::from(scenario)), history(scenario.sim.dt) {
+    : run(scenario), sim(run.robot(0)), world(scenario), push(PushTask::from(scenario)), history(scenario.sim.dt) {
   panel.scenario_path = scenario_path.empty() ? scenario.source : scenario_path;
   ui::sync_drafts(sim, panel);
   history.record(sim);
@@ -18,9 +18,9 @@ AppState::AppState(const Scenario& scenario, const std::string& scenario_path)
 
 void AppState::open_trace(const std::string& path) {
   trace_file_ = std::make_unique<AtomicFile>(path);
-  trace_.emplace(trace_file_->stream(), sim.scenario().robot.n);
+  trace_.emplace(trace_file_->stream(), run.spec());
   trace_->write_header();
-  trace_->write_row(sim);
+  trace_->write_row(run);
 }
 
 void AppState::commit_trace() {
@@ -32,7 +32,7 @@ void AppState::commit_trace() {
 
 void AppState::step() {
   if (halted) return;
-  sim.step();
+  run.step();
   if (!sim.finite()) {
     // Never expected (the controller's laws are bounded); stop rather than
     // draw or trace garbage.
@@ -49,11 +49,11 @@ void AppState::step() {
     steps_since_plot_ = 0;
     ui::record_plots(sim, panel);
   }
-  if (trace_) trace_->write_row(sim);
+  if (trace_) trace_->write_row(run);
 }
 
 void AppState::reset() {
-  sim.reset();
+  run.reset();
   world.reset(sim);
   // A new scenario (Open) may have another [push], or none.
   push = PushTask::from(sim.scenario());
@@ -64,7 +64,7 @@ void AppState::reset() {
   steps_since_plot_ = 0;
   halted = false;
   ui::sync_drafts(sim, panel);
-  if (trace_) trace_->write_row(sim);  // the trace restarts at t = 0
+  if (trace_) trace_->write_row(run);  // the trace restarts at t = 0
 }
 
 void AppState::set_target(const Vec2& target) {

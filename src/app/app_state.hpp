@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "core/sim/simulation.hpp"
+#include "core/sim/run.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
 #include "scene/camera.hpp"
@@ -28,7 +28,8 @@ class AppState {
  public:
   AppState(const Scenario& scenario, const std::string& scenario_path);
 
-  Simulation sim;
+  Run run;          // the N = 1 run
+  Simulation& sim;  // its robot
   World world;
   std::optional<PushTask> push;  // [push]: moves the target after each step
   scene::History history;

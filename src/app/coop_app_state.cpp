@@ -9,9 +9,9 @@
 
 namespace mm::app {
 
-CoopAppState::CoopAppState(const CoopScenario& scenario) : sim(scenario), world(sim.scenario()) {
+CoopAppState::CoopAppState(const RunSpec& scenario) : sim(scenario), world(sim.spec()) {
   histories.reserve(static_cast<std::size_t>(sim.num_robots()));
-  for (int i = 0; i < sim.num_robots(); ++i) histories.emplace_back(sim.scenario().sim.dt);
+  for (int i = 0; i < sim.num_robots(); ++i) histories.emplace_back(sim.spec().sim.dt);
   record_histories();
 }
 
@@ -21,7 +21,7 @@ void CoopAppState::record_histories() {
 
 void CoopAppState::open_trace(const std::string& path) {
   trace_file_ = std::make_unique<AtomicFile>(path);
-  trace_.emplace(trace_file_->stream(), sim.scenario());
+  trace_.emplace(trace_file_->stream(), sim.spec());
   trace_->write_header();
   trace_->write_row(sim);
 }

@@ -1,5 +1,5 @@
 // Everything one cooperative run of the window holds apart from SDL and GL:
-// the CoopSimulation, its Box2D world (the object hangs on the EEs), one EE
+// the Run, its Box2D world (the object hangs on the EEs), one EE
 // trail per robot, the panel's model, the camera and the optional trace (the
 // columns of mmsim-headless run on the same file). Its view flags and
 // step()/reset() mirror AppState's, so the window's input handling serves both.
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/coop/coop_simulation.hpp"
-#include "core/coop/coop_trace_writer.hpp"
+#include "core/sim/run.hpp"
+#include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
@@ -22,9 +22,9 @@ namespace mm::app {
 
 class CoopAppState {
  public:
-  explicit CoopAppState(const CoopScenario& scenario);
+  explicit CoopAppState(const RunSpec& scenario);
 
-  CoopSimulation sim;
+  Run sim;
   CoopWorld world;
   std::vector<scene::History> histories;  // one per robot
   ui::CoopPanelModel panel;
@@ -58,7 +58,7 @@ class CoopAppState {
  private:
   void record_histories();
   std::unique_ptr<AtomicFile> trace_file_;
-  std::optional<CoopTraceWriter> trace_;
+  std::optional<TraceWriter> trace_;
 };
 
 }  // namespace mm::app

@@ -33,7 +33,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Options that act on one robot's controller or panel.
-void refuse_single_robot_options(const AppArgs& args, const CoopScenario& scenario) {
+void refuse_single_robot_options(const AppArgs& args, const RunSpec& scenario) {
   const auto refuse = [&](const char* option, const char* what) {
     throw InputError(option, std::string("option '") + option + "': " + what +
                                  "; it is not available for a cooperative scenario (" + scenario.source + ")");
@@ -87,9 +87,9 @@ void take_screenshot(CoopAppState& app, int width, int height, std::vector<std::
 
 }  // namespace
 
-int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
+int run_coop_window(const AppArgs& args, const RunSpec& scenario) {
   refuse_single_robot_options(args, scenario);
-  for (const CoopRobot& r : scenario.robots) cli::show_warnings(r.scenario.warnings, args.strict, "mmsim");
+  for (const Scenario& r : scenario.robots) cli::show_warnings(r.warnings, args.strict, "mmsim");
   CoopAppState app(scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

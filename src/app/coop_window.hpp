@@ -8,10 +8,10 @@
 #pragma once
 
 #include "app/app_args.hpp"
-#include "core/coop/coop_scenario.hpp"
+#include "core/sim/run_spec.hpp"
 
 namespace mm::app {
 
-int run_coop_window(const AppArgs& args, const CoopScenario& scenario);
+int run_coop_window(const AppArgs& args, const RunSpec& scenario);
 
 }  // namespace mm::app

@@ -25,7 +25,7 @@
 #include "app/view.hpp"
 #include "app/window.hpp"
 #include "headless/cli_args.hpp"
-#include "core/coop/coop_loader.hpp"
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/scene_builder.hpp"
@@ -73,10 +73,9 @@ void print_camera(const AppState& app, const View& view) {
 }  // namespace
 
 int run_window(const AppArgs& args) {
-  if (const std::optional<CoopScenario> coop = load_coop_arg(args.scenario, args.sets)) {
-    return run_coop_window(args, *coop);
-  }
-  const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
+  const RunSpec spec = load_run_arg(args.scenario, args.sets);
+  if (spec.cooperative()) return run_coop_window(args, spec);
+  const Scenario& scenario = spec.robots.front();
   cli::show_warnings(scenario.warnings, args.strict, "mmsim");
   AppState app(scenario, args.scenario);
   app.panel.paused = args.paused;

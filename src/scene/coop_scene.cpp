@@ -90,8 +90,8 @@ void add_object(const ObjectSpec& spec, const Pose2& pose, Scene& out) {
 
 // The object path as the reference positions joined by 2 px lines, a dot
 // at each vertex, and the reference outline at the end pose.
-void add_object_path(const CoopScenario& sc, Scene& out) {
-  const std::vector<Pose2>& poses = sc.object_path.poses;
+void add_object_path(const RunSpec& sc, Scene& out) {
+  const std::vector<Pose2>& poses = sc.transport->object_path.poses;
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     Capsule cap;
     cap.a = p2(poses[i].p);
@@ -103,18 +103,18 @@ void add_object_path(const CoopScenario& sc, Scene& out) {
   }
   for (const Pose2& p : poses) out.discs.push_back({p2(p.p), 0.03f, 0.0f, palette::path, Layer::Path});
   Vec2 v[8];
-  const int n = outline(sc.object, poses.back(), v);
+  const int n = outline(sc.transport->object, poses.back(), v);
   add_outline(v, n, 0.0f, kRefPx, palette::path, Layer::Path, out);
 }
 
-void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels) {
+void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
   constexpr int kMaxLines = 2 + kMaxCoopRobots;
   char text[kMaxLines][96];
   const Color* colors[kMaxLines];
   int n = 0;
   std::snprintf(text[n], 96, "t = %.3f s", sim.time());
   colors[n++] = &palette::ink;
-  const double length = sim.scenario().object_path.total_length();
+  const double length = sim.spec().transport->object_path.total_length();
   std::snprintf(text[n], 96, "object path s = %.3f / %.3f m%s", std::min(sim.path_s(), length), length,
                 sim.path_finished()     ? " (end)"
                 : sim.path_rate() > 0.0 ? ""
@@ -146,7 +146,7 @@ void add_coop_overlay(const CoopSimulation& sim, Scene& out, LabelWriter& labels
 
 }  // namespace
 
-void build_coop_scene(const CoopSimulation& sim, const std::vector<History>& histories, const Pose2* object,
+void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object,
                       const Camera& cam, Scene& out) {
   out.discs.clear();
   out.capsules.clear();
@@ -155,11 +155,11 @@ void build_coop_scene(const CoopSimulation& sim, const std::vector<History>& his
   out.ellipses.clear();
   out.screen_rects.clear();
   LabelWriter labels(out);
-  const CoopScenario& sc = sim.scenario();
+  const RunSpec& sc = sim.spec();
 
   add_grid(cam, 40.0, out);
   add_object_path(sc, out);
-  add_object(sc.object, object ? *object : sim.fitted_pose(), out);
+  add_object(sc.transport->object, object ? *object : sim.fitted_pose(), out);
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
     const Scenario& rs = r.scenario();
@@ -177,14 +177,14 @@ void build_coop_scene(const CoopSimulation& sim, const std::vector<History>& his
   labels.finish();
 }
 
-Camera fit_coop_camera(const CoopSimulation& sim, int width, int height) {
-  const CoopScenario& sc = sim.scenario();
-  const Pose2& start = sc.object_path.poses.front();
+Camera fit_coop_camera(const Run& sim, int width, int height) {
+  const RunSpec& sc = sim.spec();
+  const Pose2& start = sc.transport->object_path.poses.front();
   Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
   // Every robot point at t = 0 carried rigidly with the object to each pose
   // of its path: where the robots will be, roughly, as they carry it.
   const auto add = [&](const Vec2& x0, double r) {
-    for (const Pose2& p : sc.object_path.poses) {
+    for (const Pose2& p : sc.transport->object_path.poses) {
       const Pose2 moved{p.p, p.phi - start.phi};
       const Vec2 x = object_point(moved, x0 - start.p);
       lo = lo.cwiseMin(x - Vec2::Constant(r));

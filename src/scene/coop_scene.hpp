@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "core/coop/coop_simulation.hpp"
+#include "core/sim/run.hpp"
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
 #include "scene/scene.hpp"
@@ -16,11 +16,11 @@ namespace mm::scene {
 
 // histories: one per robot (recorded from sim.robot(i)), may be empty.
 // object: the object pose to draw, null for the EE-fitted one.
-void build_coop_scene(const CoopSimulation& sim, const std::vector<History>& histories, const Pose2* object,
+void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object,
                       const Camera& cam, Scene& out);
 
 // Frames the robots at t = 0 carried rigidly with the object to every pose
 // of its path (where they will roughly be as they carry it).
-Camera fit_coop_camera(const CoopSimulation& sim, int width, int height);
+Camera fit_coop_camera(const Run& sim, int width, int height);
 
 }  // namespace mm::scene

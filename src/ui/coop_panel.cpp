@@ -14,16 +14,16 @@ namespace {
 const ImVec4 kRed{0.85f, 0.15f, 0.15f, 1};
 const ImVec4 kAmber{0.8f, 0.5f, 0.0f, 1};
 
-void simulation_section(const CoopSimulation& sim, CoopPanelModel& m, PanelRequests& r) {
+void simulation_section(const Run& sim, CoopPanelModel& m, PanelRequests& r) {
   if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
   run_controls(m.paused, m.speed, r);
   ImGui::Text("t = %.3f s   frame %.1f ms", sim.time(), m.frame_ms);
   if (m.sim_lagging) ImGui::TextColored(kRed, "the sim cannot keep up at x%.1f", m.speed);
 }
 
-void path_section(const CoopSimulation& sim) {
+void path_section(const Run& sim) {
   if (!ImGui::CollapsingHeader("Object path", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const double length = sim.scenario().object_path.total_length();
+  const double length = sim.spec().transport->object_path.total_length();
   ImGui::Text("s = %.3f / %.3f m", std::min(sim.path_s(), length), length);
   ImGui::SameLine();
   const PathState state = path_state(sim);
@@ -33,13 +33,13 @@ void path_section(const CoopSimulation& sim) {
   } else {
     ImGui::TextUnformatted(name);
   }
-  ImGui::Text("rate %.3f of %.3g m/s", sim.path_rate(), sim.scenario().object_path.speed);
+  ImGui::Text("rate %.3f of %.3g m/s", sim.path_rate(), sim.spec().transport->object_path.speed);
   ImGui::TextWrapped("s advances only while every robot is in e or in the first half of e -> t.");
   const Pose2 ref = sim.reference_pose(), fit = sim.fitted_pose();
   ImGui::Text("object off its reference %.4f m", (fit.p - ref.p).norm());
 }
 
-void robots_section(const CoopSimulation& sim) {
+void robots_section(const Run& sim) {
   if (!ImGui::CollapsingHeader("Robots", ImGuiTreeNodeFlags_DefaultOpen)) return;
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
@@ -63,7 +63,7 @@ void robots_section(const CoopSimulation& sim) {
 
 }  // namespace
 
-PathState path_state(const CoopSimulation& sim) {
+PathState path_state(const Run& sim) {
   if (sim.path_finished()) return PathState::Finished;
   return sim.path_rate() > 0.0 ? PathState::Moving : PathState::Held;
 }
@@ -77,7 +77,7 @@ const char* path_state_name(PathState s) {
   return "";
 }
 
-PanelRequests draw_coop_panel(const CoopSimulation& sim, CoopPanelModel& m, float width, float height) {
+PanelRequests draw_coop_panel(const Run& sim, CoopPanelModel& m, float width, float height) {
   PanelRequests r;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0), ImGuiCond_FirstUseEver);
@@ -87,7 +87,7 @@ PanelRequests draw_coop_panel(const CoopSimulation& sim, CoopPanelModel& m, floa
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", key_help());
   ImGui::TextWrapped("%s: %d robots carry one object; set parameters with --set robots.I.KEY.",
-                     sim.scenario().name.c_str(), sim.num_robots());
+                     sim.spec().name.c_str(), sim.num_robots());
   ImGui::PopStyleColor();
   if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
   simulation_section(sim, m, r);

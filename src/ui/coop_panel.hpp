@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "core/coop/coop_simulation.hpp"
+#include "core/sim/run.hpp"
 #include "ui/panel.hpp"
 
 namespace mm::ui {
@@ -23,12 +23,12 @@ struct CoopPanelModel {
 
 // What the shared path parameter does over the coming step.
 enum class PathState { Moving, Held, Finished };
-PathState path_state(const CoopSimulation& sim);
+PathState path_state(const Run& sim);
 const char* path_state_name(PathState s);
 
 // Draws the panel as one ImGui window (named "mmsim", like the single-robot
 // one, so the window's dock keeps it on the right), width x height px.
 // Only toggle_pause, step and reset are ever requested.
-PanelRequests draw_coop_panel(const CoopSimulation& sim, CoopPanelModel& m, float width, float height);
+PanelRequests draw_coop_panel(const Run& sim, CoopPanelModel& m, float width, float height);
 
 }  // namespace mm::ui

@@ -36,8 +36,8 @@ void add_object_shape(b2Body* body, const ObjectSpec& spec) {
 }  // namespace
 
 struct CoopWorld::Impl {
-  explicit Impl(const CoopScenario& scenario);
-  void place(const CoopSimulation& sim);
+  explicit Impl(const RunSpec& scenario);
+  void place(const Run& sim);
 
   std::vector<Robot> robots;
   b2World world{b2Vec2(0.0f, 0.0f)};  // top view: no gravity
@@ -45,39 +45,39 @@ struct CoopWorld::Impl {
   b2Body* object = nullptr;
 };
 
-CoopWorld::Impl::Impl(const CoopScenario& scenario) {
-  for (const CoopRobot& r : scenario.robots) {
-    robots.push_back(r.scenario.robot);
-    bodies.push_back(build_robot(world, r.scenario.robot, r.scenario.world.body));
+CoopWorld::Impl::Impl(const RunSpec& scenario) {
+  for (const Scenario& r : scenario.robots) {
+    robots.push_back(r.robot);
+    bodies.push_back(build_robot(world, r.robot, r.world.body));
     Kinematics k;
-    compute_kinematics(r.scenario.robot, r.scenario.initial, k);
-    fit_link_lengths(bodies.back(), r.scenario.robot, k);
-    place_robot(bodies.back(), robot_targets(r.scenario.robot, r.scenario.initial.theta, k));
+    compute_kinematics(r.robot, r.initial, k);
+    fit_link_lengths(bodies.back(), r.robot, k);
+    place_robot(bodies.back(), robot_targets(r.robot, r.initial.theta, k));
   }
-  const Pose2& start = scenario.object_path.poses.front();
+  const Pose2& start = scenario.transport->object_path.poses.front();
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.allowSleep = false;
   def.position = b2(start.p);
   def.angle = static_cast<float>(start.phi);
-  def.linearDamping = static_cast<float>(scenario.object.damping);
-  def.angularDamping = static_cast<float>(scenario.object.damping);
+  def.linearDamping = static_cast<float>(scenario.transport->object.damping);
+  def.angularDamping = static_cast<float>(scenario.transport->object.damping);
   object = world.CreateBody(&def);
-  add_object_shape(object, scenario.object);
+  add_object_shape(object, scenario.transport->object);
   // Each EE holds the object at its grasp point, free to turn about it.
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2RevoluteJointDef joint;
     joint.bodyA = bodies[i].hands.front();
     joint.bodyB = object;
     joint.localAnchorA.SetZero();  // the EE body's origin is p_e
-    joint.localAnchorB = b2(scenario.robots[i].grasp);
+    joint.localAnchorB = b2(scenario.transport->grasps[i]);
     joint.referenceAngle = object->GetAngle() - bodies[i].hands.front()->GetAngle();
     joint.collideConnected = false;
     world.CreateJoint(&joint);
   }
 }
 
-void CoopWorld::Impl::place(const CoopSimulation& sim) {
+void CoopWorld::Impl::place(const Run& sim) {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Simulation& r = sim.robot(static_cast<int>(i));
     fit_link_lengths(bodies[i], robots[i], r.kinematics());
@@ -89,13 +89,13 @@ void CoopWorld::Impl::place(const CoopSimulation& sim) {
   object->SetAngularVelocity(0.0f);
 }
 
-CoopWorld::CoopWorld(const CoopScenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+CoopWorld::CoopWorld(const RunSpec& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
 CoopWorld::~CoopWorld() = default;
 CoopWorld::CoopWorld(CoopWorld&&) noexcept = default;
 CoopWorld& CoopWorld::operator=(CoopWorld&&) noexcept = default;
 
-void CoopWorld::advance(const CoopSimulation& sim) {
-  const double dt = sim.scenario().sim.dt;
+void CoopWorld::advance(const Run& sim) {
+  const double dt = sim.spec().sim.dt;
   // Box2D integrates over the float dt: aim with exactly that step.
   const double h = static_cast<float>(dt);
   for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
@@ -106,7 +106,7 @@ void CoopWorld::advance(const CoopSimulation& sim) {
   impl_->world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
 }
 
-void CoopWorld::reset(const CoopSimulation& sim) { impl_->place(sim); }
+void CoopWorld::reset(const Run& sim) { impl_->place(sim); }
 
 namespace {
 BodyPose pose_of(const b2Body* body) {

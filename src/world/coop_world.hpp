@@ -8,24 +8,24 @@
 
 #include <memory>
 
-#include "core/coop/coop_simulation.hpp"
+#include "core/sim/run.hpp"
 #include "world/world.hpp"
 
 namespace mm {
 
 class CoopWorld {
  public:
-  explicit CoopWorld(const CoopScenario& scenario);
+  explicit CoopWorld(const RunSpec& scenario);
   ~CoopWorld();
   CoopWorld(CoopWorld&&) noexcept;
   CoopWorld& operator=(CoopWorld&&) noexcept;
 
   // Call right after each sim.step(): drives every robot's bodies onto the
   // sim's current poses over one sim.dt and steps Box2D by it.
-  void advance(const CoopSimulation& sim);
+  void advance(const Run& sim);
   // Robots and object back at the sim's current poses (the object at the
   // EE-fitted pose), at rest.
-  void reset(const CoopSimulation& sim);
+  void reset(const Run& sim);
 
   int num_robots() const;
   BodyPose object_pose() const;  // origin of the object frame [m], angle [rad]

@@ -26,7 +26,7 @@ double PushTask::distance(const World& world) const {
   return (spec_.goal - world.prop_pose(spec_.prop).position).norm();
 }
 
-void PushTask::report(const World& world, RunSummary& summary) const {
+void PushTask::report(const World& world, RobotSummary& summary) const {
   summary.push_distance = distance(world);
   if (!reached(world)) {
     summary.converged = false;

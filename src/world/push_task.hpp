@@ -21,7 +21,7 @@
 
 #include <optional>
 
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "core/sim/simulation.hpp"
 #include "world/world.hpp"
 
@@ -45,7 +45,7 @@ class PushTask {
   bool reached(const World& world) const { return distance(world) <= spec_.tolerance; }
   // Fills summary.push_distance; the run counts as converged only with the
   // prop within tolerance.
-  void report(const World& world, RunSummary& summary) const;
+  void report(const World& world, RobotSummary& summary) const;
   const PushSpec& spec() const { return spec_; }
   const Vec2& target() const { return target_; }
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "core/coop/coop_loader.hpp"
+#include "core/coop/run_loader.hpp"
 
 namespace mm {
 namespace {
@@ -15,8 +15,8 @@ namespace {
 class CoopWorldFollows : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CoopWorldFollows, ObjectBodyRidesOnTheGrasp) {
-  const CoopScenario scenario = *load_coop_arg(GetParam());
-  CoopSimulation sim(scenario);
+  const RunSpec scenario = load_run_arg(GetParam());
+  mm::Run sim(scenario);
   CoopWorld world(scenario);
   ASSERT_EQ(world.num_robots(), sim.num_robots());
   double max_dp = 0.0, max_dphi = 0.0;
@@ -31,7 +31,7 @@ TEST_P(CoopWorldFollows, ObjectBodyRidesOnTheGrasp) {
   }
   EXPECT_LE(max_dp, 1e-3);
   EXPECT_LE(max_dphi, 1e-3);
-  const Pose2& end = scenario.object_path.poses.back();
+  const Pose2& end = scenario.transport->object_path.poses.back();
   EXPECT_LE((world.object_pose().position - end.p).norm(), 2e-3);
   for (int i = 0; i < sim.num_robots(); ++i) {
     EXPECT_LE((world.ee_pose(i).position - sim.robot(i).kinematics().p_e).norm(), 1e-5) << "robot " << i;
@@ -43,8 +43,8 @@ TEST_P(CoopWorldFollows, ObjectBodyRidesOnTheGrasp) {
 INSTANTIATE_TEST_SUITE_P(Assets, CoopWorldFollows, ::testing::Values("coop_bar", "coop_triangle"));
 
 TEST(CoopWorld, ResetPutsTheObjectBack) {
-  const CoopScenario scenario = *load_coop_arg("coop_bar");
-  CoopSimulation sim(scenario);
+  const RunSpec scenario = load_run_arg("coop_bar");
+  mm::Run sim(scenario);
   CoopWorld world(scenario);
   for (int k = 0; k < 5000; ++k) {
     sim.step();
@@ -52,7 +52,7 @@ TEST(CoopWorld, ResetPutsTheObjectBack) {
   }
   sim.reset();
   world.reset(sim);
-  EXPECT_LE((world.object_pose().position - scenario.object_path.poses.front().p).norm(), 1e-5);
+  EXPECT_LE((world.object_pose().position - scenario.transport->object_path.poses.front().p).norm(), 1e-5);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/run_binary.hpp"
 
@@ -27,7 +27,7 @@ TEST(PushTask, ObstaclePushBringsThePropToItsGoalWithEveryGuarantee) {
   std::optional<PushTask> push = PushTask::from(sc);
   ASSERT_TRUE(push.has_value());
   testing::GuaranteeChecker check(sc);
-  RunMonitor monitor;
+  RobotMonitor monitor;
   check.observe(sim);
   monitor.observe(sim);
   const Vec2 start = world.prop_pose(sc.world.push.prop).position;
@@ -52,7 +52,7 @@ TEST(PushTask, ObstaclePushBringsThePropToItsGoalWithEveryGuarantee) {
   EXPECT_EQ(push->phase(), PushTask::Phase::Done);
   // The set-point moves at most target_speed * dt per step (+ rounding).
   EXPECT_LE(max_target_step, sc.world.push.target_speed * sc.sim.dt * (1 + 1e-9));
-  RunSummary summary = monitor.summary();
+  RobotSummary summary = monitor.summary();
   EXPECT_TRUE(summary.converged);
   push->report(world, summary);
   EXPECT_TRUE(summary.converged);

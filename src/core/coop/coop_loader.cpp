@@ -6,11 +6,9 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/control/conditions.hpp"
-#include "core/coop/coop_simulation.hpp"
+#include "core/sim/run.hpp"
 #include "core/sim/interval_budget.hpp"
 #include "core/coop/coop_sections.hpp"
 #include "core/model/kinematics.hpp"
@@ -77,16 +75,16 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
   }
 }
 
-CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const CoopScenario& c,
-                     const std::vector<Override>& overrides) {
+// One [[robots]] entry: its scenario, and its grasp point into grasp.
+Scenario read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const RunSpec& c,
+                    const std::vector<Override>& overrides, Vec2& grasp) {
   const toml::array& robots = *root.optional_array("robots");
   const std::string prefix = robot_key(i);
   const toml::table* table = robots.get(i)->as_table();
   if (table == nullptr) scenario_io::fail_at(*robots.get(i), prefix, c.source, "expected a [[robots]] table");
   const TableReader r(*table, prefix, c.source);
   r.check_keys(kRobotKeys, "a [[robots]] entry");
-  CoopRobot out;
-  Scenario& s = out.scenario;
+  Scenario s;
   s.source = c.source;
   s.name = c.name;
   s.name.append(", robot ").append(std::to_string(i));
@@ -105,9 +103,9 @@ CoopRobot read_robot(const toml::table& doc, const TableReader& root, std::size_
   scenario_io::read_constraints(r, s);
   scenario_io::read_controller(r, rates, s);
   if (!r.has("grasp")) r.fail_key("grasp", "missing; required: the grasp point [x, y] in the object frame");
-  out.grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
+  grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
   check_robot_conditions(doc, s, prefix + ".", c.sim, overrides);
-  return out;
+  return s;
 }
 
 // The fastest any grasp point moves along the path, per unit of ds/dt: on
@@ -122,8 +120,8 @@ double max_grasp_speed_factor(const PosePath& path, const Vec2& g) {
   return worst;
 }
 
-void check_path(const toml::table& doc, const CoopScenario& c) {
-  const PosePath& path = c.object_path;
+void check_path(const toml::table& doc, const RunSpec& c) {
+  const PosePath& path = c.transport->object_path;
   for (std::size_t k = 0; k + 1 < path.poses.size(); ++k) {
     if (path.segment_length(k) < 1e-6) {
       fail_near(doc, c.source, "object_path.poses." + std::to_string(k + 1),
@@ -131,8 +129,8 @@ void check_path(const toml::table& doc, const CoopScenario& c) {
     }
   }
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
-    const double v = path.speed * max_grasp_speed_factor(path, c.robots[i].grasp);
-    const double v_max = c.robots[i].scenario.controller.v_e_max;
+    const double v = path.speed * max_grasp_speed_factor(path, c.transport->grasps[i]);
+    const double v_max = c.robots[i].controller.v_e_max;
     if (v >= v_max) {
       fail_near(doc, c.source, "object_path.speed",
                 "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) +
@@ -144,14 +142,14 @@ void check_path(const toml::table& doc, const CoopScenario& c) {
 
 // At t = 0 each grasp point must be within the arm's reach of its first
 // joint, and each EE on its grasp point.
-void check_start(const toml::table& doc, const CoopScenario& c) {
-  const Pose2& start = c.object_path.poses.front();
+void check_start(const toml::table& doc, const RunSpec& c) {
+  const Pose2& start = c.transport->object_path.poses.front();
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
-    const Scenario& s = c.robots[i].scenario;
+    const Scenario& s = c.robots[i];
     const std::string prefix = robot_key(i);
     Kinematics k;
     compute_kinematics(s.robot, s.initial, k);
-    const Vec2 grasp = object_point(start, c.robots[i].grasp);
+    const Vec2 grasp = object_point(start, c.transport->grasps[i]);
     const double distance = (grasp - k.points[0]).norm();
     if (distance > s.robot.reach()) {
       fail_near(doc, c.source, prefix + ".grasp",
@@ -169,10 +167,11 @@ void check_start(const toml::table& doc, const CoopScenario& c) {
   }
 }
 
-CoopScenario build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
+RunSpec build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
   const TableReader root(doc, "", source);
   root.check_keys(kTopLevelKeys);
-  CoopScenario c;
+  RunSpec c;
+  TransportSpec& t = c.transport.emplace();
   c.source = source;
   c.name = root.optional_string("name").value_or(std::filesystem::path(source).stem().string());
   Scenario shared;
@@ -184,22 +183,24 @@ CoopScenario build_coop(const toml::table& doc, const std::string& source, const
     root.fail_value("robots", std::to_string(robots->size()).append(" robots given") +
                                   "; cooperative transport takes 2 to " + std::to_string(kMaxCoopRobots));
   }
-  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c, overrides));
-  coop_io::read_object(root, c.object);
-  coop_io::read_object_path(root, c.object_path);
+  t.grasps.resize(robots->size());
+  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c, overrides, t.grasps[i]));
+  coop_io::read_object(root, t.object);
+  coop_io::read_object_path(root, t.object_path);
   // A turn of the object moves the farthest grasp point by this much per radian.
   double radius = 0.05;
-  for (const CoopRobot& r : c.robots) radius = std::max(radius, r.grasp.norm());
-  c.object_path.heading_scale = radius;
-  c.object_path.prepare();
+  for (const Vec2& g : t.grasps) radius = std::max(radius, g.norm());
+  t.object_path.heading_scale = radius;
+  t.object_path.prepare();
   check_path(doc, c);
   check_start(doc, c);
-  for (CoopRobot& r : c.robots) {
+  for (std::size_t i = 0; i < c.robots.size(); ++i) {
     // Only the speed of the placeholder path is used: the reference is the
     // grasp point on the object path (GraspReference).
-    r.scenario.path.kind = PathKind::SetPoint;
-    r.scenario.path.target = object_point(c.object_path.poses.front(), r.grasp);
-    r.scenario.path.speed = c.object_path.speed;
+    Path& path = c.robots[i].path;
+    path.kind = PathKind::SetPoint;
+    path.target = object_point(t.object_path.poses.front(), t.grasps[i]);
+    path.speed = t.object_path.speed;
   }
   return c;
 }
@@ -211,8 +212,8 @@ namespace {
 // The chattering rule (sim/interval_budget.hpp) for each robot of the
 // cooperative run, by one dry run of the whole run (the robots share the
 // object path's rate, so none can be run alone).
-void check_coop_interval_budget(const CoopScenario& c, const std::vector<Override>& overrides) {
-  CoopSimulation sim(c);
+void check_coop_interval_budget(const RunSpec& c, const std::vector<Override>& overrides) {
+  Run sim(c);
   std::vector<IntervalCounter> counters;
   for (int i = 0; i < sim.num_robots(); ++i) counters.emplace_back(sim.robot(i).mode().mode, c.sim.duration, c.sim.dt);
   const long steps = std::lround(std::min(c.sim.duration, kIntervalWindow) / c.sim.dt);
@@ -232,21 +233,11 @@ void check_coop_interval_budget(const CoopScenario& c, const std::vector<Overrid
 
 }  // namespace
 
-CoopScenario load_coop_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides) {
-  toml::table doc = scenario_io::parse_document(text, source);
-  scenario_io::apply_overrides(doc, overrides);
-  CoopScenario c = build_coop(doc, source, overrides);
+RunSpec coop_io::load_coop_document(const toml::table& doc, const std::string& source,
+                                    const std::vector<Override>& overrides) {
+  RunSpec c = build_coop(doc, source, overrides);
   check_coop_interval_budget(c, overrides);
   return c;
-}
-
-std::optional<CoopScenario> load_coop_arg(const std::string& arg, const std::vector<Override>& overrides) {
-  const std::string path = resolve_scenario_path(arg);
-  if (path.empty()) return std::nullopt;  // the built-in paper_3r
-  const std::string text = scenario_io::read_text_file(path);
-  if (!scenario_io::parse_document(text, path).contains("robots")) return std::nullopt;
-  return load_coop_text(text, path, overrides);
 }
 
 }  // namespace mm

@@ -1,25 +1,23 @@
-// Cooperative scenario files -> CoopScenario. A file is cooperative when it
-// has a top-level [[robots]] array; each entry holds the robot keys of a
-// single scenario ([platform], [[joints]], [constraints], [controller]),
-// read by the same readers, plus its grasp point. --set reaches them as
-// robots.I.KEY (0-based I). Throws InputError naming file, key, value, rule.
+// Cooperative scenario files -> RunSpec with a transport. A file is
+// cooperative when it has a top-level [[robots]] array; each entry holds the
+// robot keys of a single scenario ([platform], [[joints]], [constraints],
+// [controller]), read by the same readers, plus its grasp point. --set
+// reaches them as robots.I.KEY (0-based I). Throws InputError naming file,
+// key, value, rule. Front ends load through run_loader.hpp, which takes
+// either kind of file.
 #pragma once
 
-#include <optional>
+#include <toml++/toml.h>
+
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "core/coop/coop_scenario.hpp"
 #include "core/scenario/scenario_loader.hpp"
+#include "core/sim/run_spec.hpp"
 
-namespace mm {
+namespace mm::coop_io {
 
-CoopScenario load_coop_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides = {});
-// The CLI scenario argument (as load_scenario_arg resolves it) when it names
-// a cooperative file; nullopt for a single-robot one.
-std::optional<CoopScenario> load_coop_arg(const std::string& arg,
-                                          const std::vector<Override>& overrides = {});
+// doc: the parsed file with the overrides applied.
+RunSpec load_coop_document(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides);
 
-}  // namespace mm
+}  // namespace mm::coop_io

@@ -2,7 +2,7 @@
 // (coop_read_object.cpp), in the style of core/scenario/sections.hpp.
 #pragma once
 
-#include "core/coop/coop_scenario.hpp"
+#include "core/coop/transport_spec.hpp"
 #include "core/scenario/toml_reader.hpp"
 
 namespace mm::coop_io {

@@ -1,4 +1,5 @@
 #include "core/scenario/scenario_loader.hpp"
+#include "core/scenario/scenario_document.hpp"
 
 #include <toml++/toml.h>
 
@@ -135,6 +136,11 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
 }
 
 }  // namespace
+
+Scenario scenario_io::load_scenario_document(const toml::table& doc, const std::string& source,
+                                             const std::vector<Override>& overrides, DryRun dry_run) {
+  return build_scenario(doc, source, overrides, dry_run);
+}
 
 Scenario load_scenario_text(std::string_view text, const std::string& source,
                             const std::vector<Override>& overrides, DryRun dry_run) {

@@ -23,7 +23,7 @@ class Simulation {
   // next mode and controls.
   void step();
   // step() in two phases, for several robots stepped in lockstep on one
-  // path parameter (CoopSimulation): advance() integrates and runs the
+  // path parameter (sim/run.hpp): advance() integrates and runs the
   // switching rules; between the two, cap_path_rate() may lower the path
   // rate of the coming step; prepare_controls() then computes its controls.
   void advance();

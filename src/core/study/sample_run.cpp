@@ -32,7 +32,7 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
 
   const auto wall0 = std::chrono::steady_clock::now();
   Simulation sim(s);
-  RunMonitor monitor;
+  RobotMonitor monitor;
   monitor.observe(sim);
   const double run_s = duration.value_or(s.sim.duration);
   const long steps = std::lround(run_s / s.sim.dt);

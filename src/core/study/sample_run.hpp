@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/model/types.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "core/study/sweep_spec.hpp"
 
 namespace mm::study {
@@ -22,7 +22,7 @@ struct SampleResult {
   VecQ q0;                          // drawn initial joints [rad or m]
   double theta0 = 0.0;              // drawn heading [rad]
   Vec2 target = Vec2::Zero();       // drawn target [m]
-  RunSummary summary;               // wall_s: this sample's wall time
+  RobotSummary summary;               // wall_s: this sample's wall time
   bool finite = true;               // false: the state became non-finite (the run stops there)
   bool viol_rho = false;            // (10): max ||J^+|| in e > rho
   bool viol_eps_e = false;          // (11): min d(q, F^c) < eps^e

@@ -60,7 +60,7 @@ std::string csv_row(const SampleResult& r, int n_vary, int n) {
   add(row, exact_number(r.theta0));
   add(row, exact_number(r.target.x()));
   add(row, exact_number(r.target.y()));
-  const RunSummary& s = r.summary;
+  const RobotSummary& s = r.summary;
   add(row, s.converged ? "1" : "0");
   add(row, num10(s.t_converged));
   add(row, num10(s.final_error));

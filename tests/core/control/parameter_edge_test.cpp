@@ -19,7 +19,7 @@
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/interval_budget.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/sanitizer.hpp"
 
@@ -180,7 +180,7 @@ void run_family(const std::string& name, int want_accepted, std::uint64_t seed, 
     ++t.accepted;
     Simulation sim(sc);
     testing::GuaranteeChecker check(sc);
-    RunMonitor monitor;
+    RobotMonitor monitor;
     check.observe(sim);
     monitor.observe(sim);
     const long steps = std::lround(sc.sim.duration / sc.sim.dt);
@@ -190,7 +190,7 @@ void run_family(const std::string& name, int want_accepted, std::uint64_t seed, 
       monitor.observe(sim);
       ASSERT_TRUE(sim.finite()) << name << " attempt " << attempt;
     }
-    const RunSummary& sum = monitor.summary();
+    const RobotSummary& sum = monitor.summary();
     // e, m and p intervals, counted by the monitor (not by the loader's
     // counter); the t between every two of them is not counted again.
     int intervals = 0;

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/coop/grasp_reference.hpp"
+#include "core/coop/transport.hpp"
 
 namespace mm {
 namespace {

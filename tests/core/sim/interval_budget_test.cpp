@@ -10,7 +10,7 @@
 
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/study/sample_run.hpp"
 
@@ -28,14 +28,14 @@ std::vector<Override> chattering_sets() {
 // e, m and p intervals, as the run monitor counts them (its own code).
 int monitor_intervals(const Scenario& s) {
   Simulation sim(s);
-  RunMonitor monitor;
+  RobotMonitor monitor;
   monitor.observe(sim);
   const long steps = std::lround(s.sim.duration / s.sim.dt);
   for (long k = 0; k < steps; ++k) {
     sim.step();
     monitor.observe(sim);
   }
-  const RunSummary sum = monitor.summary();
+  const RobotSummary sum = monitor.summary();
   EXPECT_GT(sum.intervals[static_cast<int>(Mode::T)], 0) << "the run should have transitions";
   return sum.intervals[static_cast<int>(Mode::E)] + sum.intervals[static_cast<int>(Mode::M)] +
          sum.intervals[static_cast<int>(Mode::P)];

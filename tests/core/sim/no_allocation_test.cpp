@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "core/control/conditions.hpp"
-#include "core/coop/coop_simulation.hpp"
-#include "core/coop/coop_loader.hpp"
+#include "core/sim/run.hpp"
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 
@@ -302,9 +302,10 @@ TEST(NoAllocation, CounterSeesEigenHeap) {
 // `required_modes` ran.
 void expect_steps_do_not_allocate(const std::string& scenario_name, long steps,
                                   const std::string& required_modes) {
-  const Scenario sc = load_scenario_arg(scenario_name);
-  Simulation sim(sc);
-  sim.step();
+  // Stepped as every front end steps it: the N = 1 run (sim/run.hpp).
+  mm::Run run(load_scenario_arg(scenario_name));
+  const Simulation& sim = run.robot(0);
+  run.step();
 
   std::array<long, 4> steps_in_mode{};  // indexed by Mode
   std::array<long, 4> intervals{};      // times each mode was entered
@@ -312,7 +313,7 @@ void expect_steps_do_not_allocate(const std::string& scenario_name, long steps,
   AllocationCounter counter;
   counter.start();
   for (long k = 0; k < steps; ++k) {
-    sim.step();
+    run.step();
     const Mode m = sim.mode().mode;
     ++steps_in_mode[static_cast<std::size_t>(m)];
     if (m != last) ++intervals[static_cast<std::size_t>(m)];
@@ -351,7 +352,7 @@ TEST(NoAllocation, StepDualArm) { expect_steps_do_not_allocate("dual_arm", 20000
 // The cooperative step (every robot's, the shared path rate, the grasp
 // references) allocates nothing either, through e, t and m.
 TEST(NoAllocation, StepCoopTriangle) {
-  CoopSimulation sim(*load_coop_arg("coop_triangle"));
+  mm::Run sim(load_run_arg("coop_triangle"));
   sim.step();
   bool left_e = false;
   AllocationCounter counter;

@@ -10,7 +10,7 @@
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "core/sim/reference.hpp"
-#include "core/sim/run_monitor.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "core/sim/simulation.hpp"
 #include "support/guarantee_checker.hpp"
 
@@ -127,7 +127,7 @@ TEST(OpenPath, ComesToRestAtItsEnd) {
 // of the transition is kept here from the mode sequence.
 struct PathRun {
   testing::GuaranteeChecker check;
-  RunSummary summary;
+  RobotSummary summary;
   double s_end = 0.0;
   long frozen_steps = 0;         // steps that started in m, p or a frozen half of t
   long moved_when_frozen = 0;    // of those, steps over which s changed
@@ -138,7 +138,7 @@ struct PathRun {
 PathRun run_path(const Scenario& sc) {
   PathRun out(sc);
   Simulation sim(sc);
-  RunMonitor monitor;
+  RobotMonitor monitor;
   out.check.observe(sim);
   monitor.observe(sim);
   double t_enter = 0.0;

@@ -93,8 +93,8 @@ TEST(PaperScenario, ReproducesFigure8Pattern) {
 
 std::string trace_of(const Scenario& sc, long steps) {
   std::ostringstream out;
-  Simulation sim(sc);
-  TraceWriter tw(out, sc.robot.n);
+  mm::Run sim(sc);
+  TraceWriter tw(out, sim.spec());
   tw.write_header();
   tw.write_row(sim);
   for (long k = 0; k < steps; ++k) {

@@ -1,13 +1,12 @@
-// Cooperative transport: several mobile manipulators carrying one rigid
-// object, loaded from a file with [[robots]], [object] and [object_path]
-// (coop_loader.hpp).
+// Cooperative transport as data: the rigid object several robots carry, its
+// pose path and each robot's grasp point on it. A run (sim/run_spec.hpp)
+// has one of these when its robots carry an object; the loader is
+// coop_loader.hpp ([[robots]], [object] and [object_path]).
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "core/coop/pose_path.hpp"
-#include "core/scenario/scenario.hpp"
 
 namespace mm {
 
@@ -22,20 +21,10 @@ struct ObjectSpec {
   double damping = 2.0;        // floor drag, linear and angular [1/s]
 };
 
-struct CoopRobot {
-  // Everything of a single-robot scenario but the reference: its path is a
-  // set-point placeholder whose speed is the object path's.
-  Scenario scenario;
-  Vec2 grasp = Vec2::Zero();  // grasp point in the object frame [m]
-};
-
-struct CoopScenario {
-  std::string name;
-  std::string source;
-  std::vector<CoopRobot> robots;  // 2 to kMaxCoopRobots
+struct TransportSpec {
   ObjectSpec object;
-  PosePath object_path;  // prepared
-  SimParams sim;         // shared by every robot
+  PosePath object_path;      // prepared
+  std::vector<Vec2> grasps;  // per robot: its grasp point in the object frame [m]
 };
 
 inline constexpr int kMaxCoopRobots = 8;

@@ -1,9 +1,10 @@
-// Whole cooperative runs of the shipped scenarios, checked from outside at
+// A single-robot scenario as the N = 1 run: the same steps as its
+// Simulation alone, and the loader's kinds. Then whole cooperative runs of the shipped scenarios, checked from outside at
 // every step: each robot by the single-robot guarantee checker ((10), (11),
 // the EE hold in m and p, the mode sequences, bounds and continuity), the
 // grasp distances, and the cooperative Remark 3 rule with its own account
 // of where each robot's transitions stand.
-#include "core/coop/coop_simulation.hpp"
+#include "core/sim/run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,19 +12,19 @@
 #include <memory>
 #include <vector>
 
-#include "core/coop/coop_loader.hpp"
+#include "core/coop/run_loader.hpp"
 #include "support/guarantee_checker.hpp"
 
 namespace mm {
 namespace {
 
-CoopScenario load(const std::string& name, const std::vector<Override>& sets = {}) {
-  std::optional<CoopScenario> c = load_coop_arg(name, sets);
-  if (!c) throw std::runtime_error(name + " is not a cooperative scenario");
-  return *c;
+RunSpec load(const std::string& name, const std::vector<Override>& sets = {}) {
+  RunSpec c = load_run_arg(name, sets);
+  if (!c.cooperative()) throw std::runtime_error(name + " is not a cooperative scenario");
+  return c;
 }
 
-double ee_distance(const CoopSimulation& sim, int i, int j) {
+double ee_distance(const Run& sim, int i, int j) {
   return (sim.robot(i).kinematics().p_e - sim.robot(j).kinematics().p_e).norm();
 }
 
@@ -55,12 +56,12 @@ struct RunResult {
   long p_steps = 0;          // steps any robot spent in p
 };
 
-RunResult run_checked(const CoopScenario& scenario, double duration) {
-  CoopSimulation sim(scenario);
+RunResult run_checked(const RunSpec& scenario, double duration) {
+  mm::Run sim(scenario);
   const int n = sim.num_robots();
   std::vector<std::unique_ptr<testing::GuaranteeChecker>> checkers;
-  for (const CoopRobot& r : scenario.robots)
-    checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r.scenario));
+  for (const Scenario& r : scenario.robots)
+    checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r));
   std::vector<double> d0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) d0.push_back(ee_distance(sim, i, j));
@@ -113,12 +114,12 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
     out.robots_leaving_e += left_e[static_cast<std::size_t>(i)] ? 1 : 0;
   }
   EXPECT_TRUE(sim.path_finished());
-  const Pose2& end = scenario.object_path.poses.back();
+  const Pose2& end = scenario.transport->object_path.poses.back();
   for (int i = 0; i < n; ++i) {
     const Simulation& r = sim.robot(i);
     EXPECT_EQ(r.mode().mode, Mode::E) << "robot " << i;
     EXPECT_LE(
-        (r.kinematics().p_e - object_point(end, scenario.robots[static_cast<std::size_t>(i)].grasp)).norm(),
+        (r.kinematics().p_e - object_point(end, scenario.transport->grasps[static_cast<std::size_t>(i)])).norm(),
         scenario.sim.tolerance)
         << "robot " << i << " is not on its grasp point at the end of the path";
   }
@@ -128,7 +129,7 @@ RunResult run_checked(const CoopScenario& scenario, double duration) {
 class ShippedCoopScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShippedCoopScenario, CarriesTheObjectToTheEndWithoutStretchingTheGrasp) {
-  const CoopScenario scenario = load(GetParam());
+  const RunSpec scenario = load(GetParam());
   const RunResult r = run_checked(scenario, scenario.sim.duration);
   EXPECT_LE(r.max_stretch, 1e-3) << "an EE-EE distance changed";
   // The scenario exercises the rule: some robot leaves e, the path both
@@ -143,8 +144,8 @@ INSTANTIATE_TEST_SUITE_P(Assets, ShippedCoopScenario, ::testing::Values("coop_ba
 
 // With a faster path and a smaller rho', the robots leave e more often;
 // the guarantees and the grasp hold all the same.
-TEST(CoopSimulation, FasterPathAndEarlierSwitchesKeepTheGrasp) {
-  const CoopScenario scenario = load("coop_bar", {parse_override("object_path.speed=0.2"),
+TEST(TransportRun, FasterPathAndEarlierSwitchesKeepTheGrasp) {
+  const RunSpec scenario = load("coop_bar", {parse_override("object_path.speed=0.2"),
                                                   parse_override("robots.0.controller.rho_switch=3.0"),
                                                   parse_override("robots.1.controller.rho_switch=3.0")});
   const RunResult r = run_checked(scenario, scenario.sim.duration);
@@ -155,23 +156,23 @@ TEST(CoopSimulation, FasterPathAndEarlierSwitchesKeepTheGrasp) {
 // With q1* = 0.4 rad robot 0's arm at q* lies near its platform's axle line,
 // so its m stretches run into p (the platform turns about the first joint):
 // the EE hold in p and the grasp hold all the same, and the run converges.
-TEST(CoopSimulation, PlatformTurnsInPKeepTheGrasp) {
-  const CoopScenario scenario = load("coop_bar", {parse_override("robots.0.joints.0.q_star=0.4")});
+TEST(TransportRun, PlatformTurnsInPKeepTheGrasp) {
+  const RunSpec scenario = load("coop_bar", {parse_override("robots.0.joints.0.q_star=0.4")});
   const RunResult r = run_checked(scenario, 120.0);
   EXPECT_GT(r.p_steps, 0) << "p never ran";
   EXPECT_LE(r.max_stretch, 1e-3);
   EXPECT_LE(r.max_hold_drift, 1e-4);
 }
 
-TEST(CoopSimulation, FittedPoseIsTheReferenceAtTheStart) {
-  const CoopSimulation sim(load("coop_triangle"));
+TEST(TransportRun, FittedPoseIsTheReferenceAtTheStart) {
+  const mm::Run sim(load("coop_triangle"));
   const Pose2 fit = sim.fitted_pose(), ref = sim.reference_pose();
   EXPECT_LE((fit.p - ref.p).norm(), 2e-4);
   EXPECT_LE(std::abs(fit.phi - ref.phi), 2e-4);
 }
 
-TEST(CoopSimulation, ResetReturnsToTheFirstState) {
-  CoopSimulation sim(load("coop_bar"));
+TEST(TransportRun, ResetReturnsToTheFirstState) {
+  mm::Run sim(load("coop_bar"));
   const Vec2 ee0 = sim.robot(1).kinematics().p_e;
   for (int k = 0; k < 3000; ++k) sim.step();
   ASSERT_GT(sim.path_s(), 0.0);
@@ -179,6 +180,66 @@ TEST(CoopSimulation, ResetReturnsToTheFirstState) {
   EXPECT_EQ(sim.path_s(), 0.0);
   EXPECT_EQ(sim.step_count(), 0);
   EXPECT_EQ(sim.robot(1).kinematics().p_e, ee0);
+}
+
+// N = 1 is the single-robot code path, not a copy of it: state, mode and
+// controls equal, bit for bit, those of a Simulation stepped alone.
+TEST(SingleRobotRun, StepsExactlyAsItsSimulation) {
+  for (const char* name : {"paper_3r", "path_circle", "dual_arm"}) {
+    const RunSpec spec = load_run_arg(name);
+    ASSERT_EQ(spec.num_robots(), 1) << name;
+    ASSERT_FALSE(spec.cooperative()) << name;
+    mm::Run run(spec);
+    Simulation alone(spec.robots.front());
+    for (int k = 0; k < 6000; ++k) {
+      run.step();
+      alone.step();
+    }
+    const Simulation& r = run.robot(0);
+    EXPECT_EQ(r.step_count(), alone.step_count()) << name;
+    EXPECT_EQ(r.state().q, alone.state().q) << name;
+    EXPECT_EQ(r.state().x, alone.state().x) << name;
+    EXPECT_EQ(r.state().theta, alone.state().theta) << name;
+    EXPECT_EQ(r.mode().mode, alone.mode().mode) << name;
+    EXPECT_EQ(r.controls().u_q, alone.controls().u_q) << name;
+    EXPECT_EQ(r.path_s(), alone.path_s()) << name;
+    EXPECT_EQ(run.headline_mode(), r.mode().mode) << name;
+  }
+}
+
+TEST(RunLoader, TellsTheKindOfFileFromItsText) {
+  const RunSpec single = load_run_arg("paper_3r");
+  EXPECT_EQ(single.num_robots(), 1);
+  EXPECT_FALSE(single.transport.has_value());
+  EXPECT_EQ(single.sim.dt, single.robots.front().sim.dt);
+  const RunSpec coop = load_run_arg("coop_triangle");
+  EXPECT_EQ(coop.num_robots(), 3);
+  ASSERT_TRUE(coop.transport.has_value());
+  EXPECT_EQ(coop.transport->grasps.size(), 3u);
+  // --set reaches a robot of a cooperative file as robots.I.KEY.
+  const RunSpec edited = load_run_arg("coop_triangle", {{"robots.2.controller.rho_switch", "3.9"}});
+  EXPECT_EQ(edited.robots[2].controller.rho_switch, 3.9);
+  EXPECT_NE(edited.robots[1].controller.rho_switch, 3.9);
+}
+
+// Robots that do not share a transport run apart: each follows its own
+// reference, and each advances as it would alone.
+TEST(RunOfIndependentRobots, EachRobotStepsAsIfAlone) {
+  RunSpec spec = load_run_arg("paper_3r");
+  Scenario second = load_run_arg("path_circle").robots.front();
+  second.sim = spec.sim;
+  spec.robots.push_back(second);
+  mm::Run run(spec);
+  Simulation a(spec.robots[0]), b(spec.robots[1]);
+  for (int k = 0; k < 3000; ++k) {
+    run.step();
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(run.robot(0).state().q, a.state().q);
+  EXPECT_EQ(run.robot(1).state().q, b.state().q);
+  EXPECT_EQ(run.robot(1).path_s(), b.path_s());
+  EXPECT_EQ(run.transport(), nullptr);
 }
 
 }  // namespace

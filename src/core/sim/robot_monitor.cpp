@@ -1,0 +1,117 @@
+#include "core/sim/robot_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/control/switching.hpp"
+
+namespace mm {
+
+namespace {
+// The EE must hold still in m, p and in transitions between the two.
+bool ee_held(const ModeState& m) {
+  auto joint_space = [](Mode x) { return x == Mode::M || x == Mode::P; };
+  return m.mode == Mode::T ? joint_space(m.from) && joint_space(m.to) : joint_space(m.mode);
+}
+}  // namespace
+
+const char* guarantee_name(Guarantee g) {
+  switch (g) {
+    case Guarantee::Rho: return "(10) ||J^+|| <= rho in e and the first half of e -> t";
+    case Guarantee::EpsE: return "(11) d(q, F^c) >= eps^e in every mode";
+    case Guarantee::EeHold: return "EE held still in m and p";
+    case Guarantee::Align: return "|align| >= eps^m in m and the first half of m -> t -> p";
+    case Guarantee::Bounds: return "input bounds (8)";
+    case Guarantee::Sequence: return "allowed mode sequences only";
+    case Guarantee::Count: break;
+  }
+  return "?";
+}
+
+void RobotMonitor::breach(Guarantee g, double t, double value, bool larger_is_worse) {
+  Breach& b = sum_.broken[static_cast<int>(g)];
+  if (b.steps++ == 0) {
+    b.t_first = t;
+    b.worst = value;
+  } else {
+    b.worst = larger_is_worse ? std::max(b.worst, value) : std::min(b.worst, value);
+  }
+}
+
+void RobotMonitor::observe(const Simulation& sim) {
+  const ModeState& m = sim.mode();
+  const Kinematics& k = sim.kinematics();
+  const ControllerParams& p = sim.controller().params();
+  const double t = sim.time();
+  if (!started_ || m.mode != last_mode_) {
+    ++sum_.intervals[static_cast<int>(m.mode)];
+    // The sequence: a t joins the mode before it to the one after it, by
+    // an allowed pair (Fig. 3), and nothing else follows anything.
+    if (started_) {
+      const bool ok = m.mode == Mode::T ? m.from == last_mode_ && transition_allowed(m.from, m.to)
+                                        : last_mode_ == Mode::T && m.mode == m.from;
+      if (!ok) breach(Guarantee::Sequence, t, 0.0, true);
+    }
+  }
+  started_ = true;
+  last_mode_ = m.mode;
+
+  const bool in_rho = sim.controller().in_rho_guarantee();
+  if (in_rho) {
+    sum_.max_jpinv_e = std::max(sum_.max_jpinv_e, k.jpinv());
+    if (k.jpinv() > p.rho) breach(Guarantee::Rho, t, k.jpinv(), true);
+  }
+  sum_.min_d_feas = std::min(sum_.min_d_feas, k.d_feas);
+  if (k.d_feas < p.eps_e) breach(Guarantee::EpsE, t, k.d_feas, false);
+
+  // |align| >= eps^m where the m law divides by align: in m and in the
+  // first half of m -> t -> p. The bound shrinks with eps^m' for a folded
+  // arm (switching.hpp); below ||f|| = eps^m m does not hold the EE.
+  const bool m_law_to_p =
+      m.mode == Mode::M ||
+      (m.mode == Mode::T && m.from == Mode::M && m.to == Mode::P && m.t_step < sim.controller().half_steps());
+  if (m_law_to_p && ee_hold_weight(k, p) >= 1.0) {
+    const double hard = p.eps_m * effective_eps_m_switch(k, p) / p.eps_m_switch;
+    // Only a fall below the bound counts: m can begin below it (e -> t ->
+    // m does not look at align), and then hands over to p at once.
+    if (std::abs(k.align) < hard * (1.0 - 1e-9) && std::abs(k.align) < prev_abs_align_ - 1e-12) {
+      breach(Guarantee::Align, t, std::abs(k.align), false);
+    }
+  }
+  prev_abs_align_ = std::abs(k.align);
+
+  const Controls& u = sim.controls();
+  double excess = std::max(std::abs(u.u_v) / p.u_v_max, std::abs(u.u_w) / p.u_w_max);
+  for (int i = 0; i < u.u_q.size(); ++i) excess = std::max(excess, std::abs(u.u_q[i]) / p.u_q_max[i]);
+  if (excess > 1.0 + 1e-9) breach(Guarantee::Bounds, t, excess, true);
+
+  if (ee_held(m) && ee_hold_weight(k, p) >= 1.0) {
+    if (!in_still_) still_start_ = k.p_e;
+    in_still_ = true;
+    const double drift = (k.p_e - still_start_).norm();
+    sum_.max_ee_drift_mp = std::max(sum_.max_ee_drift_mp, drift);
+    if (drift > kEeHoldTolerance) breach(Guarantee::EeHold, t, drift, true);
+  } else {
+    in_still_ = false;
+  }
+
+  const double err = sim.tracking_error();
+  if (m.mode == Mode::E && !sim.reference().finished) {
+    if (err <= sim.scenario().sim.tolerance) on_path_ = true;
+    if (on_path_) {
+      ++sum_.track_steps_e;
+      track_sum_sq_ += err * err;
+      sum_.track_max_e = sum_.track_steps_e == 1 ? err : std::max(sum_.track_max_e, err);
+      sum_.track_rms_e = std::sqrt(track_sum_sq_ / static_cast<double>(sum_.track_steps_e));
+    }
+  }
+  const bool ok = m.mode == Mode::E && err <= sim.scenario().sim.tolerance;
+  if (ok && !converged_now_) sum_.t_converged = sim.time();
+  converged_now_ = ok;
+  sum_.converged = ok;
+  if (!ok) sum_.t_converged = std::numeric_limits<double>::quiet_NaN();
+  sum_.final_error = err;
+  sum_.steps = sim.step_count();
+}
+
+}  // namespace mm
