@@ -48,8 +48,7 @@ target_link_libraries(mm_offscreen PUBLIC mm_render PkgConfig::OSMESA PNG::PNG T
 target_sources(mmsim-headless PRIVATE
   ${CMAKE_SOURCE_DIR}/headless/render/render_command.cpp
   ${CMAKE_SOURCE_DIR}/headless/render/panel_hook.cpp
-  ${CMAKE_SOURCE_DIR}/headless/render/render_options.cpp
-  ${CMAKE_SOURCE_DIR}/headless/render/coop_render_command.cpp)
+  ${CMAKE_SOURCE_DIR}/headless/render/render_options.cpp)
 target_link_libraries(mmsim-headless PRIVATE mm_offscreen mm_render PkgConfig::OSMESA PNG::PNG
                       Threads::Threads)
 foreach(layer_lib mm_scene mm_world)

@@ -3,7 +3,9 @@
 //   [--set KEY=VALUE]...
 //
 // Runs the simulation (with its Box2D world) and writes one PNG per 1/fps of
-// simulated time, from t = 0, rendered off-screen by OSMesa. Every input is
+// simulated time, from t = 0, rendered off-screen by OSMesa. One loop for
+// any run: one robot, or robots that carry an object (then the scene is
+// the cooperative one, and --plot has one block per robot). Every input is
 // checked, and every output opened, before the first frame is rendered.
 // frames.json is written at the start (complete: false), again with the
 // finished frames if the run fails, and at the end (complete: true); with
@@ -22,11 +24,11 @@
 #include "core/coop/run_loader.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/scenario_writer.hpp"
-#include "core/sim/simulation.hpp"
+#include "core/sim/run.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/number_text.hpp"
 #include "core/util/progress.hpp"
 #include "headless/commands.hpp"
-#include "headless/coop_commands.hpp"
 #include "headless/render/frame_sink.hpp"
 #include "headless/render/finished_frames.hpp"
 #include "render/frames_manifest.hpp"
@@ -42,9 +44,8 @@
 #include "render/gl_renderer.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/history.hpp"
-#include "scene/scene_builder.hpp"
-#include "world/push_task.hpp"
-#include "world/world.hpp"
+#include "scene/run_scene.hpp"
+#include "world/run_world.hpp"
 
 namespace mm::cli {
 
@@ -67,33 +68,54 @@ double thread_cpu_seconds() {
 // The chart of the whole run, rendered by the same renderer after the
 // frames, into a buffer of the plot's own size.
 std::vector<std::uint8_t> render_plot(headless::OsMesaContext& gl, render::Renderer& renderer,
-                                      const headless::PlotSeries& series,
+                                      const std::vector<headless::PlotSeries>& series,
                                       const headless::PlotInfo& info) {
-  gl.resize(headless::kPlotWidth, headless::kPlotHeight);
+  const int w = headless::kPlotWidth, h = headless::plot_height(static_cast<int>(series.size()));
+  gl.resize(w, h);
   scene::Scene chart;
-  headless::build_plot_scene(series, info, renderer.font(), headless::kPlotWidth,
-                             headless::kPlotHeight, chart);
-  renderer.draw(chart, headless::plot_camera(headless::kPlotWidth, headless::kPlotHeight));
+  headless::build_plot_scene(series, info, renderer.font(), w, h, chart);
+  renderer.draw(chart, headless::plot_camera(w, h));
   std::vector<std::uint8_t> rgba, png;
   renderer.read_pixels(rgba);
-  render::encode_png(rgba.data(), headless::kPlotWidth, headless::kPlotHeight, png);
+  render::encode_png(rgba.data(), w, h, png);
   return png;
 }
 
-render::FramesManifest start_manifest(const RenderOptions& opt, const Scenario& scenario,
-                                        const scene::Camera& camera) {
+// What the frames depend on, as text, for --resume to tell a changed run:
+// each robot's scenario in the file format and, in a transport, the grasp
+// points and the object path.
+std::string run_text(const RunSpec& spec) {
+  std::string text;
+  for (const Scenario& robot : spec.robots) text += scenario_to_toml(robot);
+  if (spec.transport) {
+    const TransportSpec& t = *spec.transport;
+    text += "[transport]\nspeed = " + number_text(t.object_path.speed, NumberStyle::TomlFloat) + "\n";
+    for (const Vec2& g : t.grasps) {
+      text += "grasp = " + number_text(g.x(), NumberStyle::TomlFloat) + " " +
+              number_text(g.y(), NumberStyle::TomlFloat) + "\n";
+    }
+    for (const Pose2& p : t.object_path.poses) {
+      text += "pose = " + number_text(p.p.x(), NumberStyle::TomlFloat) + " " +
+              number_text(p.p.y(), NumberStyle::TomlFloat) + " " + number_text(p.phi, NumberStyle::TomlFloat) +
+              "\n";
+    }
+  }
+  return text;
+}
+
+render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& spec,
+                                      const scene::Camera& camera) {
   render::FramesManifest m;
   m.fps = opt.fps;
   m.width = opt.width;
   m.height = opt.height;
-  m.dt = scenario.sim.dt;
-  m.scenario_name = scenario.name;
-  m.scenario_source = scenario.source;
+  m.dt = spec.sim.dt;
+  m.scenario_name = spec.name;
+  m.scenario_source = spec.source;
   m.camera = camera;
   m.frames.reserve(static_cast<size_t>(opt.frame_count));
   m.complete = false;
-  m.render = render::RenderKey{opt.duration, opt.panel,
-                               headless::text_digest(scenario_to_toml(scenario))};
+  m.render = render::RenderKey{opt.duration, opt.panel, headless::text_digest(run_text(spec))};
   return m;
 }
 
@@ -121,10 +143,10 @@ void print_summary(const RenderOptions& opt, const std::string& dir, long first_
 
 // The camera of the whole render, fitted at t = 0. With --panel, the scene
 // is framed in the part of the picture that the panel leaves free.
-scene::Camera frame_camera(const Simulation& sim, const RenderOptions& opt) {
-  if (!opt.panel) return scene::fit_camera(sim, opt.width, opt.height);
+scene::Camera frame_camera(const Run& run, const RenderOptions& opt) {
+  if (!opt.panel) return scene::fit_run_camera(run, opt.width, opt.height);
   const int panel_w = static_cast<int>(ui::panel_width_for(opt.width));
-  scene::Camera cam = scene::fit_camera(sim, opt.width - panel_w, opt.height);
+  scene::Camera cam = scene::fit_run_camera(run, opt.width - panel_w, opt.height);
   cam.center.x() += 0.5 * panel_w / cam.pixels_per_meter;
   cam.width = opt.width;
   return cam;
@@ -133,15 +155,21 @@ scene::Camera frame_camera(const Simulation& sim, const RenderOptions& opt) {
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   const RunSpec spec = load_run_arg(a.scenario, a.sets);
-  if (spec.cooperative()) return render_coop(a, spec);
-  const Scenario& scenario = spec.robots.front();
-  show_warnings(scenario.warnings, a.has("strict"), "mmsim-headless");
-  const RenderOptions opt = read_render_options(a, scenario);
+  for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
+  // The option reader needs only the shared [sim] keys.
+  Scenario timing = spec.robots.front();
+  timing.sim = spec.sim;
+  const RenderOptions opt = read_render_options(a, timing);
 
-  Simulation sim(scenario);
+  Run run(spec);
   PanelHook panel;
   if (opt.panel) {
-    panel = make_panel_hook(sim);
+    if (spec.cooperative()) {
+      throw InputError("--panel",
+                       "option '--panel': the panel shows one robot's controller; it is not available yet "
+                       "for a cooperative scenario (" + spec.source + ")");
+    }
+    panel = make_panel_hook(run.robot(0));
     if (!panel) throw InputError("--panel", "option '--panel': the panel is not built in");
   }
   std::string ffmpeg;
@@ -163,7 +191,7 @@ int render_command(const std::vector<std::string>& argv) {
                                                   opt.fps);
   }
   if (!opt.exact_steps) {
-    std::cerr << "mmsim-headless: note: 1/fps is not a multiple of sim.dt = " << scenario.sim.dt
+    std::cerr << "mmsim-headless: note: 1/fps is not a multiple of sim.dt = " << spec.sim.dt
               << " s; each frame shows the nearest step (at most dt/2 away)\n";
   }
 
@@ -176,23 +204,26 @@ int render_command(const std::vector<std::string>& argv) {
   render::Renderer renderer;
   renderer.init();
 
-  World world(scenario);
-  std::optional<PushTask> push = PushTask::from(scenario);
-  scene::History history(scenario.sim.dt);
-  const scene::Camera camera = frame_camera(sim, opt);
+  RunWorld world(spec);
+  std::vector<scene::History> histories;
+  std::vector<headless::PlotSeries> series(plot_file ? run.num_robots() : 0);
+  for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
+  const scene::Camera camera = frame_camera(run, opt);
   const scene::SceneOptions scene_options;
   scene::Scene frame_scene;
+  const auto record = [&] {
+    for (int i = 0; i < run.num_robots(); ++i) {
+      histories[static_cast<size_t>(i)].record(run.robot(i));
+      if (plot_file) series[static_cast<size_t>(i)].record(run.robot(i));
+    }
+  };
 
-  render::FramesManifest manifest = start_manifest(opt, scenario, camera);
+  render::FramesManifest manifest = start_manifest(opt, spec, camera);
   const long first_frame =
       opt.resume ? headless::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
   if (first_frame == 0) headless::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
-  headless::PlotSeries series;
-  if (plot_file) {
-    series.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
-    series.record(sim);
-  }
-  history.record(sim);
+  for (headless::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
+  record();
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
@@ -203,24 +234,24 @@ int render_command(const std::vector<std::string>& argv) {
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
     const double sim0 = thread_cpu_seconds();
-    while (sim.step_count() < target) {
-      sim.step();
-      world.advance(sim);
-      if (push) push->update(sim, world);
-      history.record(sim);
-      if (plot_file) series.record(sim);
-      if (!sim.finite()) {
+    while (run.step_count() < target) {
+      run.step();
+      world.advance(run);
+      record();
+      if (!run.finite()) {
         std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                  << sim.time() << " s\n";
+                  << run.time() << " s\n";
         return 1;
       }
     }
     sim_cpu_s += thread_cpu_seconds() - sim0;
     manifest.frames.push_back(
-        {k, static_cast<double>(k) / opt.fps, sim.step_count(), sim.mode().mode});
+        {k, static_cast<double>(k) / opt.fps, run.step_count(), run.headline_mode()});
     if (k < first_frame && !panel) continue;  // already on disk
-    const WorldSnapshot snapshot = world.snapshot();
-    scene::build_scene(sim, history, &snapshot, camera, scene_options, frame_scene);
+    const std::optional<WorldSnapshot> snapshot = world.snapshot();
+    const std::optional<Pose2> object = world.object_pose();
+    scene::build_run_scene(run, histories, snapshot ? &*snapshot : nullptr, object ? &*object : nullptr, camera,
+                           scene_options, frame_scene);
     renderer.draw(frame_scene, camera);
     // The panel keeps plots and layout from frame to frame: it draws the
     // frames already on disk too, so that the next ones come out the same.
@@ -239,8 +270,8 @@ int render_command(const std::vector<std::string>& argv) {
 
   if (video) video->commit();
   if (plot_file) {
-    const headless::PlotInfo info{scenario.name, scenario.controller.rho,
-                                  scenario.controller.rho_switch, opt.duration};
+    headless::PlotInfo info{spec.name, {}, opt.duration};
+    for (const Scenario& robot : spec.robots) info.robots.push_back(robot.controller);
     const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
     plot_file->stream().write(reinterpret_cast<const char*>(png.data()),
                               static_cast<std::streamsize>(png.size()));

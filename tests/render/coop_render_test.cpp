@@ -117,17 +117,35 @@ TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
   EXPECT_GT(count_clear(img, 0x00, 0x72, 0xB2), 50) << "no link in the e colour";
 }
 
-TEST_F(CoopRender, PanelAndPlotAreRefused) {
-  for (const char* option : {"--panel", "--plot"}) {
-    std::vector<std::string> args = {"render",     "coop_triangle", "--frames", (tmp_ / "f").string(),
-                                     "--duration", "0.1",           option};
-    if (std::string(option) == "--plot") args.push_back((tmp_ / "plot.png").string());
-    const auto r = run_binary(kBin, args);
-    EXPECT_EQ(r.exit_code, 2) << option;
-    EXPECT_NE(r.err.find(std::string("option '") + option + "'"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("cooperative scenario"), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(tmp_ / "f")) << "nothing written";
+// --plot has one block of panels per robot (mode, ||J+||, d(q, F^c),
+// |align|): taller than one robot's chart, with a mode line in e's colour
+// in each half.
+TEST_F(CoopRender, PlotHasABlockPerRobot) {
+  const fs::path one = tmp_ / "one.png", two = tmp_ / "two.png";
+  for (const auto& [scenario, plot] : {std::pair{"paper_3r", one}, std::pair{"coop_bar", two}}) {
+    const auto r = run_binary(kBin, {"render", scenario, "--frames", (tmp_ / scenario).string(), "--duration", "8",
+                                     "--fps", "1", "--size", "160x100", "--plot", plot.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
   }
+  const mm::test::Image a = mm::test::read_png(one.string()), b = mm::test::read_png(two.string());
+  ASSERT_TRUE(a.error.empty() && b.error.empty()) << a.error << b.error;
+  EXPECT_EQ(b.width, a.width);
+  EXPECT_GT(b.height, 2 * a.height - 200) << "one block per robot";
+  // Robot 1 of coop_bar stays in e over the first 8 s: its block, the
+  // lower half, has a long e line of its own.
+  EXPECT_GT(count_in(b, 0, 0, b.width, b.height / 2, 0x00, 0x72, 0xB2), 400);
+  EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0x00, 0x72, 0xB2), 400);
+  // The threshold lines: rho, rho', eps^e, eps^e', eps^m', delta^p per robot.
+  EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0xD6, 0x27, 0x28), 6 * 500);
+}
+
+TEST_F(CoopRender, PanelIsRefusedSayingWhy) {
+  const auto r = run_binary(kBin, {"render", "coop_triangle", "--frames", (tmp_ / "f").string(), "--duration",
+                                   "0.1", "--panel"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("option '--panel'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cooperative scenario"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "f")) << "nothing written";
 }
 
 }  // namespace

@@ -303,7 +303,7 @@ TEST_F(RenderCommandTest, PlotIsAChartPng) {
   const mm::test::Image img = mm::test::read_png(plot.string());
   ASSERT_TRUE(img.error.empty()) << img.error;
   EXPECT_EQ(img.width, 1200);
-  EXPECT_EQ(img.height, 640);
+  EXPECT_GT(img.height, 500);
   // The mode line in e's colour (0x0072B2) and the rho lines (0xD62728).
   long e_pixels = 0, rho_pixels = 0;
   for (int y = 0; y < img.height; ++y) {
@@ -316,7 +316,9 @@ TEST_F(RenderCommandTest, PlotIsAChartPng) {
     }
   }
   EXPECT_GT(e_pixels, 200);
-  EXPECT_GT(rho_pixels, 900);  // two lines across a 900 px panel, one dashed
+  // rho, rho', eps^e, eps^e', eps^m', delta^p across a 920 px panel; all
+  // but two dashed.
+  EXPECT_GT(rho_pixels, 6 * 500);
   EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"f", "plot.png"}));
 }
 

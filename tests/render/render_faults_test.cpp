@@ -251,6 +251,21 @@ TEST_F(RenderFaultsTest, ResumeWithThePanelMatchesAFullRun) {
   expect_same_files(dir, ref);
 }
 
+// A cooperative render resumes like a single robot's: the same loop.
+TEST_F(RenderFaultsTest, ResumeOfACooperativeRenderMatchesAFullRun) {
+  const std::vector<std::string> opts = {"coop_bar", "--size", "160x100", "--fps", "10", "--duration", "1"};
+  const fs::path ref = tmp_ / "ref", dir = tmp_ / "dir";
+  ASSERT_EQ(mm::test::run_binary(kBin, render_args(ref, opts)).exit_code, 0);
+  fs::copy(ref, dir);
+  for (long k = 5; k < 11; ++k) fs::remove(dir / frame_name(k));
+  std::vector<std::string> again = render_args(dir, opts);
+  again.push_back("--resume");
+  const RunResult r = mm::test::run_binary(kBin, again);
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("frames 0 .. 4 were already complete"), std::string::npos) << r.out;
+  expect_same_files(dir, ref);
+}
+
 TEST_F(RenderFaultsTest, ResumeRefusesOtherArgumentsAndSaysWhich) {
   const fs::path dir = tmp_ / "dir";
   const std::vector<std::string> opts = {"--size", "160x100", "--fps", "10", "--duration", "0.5"};

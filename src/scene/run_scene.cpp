@@ -1,0 +1,21 @@
+#include "scene/run_scene.hpp"
+
+#include "scene/camera_fit.hpp"
+#include "scene/coop_scene.hpp"
+
+namespace mm::scene {
+
+void build_run_scene(const Run& run, const std::vector<History>& histories, const WorldSnapshot* world,
+                     const Pose2* object, const Camera& cam, const SceneOptions& opt, Scene& out) {
+  if (run.transport()) {
+    build_coop_scene(run, histories, object, cam, out);
+  } else {
+    build_scene(run.robot(0), histories.front(), world, cam, opt, out);
+  }
+}
+
+Camera fit_run_camera(const Run& run, int width, int height) {
+  return run.transport() ? fit_coop_camera(run, width, height) : fit_camera(run.robot(0), width, height);
+}
+
+}  // namespace mm::scene

@@ -1,0 +1,43 @@
+#include "world/run_world.hpp"
+
+namespace mm {
+
+RunWorld::RunWorld(const RunSpec& spec) {
+  if (spec.cooperative()) {
+    transport_.emplace(spec);
+  } else {
+    single_.emplace(spec.robots.front());
+    push_ = PushTask::from(spec.robots.front());
+  }
+}
+
+void RunWorld::advance(Run& run) {
+  if (transport_) {
+    transport_->advance(run);
+    return;
+  }
+  single_->advance(run.robot(0));
+  if (push_) push_->update(run.robot(0), *single_);
+}
+
+void RunWorld::reset(const Run& run) {
+  if (transport_) {
+    transport_->reset(run);
+    return;
+  }
+  single_->reset(run.robot(0));
+  push_ = PushTask::from(run.robot(0).scenario());
+}
+
+std::optional<WorldSnapshot> RunWorld::snapshot() const {
+  if (!single_) return std::nullopt;
+  return single_->snapshot();
+}
+
+std::optional<Pose2> RunWorld::object_pose() const {
+  if (!transport_) return std::nullopt;
+  const BodyPose body = transport_->object_pose();
+  return Pose2{body.position, body.angle};
+}
+
+}  // namespace mm
