@@ -31,8 +31,10 @@ std::string list(int count, Item item) {
 
 class Writer {
  public:
-  void table(const char* name) { out_ << "\n[" << name << "]\n"; }
-  void array_table(const char* name) { out_ << "\n[[" << name << "]]\n"; }
+  void table(const char* name) { out_ << "\n[" << prefix_ << name << "]\n"; }
+  void array_table(const char* name) { out_ << "\n[[" << prefix_ << name << "]]\n"; }
+  // Tables under a robot of a cooperative file: "robots." ([robots.platform]).
+  void set_prefix(std::string prefix) { prefix_ = std::move(prefix); }
   void key(const char* k, double v) { out_ << k << " = " << num(v) << "\n"; }
   void key(const char* k, bool v) { out_ << k << " = " << (v ? "true" : "false") << "\n"; }
   void key(const char* k, const std::string& text) { out_ << k << " = " << quoted(text) << "\n"; }
@@ -51,6 +53,7 @@ class Writer {
 
  private:
   std::ostringstream out_;
+  std::string prefix_;
 };
 
 void write_joints(Writer& w, const Scenario& s) {
@@ -167,11 +170,8 @@ void write_world(Writer& w, const WorldSpec& world) {
   }
 }
 
-}  // namespace
-
-std::string scenario_to_toml(const Scenario& s) {
-  Writer w;
-  w.key("name", s.name);
+// A robot's own keys: [platform], [[joints]], [ee], [constraints].
+void write_robot(Writer& w, const Scenario& s) {
   w.table("platform");
   w.key("x", s.initial.x);
   w.key("y", s.initial.y);
@@ -183,10 +183,55 @@ std::string scenario_to_toml(const Scenario& s) {
   w.key("wheel_width", s.world.body.wheel_width);
   w.key("link_width", s.world.body.link_width);
   write_joints(w, s);
+}
+
+}  // namespace
+
+std::string scenario_to_toml(const Scenario& s) {
+  Writer w;
+  w.key("name", s.name);
+  write_robot(w, s);
   write_reference(w, s.path);
   write_section(w, "controller", s.controller, s.sim);
   write_section(w, "sim", s.controller, s.sim);
   write_world(w, s.world);
+  return "# Written by mmsim: the scenario with the parameters in force when saved.\n" + w.str();
+}
+
+std::string run_to_toml(const RunSpec& spec) {
+  if (!spec.transport) return scenario_to_toml(spec.robots.front());
+  const TransportSpec& t = *spec.transport;
+  Writer w;
+  w.key("name", spec.name);
+  w.table("object");
+  if (t.object.shape == ObjectShape::Box) {
+    w.key("shape", std::string("box"));
+    w.key("size", t.object.size);
+  } else {
+    w.key("shape", std::string("polygon"));
+    w.raw("vertices",
+          list(static_cast<int>(t.object.vertices.size()), [&](int i) { return vec(t.object.vertices[i]); }));
+  }
+  w.key("mass", t.object.mass);
+  w.key("damping", t.object.damping);
+  w.table("object_path");
+  w.key("type", std::string("polyline"));
+  w.raw("poses", list(static_cast<int>(t.object_path.poses.size()), [&](int i) {
+          const Pose2& p = t.object_path.poses[static_cast<std::size_t>(i)];
+          return "[" + num(p.p.x()) + ", " + num(p.p.y()) + ", " + num(p.phi) + "]";
+        }));
+  w.key("speed", t.object_path.speed);
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const Scenario& r = spec.robots[i];
+    w.set_prefix("");
+    w.array_table("robots");
+    w.key("grasp", t.grasps[i]);
+    w.set_prefix("robots.");
+    write_robot(w, r);
+    write_section(w, "controller", r.controller, r.sim);
+  }
+  w.set_prefix("");
+  write_section(w, "sim", spec.robots.front().controller, spec.sim);
   return "# Written by mmsim: the scenario with the parameters in force when saved.\n" + w.str();
 }
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
+#include "core/sim/run.hpp"
 
 namespace mm {
 namespace {
@@ -151,6 +153,38 @@ TEST(ScenarioWriter, PathsReadBackExactly) {
   const Scenario c = load_scenario_text(scenario_to_toml(a), "saved.toml");
   expect_same(a, c);
   EXPECT_EQ(c.path.laps, 2.5);
+}
+
+// A cooperative scenario saved (the window's Save) reads back to the same
+// run: every robot, grasp and pose, and the edits in force.
+TEST(RunWriter, CooperativeScenariosReadBackExactly) {
+  for (const char* name : {"coop_bar", "coop_triangle"}) {
+    const RunSpec a = load_run_arg(name, {{"robots.1.controller.rho_switch", "3.75"}});
+    const std::string text = run_to_toml(a);
+    const RunSpec b = load_run_text(text, "saved.toml");
+    ASSERT_TRUE(b.cooperative()) << name;
+    ASSERT_EQ(b.num_robots(), a.num_robots()) << name;
+    EXPECT_EQ(b.robots[1].controller.rho_switch, 3.75) << name;
+    EXPECT_EQ(b.transport->grasps, a.transport->grasps) << name;
+    EXPECT_EQ(b.transport->object_path.speed, a.transport->object_path.speed) << name;
+    EXPECT_EQ(b.transport->object.mass, a.transport->object.mass) << name;
+    for (int i = 0; i < a.num_robots(); ++i) {
+      expect_same(a.robots[static_cast<std::size_t>(i)], b.robots[static_cast<std::size_t>(i)]);
+    }
+    EXPECT_EQ(run_to_toml(b), text) << name << ": writing what was read changes nothing";
+    mm::Run ra(a), rb(b);
+    for (int k = 0; k < 4000; ++k) {
+      ra.step();
+      rb.step();
+    }
+    for (int i = 0; i < a.num_robots(); ++i) EXPECT_EQ(ra.robot(i).state().q, rb.robot(i).state().q) << name;
+    EXPECT_EQ(ra.path_s(), rb.path_s()) << name;
+  }
+}
+
+TEST(RunWriter, OneRobotIsItsScenario) {
+  const RunSpec a = load_run_arg("paper_3r");
+  EXPECT_EQ(run_to_toml(a), scenario_to_toml(a.robots.front()));
 }
 
 }  // namespace
