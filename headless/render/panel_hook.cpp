@@ -18,7 +18,7 @@ namespace {
 // OpenGL 3 backend (built with a custom loader, so it runs on OSMesa).
 class HeadlessPanel {
  public:
-  explicit HeadlessPanel(const Simulation& sim) : sim_(sim) {
+  explicit HeadlessPanel(const Run& run) : sim_(run) {
     ctx_ = ImGui::CreateContext();
     ImGui::SetCurrentContext(ctx_);
     ImGuiIO& io = ImGui::GetIO();
@@ -57,7 +57,7 @@ class HeadlessPanel {
   }
 
  private:
-  const Simulation& sim_;
+  const Run& sim_;  // the run drawn
   ui::PanelModel model_;
   ImGuiContext* ctx_ = nullptr;
   bool backend_ = false;
@@ -66,8 +66,8 @@ class HeadlessPanel {
 
 }  // namespace
 
-PanelHook make_panel_hook(const Simulation& sim) {
-  auto panel = std::make_shared<HeadlessPanel>(sim);
+PanelHook make_panel_hook(const Run& run) {
+  auto panel = std::make_shared<HeadlessPanel>(run);
   return [panel](int width, int height) { panel->draw(width, height); };
 }
 

@@ -5,7 +5,7 @@
 #include <functional>
 
 namespace mm {
-class Simulation;
+class Run;
 }
 
 namespace mm::cli {
@@ -13,8 +13,8 @@ namespace mm::cli {
 // Draws the panel over a width x height [px] frame.
 using PanelHook = std::function<void(int width, int height)>;
 
-// The panel for a render of sim, or an empty hook when no panel is built
+// The panel for a render of run, or an empty hook when no panel is built
 // into this program (then --panel is refused before rendering).
-PanelHook make_panel_hook(const Simulation& sim);
+PanelHook make_panel_hook(const Run& run);
 
 }  // namespace mm::cli

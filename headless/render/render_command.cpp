@@ -164,12 +164,7 @@ int render_command(const std::vector<std::string>& argv) {
   Run run(spec);
   PanelHook panel;
   if (opt.panel) {
-    if (spec.cooperative()) {
-      throw InputError("--panel",
-                       "option '--panel': the panel shows one robot's controller; it is not available yet "
-                       "for a cooperative scenario (" + spec.source + ")");
-    }
-    panel = make_panel_hook(run.robot(0));
+    panel = make_panel_hook(run);
     if (!panel) throw InputError("--panel", "option '--panel': the panel is not built in");
   }
   std::string ffmpeg;

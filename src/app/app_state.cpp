@@ -4,23 +4,31 @@
 #include <cmath>
 #include <iostream>
 
-#include "scene/camera_fit.hpp"
+#include "scene/run_scene.hpp"
 
 namespace mm::app {
 
-AppState::AppState(const Scenario& scenario, const std::string& scenario_path)
-    : run(scenario), sim(run.robot(0)), world(scenario), push(PushTask::from(scenario)), history(scenario.sim.dt) {
-  panel.scenario_path = scenario_path.empty() ? scenario.source : scenario_path;
-  ui::sync_drafts(sim, panel);
-  history.record(sim);
-  ui::record_plots(sim, panel);
+AppState::AppState(const RunSpec& spec, const std::string& scenario_path)
+    : run_(std::make_unique<Run>(spec)), world_(std::make_unique<RunWorld>(spec)) {
+  panel.scenario_path = scenario_path.empty() ? spec.source : scenario_path;
+  start_histories();
+  ui::sync_drafts(*run_, panel);
+  ui::record_plots(*run_, panel);
+}
+
+void AppState::start_histories() {
+  histories_.clear();
+  for (int i = 0; i < run_->num_robots(); ++i) {
+    histories_.emplace_back(run_->spec().sim.dt);
+    histories_.back().record(run_->robot(i));
+  }
 }
 
 void AppState::open_trace(const std::string& path) {
   trace_file_ = std::make_unique<AtomicFile>(path);
-  trace_.emplace(trace_file_->stream(), run.spec());
+  trace_ = std::make_unique<TraceWriter>(trace_file_->stream(), run_->spec());
   trace_->write_header();
-  trace_->write_row(run);
+  trace_->write_row(*run_);
 }
 
 void AppState::commit_trace() {
@@ -32,44 +40,48 @@ void AppState::commit_trace() {
 
 void AppState::step() {
   if (halted) return;
-  run.step();
-  if (!sim.finite()) {
+  run_->step();
+  if (!run_->finite()) {
     // Never expected (the controller's laws are bounded); stop rather than
     // draw or trace garbage.
     halted = true;
     panel.paused = true;
     panel.status = "internal error: the state became non-finite; press R to reset";
-    std::cerr << "mmsim: internal error: the state became non-finite at t = " << sim.time() << " s\n";
+    std::cerr << "mmsim: internal error: the state became non-finite at t = " << run_->time() << " s\n";
     return;
   }
-  world.advance(sim);
-  if (push) push->update(sim, world);
-  history.record(sim);
+  world_->advance(*run_);
+  for (int i = 0; i < run_->num_robots(); ++i) histories_[static_cast<std::size_t>(i)].record(run_->robot(i));
   if (++steps_since_plot_ >= kPlotEvery) {
     steps_since_plot_ = 0;
-    ui::record_plots(sim, panel);
+    ui::record_plots(*run_, panel);
   }
-  if (trace_) trace_->write_row(run);
+  if (trace_) trace_->write_row(*run_);
 }
 
 void AppState::reset() {
-  run.reset();
-  world.reset(sim);
-  // A new scenario (Open) may have another [push], or none.
-  push = PushTask::from(sim.scenario());
-  history.clear();
-  history.record(sim);
-  panel.plots.clear();
-  ui::record_plots(sim, panel);
+  run_->reset();
+  world_->reset(*run_);
+  start_histories();
+  ui::clear_plots(panel);
+  ui::record_plots(*run_, panel);
   steps_since_plot_ = 0;
   halted = false;
-  ui::sync_drafts(sim, panel);
-  if (trace_) trace_->write_row(run);  // the trace restarts at t = 0
+  ui::sync_drafts(*run_, panel);
+  if (trace_) trace_->write_row(*run_);  // the trace restarts at t = 0
+}
+
+void AppState::replace(const RunSpec& spec) {
+  run_ = std::make_unique<Run>(spec);
+  world_ = std::make_unique<RunWorld>(spec);
+  panel.plots.clear();
+  panel.robot = 0;
+  reset();
 }
 
 void AppState::set_target(const Vec2& target) {
-  if (!std::isfinite(target.x()) || !std::isfinite(target.y())) return;
-  sim.set_target(target);
+  if (!single_robot() || !std::isfinite(target.x()) || !std::isfinite(target.y())) return;
+  run_->robot(0).set_target(target);
   panel.draft_target = target;
 }
 
@@ -77,7 +89,7 @@ void AppState::set_speed(double speed) { panel.speed = std::clamp(speed, kMinSpe
 
 void AppState::fit_camera(int width, int height, double panel_px) {
   const int free_w = std::max(64, width - static_cast<int>(std::lround(panel_px)));
-  camera = scene::fit_camera(sim, free_w, height);
+  camera = scene::fit_run_camera(*run_, free_w, height);
   // Same picture over the full width: shift the centre right by half the
   // covered band so the content stays in the uncovered part.
   camera.center.x() += 0.5 * (width - free_w) / camera.pixels_per_meter;
@@ -87,7 +99,9 @@ void AppState::fit_camera(int width, int height, double panel_px) {
 }
 
 void AppState::track_robot(double panel_px) {
-  camera.center = sim.kinematics().p_m + Vec2(0.5 * panel_px / camera.pixels_per_meter, 0.0);
+  const std::optional<Pose2> object = world_->object_pose();
+  const Vec2 centre = object ? object->p : run_->robot(0).kinematics().p_m;
+  camera.center = centre + Vec2(0.5 * panel_px / camera.pixels_per_meter, 0.0);
 }
 
 }  // namespace mm::app

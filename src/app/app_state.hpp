@@ -1,12 +1,13 @@
-// Everything one run of the window holds apart from SDL and GL: the
-// simulation, its Box2D world, the history the scene draws, the panel's
-// model, the camera and the optional trace. step() is the one place a sim
-// step happens, so the world, history, plots and trace never miss one.
+// Everything one run of the window holds apart from SDL and GL: the run
+// (one robot, or robots carrying an object), its Box2D world, one EE trail
+// per robot, the panel's model, the camera and the optional trace. step()
+// is the one place a sim step happens, so the world, trails, plots and
+// trace never miss one.
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/sim/run.hpp"
 #include "core/sim/trace_writer.hpp"
@@ -14,8 +15,7 @@
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
 #include "ui/panel.hpp"
-#include "world/push_task.hpp"
-#include "world/world.hpp"
+#include "world/run_world.hpp"
 
 namespace mm::app {
 
@@ -26,16 +26,19 @@ inline constexpr long kPlotEvery = 10;
 
 class AppState {
  public:
-  AppState(const Scenario& scenario, const std::string& scenario_path);
+  AppState(const RunSpec& spec, const std::string& scenario_path);
 
-  Run run;          // the N = 1 run
-  Simulation& sim;  // its robot
-  World world;
-  std::optional<PushTask> push;  // [push]: moves the target after each step
-  scene::History history;
+  Run& run() { return *run_; }
+  const Run& run() const { return *run_; }
+  RunWorld& world() { return *world_; }
+  const RunWorld& world() const { return *world_; }
+  const std::vector<scene::History>& histories() const { return histories_; }
+  // The robot a single-robot run has; a transport has no draggable target.
+  bool single_robot() const { return run_->transport() == nullptr; }
+
   ui::PanelModel panel;
   scene::Camera camera;
-  bool follow = false;         // the camera tracks p_m
+  bool follow = false;         // the camera tracks p_m (one robot) or the object
   bool view_moved = false;     // panned or zoomed by the user: a resize keeps the camera
   bool panel_visible = true;
   bool quit = false;
@@ -47,25 +50,32 @@ class AppState {
   // renames it into place. Throws IoError.
   void open_trace(const std::string& path);
   void commit_trace();
-  bool tracing() const { return trace_.has_value(); }
+  bool tracing() const { return trace_ != nullptr; }
 
-  // One sim step with everything that follows it.
+  // One step of every robot with everything that follows it.
   void step();
   void reset();
-  // Moves the set-point (a drag or double-click), keeping the panel's draft in step.
+  // Starts over on another run (the window's Open), at its t = 0.
+  void replace(const RunSpec& spec);
+  // Moves the set-point of a single robot (a drag or double-click), keeping
+  // the panel's draft in step.
   void set_target(const Vec2& target);
   void set_speed(double speed);
 
-  // Frames the robot and the reference in a viewport of width x height
-  // drawable pixels whose right panel_px are covered by the panel.
+  // Frames the run in a viewport of width x height drawable pixels whose
+  // right panel_px are covered by the panel.
   void fit_camera(int width, int height, double panel_px);
-  // follow: puts p_m in the middle of the uncovered part.
+  // follow: puts p_m, or the object, in the middle of the uncovered part.
   void track_robot(double panel_px);
 
  private:
+  void start_histories();
+  std::unique_ptr<Run> run_;
+  std::unique_ptr<RunWorld> world_;
+  std::vector<scene::History> histories_;  // one per robot
   long steps_since_plot_ = 0;
   std::unique_ptr<AtomicFile> trace_file_;
-  std::optional<TraceWriter> trace_;
+  std::unique_ptr<TraceWriter> trace_;
 };
 
 }  // namespace mm::app

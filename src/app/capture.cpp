@@ -36,7 +36,7 @@ void save_framebuffer(const std::string& path, int width, int height,
   write_png(path, scratch, width, height);
 }
 
-void FrameRecorder::start(const std::string& dir, const Simulation& sim, const scene::Camera& camera,
+void FrameRecorder::start(const std::string& dir, const Run& sim, const scene::Camera& camera,
                           double fps) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -47,9 +47,9 @@ void FrameRecorder::start(const std::string& dir, const Simulation& sim, const s
   t0_ = sim.time();
   manifest_ = render::FramesManifest{};
   manifest_.fps = fps;
-  manifest_.dt = sim.scenario().sim.dt;
-  manifest_.scenario_name = sim.scenario().name;
-  manifest_.scenario_source = sim.scenario().source;
+  manifest_.dt = sim.spec().sim.dt;
+  manifest_.scenario_name = sim.spec().name;
+  manifest_.scenario_source = sim.spec().source;
   manifest_.camera = camera;
   active_ = true;
 }
@@ -62,7 +62,7 @@ void FrameRecorder::stop() {
   file.commit();
 }
 
-void FrameRecorder::capture(int width, int height, const Simulation& sim) {
+void FrameRecorder::capture(int width, int height, const Run& sim) {
   if (!active_) return;
   // Every frame due by now gets this picture: when drawing is slower than
   // the frame rate (or the sim runs fast), a frame repeats rather than
@@ -75,7 +75,7 @@ void FrameRecorder::capture(int width, int height, const Simulation& sim) {
               width, height);
     manifest_.width = width;
     manifest_.height = height;
-    manifest_.frames.push_back({index, index / manifest_.fps, sim.step_count(), sim.mode().mode});
+    manifest_.frames.push_back({index, index / manifest_.fps, sim.step_count(), sim.headline_mode()});
   }
 }
 
@@ -84,7 +84,7 @@ void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height
   ui::PanelModel& m = app.panel;
   if (recorder.active()) {
     try {
-      recorder.capture(width, height, app.sim);
+      recorder.capture(width, height, app.run());
       m.recorded_frames = static_cast<int>(recorder.frames());
     } catch (const std::exception& e) {
       try {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/simulation.hpp"
+#include "core/sim/run.hpp"
 #include "render/frames_manifest.hpp"
 #include "scene/camera.hpp"
 
@@ -33,14 +33,14 @@ void save_framebuffer(const std::string& path, int width, int height,
 class FrameRecorder {
  public:
   // Creates dir if needed; throws IoError.
-  void start(const std::string& dir, const Simulation& sim, const scene::Camera& camera,
+  void start(const std::string& dir, const Run& run, const scene::Camera& camera,
              double fps = 30.0);
   // Writes frames.json (atomically); throws IoError.
   void stop();
   bool active() const { return active_; }
   long frames() const { return static_cast<long>(manifest_.frames.size()); }
-  // Writes the current framebuffer if a frame is due at sim's time.
-  void capture(int width, int height, const Simulation& sim);
+  // Writes the current framebuffer if a frame is due at the run's time.
+  void capture(int width, int height, const Run& run);
 
  private:
   bool active_ = false;

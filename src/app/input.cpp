@@ -7,8 +7,7 @@
 
 namespace mm::app {
 
-template <class App>
-void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app) {
+void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
   switch (event.type) {
     case SDL_MOUSEBUTTONDOWN:
       if (drag_ == Drag::None) press(event, gui, view, app);
@@ -38,8 +37,7 @@ void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& vi
   }
 }
 
-template <class App>
-void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app) {
+void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app) {
   const SDL_MouseButtonEvent& b = event.button;
   if (gui.wants_mouse() || gui.window_at(Vec2(b.x, b.y))) return;
   const Vec2 px = view.to_pixels(b.x, b.y);
@@ -54,34 +52,34 @@ void Input::press(const SDL_Event& event, const ImGuiLayer& gui, const View& vie
   drag_ = grab(b.clicks, view, px, world, app);
 }
 
+// A transport has no target to drag and no props: a left drag there pans.
 Input::Drag Input::grab(int clicks, const View& view, const Vec2& px, const Vec2& world, AppState& app) {
+  World* single = app.world().single();
+  if (!app.single_robot() || single == nullptr) return Drag::Pan;
   if (clicks >= 2) {
     app.set_target(world);  // and keep dragging it while the button is held
     return Drag::Target;
   }
-  const Vec2 target_px = app.camera.to_pixels(app.sim.reference().p);
+  const Vec2 target_px = app.camera.to_pixels(app.run().robot(0).reference().p);
   const double pick = kTargetPickRadius * std::max(view.scale.x(), view.scale.y());
   if ((target_px - px).norm() <= pick) return Drag::Target;
-  if (const std::optional<int> prop = app.world.prop_at(world)) {
-    app.world.grab(*prop, world);
+  if (const std::optional<int> prop = single->prop_at(world)) {
+    single->grab(*prop, world);
     return Drag::Prop;
   }
   return Drag::Pan;
 }
 
-Input::Drag Input::grab(int, const View&, const Vec2&, const Vec2&, CoopAppState&) { return Drag::Pan; }
-
 void Input::drag_grab(Drag drag, const Vec2& world, AppState& app) {
   if (drag == Drag::Target) app.set_target(world);
-  if (drag == Drag::Prop) app.world.drag_to(world);
+  if (drag == Drag::Prop) app.world().single()->drag_to(world);
 }
 
 void Input::release_grab(Drag drag, AppState& app) {
-  if (drag == Drag::Prop) app.world.release();
+  if (drag == Drag::Prop) app.world().single()->release();
 }
 
-template <class App>
-void Input::motion(const SDL_Event& event, const View& view, App& app) {
+void Input::motion(const SDL_Event& event, const View& view, AppState& app) {
   const Vec2 px = view.to_pixels(event.motion.x, event.motion.y);
   const Vec2 world = app.camera.to_world(px);
   switch (drag_) {
@@ -97,15 +95,13 @@ void Input::motion(const SDL_Event& event, const View& view, App& app) {
   last_px_ = px;
 }
 
-template <class App>
-void Input::release(App& app) {
+void Input::release(AppState& app) {
   release_grab(drag_, app);
   drag_ = Drag::None;
   button_ = 0;
 }
 
-template <class App>
-void Input::key(const SDL_Event& event, const View& view, App& app) {
+void Input::key(const SDL_Event& event, const View& view, AppState& app) {
   const SDL_Keycode k = event.key.keysym.sym;
   const bool repeat = event.key.repeat != 0;
   switch (k) {
@@ -151,7 +147,5 @@ void Input::key(const SDL_Event& event, const View& view, App& app) {
   }
 }
 
-template void Input::handle(const SDL_Event&, const ImGuiLayer&, const View&, AppState&);
-template void Input::handle(const SDL_Event&, const ImGuiLayer&, const View&, CoopAppState&);
 
 }  // namespace mm::app

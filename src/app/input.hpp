@@ -7,12 +7,11 @@
 // the wheel zooms about the cursor.
 // Keys: Space run/pause, N step, R reset, +/- speed, H panel, C centre,
 // F follow, F12 screenshot, Esc/Q quit.
-// A cooperative run (CoopAppState) has the same pan, zoom and keys; it has
-// no target to drag and no props, so a left drag there always pans.
+// A cooperative run has the same pan, zoom and keys; it has no target to
+// drag and no props, so a left drag there always pans.
 #pragma once
 
 #include "app/app_state.hpp"
-#include "app/coop_app_state.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/view.hpp"
 
@@ -29,29 +28,20 @@ inline constexpr double kMinZoom = 5.0, kMaxZoom = 4000.0;
 
 class Input {
  public:
-  // App: AppState or CoopAppState (instantiated for both in input.cpp).
-  template <class App>
-  void handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app);
+  void handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app);
   bool dragging() const { return drag_ != Drag::None; }
 
  private:
   enum class Drag { None, Target, Prop, Pan };
-  template <class App>
-  void press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app);
-  template <class App>
-  void motion(const SDL_Event& event, const View& view, App& app);
-  template <class App>
-  void release(App& app);
-  template <class App>
-  void key(const SDL_Event& event, const View& view, App& app);
+  void press(const SDL_Event& event, const ImGuiLayer& gui, const View& view, AppState& app);
+  void motion(const SDL_Event& event, const View& view, AppState& app);
+  void release(AppState& app);
+  void key(const SDL_Event& event, const View& view, AppState& app);
   // A left press at px (world point world) with that many clicks: what it
   // grabs beyond a pan. One robot: the target or a prop; cooperative: nothing.
   static Drag grab(int clicks, const View& view, const Vec2& px, const Vec2& world, AppState& app);
-  static Drag grab(int clicks, const View& view, const Vec2& px, const Vec2& world, CoopAppState& app);
   static void drag_grab(Drag drag, const Vec2& world, AppState& app);
-  static void drag_grab(Drag, const Vec2&, CoopAppState&) {}
   static void release_grab(Drag drag, AppState& app);
-  static void release_grab(Drag, CoopAppState&) {}
 
   Drag drag_ = Drag::None;
   unsigned button_ = 0;        // the button that started the drag

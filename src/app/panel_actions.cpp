@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_writer.hpp"
 #include "core/util/atomic_file.hpp"
 
@@ -27,6 +27,32 @@ std::string save_path(const std::string& path) {
   return path.empty() || path.front() == '<' ? std::string("mmsim-scenario.toml") : path;
 }
 
+// What Save writes: the run with each robot's parameters in force (the
+// Run's robots hold the live edits, its spec the file as loaded).
+std::string saved_text(const Run& run) {
+  RunSpec spec = run.spec();
+  for (int i = 0; i < run.num_robots(); ++i) spec.robots[static_cast<std::size_t>(i)] = run.robot(i).scenario();
+  return run_to_toml(spec);
+}
+
+// The trace's columns: the number of robots, their joints and whether they
+// carry an object.
+bool same_columns(const RunSpec& a, const RunSpec& b) {
+  if (a.num_robots() != b.num_robots() || a.cooperative() != b.cooperative()) return false;
+  for (int i = 0; i < a.num_robots(); ++i) {
+    if (a.robots[static_cast<std::size_t>(i)].robot.n != b.robots[static_cast<std::size_t>(i)].robot.n) return false;
+  }
+  return true;
+}
+
+std::string columns_text(const RunSpec& s) {
+  std::string text = std::to_string(s.num_robots()) + (s.num_robots() == 1 ? " robot" : " robots") + " with ";
+  for (int i = 0; i < s.num_robots(); ++i) {
+    text += (i ? "/" : "") + std::to_string(s.robots[static_cast<std::size_t>(i)].robot.n);
+  }
+  return text + " joints";
+}
+
 // Save: the scenario with the parameters in force (limits, thresholds,
 // gains, target); reopening it restores them exactly.
 void save_scenario(AppState& app) {
@@ -34,7 +60,7 @@ void save_scenario(AppState& app) {
   const std::string path = save_path(m.scenario_path);
   try {
     AtomicFile file(path);
-    file.stream() << scenario_to_toml(app.sim.scenario());
+    file.stream() << saved_text(app.run());
     file.commit();
     m.scenario_path = path;
     m.status = "saved " + path;
@@ -47,16 +73,13 @@ void save_scenario(AppState& app) {
 void open_scenario(AppState& app) {
   ui::PanelModel& m = app.panel;
   try {
-    const Scenario s = load_scenario_arg(m.scenario_path);
-    if (app.tracing() && s.robot.n != app.sim.scenario().robot.n) {
-      m.status = "not opened: the trace being written has " +
-                 std::to_string(app.sim.scenario().robot.n) + " joints, this scenario " +
-                 std::to_string(s.robot.n);
+    const RunSpec s = load_run_arg(m.scenario_path);
+    if (app.tracing() && !same_columns(s, app.run().spec())) {
+      m.status = "not opened: the trace being written has the columns of " + columns_text(app.run().spec()) +
+                 ", this scenario " + columns_text(s);
       return;
     }
-    app.sim.replace_scenario(s);
-    app.world = World(app.sim.scenario());
-    app.reset();
+    app.replace(s);
     m.status = "opened " + s.source;
   } catch (const std::exception& e) {
     m.status = std::string("not opened: ") + e.what();
@@ -77,25 +100,31 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     m.status = "reset to t = 0";
   }
   if (r.apply_params) {
-    const bool limits = limits_edited(app.sim.scenario().robot, m.draft_robot);
-    if (limits) app.sim.set_joint_limits(m.draft_robot);
-    app.sim.set_controller_params(m.draft);
+    // The edits are the chosen robot's; in a transport the shared path
+    // rate is capped again after them (sim/run.hpp).
+    Simulation& sim = app.run().robot(m.robot);
+    const bool limits = limits_edited(sim.scenario().robot, m.draft_robot);
+    if (limits) sim.set_joint_limits(m.draft_robot);
+    sim.set_controller_params(m.draft);
+    app.run().share_path_rate();
     char text[96];
-    std::snprintf(text, sizeof text, "applied at t = %.3f s", app.sim.time());
+    if (app.run().num_robots() > 1) {
+      std::snprintf(text, sizeof text, "applied to robot %d at t = %.3f s", m.robot, sim.time());
+    } else {
+      std::snprintf(text, sizeof text, "applied at t = %.3f s", sim.time());
+    }
     // Keep the q* message of the limit edit, if any, in front.
     m.status = (limits && m.status.rfind("kept q*", 0) == 0 ? m.status + "; " : "") + text;
-    if (limits && app.sim.kinematics().d_feas < 0.0) {
+    if (limits && sim.kinematics().d_feas < 0.0) {
       m.status += "; q is outside the new limits: m brings it back";
     }
   }
-  if (r.apply_target && std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y())) {
-    app.sim.set_target(m.draft_target);
-  }
+  if (r.apply_target) app.set_target(m.draft_target);
   if (r.save_scenario) save_scenario(app);
   if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {
     try {
-      recorder.start(m.record_dir, app.sim, app.camera);
+      recorder.start(m.record_dir, app.run(), app.camera);
       m.recording = true;
       m.recorded_frames = 0;
       m.status = "recording to " + m.record_dir + "/frame_NNNNNN.png";

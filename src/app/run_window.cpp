@@ -13,7 +13,6 @@
 
 #include "app/app_state.hpp"
 #include "app/capture.hpp"
-#include "app/coop_window.hpp"
 #include "app/frame_stats.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
@@ -28,7 +27,8 @@
 #include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "render/gl_renderer.hpp"
-#include "scene/scene_builder.hpp"
+#include "core/scenario/input_error.hpp"
+#include "scene/run_scene.hpp"
 
 namespace mm::app {
 
@@ -40,15 +40,17 @@ using Clock = std::chrono::steady_clock;
 // exit_steps < 0: no --exit-after.
 void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double wall_dt,
                  long exit_steps) {
-  const double dt = app.sim.scenario().sim.dt;
+  const double dt = app.run().spec().sim.dt;
   if (app.panel.paused || app.halted) {
     clock.clear();
     if (app.step_requested) app.step();
     // Props still settle, and follow the mouse joint, while the robot holds still.
     const long due = props_clock.advance(wall_dt, 1.0);
-    for (long i = 0; i < due; ++i) app.world.step_only(dt);
+    if (World* world = app.world().single()) {
+      for (long i = 0; i < due; ++i) world->step_only(dt);
+    }
   } else {
-    const long limit = exit_steps >= 0 ? std::max(0L, exit_steps - app.sim.step_count()) : -1;
+    const long limit = exit_steps >= 0 ? std::max(0L, exit_steps - app.run().step_count()) : -1;
     clock.pay(wall_dt, app.panel.speed, limit, [&] {
       app.step();
       return !app.halted;
@@ -61,7 +63,7 @@ void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double w
 
 void print_camera(const AppState& app, const View& view) {
   const scene::Camera& c = app.camera;
-  const Vec2 target_px = c.to_pixels(app.sim.reference().p);
+  const Vec2 target_px = c.to_pixels(app.run().robot(0).reference().p);
   std::printf("mmsim: camera center %.9g %.9g ppm %.9g viewport %d %d scale %.9g %.9g\n",
               c.center.x(), c.center.y(), c.pixels_per_meter, c.width, c.height, view.scale.x(),
               view.scale.y());
@@ -74,16 +76,18 @@ void print_camera(const AppState& app, const View& view) {
 
 int run_window(const AppArgs& args) {
   const RunSpec spec = load_run_arg(args.scenario, args.sets);
-  if (spec.cooperative()) return run_coop_window(args, spec);
-  const Scenario& scenario = spec.robots.front();
-  cli::show_warnings(scenario.warnings, args.strict, "mmsim");
-  AppState app(scenario, args.scenario);
+  if (spec.cooperative() && args.print_target_pixel) {
+    throw InputError("--print-target-pixel", "option '--print-target-pixel': a cooperative run (" + spec.source +
+                                                 ") has no draggable target");
+  }
+  for (const Scenario& robot : spec.robots) cli::show_warnings(robot.warnings, args.strict, "mmsim");
+  AppState app(spec, args.scenario);
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);
-  const double dt = scenario.sim.dt;
+  const double dt = spec.sim.dt;
   const long exit_steps = args.exit_after > 0 ? std::lround(args.exit_after / dt) : -1;
 
-  Window window("mmsim - " + scenario.name, args.width, args.height);
+  Window window("mmsim - " + spec.name, args.width, args.height);
   ImGuiLayer gui(window);
   render::Renderer renderer;
   renderer.init();
@@ -99,7 +103,7 @@ int run_window(const AppArgs& args) {
   FrameRecorder recorder;
   if (!args.record_dir.empty()) {
     app.panel.record_dir = args.record_dir;
-    recorder.start(args.record_dir, app.sim, app.camera);  // IoError: exit 2 before the loop
+    recorder.start(args.record_dir, app.run(), app.camera);  // IoError: exit 2 before the loop
     app.panel.recording = true;
   }
   FrameStats stats;
@@ -121,7 +125,7 @@ int run_window(const AppArgs& args) {
       echo.event(event);
     }
     advance_sim(app, clock, props_clock, wall_dt, exit_steps);
-    const bool finished = exit_steps >= 0 && app.sim.step_count() >= exit_steps;
+    const bool finished = exit_steps >= 0 && app.run().step_count() >= exit_steps;
 
     const View before = view;
     view = current_view(window, app.panel_visible);
@@ -131,18 +135,20 @@ int run_window(const AppArgs& args) {
     app.camera.width = view.width;
     app.camera.height = view.height;
     if (app.follow) app.track_robot(view.panel_px);
-    const WorldSnapshot snapshot = app.world.snapshot();
-    scene::build_scene(app.sim, app.history, &snapshot, app.camera, scene_options, scene);
+    const std::optional<WorldSnapshot> snapshot = app.world().snapshot();
+    const std::optional<Pose2> object = app.world().object_pose();
+    scene::build_run_scene(app.run(), app.histories(), snapshot ? &*snapshot : nullptr, object ? &*object : nullptr,
+                           app.camera, scene_options, scene);
     renderer.draw(scene, app.camera);
 
     gui.new_frame();
     if (app.panel_visible) {
       const ImGuiIO& io = ImGui::GetIO();
       dock.update(io.DisplaySize.x, io.DisplaySize.y);
-      ui::validate_drafts(app.sim, app.panel);
+      ui::validate_drafts(app.run(), app.panel);
       if (!args.print_item.empty()) probe.before_panel();
       const ui::PanelRequests requests =
-          ui::draw_panel(app.sim, app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
+          ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
                          io.DisplaySize.y);
       if (!args.print_item.empty()) probe.after_panel();
       apply_requests(requests, app, recorder);

@@ -71,8 +71,8 @@ bool param(const char* symbol, const char* key, double* v, bool interactive, con
 
 // Validates the edit of `key` (now in the drafts) and asks to apply it, or
 // puts the drafts back to what runs (ui/panel_edit.hpp).
-void commit(const Simulation& sim, PanelModel& m, PanelRequests& r, const std::string& key, const std::string& shown) {
-  if (accept_edit(sim, m, key, shown)) {
+void commit(const Run& run, PanelModel& m, PanelRequests& r, const std::string& key, const std::string& shown) {
+  if (accept_edit(run, m, key, shown)) {
     r.apply_params = true;
   } else {
     m.status = m.rejected_message;
@@ -80,22 +80,22 @@ void commit(const Simulation& sim, PanelModel& m, PanelRequests& r, const std::s
 }
 
 // One number field of the drafts: edited, validated, applied or reverted.
-void number_field(const Simulation& sim, PanelModel& m, PanelRequests& r, const std::string& label,
+void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::string& label,
                   const std::string& key, double* v, const std::string& tooltip) {
   if (param(label.c_str(), key.c_str(), v, m.interactive, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
-    commit(sim, m, r, key, number_text(*v));
+    commit(run, m, r, key, number_text(*v));
   }
   rejection(m, key.c_str());
 }
 
 // One row of the parameter table (core/scenario/param_table.hpp) as an
 // editor of the drafts.
-void param_row(const Simulation& sim, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
+void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
   ControllerParams& p = m.draft;
   const std::string key = row.key(), label(row.label), tip(row.meaning);
   const std::string tooltip = tip + (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
   if (row.type == ParamType::Number) {
-    number_field(sim, m, r, label, key, &(p.*row.controller_number), tooltip);
+    number_field(run, m, r, label, key, &(p.*row.controller_number), tooltip);
     return;
   }
   if (row.type == ParamType::Flag) {
@@ -109,14 +109,14 @@ void param_row(const Simulation& sim, const ParamInfo& row, PanelModel& m, Panel
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip.c_str());
     ImGui::PopID();
-    if (changed) commit(sim, m, r, key, value ? "true" : "false");
+    if (changed) commit(run, m, r, key, value ? "true" : "false");
     rejection(m, key.c_str());
     return;
   }
   // JointNumbers: one editor per joint, keyed as --set would name it.
   VecQ& values = p.*row.joint_numbers;
   for (int i = 0; i < m.draft_robot.n && i < values.size(); ++i) {
-    number_field(sim, m, r, label + std::to_string(i + 1), key + "." + std::to_string(i), &values[i], tooltip);
+    number_field(run, m, r, label + std::to_string(i + 1), key + "." + std::to_string(i), &values[i], tooltip);
   }
 }
 
@@ -199,21 +199,23 @@ void plot(const char* title, const PanelModel& m, int series, float lo, float hi
     h_line(a, th);
     label(th.value);
   }
-  const int n = m.plots.size();
+  if (m.plots.empty()) return;
+  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  const int n = pb.size();
   if (n < 2) return;
-  const double t1 = m.plots.time(n - 1), t0 = t1 - m.plot_window_s;
+  const double t1 = pb.time(n - 1), t0 = t1 - m.plot_window_s;
   const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 prev{};
   bool have = false;
   for (int i = 0; i < n; ++i) {
-    if (m.plots.time(i) < t0) continue;
-    const float v = m.plots.value(series, i);
+    if (pb.time(i) < t0) continue;
+    const float v = pb.value(series, i);
     if (!std::isfinite(v)) {
       have = false;
       continue;
     }
-    const ImVec2 q(x_of(m.plots.time(i)), a.y(v));
+    const ImVec2 q(x_of(pb.time(i)), a.y(v));
     if (have) dl->AddLine(prev, q, kInkCol, 1.2f);
     prev = q;
     have = true;
@@ -231,16 +233,18 @@ void mode_plot(const PanelModel& m) {
     dl->AddText(ImVec2(a.p0.x - 12.0f, y - 0.5f * ImGui::GetTextLineHeight()), kAxisText, text);
     dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), IM_COL32(225, 225, 225, 255));
   }
-  const int n = m.plots.size();
+  if (m.plots.empty()) return;
+  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  const int n = pb.size();
   if (n < 2) return;
-  const double t1 = m.plots.time(n - 1), t0 = t1 - m.plot_window_s;
+  const double t1 = pb.time(n - 1), t0 = t1 - m.plot_window_s;
   const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
   for (int i = 1; i < n; ++i) {
-    if (m.plots.time(i) < t0) continue;
-    const int mode = static_cast<int>(m.plots.value(kMode, i - 1));
+    if (pb.time(i) < t0) continue;
+    const int mode = static_cast<int>(pb.value(kMode, i - 1));
     const ImU32 col = ImGui::GetColorU32(mode_colour(static_cast<Mode>(mode)));
     const float y = a.y(static_cast<float>(mode));
-    dl->AddLine(ImVec2(x_of(std::max(t0, m.plots.time(i - 1))), y), ImVec2(x_of(m.plots.time(i)), y), col, 3.0f);
+    dl->AddLine(ImVec2(x_of(std::max(t0, pb.time(i - 1))), y), ImVec2(x_of(pb.time(i)), y), col, 3.0f);
   }
 }
 
@@ -253,12 +257,13 @@ bool section(const char* name, const PanelModel& m, bool open_offline = true) {
   return ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
 }
 
-void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
+void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Simulation", m)) return;
   if (m.interactive) {
     run_controls(m.paused, m.speed, r);
   }
-  ImGui::Text("t = %.3f s", sim.time());
+  const Simulation& sim = run.robot(m.robot);
+  ImGui::Text("t = %.3f s", run.time());
   ImGui::SameLine();
   mode_badge(sim.mode());
   if (m.interactive) {  // offline, a frame's wall time means nothing
@@ -266,15 +271,17 @@ void simulation_section(const Simulation& sim, PanelModel& m, PanelRequests& r) 
     ImGui::Text("frame %.1f ms", m.frame_ms);
   }
   // [sim] is fixed for a run (a new dt or duration takes a reload).
-  const SimParams& sp = sim.scenario().sim;
+  const SimParams& sp = run.spec().sim;
   ImGui::Text("dt %.4g s, duration %.4g s, tolerance %.3g m", sp.dt, sp.duration, sp.tolerance);
   if (m.sim_lagging) ImGui::TextColored(kRed, "the sim cannot keep up at x%.1f", m.speed);
 }
 
-void reference_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
+void reference_section(const Run& run, const Simulation& sim, PanelModel& m, PanelRequests& r) {
   if (!section("Reference", m)) return;
   const Path& path = sim.scenario().path;
-  if (path.kind == PathKind::SetPoint) {
+  if (run.transport()) {
+    ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
+  } else if (path.kind == PathKind::SetPoint) {
     bool changed = param("x", "target.x", &m.draft_target.x(), m.interactive);
     changed |= param("y", "target.y", &m.draft_target.y(), m.interactive);
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
@@ -286,7 +293,62 @@ void reference_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
   ImGui::Text("error %.4f m", sim.tracking_error());
 }
 
-void switching_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
+// Several robots: which one the editors below act on, and each one's
+// state at a glance.
+void robots_section(const Run& run, PanelModel& m) {
+  if (run.num_robots() < 2 || !section("Robots", m)) return;
+  for (int i = 0; i < run.num_robots(); ++i) {
+    const Simulation& r = run.robot(i);
+    const Kinematics& k = r.kinematics();
+    const ControllerParams& p = r.controller().params();
+    // Keyed "robots.I", as --set names the robot, so that --print-item
+    // finds the button (src/app/item_probe.hpp).
+    const std::string key = "robots." + std::to_string(i);
+    ImGui::PushID(key.c_str());
+    if (m.interactive) {
+      if (ImGui::RadioButton("##v", m.robot == i) && m.robot != i) {
+        m.robot = i;
+        m.rejected_key.clear();
+        m.rejected_message.clear();
+        sync_drafts(run, m);
+      }
+      ImGui::SameLine();
+      ImGui::Text("robot %d", i);
+    } else {
+      ImGui::Text("robot %d%s", i, m.robot == i ? "*" : " ");
+    }
+    ImGui::SameLine();
+    mode_badge(r.mode());
+    ImGui::SameLine();
+    // Red past the switching thresholds (e leaves there), as the overlay.
+    ImGui::TextColored(k.jpinv() > p.rho_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                       "||J+|| %.2f", k.jpinv());
+    ImGui::SameLine();
+    ImGui::TextColored(k.d_feas < p.eps_e_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                       "d(q,F^c) %.2f", k.d_feas);
+    ImGui::PopID();
+  }
+  ImGui::TextDisabled("the sections below are robot %d's", m.robot);
+}
+
+void transport_section(const Run& run, const PanelModel& m) {
+  if (!run.transport() || !section("Object", m)) return;
+  const double length = run.transport()->path_length();
+  ImGui::Text("s = %.3f / %.3f m", std::min(run.path_s(), length), length);
+  ImGui::SameLine();
+  const PathState state = path_state(run);
+  if (state == PathState::Held) {
+    ImGui::TextColored(ImVec4(0.8f, 0.5f, 0.0f, 1), "%s", path_state_name(state));
+  } else {
+    ImGui::TextUnformatted(path_state_name(state));
+  }
+  ImGui::Text("rate %.3f of %.3g m/s", run.path_rate(), run.spec().transport->object_path.speed);
+  ImGui::TextWrapped("s advances only while every robot is in e or in the first half of e -> t.");
+  const Pose2 ref = run.reference_pose(), fit = run.fitted_pose();
+  ImGui::Text("object off its reference %.4f m", (fit.p - ref.p).norm());
+}
+
+void switching_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Switching", m, false)) return;
   ParamGroup group = ParamGroup::Switching;
   for (const ParamInfo& row : param_table()) {
@@ -295,12 +357,13 @@ void switching_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
       ImGui::Separator();
       group = row.group;
     }
-    param_row(sim, row, m, r);
+    param_row(run, row, m, r);
   }
 }
 
-void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
+void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Joints", m, false)) return;
+  const Simulation& sim = run.robot(m.robot);
   const Robot& robot = sim.scenario().robot;
   const State& s = sim.state();
   for (int i = 0; i < robot.n; ++i) {
@@ -311,7 +374,7 @@ void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
     ImGui::Text("q%d %s  q = %+.4f %s", i + 1, prismatic ? "P" : "R", s.q[i], prismatic ? "m" : "rad");
     const std::string base = "joints." + std::to_string(i) + ".";
     const std::string unit = prismatic ? " [m]" : " [rad]";
-    number_field(sim, m, r, "q*", base + "q_star", &m.draft.q_star[i],
+    number_field(run, m, r, "q*", base + "q_star", &m.draft.q_star[i],
                  "The configuration m reconfigures the arm to (joints.q_star)" + unit);
     if (j.has_min() && j.has_max()) {
       const double min0 = j.min;
@@ -322,7 +385,7 @@ void joints_section(const Simulation& sim, PanelModel& m, PanelRequests& r) {
         const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
         const bool min_edited = j.min != min0;
         const std::string key = base + (min_edited ? "min" : "max");
-        commit(sim, m, r, key, number_text(min_edited ? j.min : j.max));
+        commit(run, m, r, key, number_text(min_edited ? j.min : j.max));
         if (!fitted.empty() && m.rejected_key.empty()) m.status = fitted;
       }
       rejection(m, (base + "min").c_str());
@@ -414,14 +477,31 @@ const char* key_help() {
   return "Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";
 }
 
-void sync_drafts(const Simulation& sim, PanelModel& m) {
+PathState path_state(const Run& run) {
+  if (run.path_finished()) return PathState::Finished;
+  return run.path_rate() > 0.0 ? PathState::Moving : PathState::Held;
+}
+
+const char* path_state_name(PathState s) {
+  switch (s) {
+    case PathState::Moving: return "moving";
+    case PathState::Held: return "held (a robot is out of e)";
+    case PathState::Finished: return "at the end";
+  }
+  return "";
+}
+
+void sync_drafts(const Run& run, PanelModel& m) {
+  m.robot = std::clamp(m.robot, 0, run.num_robots() - 1);
+  const Simulation& sim = run.robot(m.robot);
   m.draft = sim.controller().params();
   m.draft_robot = sim.scenario().robot;
   m.draft_target = sim.scenario().path.target;
-  validate_drafts(sim, m);
+  validate_drafts(run, m);
 }
 
-void validate_drafts(const Simulation& sim, PanelModel& m) {
+void validate_drafts(const Run& run, PanelModel& m) {
+  const Simulation& sim = run.robot(m.robot);
   // The loader's value rules first (a bad value makes the rules after it
   // meaningless), then the load-time conditions.
   m.conditions = check_param_values(m.draft, m.draft_robot.n);
@@ -438,16 +518,25 @@ void validate_drafts(const Simulation& sim, PanelModel& m) {
   }
 }
 
-void record_plots(const Simulation& sim, PanelModel& m) {
-  const Kinematics& k = sim.kinematics();
-  const Controls& u = sim.controls();
+void record_plots(const Run& run, PanelModel& m) {
+  while (m.plots.size() < static_cast<std::size_t>(run.num_robots())) m.plots.emplace_back(8192);
   const auto finite = [](double v) { return std::isfinite(v) ? static_cast<float>(v) : NAN; };
-  m.plots.push(sim.time(), {static_cast<float>(static_cast<int>(sim.mode().mode)), finite(k.jpinv()),
-                            finite(k.d_feas), static_cast<float>(k.align), static_cast<float>(u.u_v),
-                            static_cast<float>(u.u_w), static_cast<float>(u.u_q[0])});
+  for (int i = 0; i < run.num_robots(); ++i) {
+    const Simulation& sim = run.robot(i);
+    const Kinematics& k = sim.kinematics();
+    const Controls& u = sim.controls();
+    m.plots[static_cast<std::size_t>(i)].push(
+        sim.time(), {static_cast<float>(static_cast<int>(sim.mode().mode)), finite(k.jpinv()), finite(k.d_feas),
+                     static_cast<float>(k.align), static_cast<float>(u.u_v), static_cast<float>(u.u_w),
+                     static_cast<float>(u.u_q[0])});
+  }
 }
 
-PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, float height) {
+void clear_plots(PanelModel& m) {
+  for (PlotBuffer& b : m.plots) b.clear();
+}
+
+PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float height) {
   PanelRequests r;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0), ImGuiCond_FirstUseEver);
@@ -466,10 +555,14 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
   }
   if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
   if (m.interactive) ImGui::EndChild();
-  simulation_section(sim, m, r);
-  reference_section(sim, m, r);
-  switching_section(sim, m, r);
-  joints_section(sim, m, r);
+  m.robot = std::clamp(m.robot, 0, run.num_robots() - 1);
+  simulation_section(run, m, r);
+  robots_section(run, m);
+  transport_section(run, m);
+  const Simulation& sim = run.robot(m.robot);
+  reference_section(run, sim, m, r);
+  switching_section(run, m, r);
+  joints_section(run, m, r);
   conditions_section(m);
   plots_section(sim, m);
   files_section(m, r);

@@ -1,7 +1,9 @@
 // The Dear ImGui panel, shared by the window and by mmsim-headless render
-// --panel: one function draws it from the simulation and an edit model,
-// and says what the user asked for. The caller applies the requests; edits
-// of parameters are validated against the paper's conditions first.
+// --panel: one function draws it from the run and an edit model, and says
+// what the user asked for. The caller applies the requests; edits of
+// parameters are validated against the paper's conditions first. With
+// several robots, the editors, conditions and plots are those of the robot
+// chosen at the top (PanelModel::robot), with the same rules for each.
 #pragma once
 
 #include <algorithm>
@@ -9,7 +11,7 @@
 #include <vector>
 
 #include "core/control/conditions.hpp"
-#include "core/sim/simulation.hpp"
+#include "core/sim/run.hpp"
 #include "ui/plot_buffer.hpp"
 
 namespace mm::ui {
@@ -21,8 +23,10 @@ struct PanelModel {
   double frame_ms = 0.0;    // last frame's wall time [ms]
   bool sim_lagging = false; // the sim cannot keep up at this speed
 
-  // Drafts of the live edits: the running values, with at most the one
-  // field being edited changed (ui/panel_edit.hpp).
+  // The robot (0-based) whose parameters the editors show and edit.
+  int robot = 0;
+  // Drafts of the live edits of that robot: the running values, with at
+  // most the one field being edited changed (ui/panel_edit.hpp).
   ControllerParams draft;
   Robot draft_robot;        // joint limits
   Vec2 draft_target = Vec2::Zero();
@@ -34,7 +38,7 @@ struct PanelModel {
   std::string rejected_key;
   std::string rejected_message;
 
-  PlotBuffer plots{8192};
+  std::vector<PlotBuffer> plots;  // one per robot (record_plots)
   float plot_window_s = 10.0f;
 
   std::string scenario_path;  // for open / save
@@ -55,15 +59,21 @@ struct PanelRequests {
   bool stop_recording = false;
 };
 
-// Copies the simulation's current parameters into the drafts.
-void sync_drafts(const Simulation& sim, PanelModel& m);
-// Records one sample for the plots (call every few steps).
-void record_plots(const Simulation& sim, PanelModel& m);
+// Copies the chosen robot's current parameters into the drafts.
+void sync_drafts(const Run& run, PanelModel& m);
+// Records one sample of every robot for the plots (call every few steps).
+void record_plots(const Run& run, PanelModel& m);
+void clear_plots(PanelModel& m);
 // Re-evaluates the conditions of the drafts against the current state.
-void validate_drafts(const Simulation& sim, PanelModel& m);
+void validate_drafts(const Run& run, PanelModel& m);
 
 // Draws the panel as one ImGui window docked on the right, width px wide.
-PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, float height);
+PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float height);
+
+// What a transport's shared path parameter does over the coming step.
+enum class PathState { Moving, Held, Finished };
+PathState path_state(const Run& run);
+const char* path_state_name(PathState s);
 
 // The panel's width [px] in a frame width px wide: docked on the right.
 inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }

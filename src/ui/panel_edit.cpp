@@ -21,8 +21,8 @@ std::vector<Condition> check_joint_limits(const Robot& robot) {
   return out;
 }
 
-bool accept_edit(const Simulation& sim, PanelModel& m, const std::string& key, const std::string& shown) {
-  validate_drafts(sim, m);
+bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const std::string& shown) {
+  validate_drafts(run, m);
   if (m.draft_valid) {
     m.rejected_key.clear();
     m.rejected_message.clear();
@@ -39,7 +39,7 @@ bool accept_edit(const Simulation& sim, PanelModel& m, const std::string& key, c
   m.rejected_message = key + " = " + shown + " not applied: " + (broken ? broken->rule : std::string("a rule failed"));
   if (broken && !broken->detail.empty()) m.rejected_message += " (" + broken->detail + ")";
   // Back to what runs, and its conditions.
-  sync_drafts(sim, m);
+  sync_drafts(run, m);
   return false;
 }
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/control/conditions.hpp"
-#include "core/sim/simulation.hpp"
+#include "core/sim/run.hpp"
 #include "ui/panel.hpp"
 
 namespace mm::ui {
@@ -22,9 +22,9 @@ std::vector<Condition> check_joint_limits(const Robot& robot);
 // m.draft and m.draft_robot hold the candidate: the running set with the
 // field `key` changed to the text `shown`. Validates it; on success returns
 // true (the caller applies the drafts) and clears m.rejected_key; on failure
-// resets the drafts to the running set, sets m.rejected_key = key and
+// resets the drafts to the running set (of robot m.robot), sets m.rejected_key = key and
 // m.rejected_message to "KEY = VALUE not applied: RULE (NUMBERS)", and
 // returns false.
-bool accept_edit(const Simulation& sim, PanelModel& m, const std::string& key, const std::string& shown);
+bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const std::string& shown);
 
 }  // namespace mm::ui

@@ -139,13 +139,19 @@ TEST_F(CoopRender, PlotHasABlockPerRobot) {
   EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0xD6, 0x27, 0x28), 6 * 500);
 }
 
-TEST_F(CoopRender, PanelIsRefusedSayingWhy) {
-  const auto r = run_binary(kBin, {"render", "coop_triangle", "--frames", (tmp_ / "f").string(), "--duration",
-                                   "0.1", "--panel"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("option '--panel'"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("cooperative scenario"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(tmp_ / "f")) << "nothing written";
+// --panel on a cooperative run: the same panel, with a row per robot under
+// Robots. At t = 8 s robot 0 is in m and robot 1 in e: both badges show,
+// in the mode table's colours, in the panel's part of the frame.
+TEST_F(CoopRender, PanelShowsEveryRobotsMode) {
+  const fs::path dir = tmp_ / "frames";
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps",
+                                   "1", "--size", "1280x720", "--panel"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
+  ASSERT_TRUE(img.error.empty()) << img.error;
+  const int panel_x = 1280 - 440;  // ui::panel_width_for(1280)
+  EXPECT_GT(count_in(img, panel_x, 0, img.width, 250, 0xE6, 0x9F, 0x00), 200) << "no m badge in the panel";
+  EXPECT_GT(count_in(img, panel_x, 120, img.width, 250, 0x00, 0x72, 0xB2), 200) << "no e badge under Robots";
 }
 
 }  // namespace

@@ -5,13 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/coop/run_loader.hpp"
 #include "core/scenario/scenario_loader.hpp"
 
 namespace mm::ui {
 namespace {
 
 struct Fixture {
-  Simulation sim{load_scenario_arg("paper_3r")};
+  mm::Run sim{load_scenario_arg("paper_3r")};
   PanelModel m;
   Fixture() { sync_drafts(sim, m); }
 };
@@ -23,7 +24,7 @@ TEST(PanelEdit, ARejectedThresholdGoesBackToTheRunningValue) {
   EXPECT_EQ(f.m.rejected_key, "controller.rho_switch");
   EXPECT_NE(f.m.rejected_message.find("controller.rho_switch = 10 not applied: 0 < rho' < rho"), std::string::npos)
       << f.m.rejected_message;
-  EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, f.sim.controller().params().rho_switch);
+  EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, f.sim.robot(0).controller().params().rho_switch);
   EXPECT_DOUBLE_EQ(f.m.draft.rho_switch, 4.0);
   // The conditions shown are those of what runs: all hold.
   for (const Condition& c : f.m.conditions) EXPECT_TRUE(c.ok || c.severity == Severity::Warning) << c.rule;
@@ -42,7 +43,7 @@ TEST(PanelEdit, OneBadFieldDoesNotBlockTheNext) {
 
 TEST(PanelEdit, AnInvertedJointLimitIsRefusedWithTheLoadersRule) {
   Fixture f;
-  const double max_before = f.sim.scenario().robot.joints[2].max;
+  const double max_before = f.sim.robot(0).scenario().robot.joints[2].max;
   f.m.draft_robot.joints[2].max = -3.142;  // below min = -2.0944
   EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.2.max", "-3.142"));
   EXPECT_NE(f.m.rejected_message.find("min must be < max"), std::string::npos) << f.m.rejected_message;
@@ -75,6 +76,25 @@ TEST(PanelEdit, JointLimitRuleNamesEveryInvertedJoint) {
   ASSERT_EQ(bad.size(), 2u);
   EXPECT_EQ(bad[0].key, "joints.1.min");
   EXPECT_EQ(bad[1].key, "joints.2.min");
+}
+
+// In a cooperative run the editors act on the chosen robot: its drafts,
+// and its conditions, with the same rules as one robot's.
+TEST(PanelEdit, TheChosenRobotsParametersAreEdited) {
+  mm::Run run(load_run_arg("coop_bar", {{"robots.1.controller.rho_switch", "3.8"}}));
+  PanelModel m;
+  m.robot = 1;
+  sync_drafts(run, m);
+  EXPECT_EQ(m.draft.rho_switch, 3.8);
+  m.draft.rho_switch = 10.0;  // above rho = 5: (12) needs rho' < rho
+  EXPECT_FALSE(accept_edit(run, m, "controller.rho_switch", "10"));
+  EXPECT_EQ(m.draft.rho_switch, 3.8) << "back to robot 1's value, not robot 0's";
+  m.draft.rho_switch = 3.5;
+  EXPECT_TRUE(accept_edit(run, m, "controller.rho_switch", "3.5"));
+  m.robot = 0;
+  sync_drafts(run, m);
+  EXPECT_EQ(m.draft.rho_switch, run.robot(0).controller().params().rho_switch);
+  EXPECT_NE(m.draft.rho_switch, 3.8);
 }
 
 }  // namespace
