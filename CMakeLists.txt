@@ -24,48 +24,22 @@ include(cmake/embed_text.cmake)
 # Every dependency comes from a Debian package; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(box2d REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(SDL2 REQUIRED)
+find_package(OpenGL REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# ---- mm_core: model, controller, sim, scenario (Eigen + toml++ only) ----
-file(GLOB_RECURSE MM_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-mm_embed_text(${CMAKE_SOURCE_DIR}/assets/scenarios/paper_3r.toml
-              kDefaultScenarioToml default_scenario_text.cpp)
-add_library(mm_core STATIC ${MM_CORE_SOURCES}
-            ${CMAKE_CURRENT_BINARY_DIR}/default_scenario_text.cpp)
-target_include_directories(mm_core PUBLIC src)
-target_link_libraries(mm_core PUBLIC Eigen3::Eigen)
-target_compile_definitions(mm_core PRIVATE MMSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
-if(MMSIM_BUILD_FUZZ)
-  # The TOML parser compiled in (header-only: its headers, not Debian's
-  # library target, which says otherwise), so that the fuzzers' coverage and
-  # the sanitizers see inside it; the core carries the coverage hooks.
-  get_target_property(MM_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(mm_core SYSTEM PRIVATE ${MM_TOML_INCLUDE})
-  target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=1)
-  # Coverage hooks on the input paths only (the loader and the TOML parser
-  # it compiles in): on the simulation's hot loops they made the sanitizer
-  # suite 2.5x slower.
-  file(GLOB MM_FUZZED_SOURCES CONFIGURE_DEPENDS src/core/scenario/*.cpp)
-  set_source_files_properties(${MM_FUZZED_SOURCES} TARGET_DIRECTORY mm_core
-                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-else()
-  # Debian builds toml++ as a shared library: use it, not the header-only mode.
-  target_link_libraries(mm_core PRIVATE tomlplusplus::tomlplusplus)
-  target_compile_definitions(mm_core PRIVATE TOML_HEADER_ONLY=0 TOML_SHARED_LIB=1)
-endif()
-
-# ---- mmsim-headless: run (this layer needs no GL) ----
-file(GLOB MM_HEADLESS_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
-add_executable(mmsim-headless ${MM_HEADLESS_SOURCES})
-target_link_libraries(mmsim-headless PRIVATE mm_core)
-
-# Layers above the core, each in its own file: the Box2D world, the plain
-# scene, the GL renderer (+ OSMesa for mmsim-headless), the ImGui panel and
-# the SDL window. Each adds its library and links what it adds to the mains.
-foreach(layer world scene render ui app)
-  include(cmake/${layer}.cmake OPTIONAL)
-endforeach()
+# src/: the core's libraries, then the world, scene, renderer, panel,
+# argument reader and offscreen layers, and the window (src/CMakeLists.txt);
+# headless/: the mmsim-headless program.
+add_subdirectory(src)
+add_subdirectory(headless)
 
 if(MMSIM_BUILD_TESTS)
   enable_testing()

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/coop/run_loader.hpp"
+#include "core/io/run_loader.hpp"
 #include "core/sim/run.hpp"
 #include "core/model/kinematics.hpp"
 

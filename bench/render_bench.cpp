@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
-#include "headless/render/osmesa_context.hpp"
+#include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/png_encoder.hpp"
 #include "scene/camera_fit.hpp"
@@ -32,7 +32,7 @@ enum class Part { SceneRenderReadback, PngEncode, All };
 void BM_Frame(benchmark::State& state, Part part) {
   const mm::Scenario scenario = mm::load_scenario_arg("");
   mm::Simulation sim(scenario);
-  mm::headless::OsMesaContext gl(kWidth, kHeight);
+  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
   mm::render::Renderer renderer;
   renderer.init();
   mm::scene::History history(scenario.sim.dt);

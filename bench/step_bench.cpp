@@ -27,7 +27,7 @@
 #include <type_traits>
 
 #include "core/model/kinematics.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "core/sim/run.hpp"
 #include "core/sim/simulation.hpp"

@@ -22,7 +22,7 @@
 #include <exception>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "world/world.hpp"
 

@@ -7,8 +7,8 @@
 #include <exception>
 #include <string_view>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "fuzz/scenario_invariants.hpp"
 
 // DryRun::Skip: the chattering rule's dry run is a simulation as long as

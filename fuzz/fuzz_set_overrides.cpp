@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "fuzz/scenario_invariants.hpp"
 
 namespace {

@@ -27,7 +27,7 @@ run() {
   }
   grep -E '^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE' "$build/$target.log" | sed "s/^/fuzz: $target: /"
 }
-# The inputs found so far (tests/core/scenario/fuzz_regressions) seed it too.
-regressions="$root/tests/core/scenario/fuzz_regressions"
+# The inputs found so far (tests/core/io/fuzz_regressions) seed it too.
+regressions="$root/tests/core/io/fuzz_regressions"
 run fuzz_scenario_loader "$root"/assets/scenarios/*.toml "$regressions"/*.toml
 run fuzz_set_overrides "$root"/fuzz/seeds/set/*.txt "$regressions"/set_*.txt

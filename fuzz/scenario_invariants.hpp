@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/scenario/scenario.hpp"
+#include "core/spec/scenario.hpp"
 
 namespace mm::fuzz {
 

@@ -1,16 +1,16 @@
 // mmsim-headless keys [--markdown]: the parameter table
-// (core/scenario/param_table.hpp) as text, or as the Markdown of
+// (core/spec/param_table.hpp) as text, or as the Markdown of
 // docs/parameters.md, which a test keeps in step with the table.
 #include <iostream>
 #include <sstream>
 #include <string>
 
-#include "cli_args.hpp"
+#include "cli/cli_args.hpp"
 #include "commands.hpp"
-#include "core/scenario/param_table.hpp"
-#include "core/scenario/scenario_loader.hpp"
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/toml_reader.hpp"
+#include "core/spec/param_table.hpp"
+#include "core/io/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/toml_reader.hpp"
 #include "core/util/atomic_file.hpp"
 
 namespace mm::cli {
@@ -43,7 +43,7 @@ std::string markdown(const Scenario& s) {
   std::ostringstream o;
   o << "# Controller and simulation keys\n\n"
     << "Written by `mmsim-headless keys --markdown` from the parameter table\n"
-    << "(`src/core/scenario/param_table.cpp`); a test fails when this file is\n"
+    << "(`src/core/spec/param_table.cpp`); a test fails when this file is\n"
     << "stale. Defaults are those of the built-in `paper_3r`. Every key can be\n"
     << "set in a scenario file, with `--set KEY=VALUE`, varied by a sweep's\n"
     << "`--vary KEY=LO:HI` (numbers), and, except `[sim]`, edited live in the\n"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/util/atomic_file.hpp"
 
 namespace {

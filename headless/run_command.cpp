@@ -10,10 +10,10 @@
 #include <memory>
 #include <optional>
 
-#include "cli_args.hpp"
+#include "cli/cli_args.hpp"
 #include "commands.hpp"
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/util/input_error.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"

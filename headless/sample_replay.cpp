@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/sim/interval_budget.hpp"
 #include "core/study/sweep_csv.hpp"
 

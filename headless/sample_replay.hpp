@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "cli_args.hpp"
+#include "cli/cli_args.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "core/study/sample_run.hpp"
 #include "sweep_args.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_args.hpp"
+#include "cli/cli_args.hpp"
 #include "core/study/sweep_spec.hpp"
 
 namespace mm::cli {

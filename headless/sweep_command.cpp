@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "cli_args.hpp"
+#include "cli/cli_args.hpp"
 #include "commands.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/study/sweep_summary.hpp"

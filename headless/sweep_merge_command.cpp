@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_summary.hpp"
 #include "core/util/atomic_file.hpp"

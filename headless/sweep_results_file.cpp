@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/util/atomic_file.hpp"
 

@@ -22,7 +22,7 @@ endfunction()
 
 mm_test(kinematics_test core/model/kinematics_test.cpp)
 mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
-mm_test(scenario_loader_test core/scenario/scenario_loader_test.cpp)
+mm_test(scenario_loader_test core/io/scenario_loader_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)
@@ -60,14 +60,17 @@ mm_test(no_allocation_test core/sim/no_allocation_test.cpp)
 # Exported symbols name the frames of the first-allocation backtrace.
 set_target_properties(no_allocation_test PROPERTIES ENABLE_EXPORTS ON)
 
+# No include runs up a layer, and the check catches one that does.
+add_test(NAME layers COMMAND ${MM_TESTS_DIR}/layers/layers_test.sh ${PROJECT_SOURCE_DIR})
+
 # The layers above the core keep their tests in their own folder.
 foreach(layer world scene render ui app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()
-mm_test(scenario_writer_test core/scenario/scenario_writer_test.cpp)
-mm_test(param_table_test core/scenario/param_table_test.cpp)
+mm_test(scenario_writer_test core/io/scenario_writer_test.cpp)
+mm_test(param_table_test core/spec/param_table_test.cpp)
 mm_test(paper_robots_test core/sim/paper_robots_test.cpp)
 target_link_libraries(paper_robots_test PRIVATE mm_test_support)
 mm_test(feasible_distance_test core/model/feasible_distance_test.cpp)
@@ -75,8 +78,8 @@ mm_test(tree_input_test headless/tree_input_test.cpp)
 target_compile_definitions(tree_input_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(tree_input_test mmsim-headless)
 
-# Cooperative transport (core/coop).
-mm_test(pose_path_test core/coop/pose_path_test.cpp)
+# Cooperative transport (sim/run.hpp, io/coop_loader.hpp).
+mm_test(pose_path_test core/path/pose_path_test.cpp)
 mm_test(run_test core/sim/run_test.cpp)
 target_link_libraries(run_test PRIVATE mm_test_support)
 mm_test(coop_run_command_test headless/coop_run_command_test.cpp)
@@ -127,5 +130,5 @@ add_test(NAME every_scenario_test.listing COMMAND every_scenario_test --gtest_fi
 
 mm_test(soak_test core/sim/soak_test.cpp)
 target_link_libraries(soak_test PRIVATE mm_test_support)
-mm_test(toml_text_check_test core/scenario/toml_text_check_test.cpp)
+mm_test(toml_text_check_test core/io/toml_text_check_test.cpp)
 target_compile_definitions(toml_text_check_test PRIVATE MMSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

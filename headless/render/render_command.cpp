@@ -9,7 +9,7 @@
 // checked, and every output opened, before the first frame is rendered.
 // frames.json is written at the start (complete: false), again with the
 // finished frames if the run fails, and at the end (complete: true); with
-// --resume the frames a failed run left are kept (headless/render/resume.hpp).
+// --resume the frames a failed run left are kept (offscreen/resume.hpp).
 #include <sys/resource.h>
 #include <time.h>
 
@@ -21,26 +21,26 @@
 #include <memory>
 #include <optional>
 
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_writer.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_writer.hpp"
 #include "core/sim/run.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/number_text.hpp"
 #include "core/util/progress.hpp"
 #include "headless/commands.hpp"
-#include "headless/render/frame_sink.hpp"
-#include "headless/render/finished_frames.hpp"
+#include "offscreen/frame_sink.hpp"
+#include "offscreen/finished_frames.hpp"
 #include "render/frames_manifest.hpp"
-#include "headless/render/osmesa_context.hpp"
-#include "headless/render/output_dir.hpp"
+#include "offscreen/osmesa_context.hpp"
+#include "offscreen/output_dir.hpp"
 #include "headless/render/panel_hook.hpp"
 #include "ui/panel.hpp"
-#include "headless/render/plot.hpp"
+#include "offscreen/plot.hpp"
 #include "render/png_encoder.hpp"
 #include "headless/render/render_options.hpp"
-#include "headless/render/resume.hpp"
-#include "headless/render/video_pipe.hpp"
+#include "offscreen/resume.hpp"
+#include "offscreen/video_pipe.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/history.hpp"
@@ -67,14 +67,14 @@ double thread_cpu_seconds() {
 
 // The chart of the whole run, rendered by the same renderer after the
 // frames, into a buffer of the plot's own size.
-std::vector<std::uint8_t> render_plot(headless::OsMesaContext& gl, render::Renderer& renderer,
-                                      const std::vector<headless::PlotSeries>& series,
-                                      const headless::PlotInfo& info) {
-  const int w = headless::kPlotWidth, h = headless::plot_height(static_cast<int>(series.size()));
+std::vector<std::uint8_t> render_plot(offscreen::OsMesaContext& gl, render::Renderer& renderer,
+                                      const std::vector<offscreen::PlotSeries>& series,
+                                      const offscreen::PlotInfo& info) {
+  const int w = offscreen::kPlotWidth, h = offscreen::plot_height(static_cast<int>(series.size()));
   gl.resize(w, h);
   scene::Scene chart;
-  headless::build_plot_scene(series, info, renderer.font(), w, h, chart);
-  renderer.draw(chart, headless::plot_camera(w, h));
+  offscreen::build_plot_scene(series, info, renderer.font(), w, h, chart);
+  renderer.draw(chart, offscreen::plot_camera(w, h));
   std::vector<std::uint8_t> rgba, png;
   renderer.read_pixels(rgba);
   render::encode_png(rgba.data(), w, h, png);
@@ -115,7 +115,7 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& s
   m.camera = camera;
   m.frames.reserve(static_cast<size_t>(opt.frame_count));
   m.complete = false;
-  m.render = render::RenderKey{opt.duration, opt.panel, headless::text_digest(run_text(spec))};
+  m.render = render::RenderKey{opt.duration, opt.panel, offscreen::text_digest(run_text(spec))};
   return m;
 }
 
@@ -169,7 +169,7 @@ int render_command(const std::vector<std::string>& argv) {
   }
   std::string ffmpeg;
   if (!opt.video_path.empty()) {
-    ffmpeg = headless::find_ffmpeg();
+    ffmpeg = offscreen::find_ffmpeg();
     if (ffmpeg.empty()) {
       throw InputError("--video", "option '--video " + opt.video_path +
                                       "': ffmpeg is not on PATH; install it or leave out --video");
@@ -177,12 +177,12 @@ int render_command(const std::vector<std::string>& argv) {
   }
 
   // Outputs, in the order they are checked; each removes itself on failure.
-  headless::OutputDir dir(opt.frames_dir);
+  offscreen::OutputDir dir(opt.frames_dir);
   std::unique_ptr<AtomicFile> plot_file;
   if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
-  std::unique_ptr<headless::VideoPipe> video;
+  std::unique_ptr<offscreen::VideoPipe> video;
   if (!opt.video_path.empty()) {
-    video = std::make_unique<headless::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height,
+    video = std::make_unique<offscreen::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height,
                                                   opt.fps);
   }
   if (!opt.exact_steps) {
@@ -190,7 +190,7 @@ int render_command(const std::vector<std::string>& argv) {
               << " s; each frame shows the nearest step (at most dt/2 away)\n";
   }
 
-  headless::OsMesaContext gl(opt.width, opt.height);
+  offscreen::OsMesaContext gl(opt.width, opt.height);
   // The panel's GL objects live in gl's context: free them while it is current.
   struct ReleasePanelFirst {
     PanelHook& hook;
@@ -201,7 +201,7 @@ int render_command(const std::vector<std::string>& argv) {
 
   RunWorld world(spec);
   std::vector<scene::History> histories;
-  std::vector<headless::PlotSeries> series(plot_file ? run.num_robots() : 0);
+  std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
   for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
   const scene::Camera camera = frame_camera(run, opt);
   const scene::SceneOptions scene_options;
@@ -215,16 +215,16 @@ int render_command(const std::vector<std::string>& argv) {
 
   render::FramesManifest manifest = start_manifest(opt, spec, camera);
   const long first_frame =
-      opt.resume ? headless::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
-  if (first_frame == 0) headless::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
-  for (headless::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
+      opt.resume ? offscreen::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
+  if (first_frame == 0) offscreen::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
+  for (offscreen::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
   record();
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
   double sim_cpu_s = 0.0;  // stepping the sim, the world and the history
-  headless::FrameSink sink(dir.path(), opt.width, opt.height, video.get(), first_frame);
-  headless::FinishedFramesGuard keep_finished(dir.path(), manifest, sink);
+  offscreen::FrameSink sink(dir.path(), opt.width, opt.height, video.get(), first_frame);
+  offscreen::FinishedFramesGuard keep_finished(dir.path(), manifest, sink);
   Progress progress = Progress::for_stderr("render", opt.frame_count);
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
@@ -265,7 +265,7 @@ int render_command(const std::vector<std::string>& argv) {
 
   if (video) video->commit();
   if (plot_file) {
-    headless::PlotInfo info{spec.name, {}, opt.duration};
+    offscreen::PlotInfo info{spec.name, {}, opt.duration};
     for (const Scenario& robot : spec.robots) info.robots.push_back(robot.controller);
     const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
     plot_file->stream().write(reinterpret_cast<const char*>(png.data()),
@@ -273,7 +273,7 @@ int render_command(const std::vector<std::string>& argv) {
     plot_file->commit();
   }
   manifest.complete = true;
-  headless::save_manifest(dir.file("frames.json"), manifest);
+  offscreen::save_manifest(dir.file("frames.json"), manifest);
   keep_finished.dismiss();
   dir.keep();
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 
 namespace mm::cli {
 

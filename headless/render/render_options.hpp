@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/scenario.hpp"
-#include "headless/cli_args.hpp"
+#include "core/spec/scenario.hpp"
+#include "cli/cli_args.hpp"
 
 namespace mm::cli {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "core/scenario/input_error.hpp"
-#include "headless/cli_args.hpp"
+#include "core/util/input_error.hpp"
+#include "cli/cli_args.hpp"
 
 namespace mm::app {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm::app {
 

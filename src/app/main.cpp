@@ -9,7 +9,7 @@
 #include "app/malloc_tuning.hpp"
 #include "app/run_window.hpp"
 #include "app/window.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/util/atomic_file.hpp"
 
 int main(int argc, char** argv) {

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/scenario_writer.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/io/scenario_writer.hpp"
 #include "core/util/atomic_file.hpp"
 
 namespace mm::app {

@@ -23,11 +23,11 @@
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
-#include "headless/cli_args.hpp"
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "cli/cli_args.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "render/gl_renderer.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "scene/run_scene.hpp"
 
 namespace mm::app {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 
 namespace mm::app {
 

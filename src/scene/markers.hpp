@@ -3,8 +3,8 @@
 #pragma once
 
 #include "core/model/kinematics.hpp"
-#include "core/scenario/world_spec.hpp"
-#include "core/sim/reference.hpp"
+#include "core/spec/world_spec.hpp"
+#include "core/path/reference.hpp"
 #include "scene/history.hpp"
 #include "scene/scene.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/control/q_star_fit.hpp"
-#include "core/scenario/param_table.hpp"
+#include "core/spec/param_table.hpp"
 #include "core/util/number_text.hpp"
 #include "ui/mode_badge.hpp"
 #include "ui/panel_edit.hpp"
@@ -88,7 +88,7 @@ void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::st
   rejection(m, key.c_str());
 }
 
-// One row of the parameter table (core/scenario/param_table.hpp) as an
+// One row of the parameter table (core/spec/param_table.hpp) as an
 // editor of the drafts.
 void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
   ControllerParams& p = m.draft;

@@ -1,6 +1,6 @@
 #include "ui/panel_edit.hpp"
 
-#include "core/scenario/param_table.hpp"
+#include "core/spec/param_table.hpp"
 #include "core/util/number_text.hpp"
 
 namespace mm::ui {

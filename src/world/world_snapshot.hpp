@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/scenario/world_spec.hpp"
+#include "core/spec/world_spec.hpp"
 
 namespace mm {
 

@@ -7,7 +7,8 @@ if(NOT TARGET mmsim)
 endif()
 
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
-        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp)
+        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp)
+target_link_libraries(app_logic_test PRIVATE mm_cli)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
 
 set(MM_APP_TESTS ${CMAKE_CURRENT_SOURCE_DIR})

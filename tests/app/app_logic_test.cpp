@@ -4,7 +4,7 @@
 
 #include "app/app_args.hpp"
 #include "app/sim_clock.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 
 namespace mm::app {
 namespace {

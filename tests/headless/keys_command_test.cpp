@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/scenario/param_table.hpp"
+#include "core/spec/param_table.hpp"
 #include "support/read_file.hpp"
 #include "support/run_binary.hpp"
 

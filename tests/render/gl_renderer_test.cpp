@@ -17,7 +17,7 @@
 #include <new>
 #include <numbers>
 
-#include "headless/render/osmesa_context.hpp"
+#include "offscreen/osmesa_context.hpp"
 #include "render/srgb.hpp"
 
 // Counts operator new while switched on (the no-allocation check).
@@ -53,7 +53,7 @@ const Color kWhite{1, 1, 1, 1}, kBlack{0, 0, 0, 1}, kRed{1, 0, 0, 1}, kBlue{0, 0
 class GlRendererTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    context_ = std::make_unique<mm::headless::OsMesaContext>(kW, kH);
+    context_ = std::make_unique<mm::offscreen::OsMesaContext>(kW, kH);
     renderer_ = std::make_unique<mm::render::Renderer>();
     renderer_->init();
   }
@@ -85,7 +85,7 @@ class GlRendererTest : public ::testing::Test {
     return px(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
   }
 
-  static inline std::unique_ptr<mm::headless::OsMesaContext> context_;
+  static inline std::unique_ptr<mm::offscreen::OsMesaContext> context_;
   static inline std::unique_ptr<mm::render::Renderer> renderer_;
   mm::scene::Camera camera_;
   mm::scene::Scene scene_;

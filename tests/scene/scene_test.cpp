@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/grid.hpp"

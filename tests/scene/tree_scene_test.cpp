@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/history.hpp"

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "core/scenario/scenario.hpp"
+#include "core/spec/scenario.hpp"
 #include "core/study/sample_draw.hpp"
 
 namespace mm::testing {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm::ui {
 namespace {

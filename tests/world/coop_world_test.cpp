@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "core/coop/run_loader.hpp"
+#include "core/io/run_loader.hpp"
 
 namespace mm {
 namespace {

@@ -10,8 +10,8 @@
 #include <ostream>
 #include <string>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/run_binary.hpp"

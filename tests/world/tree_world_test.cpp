@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "world/world.hpp"
 
 namespace mm {

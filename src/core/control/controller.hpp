@@ -6,7 +6,7 @@
 #include "core/control/params.hpp"
 #include "core/control/switching.hpp"
 #include "core/model/kinematics.hpp"
-#include "core/sim/reference.hpp"
+#include "core/path/reference.hpp"
 
 namespace mm {
 

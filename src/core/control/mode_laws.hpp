@@ -5,7 +5,7 @@
 #include "core/control/params.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/model/robot.hpp"
-#include "core/sim/reference.hpp"
+#include "core/path/reference.hpp"
 
 namespace mm {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/scenario/toml_reader.hpp"
+#include "core/util/number_text.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace mm {
@@ -33,7 +33,7 @@ IntervalCount count_mode_intervals(const Scenario& scenario) {
 
 std::string chatter_message(const IntervalCount& count) {
   return "the run chatters: " + std::to_string(count.intervals) +
-         " mode intervals (e, m and p; the transitions between them not counted) in its first " + scenario_io::number_text(count.window) +
+         " mode intervals (e, m and p; the transitions between them not counted) in its first " + number_text(count.window) +
          " s, more than " + std::to_string(kMaxModeIntervals);
 }
 

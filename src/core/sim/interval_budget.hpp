@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/control/mode.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/spec/scenario.hpp"
 
 namespace mm {
 

@@ -13,8 +13,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/coop/transport.hpp"
-#include "core/sim/run_spec.hpp"
+#include "core/sim/transport.hpp"
+#include "core/spec/run_spec.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace mm {

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "core/control/controller.hpp"
-#include "core/scenario/scenario.hpp"
-#include "core/sim/reference_source.hpp"
+#include "core/spec/scenario.hpp"
+#include "core/path/reference_source.hpp"
 
 namespace mm {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <random>
 
-#include "core/scenario/scenario.hpp"
+#include "core/spec/scenario.hpp"
 
 namespace mm::study {
 

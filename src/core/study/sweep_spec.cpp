@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "core/control/conditions.hpp"
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_writer.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_writer.hpp"
 
 namespace mm::study {
 

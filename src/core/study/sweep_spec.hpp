@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/scenario.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/spec/scenario.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/study/sample_draw.hpp"
 #include "core/study/vary.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/study/sample_draw.hpp"
 #include "core/util/number_text.hpp"
 

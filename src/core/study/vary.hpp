@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm::study {
 

@@ -11,8 +11,8 @@
 #include <random>
 
 #include "core/model/kinematics.hpp"
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/control/mode_laws.hpp"
 #include "core/control/switching.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace mm {

@@ -9,7 +9,7 @@
 
 #include "core/control/input_bounds.hpp"
 #include "core/control/transition.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm {
 namespace {

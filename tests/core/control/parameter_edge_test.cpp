@@ -16,8 +16,8 @@
 #include <random>
 #include <sstream>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/interval_budget.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "support/guarantee_checker.hpp"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/model/kinematics.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm {
 namespace {

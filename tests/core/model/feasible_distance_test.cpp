@@ -9,7 +9,7 @@
 #include <random>
 
 #include "core/model/robot.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 
 namespace mm {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <iostream>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/sampling.hpp"
 #include "support/sanitizer.hpp"

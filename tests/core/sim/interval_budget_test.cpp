@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "core/sim/simulation.hpp"
 #include "core/study/sample_run.hpp"

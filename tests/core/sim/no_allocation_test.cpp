@@ -24,8 +24,8 @@
 
 #include "core/control/conditions.hpp"
 #include "core/sim/run.hpp"
-#include "core/coop/run_loader.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/run_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 
 // Also count malloc/calloc/realloc, forwarding to glibc's allocator. Not

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "support/guarantee_checker.hpp"
 

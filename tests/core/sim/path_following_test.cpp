@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "core/model/kinematics.hpp"
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
-#include "core/sim/reference.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
+#include "core/path/reference.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "core/sim/simulation.hpp"
 #include "support/guarantee_checker.hpp"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/summary_format.hpp"
 
 namespace mm {

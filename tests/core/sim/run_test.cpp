@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/coop/run_loader.hpp"
+#include "core/io/run_loader.hpp"
 #include "support/guarantee_checker.hpp"
 
 namespace mm {

@@ -9,7 +9,7 @@
 
 #include "core/control/conditions.hpp"
 #include "core/control/q_star_fit.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "support/guarantee_checker.hpp"
 

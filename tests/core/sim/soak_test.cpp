@@ -23,7 +23,7 @@
 #include <numbers>
 #include <random>
 
-#include "core/scenario/scenario_loader.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "support/guarantee_checker.hpp"
 #include "support/sanitizer.hpp"

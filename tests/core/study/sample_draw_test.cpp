@@ -10,8 +10,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/scenario/input_error.hpp"
-#include "core/scenario/scenario_loader.hpp"
+#include "core/util/input_error.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/study/vary.hpp"
 
 namespace mm::study {

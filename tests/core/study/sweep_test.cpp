@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "core/scenario/input_error.hpp"
+#include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/study/sweep_summary.hpp"

@@ -1,0 +1,18 @@
+# mmsim-headless: run, render, sweep, keys. The mains only; OSMesa is its GL
+# provider, and it never links SDL or libGL.
+add_executable(mmsim-headless
+  keys_command.cpp
+  main.cpp
+  run_command.cpp
+  sample_replay.cpp
+  sweep_args.cpp
+  sweep_command.cpp
+  sweep_merge_command.cpp
+  sweep_results_file.cpp
+  render/panel_hook.cpp
+  render/render_command.cpp
+  render/render_options.cpp)
+target_include_directories(mmsim-headless PRIVATE ${PROJECT_SOURCE_DIR})
+# mm_ui before mm_imgui_gl3 and libimgui: render --panel draws the window's panel.
+target_link_libraries(mmsim-headless PRIVATE mm_cli mm_core mm_world mm_scene mm_offscreen mm_render mm_ui
+                      mm_imgui_gl3)

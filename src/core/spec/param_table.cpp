@@ -1,0 +1,125 @@
+#include "core/spec/param_table.hpp"
+
+#include <array>
+
+#include "core/util/number_text.hpp"
+
+namespace mm {
+
+namespace {
+
+using C = ControllerParams;
+using S = SimParams;
+
+ParamInfo number(std::string_view name, std::string_view symbol, std::string_view label, std::string_view unit,
+                 ParamGroup group, double C::*field, std::string_view meaning) {
+  ParamInfo p{"controller", name, symbol, label, unit, ParamType::Number, group, meaning};
+  p.controller_number = field;
+  return p;
+}
+
+ParamInfo flag(std::string_view name, std::string_view label, ParamGroup group, bool C::*field,
+               std::string_view meaning) {
+  ParamInfo p{"controller", name, name, label, "", ParamType::Flag, group, meaning};
+  p.controller_flag = field;
+  return p;
+}
+
+ParamInfo sim(std::string_view name, std::string_view symbol, std::string_view unit, double S::*field,
+              std::string_view meaning) {
+  ParamInfo p{"sim", name, symbol, name, unit, ParamType::Number, ParamGroup::Sim, meaning};
+  p.sim_number = field;
+  return p;
+}
+
+ParamInfo joint_rates() {
+  ParamInfo p{"controller", "u_q_max", "U_q", "U_q", "rad/s or m/s", ParamType::JointNumbers, ParamGroup::Bounds,
+              "Joint speed bounds (8): one number for every joint, or an array with one per joint. A joint's "
+              "own [[joints]] u_q_max wins over this."};
+  p.joint_numbers = &C::u_q_max;
+  return p;
+}
+
+using G = ParamGroup;
+
+const std::array<ParamInfo, 22> kTable = {
+    number("rho", "ρ", "rho", "", G::Switching, &C::rho,
+           "Bound (10): ||J+|| <= rho holds in e and in the first half of e -> t. Must exceed rho'."),
+    number("rho_switch", "ρ'", "rho'", "", G::Switching, &C::rho_switch,
+           "Switch (12): e hands to m when ||J+|| reaches rho' (or is predicted to reach rho)."),
+    number("eps_e", "ε^e", "eps_e", "", G::Switching, &C::eps_e,
+           "Bound (11): the distance d(q, F^c) to the joint limits stays >= eps_e in every mode."),
+    number("eps_e_switch", "ε^e'", "eps_e'", "", G::Switching, &C::eps_e_switch,
+           "Switch (12): e hands to m when d(q, F^c) falls to eps_e'. Must exceed eps_e."),
+    number("delta_m_switch", "δ^m'", "delta_m'", "", G::Switching, &C::delta_m_switch,
+           "Switch (16): m hands back to e when ||q - q*|| <= delta_m'."),
+    number("eps_m", "ε^m", "eps_m", "m", G::Switching, &C::eps_m,
+           "Bound: |align| >= eps_m in m, so the EE-holding platform commands stay bounded."),
+    number("eps_m_switch", "ε^m'", "eps_m'", "m", G::Switching, &C::eps_m_switch,
+           "Switch (17): m hands to p when |align| falls to eps_m'. Between eps_m and delta_p."),
+    number("delta_p", "δ^p", "delta_p", "m", G::Switching, &C::delta_p,
+           "Switch (21): p hands back to m when |align| reaches delta_p (or the most a folded arm can reach)."),
+    number("dtau_t", "Δτᵗ", "dtau_t", "s", G::Switching, &C::dtau_t,
+           "Half the length of a transition t, which blends one mode's controls into the next's."),
+    number("k_e", "k_e", "k_e", "1/s", G::Laws, &C::k_e, "Gain of the e law toward the reference point."),
+    number("v_e_max", "v_e", "v_e_max", "m/s", G::Laws, &C::v_e_max, "Bound on the EE speed the e law asks for."),
+    number("k_m", "k_m", "k_m", "1/s", G::Laws, &C::k_m, "Gain of the m law toward q*."),
+    number("w_p", "ω_p", "w_p", "rad/s", G::Laws, &C::w_p, "Platform turn rate in p."),
+    flag("platform_assist", "platform assist", G::Laws, &C::platform_assist,
+         "In e, the platform moves too, carrying the arm toward the shape of q*: fewer switches."),
+    number("k_assist", "k_a", "k_assist", "1/s", G::Laws, &C::k_assist, "Gain of the platform-assist law in e."),
+    flag("predictive_switch", "predictive switch", G::Laws, &C::predictive_switch,
+         "Also leave e (and m for p) when a bound is predicted to break within dtau_t at the measured rate."),
+    number("u_v_max", "U_v", "U_v", "m/s", G::Bounds, &C::u_v_max, "Bound (8) on the platform's speed |u_v|."),
+    number("u_w_max", "U_ω", "U_w", "rad/s", G::Bounds, &C::u_w_max, "Bound (8) on the platform's turn rate |u_w|."),
+    joint_rates(),
+    sim("dt", "dt", "s", &S::dt, "The fixed simulation step."),
+    sim("duration", "T", "s", &S::duration, "Simulated time of a run."),
+    sim("tolerance", "tol", "m", &S::tolerance, "Converged: the EE is within this of the reference, in e."),
+};
+
+}  // namespace
+
+std::span<const ParamInfo> param_table() { return kTable; }
+
+const ParamInfo* find_param(std::string_view key) {
+  for (const ParamInfo& p : kTable) {
+    if (key.size() == p.section.size() + 1 + p.name.size() && key.substr(0, p.section.size()) == p.section &&
+        key[p.section.size()] == '.' && key.substr(p.section.size() + 1) == p.name)
+      return &p;
+  }
+  return nullptr;
+}
+
+std::vector<Condition> check_param_values(const ControllerParams& c, int n_joints) {
+  std::vector<Condition> out;
+  const auto check = [&](std::string key, double v) {
+    if (param_number_ok(v)) return;
+    Condition bad;
+    bad.key = std::move(key);
+    bad.rule = std::string(kParamNumberRule);
+    bad.detail = "= " + number_text(v);
+    bad.ok = false;
+    out.push_back(std::move(bad));
+  };
+  for (const ParamInfo& p : kTable) {
+    if (p.controller_number) check(p.key(), c.*p.controller_number);
+    if (p.joint_numbers) {
+      const VecQ& v = c.*p.joint_numbers;
+      for (int i = 0; i < n_joints && i < v.size(); ++i) check(p.key() + "." + std::to_string(i), v[i]);
+    }
+  }
+  return out;
+}
+
+std::string_view group_name(ParamGroup g) {
+  switch (g) {
+    case ParamGroup::Switching: return "Switching";
+    case ParamGroup::Laws: return "Mode laws";
+    case ParamGroup::Bounds: return "Input bounds";
+    case ParamGroup::Sim: return "Simulation";
+  }
+  return "";
+}
+
+}  // namespace mm

@@ -1,0 +1,12 @@
+# mm_study: Sweeps: sampled runs and their results.
+# Each core folder is its own library, linked to the one below it only
+# (scripts/check_layers.py checks that no include runs up a layer).
+add_library(mm_study STATIC
+  sample_draw.cpp
+  sample_run.cpp
+  sweep_csv.cpp
+  sweep_runner.cpp
+  sweep_spec.cpp
+  sweep_summary.cpp
+  vary.cpp)
+target_link_libraries(mm_study PUBLIC mm_io)

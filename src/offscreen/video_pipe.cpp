@@ -1,0 +1,160 @@
+#include "offscreen/video_pipe.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "core/util/atomic_file.hpp"
+
+extern char** environ;
+
+namespace mm::offscreen {
+
+namespace {
+
+// "out/clip.mp4" -> "out/clip.tmp.mp4": the same extension, so ffmpeg picks
+// the same container for the temporary as for the final name.
+std::string temporary_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string ext = p.has_extension() ? p.extension().string() : ".mp4";
+  std::filesystem::path tmp = p;
+  tmp.replace_filename(p.stem().string() + ".tmp" + ext);
+  return tmp.string();
+}
+
+std::string format_fps(double fps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", fps);
+  return text;
+}
+
+}  // namespace
+
+std::string find_ffmpeg() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return "";
+  std::string dirs = path;
+  size_t start = 0;
+  while (start <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
+    const std::string candidate = dir + "/ffmpeg";
+    struct stat st {};
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+        ::access(candidate.c_str(), X_OK) == 0) {
+      return candidate;
+    }
+    start = end + 1;
+  }
+  return "";
+}
+
+VideoPipe::VideoPipe(const std::string& ffmpeg, std::string path, int width, int height, double fps)
+    : path_(std::move(path)), tmp_path_(temporary_name(path_)), width_(width), height_(height) {
+  // Create the temporary ourselves first: an unwritable place fails here,
+  // with a clear message, before any frame is rendered.
+  const int probe = ::open(tmp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (probe < 0) {
+    throw IoError("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+  ::close(probe);
+
+  // A dead ffmpeg must give EPIPE on write, not kill this process.
+  std::signal(SIGPIPE, SIG_IGN);
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    ::unlink(tmp_path_.c_str());
+    throw IoError("cannot start ffmpeg for '" + path_ + "': " + std::strerror(errno));
+  }
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error",         "-nostats",
+                                   "-y",   "-f",           "rawvideo",  "-pix_fmt",      "rgba",
+                                   "-s",   size,           "-r",        format_fps(fps), "-i",
+                                   "-",    "-pix_fmt",     "yuv420p",   tmp_path_};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  const int spawned = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (spawned != 0) {
+    ::close(fds[1]);
+    ::unlink(tmp_path_.c_str());
+    pid_ = -1;
+    throw IoError("cannot start '" + ffmpeg + "' for '" + path_ + "': " + std::strerror(spawned));
+  }
+  fd_ = fds[1];
+}
+
+VideoPipe::~VideoPipe() {
+  if (committed_) return;
+  int status = 0;
+  close_and_wait(status);
+  ::unlink(tmp_path_.c_str());
+}
+
+void VideoPipe::write_frame(const std::uint8_t* rgba) {
+  // Top row first, as rawvideo expects.
+  const size_t stride = static_cast<size_t>(width_) * 4;
+  for (int y = height_ - 1; y >= 0; --y) {
+    const std::uint8_t* row = rgba + static_cast<size_t>(y) * stride;
+    size_t done = 0;
+    while (done < stride) {
+      const ssize_t n = ::write(fd_, row + done, stride - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        throw IoError("cannot write '" + path_ + "': ffmpeg stopped reading frames (" +
+                      std::strerror(n < 0 ? errno : EPIPE) + ")");
+      }
+      done += static_cast<size_t>(n);
+    }
+  }
+}
+
+void VideoPipe::close_and_wait(int& status) {
+  if (fd_ >= 0) {
+    ::close(fd_);  // end of input: ffmpeg finishes the file and exits
+    fd_ = -1;
+  }
+  status = -1;
+  if (pid_ > 0) {
+    int raw = 0;
+    while (::waitpid(pid_, &raw, 0) < 0 && errno == EINTR) {
+    }
+    status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    pid_ = -1;
+  }
+}
+
+void VideoPipe::commit() {
+  int status = 0;
+  close_and_wait(status);
+  committed_ = true;
+  if (status != 0) {
+    ::unlink(tmp_path_.c_str());
+    throw IoError("cannot write '" + path_ + "': ffmpeg failed (exit status " +
+                  std::to_string(status) + ")");
+  }
+  if (::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(tmp_path_.c_str());
+    throw IoError("cannot create '" + path_ + "': " + std::strerror(error));
+  }
+}
+
+}  // namespace mm::offscreen

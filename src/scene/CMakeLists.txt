@@ -1,0 +1,15 @@
+# mm_scene: the plain draw list built from a run (no GL, no Box2D; it reads
+# the world only through the plain-data world/world_snapshot.hpp).
+add_library(mm_scene STATIC
+  camera_fit.cpp
+  coop_scene.cpp
+  grid.cpp
+  history.cpp
+  manipulability.cpp
+  markers.cpp
+  overlay.cpp
+  robot_shapes.cpp
+  run_scene.cpp
+  scene_builder.cpp
+  world_shapes.cpp)
+target_link_libraries(mm_scene PUBLIC mm_core)
