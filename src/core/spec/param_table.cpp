@@ -42,7 +42,8 @@ ParamInfo joint_rates() {
 
 using G = ParamGroup;
 
-const std::array<ParamInfo, 22> kTable = {
+// Its size follows the rows: a new key is one more row (docs/adding-a-key.md).
+const auto kTable = std::to_array<ParamInfo>({
     number("rho", "ρ", "rho", "", G::Switching, &C::rho,
            "Bound (10): ||J+|| <= rho holds in e and in the first half of e -> t. Must exceed rho'."),
     number("rho_switch", "ρ'", "rho'", "", G::Switching, &C::rho_switch,
@@ -76,7 +77,7 @@ const std::array<ParamInfo, 22> kTable = {
     sim("dt", "dt", "s", &S::dt, "The fixed simulation step."),
     sim("duration", "T", "s", &S::duration, "Simulated time of a run."),
     sim("tolerance", "tol", "m", &S::tolerance, "Converged: the EE is within this of the reference, in e."),
-};
+});
 
 }  // namespace
 
