@@ -148,12 +148,7 @@ void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
 
 void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object,
                       const Camera& cam, Scene& out) {
-  out.discs.clear();
-  out.capsules.clear();
-  out.boxes.clear();
-  out.arcs.clear();
-  out.ellipses.clear();
-  out.screen_rects.clear();
+  out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
   const RunSpec& sc = sim.spec();
 

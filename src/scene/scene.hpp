@@ -101,9 +101,14 @@ struct Scene {
   std::vector<Label> labels;        // drawn after all shapes
   std::vector<ScreenRect> screen_rects;  // drawn after shapes, before labels
 
-  void clear_all() {
+  // Every shape but the labels, which a LabelWriter reuses frame to frame.
+  void clear_shapes() {
     discs.clear(); capsules.clear(); boxes.clear(); arcs.clear(); ellipses.clear();
-    labels.clear(); screen_rects.clear();
+    screen_rects.clear();
+  }
+  void clear_all() {
+    clear_shapes();
+    labels.clear();
   }
 };
 

@@ -12,13 +12,7 @@ namespace mm::scene {
 
 void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world,
                  const Camera& cam, const SceneOptions& opt, Scene& out) {
-  // Labels are not cleared: LabelWriter reuses their strings.
-  out.discs.clear();
-  out.capsules.clear();
-  out.boxes.clear();
-  out.arcs.clear();
-  out.ellipses.clear();
-  out.screen_rects.clear();
+  out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
 
   const Scenario& sc = sim.scenario();

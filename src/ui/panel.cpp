@@ -178,6 +178,28 @@ void h_line(const PlotArea& a, const Threshold& th) {
   }
 }
 
+// The chosen robot's samples over the last window_s seconds, mapped across
+// the plot area: samples is null while there are fewer than two.
+struct TimeWindow {
+  const PlotBuffer* samples = nullptr;
+  double t0 = 0.0, span = 1.0;  // [s]
+  float x0 = 0.0f, x1 = 0.0f;   // [px]
+  float x(double t) const { return x0 + static_cast<float>((t - t0) / span) * (x1 - x0); }
+};
+
+TimeWindow time_window(const PanelModel& m, const PlotArea& a) {
+  TimeWindow w;
+  if (m.plots.empty()) return w;
+  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  if (pb.size() < 2) return w;
+  w.samples = &pb;
+  w.span = m.plot_window_s;
+  w.t0 = pb.time(pb.size() - 1) - w.span;
+  w.x0 = a.p0.x;
+  w.x1 = a.p1.x;
+  return w;
+}
+
 // The last window_s seconds of one series, with its thresholds, the range's
 // ends and every threshold numbered on the y axis.
 void plot(const char* title, const PanelModel& m, int series, float lo, float hi,
@@ -199,12 +221,12 @@ void plot(const char* title, const PanelModel& m, int series, float lo, float hi
     h_line(a, th);
     label(th.value);
   }
-  if (m.plots.empty()) return;
-  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  const TimeWindow w = time_window(m, a);
+  if (w.samples == nullptr) return;
+  const PlotBuffer& pb = *w.samples;
   const int n = pb.size();
-  if (n < 2) return;
-  const double t1 = pb.time(n - 1), t0 = t1 - m.plot_window_s;
-  const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
+  const double t0 = w.t0;
+  const auto x_of = [&](double t) { return w.x(t); };
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 prev{};
   bool have = false;
@@ -233,12 +255,12 @@ void mode_plot(const PanelModel& m) {
     dl->AddText(ImVec2(a.p0.x - 12.0f, y - 0.5f * ImGui::GetTextLineHeight()), kAxisText, text);
     dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), IM_COL32(225, 225, 225, 255));
   }
-  if (m.plots.empty()) return;
-  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  const TimeWindow w = time_window(m, a);
+  if (w.samples == nullptr) return;
+  const PlotBuffer& pb = *w.samples;
   const int n = pb.size();
-  if (n < 2) return;
-  const double t1 = pb.time(n - 1), t0 = t1 - m.plot_window_s;
-  const auto x_of = [&](double t) { return a.p0.x + static_cast<float>((t - t0) / m.plot_window_s) * (a.p1.x - a.p0.x); };
+  const double t0 = w.t0;
+  const auto x_of = [&](double t) { return w.x(t); };
   for (int i = 1; i < n; ++i) {
     if (pb.time(i) < t0) continue;
     const int mode = static_cast<int>(pb.value(kMode, i - 1));
