@@ -1,8 +1,10 @@
 // mmsim-headless: the simulator without a window. Its subcommands are the
 // command table below (kCommands).
+#include <algorithm>
 #include <csignal>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
@@ -11,57 +13,92 @@
 
 namespace {
 
-// The command table: the dispatch and the --help text, in one place.
+// The command table: the dispatch, the overview (mmsim-headless --help) and
+// each command's own --help, in one place.
 struct Command {
   const char* name;
-  const char* usage;  // lines after the name, indented as printed
+  const char* summary;   // what it does, one line
+  const char* synopsis;  // the arguments after the name; '\n' between lines
+  const char* details;   // notes after the summary in the command's --help, or ""
   int (*run)(const std::vector<std::string>&);
 };
 
 const Command kCommands[] = {
-    {"run",
-     "simulate and print a summary\n"
-     "          [--set KEY=VALUE]... [--duration S] [--trace FILE.csv]\n"
-     "          [--trace-every N] [--summary text|json|csv]\n"
-     "          [--sample I]: sample I of the sweep with the same arguments",
+    {"run", "simulate and print a summary",
+     "[SCENARIO] [--set KEY=VALUE]... [--duration S] [--trace FILE.csv]\n"
+     "[--trace-every N] [--summary text|json|csv]\n"
+     "[--sample I [--samples N] [--seed S] [--vary KEY=LO:HI]... [--margin M] [--target-radius R]]",
+     "--duration S overrides sim.duration [s]; --trace writes every N-th step as CSV\n"
+     "(the first and last states always); --summary picks the summary's format.\n"
+     "--sample I: sample I of the sweep with the same arguments (see sweep --help);\n"
+     "--summary csv (with --sample) prints its row.\n",
      mm::cli::run_command},
-    {"render",
-     "write one PNG frame per 1/fps of simulated time (off-screen GL)\n"
-     "          --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
-     "          [--panel] [--plot FILE.png] [--video FILE.mp4] [--resume]\n"
-     "          [--set KEY=VALUE]...",
+    {"render", "write one PNG frame per 1/fps of simulated time (off-screen GL)",
+     "[SCENARIO] --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
+     "[--panel] [--plot FILE.png] [--video FILE.mp4] [--resume] [--set KEY=VALUE]...",
+     "--frames DIR is created if missing (its parent must exist); frames.json lists\n"
+     "the frames. --panel draws the window's panel into each frame; --plot writes a\n"
+     "Fig. 8-style plot; --video pipes the frames to ffmpeg; --resume keeps the valid\n"
+     "frames already in DIR.\n",
      mm::cli::render_command},
-    {"sweep",
-     "run N random samples on K threads, one CSV row each (see README)\n"
-     "          --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
-     "          [--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
-     "          [--margin M] [--target-radius R]: the draw of q and of the target",
+    {"sweep", "run N random samples on K threads, one CSV row each (see README)",
+     "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
+     "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
+     "[--margin M] [--target-radius R]",
+     "--margin M and --target-radius R: the draw of q and of the target;\n"
+     "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n",
      mm::cli::sweep_command},
-    {"sweep-merge", "OUT.csv SHARD.csv...   join the shards of one sweep", mm::cli::sweep_merge_command},
-    {"keys",
-     "list every [controller] and [sim] key: symbol, unit, default, rule, meaning\n"
-     "          [--markdown]: as docs/parameters.md",
-     mm::cli::keys_command},
+    {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "",
+     mm::cli::sweep_merge_command},
+    {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning",
+     "[--markdown]", "--markdown: as docs/parameters.md\n", mm::cli::keys_command},
 };
 
-std::string usage() {
-  std::string u = "usage: mmsim-headless COMMAND [SCENARIO] [options]\n\ncommands:\n";
-  for (const Command& c : kCommands) {
-    std::string name = c.name;
-    u += "  " + name + std::string(name.size() < 8 ? 8 - name.size() : 1, ' ') + c.usage + "\n";
+// text with every line after the first indented by indent spaces.
+std::string indent_lines(const std::string& text, std::size_t indent) {
+  std::string out;
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += std::string(indent, ' ');
   }
-  return u +
-         "\n"
-         "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
-         "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
-         "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
-         "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
-         "--strict (any command): refuse a scenario the load-time conditions warn about;\n"
-         "without it each warning is printed once on stderr\n"
-         "\n"
-         "exit status: 0 success, 2 bad input or unwritable output, 1 internal error,\n"
-         "             4 run: a guarantee of the paper was broken (the summary says which)\n";
+  return out;
 }
+
+const char* kScenarioNotes =
+    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
+    "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
+    "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
+    "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
+    "--strict (any command): refuse a scenario the load-time conditions warn about;\n"
+    "without it each warning is printed once on stderr\n"
+    "\n";
+
+const char* kExitNotes =
+    "exit status: 0 success, 2 bad input or unwritable output, 1 internal error,\n"
+    "             4 run: a guarantee of the paper was broken (the summary says which)\n";
+
+std::string usage() {
+  std::string u = "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
+                  "       mmsim-headless COMMAND --help: the options of COMMAND\n\ncommands:\n";
+  constexpr std::size_t kColumn = 10;  // where the summaries start
+  for (const Command& c : kCommands) {
+    const std::string name = c.name;
+    u += "  " + name + std::string(name.size() + 2 < kColumn ? kColumn - 2 - name.size() : 1, ' ') +
+         c.summary + "\n" + std::string(kColumn, ' ') + indent_lines(c.synopsis, kColumn) + "\n";
+  }
+  return u + "\n" + kScenarioNotes + kExitNotes;
+}
+
+// The --help of one command: its synopsis, what it does, its notes.
+std::string command_usage(const Command& c) {
+  const std::string head = std::string("usage: mmsim-headless ") + c.name + " ";
+  const bool takes_scenario = std::string_view(c.synopsis).starts_with("[SCENARIO]");
+  return head + indent_lines(c.synopsis, head.size()) + "\n\n" + c.summary + "\n" +
+         (*c.details != '\0' ? std::string("\n") + c.details : "") + "\n" +
+         (takes_scenario ? kScenarioNotes : "") + kExitNotes;
+}
+
+bool is_help(const std::string& arg) { return arg == "--help" || arg == "-h"; }
 
 }  // namespace
 
@@ -70,15 +107,23 @@ int main(int argc, char** argv) {
   // like a full disk, instead of SIGXFSZ killing the process mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+  if (args.empty() || is_help(args[0]) || (args[0] == "help" && args.size() == 1)) {
     std::cout << usage();
     return args.empty() ? 2 : 0;
   }
+  // "help COMMAND" is "COMMAND --help".
+  if (args[0] == "help") args = {args[1], "--help"};
   const std::string command = args[0];
   args.erase(args.begin());
   try {
     for (const Command& c : kCommands) {
-      if (command == c.name) return c.run(args);
+      if (command != c.name) continue;
+      // --help anywhere after the command: its usage, and nothing is run.
+      if (std::find_if(args.begin(), args.end(), is_help) != args.end()) {
+        std::cout << command_usage(c);
+        return 0;
+      }
+      return c.run(args);
     }
     std::cerr << "mmsim-headless: unknown command '" << command << "'\n\n" << usage();
     return 2;

@@ -93,6 +93,10 @@ mm_test(keys_command_test headless/keys_command_test.cpp)
 target_compile_definitions(keys_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(keys_command_test mmsim-headless)
 
+mm_test(help_test headless/help_test.cpp)
+target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(help_test mmsim-headless)
+
 mm_test(sweep_command_test headless/sweep_command_test.cpp)
 target_compile_definitions(sweep_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(sweep_command_test mmsim-headless)
