@@ -65,8 +65,9 @@ std::string indent_lines(const std::string& text, std::size_t indent) {
 }
 
 const char* kScenarioNotes =
-    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
-    "without it the built-in paper_3r is used. --set overrides any scenario key,\n"
+    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r); a name\n"
+    "(no '/', no .toml) is looked up there before the working directory. Without it\n"
+    "the built-in paper_3r is used. --set overrides any scenario key,\n"
     "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
     "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
     "--strict (any command): refuse a scenario the load-time conditions warn about;\n"

@@ -23,6 +23,7 @@ endfunction()
 mm_test(kinematics_test core/model/kinematics_test.cpp)
 mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
 mm_test(scenario_loader_test core/scenario/scenario_loader_test.cpp)
+mm_test(scenario_arg_test core/scenario/scenario_arg_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)
@@ -96,6 +97,10 @@ add_dependencies(keys_command_test mmsim-headless)
 mm_test(help_test headless/help_test.cpp)
 target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(help_test mmsim-headless)
+
+mm_test(scenario_arg_cli_test headless/scenario_arg_cli_test.cpp)
+target_compile_definitions(scenario_arg_cli_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(scenario_arg_cli_test mmsim-headless)
 
 mm_test(sweep_command_test headless/sweep_command_test.cpp)
 target_compile_definitions(sweep_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")

@@ -79,6 +79,7 @@ int run_window(const AppArgs& args) {
   const Scenario scenario = load_scenario_arg(args.scenario, args.sets);
   cli::show_warnings(scenario.warnings, args.strict, "mmsim");
   AppState app(scenario, args.scenario);
+  app.panel.status = "opened " + scenario.source;  // the file a name resolved to
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);
   const double dt = scenario.sim.dt;

@@ -23,8 +23,9 @@ struct RunResult {
 };
 
 // env: the child's environment ("NAME=value" entries); empty: this one's.
+// cwd: the child's working directory; empty: this one's.
 inline RunResult run_binary(const std::string& bin, const std::vector<std::string>& args,
-                            const std::vector<std::string>& env = {}) {
+                            const std::vector<std::string>& env = {}, const std::string& cwd = "") {
   RunResult r;
   int out_pipe[2], err_pipe[2];
   if (pipe2(out_pipe, O_CLOEXEC) != 0) return r;
@@ -37,6 +38,7 @@ inline RunResult run_binary(const std::string& bin, const std::vector<std::strin
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   std::vector<std::string> text = {bin};
   text.insert(text.end(), args.begin(), args.end());
   std::vector<char*> argv;

@@ -11,10 +11,11 @@ namespace mm::scenario_io {
 
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw InputError("", "scenario file '" + path + "': cannot be read");
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError("", "scenario file '" + path + "' is a directory");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("", "scenario file '" + path + "': cannot be read");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

@@ -55,15 +55,24 @@ std::string_view default_scenario_text() { return std::string_view(kDefaultScena
 std::string resolve_scenario_path(const std::string& arg) {
   if (arg.empty()) return {};
   std::error_code ec;
-  if (fs::exists(arg, ec)) return arg;
-
   const std::vector<fs::path> dirs = scenario_dirs();
-  for (const fs::path& dir : dirs) {
-    const fs::path candidate = dir / (arg + ".toml");
-    if (fs::exists(candidate, ec)) return candidate.string();
+  // A bare name ("paper_3r": no '/', no ".toml") is a scenario's name first:
+  // a file of that name in the working directory (one an old Save may have
+  // written) must not shadow the shipped scenario.
+  const bool bare_name = arg.find('/') == std::string::npos && fs::path(arg).extension() != ".toml";
+  if (bare_name) {
+    for (const fs::path& dir : dirs) {
+      const fs::path candidate = dir / (arg + ".toml");
+      if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    }
+    // The default is compiled in, so its name works even without the assets.
+    if (arg == kDefaultName) return {};
   }
-  // The default is compiled in, so its name works even without the assets.
-  if (arg == kDefaultName) return {};
+  if (fs::is_directory(arg, ec)) {
+    throw InputError("", "scenario '" + arg + "' is a directory; expected a TOML file or the name of one in "
+                         "assets/scenarios");
+  }
+  if (fs::exists(arg, ec)) return arg;
   throw InputError("", "scenario '" + arg +
                            "': no such file, and no built-in scenario of that name (known: " +
                            known_names(dirs) + ")");

@@ -43,9 +43,10 @@ std::string source_with_sets(const std::string& source, const std::vector<Overri
 
 // The compiled-in text of assets/scenarios/paper_3r.toml.
 std::string_view default_scenario_text();
-// The file a CLI scenario argument names: an existing path, or a name in
-// assets/scenarios/; "" for the built-in default. Throws InputError for a
-// name that matches nothing.
+// The file a CLI scenario argument names; "" for the built-in default. A
+// bare name (no '/', no ".toml") is looked up in assets/scenarios/ first,
+// then taken as a file in the working directory; anything else is a path.
+// Throws InputError for a directory, or a name that matches nothing.
 std::string resolve_scenario_path(const std::string& arg);
 // Resolves a CLI scenario argument: an existing path, or a name in
 // assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
