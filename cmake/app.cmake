@@ -12,8 +12,10 @@ if(NOT TARGET PkgConfig::IMGUI)
 endif()
 
 file(GLOB MM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-# The argument reader is shared with mmsim-headless.
-add_executable(mmsim ${MM_APP_SOURCES} ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp)
+# The argument reader is shared with mmsim-headless, and so is render's
+# check of an output directory (for --record; it needs no GL).
+add_executable(mmsim ${MM_APP_SOURCES} ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp
+               ${CMAKE_SOURCE_DIR}/headless/render/output_dir.cpp)
 target_include_directories(mmsim PRIVATE ${CMAKE_SOURCE_DIR} /usr/include/imgui/backends)
 if(TARGET SDL2::SDL2)
   set(MM_SDL2_LIB SDL2::SDL2)

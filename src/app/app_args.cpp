@@ -27,6 +27,13 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
+  // An output option with an empty value would silently write nothing.
+  for (const char* option : {"trace", "screenshot-on-exit", "record"}) {
+    if (a.has(option) && a.get(option, "").empty()) {
+      throw InputError(std::string("--") + option,
+                       std::string("option '--") + option + "' needs a file or directory name");
+    }
+  }
   out.trace_path = a.get("trace", "");
   out.screenshot_path = a.get("screenshot-on-exit", "");
   out.record_dir = a.get("record", "");
@@ -56,7 +63,8 @@ const char* app_usage() {
          "  --size WxH                 window size in screen points (default 1280x720)\n"
          "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
          "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
-         "                             second, as mmsim-headless render (with frames.json)\n"
+         "                             second, as mmsim-headless render (with frames.json);\n"
+         "                             DIR is created if missing (its parent must exist)\n"
          "  --paused                   start paused (Space runs)\n"
          "  --strict                   refuse a scenario that the load-time conditions warn\n"
          "                             about (they are printed on stderr otherwise)\n"
@@ -70,6 +78,9 @@ const char* app_usage() {
          "       to pull it; right/middle drag (or left drag on empty space) pans, wheel zooms\n"
          "keys:  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow\n"
          "       F12 screenshot (mmsim-screenshot-N.png)  Esc/Q quit\n"
+         "\n"
+         "The output paths (--trace, --screenshot-on-exit, --record) are checked before\n"
+         "the window opens.\n"
          "\n"
          "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
          "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";

@@ -1,7 +1,8 @@
 // Command line of the mmsim window:
 //   mmsim [SCENARIO] [--set KEY=VALUE]... [--exit-after S] [--trace FILE.csv]
-//         [--size WxH] [--screenshot-on-exit FILE.png] [--paused]
-//         [--print-target-pixel] [--print-item KEY] [--echo-input]
+//         [--size WxH] [--screenshot-on-exit FILE.png] [--record DIR]
+//         [--paused] [--strict] [--print-target-pixel] [--print-item KEY]
+//         [--echo-input]
 // Bad input throws InputError (exit code 2), like mmsim-headless.
 #pragma once
 

@@ -7,6 +7,7 @@
 
 #include "app/app_args.hpp"
 #include "app/malloc_tuning.hpp"
+#include "app/output_checks.hpp"
 #include "app/run_window.hpp"
 #include "app/window.hpp"
 #include "core/scenario/input_error.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
       std::cout << mm::app::app_usage();
       return 0;
     }
+    mm::app::check_output_paths(args);
     return mm::app::run_window(args);
   } catch (const mm::InputError& e) {
     std::cerr << "mmsim: error: " << e.what() << "\n";

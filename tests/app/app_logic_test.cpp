@@ -2,6 +2,9 @@
 // command line.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "app/app_args.hpp"
 #include "app/sim_clock.hpp"
 #include "core/scenario/input_error.hpp"
@@ -79,6 +82,21 @@ TEST(AppArgs, ReadsEveryOption) {
   EXPECT_TRUE(a.paused);
   EXPECT_TRUE(a.print_target_pixel);
   EXPECT_EQ(a.print_item, "controller.rho_switch");
+}
+
+TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
+  for (const char* option : {"--trace=", "--screenshot-on-exit=", "--record="}) {
+    EXPECT_THROW(parse_app_args({option}), InputError) << option;
+  }
+}
+
+TEST(AppArgs, TheUsageNamesEveryOption) {
+  const std::string usage = app_usage();
+  for (const char* option : {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record",
+                             "--paused", "--strict", "--print-target-pixel",
+                             "--print-item", "--echo-input"}) {
+    EXPECT_NE(usage.find(option), std::string::npos) << option;
+  }
 }
 
 TEST(AppArgs, Defaults) {
