@@ -22,17 +22,35 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.help = true;
     return out;
   }
-  const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item", "record"},
-                                      {"paused", "print-target-pixel", "echo-input"});
+  // --print-item may repeat; the shared reader keeps one value per option,
+  // so its values are taken out here, in order.
+  std::vector<std::string> rest;
+  for (size_t i = 0; i < argv.size(); ++i) {
+    const std::string& arg = argv[i];
+    if (arg.rfind("--print-item=", 0) == 0) {
+      out.print_item.push_back(arg.substr(arg.find('=') + 1));
+    } else if (arg == "--print-item") {
+      if (i + 1 >= argv.size()) throw InputError(arg, "option '--print-item' needs a value");
+      out.print_item.push_back(argv[++i]);
+    } else {
+      rest.push_back(arg);
+    }
+  }
+  const cli::Args a = cli::parse_args(
+      rest, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit"},
+      {"paused", "print-target-pixel", "echo-input"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
   // An output option with an empty value would silently write nothing.
-  for (const char* option : {"trace", "screenshot-on-exit", "record"}) {
+  for (const char* option : {"trace", "screenshot-on-exit", "record", "dump-params-on-exit"}) {
     if (a.has(option) && a.get(option, "").empty()) {
       throw InputError(std::string("--") + option,
                        std::string("option '--") + option + "' needs a file or directory name");
     }
+  }
+  for (const std::string& key : out.print_item) {
+    if (key.empty()) throw InputError("--print-item", "option '--print-item' needs a key, e.g. controller.rho_switch");
   }
   out.trace_path = a.get("trace", "");
   out.screenshot_path = a.get("screenshot-on-exit", "");
@@ -40,7 +58,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   if (a.has("size")) cli::parse_size(a.get("size", ""), kMinSide, kMaxSide, out.width, out.height);
   out.paused = a.has("paused");
   out.print_target_pixel = a.has("print-target-pixel");
-  out.print_item = a.get("print-item", "");
+  out.dump_params_path = a.get("dump-params-on-exit", "");
   out.echo_input = a.has("echo-input");
   out.strict = a.has("strict");
   return out;
@@ -54,7 +72,7 @@ const char* app_usage() {
          "without it the built-in paper_3r is used. --set overrides any scenario key.\n"
          "A cooperative scenario (coop_bar, coop_triangle) shows every robot and the object;\n"
          "its panel shows state only (set robot keys with --set robots.I.KEY), and --record,\n"
-         "--print-target-pixel and --print-item are not available for it.\n"
+         "--print-target-pixel, --print-item and --dump-params-on-exit are not available for it.\n"
          "\n"
          "options:\n"
          "  --exit-after S             quit after S seconds of SIMULATED time (not wall time)\n"
@@ -65,12 +83,17 @@ const char* app_usage() {
          "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
          "                             second, as mmsim-headless render (with frames.json);\n"
          "                             DIR is created if missing (its parent must exist)\n"
+         "  --dump-params-on-exit FILE.toml\n"
+         "                             on exit, write the parameters in force (limits,\n"
+         "                             thresholds, gains, target; not unapplied panel edits)\n"
+         "                             as a scenario file that mmsim and mmsim-headless load\n"
          "  --paused                   start paused (Space runs)\n"
          "  --strict                   refuse a scenario that the load-time conditions warn\n"
          "                             about (they are printed on stderr otherwise)\n"
          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
-         "                             controller.rho_switch (for scripted tests)\n"
+         "                             controller.rho_switch (for scripted tests); repeat it\n"
+         "                             for more fields, printed in the order given\n"
          "  --echo-input               print a line for every key, wheel notch, button and\n"
          "                             mouse motion once its frame is drawn (scripted tests)\n"
          "\n"
@@ -79,8 +102,8 @@ const char* app_usage() {
          "keys:  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow\n"
          "       F12 screenshot (mmsim-screenshot-N.png)  Esc/Q quit\n"
          "\n"
-         "The output paths (--trace, --screenshot-on-exit, --record) are checked before\n"
-         "the window opens.\n"
+         "The output paths (--trace, --screenshot-on-exit, --record, --dump-params-on-exit)\n"
+         "are checked before the window opens.\n"
          "\n"
          "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
          "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";

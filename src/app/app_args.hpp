@@ -1,8 +1,8 @@
 // Command line of the mmsim window:
 //   mmsim [SCENARIO] [--set KEY=VALUE]... [--exit-after S] [--trace FILE.csv]
 //         [--size WxH] [--screenshot-on-exit FILE.png] [--record DIR]
-//         [--paused] [--strict] [--print-target-pixel] [--print-item KEY]
-//         [--echo-input]
+//         [--dump-params-on-exit FILE.toml] [--paused] [--strict]
+//         [--print-target-pixel] [--print-item KEY]... [--echo-input]
 // Bad input throws InputError (exit code 2), like mmsim-headless.
 #pragma once
 
@@ -23,7 +23,8 @@ struct AppArgs {
   int width = 1280, height = 720;  // window size [screen points]
   bool paused = false;             // start paused
   bool print_target_pixel = false; // print camera and target pixel at start (tests)
-  std::string print_item;          // print where the panel draws this field (tests)
+  std::vector<std::string> print_item;  // print where the panel draws these fields, in order (tests)
+  std::string dump_params_path;    // --dump-params-on-exit: the parameters in force, as a scenario
   bool strict = false;             // --strict: refuse the scenario's warnings
   bool echo_input = false;         // a stdout line per input taken (tests, app/input_echo.hpp)
   bool help = false;

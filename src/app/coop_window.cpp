@@ -41,6 +41,7 @@ void refuse_single_robot_options(const AppArgs& args, const CoopScenario& scenar
   if (!args.record_dir.empty()) refuse("--record", "the recording's frames.json follows one robot's controller");
   if (args.print_target_pixel) refuse("--print-target-pixel", "a cooperative run has no draggable target");
   if (!args.print_item.empty()) refuse("--print-item", "the cooperative panel has no parameter fields");
+  if (!args.dump_params_path.empty()) refuse("--dump-params-on-exit", "scenarios are written for one robot");
 }
 
 // Runs the steps this frame owes, within the clock's wall-time budget

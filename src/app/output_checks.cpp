@@ -30,6 +30,7 @@ void check_file(const char* option, const std::string& path) {
 void check_output_paths(const AppArgs& args) {
   check_file("--trace", args.trace_path);
   check_file("--screenshot-on-exit", args.screenshot_path);
+  check_file("--dump-params-on-exit", args.dump_params_path);
   check("--record", args.record_dir, [&] {
     headless::OutputDir dir(args.record_dir);
     // The frames and frames.json go in here: a directory without write

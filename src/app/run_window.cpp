@@ -21,6 +21,7 @@
 #include "app/item_probe.hpp"
 #include "app/panel_actions.hpp"
 #include "app/panel_dock.hpp"
+#include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
@@ -181,12 +182,13 @@ int run_window(const AppArgs& args) {
     }
   }
   stats.print(stderr);
+  const bool dumped = dump_params_on_exit(args.dump_params_path, app.sim.scenario());
   if (!exit_error.empty()) {
     std::fprintf(stderr, "mmsim: error: --screenshot-on-exit %s: %s\n", args.screenshot_path.c_str(),
                  exit_error.c_str());
     return 2;
   }
-  return 0;
+  return dumped ? 0 : 2;
 }
 
 }  // namespace mm::app

@@ -7,7 +7,8 @@ if(NOT TARGET mmsim)
 endif()
 
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
-        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp)
+        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp
+        ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
 
 set(MM_APP_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
@@ -31,3 +32,6 @@ set_tests_properties(app.coop_options PROPERTIES TIMEOUT 30)
 add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>
          ${CMAKE_SOURCE_DIR}/assets/scenarios/obstacle_push.toml)
 set_tests_properties(app.push PROPERTIES TIMEOUT 60)
+add_test(NAME app.dump_params
+         COMMAND ${MM_APP_TESTS}/dump_params_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
+set_tests_properties(app.dump_params PROPERTIES TIMEOUT 150)

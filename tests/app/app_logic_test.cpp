@@ -1,13 +1,19 @@
-// The window's logic that needs no display: the fixed-step clock and the
-// command line.
+// The window's logic that needs no display: the fixed-step clock, the
+// command line, and the parameters written on exit.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "app/app_args.hpp"
+#include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
 #include "core/scenario/input_error.hpp"
+#include "core/scenario/scenario_loader.hpp"
+#include "core/util/atomic_file.hpp"
 
 namespace mm::app {
 namespace {
@@ -81,11 +87,30 @@ TEST(AppArgs, ReadsEveryOption) {
   EXPECT_EQ(a.screenshot_path, "s.png");
   EXPECT_TRUE(a.paused);
   EXPECT_TRUE(a.print_target_pixel);
-  EXPECT_EQ(a.print_item, "controller.rho_switch");
+  EXPECT_EQ(a.print_item, std::vector<std::string>{"controller.rho_switch"});
+}
+
+TEST(AppArgs, PrintItemRepeatsInOrder) {
+  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r",
+                                    "--print-item=joints.0.max", "--paused", "--print-item",
+                                    "controller.eps_e_switch"});
+  EXPECT_EQ(a.print_item, (std::vector<std::string>{"controller.rho_switch", "joints.0.max",
+                                                    "controller.eps_e_switch"}));
+  EXPECT_EQ(a.scenario, "paper_3r");
+  EXPECT_TRUE(a.paused);
+  EXPECT_THROW(parse_app_args({"--print-item"}), InputError);
+  EXPECT_THROW(parse_app_args({"--print-item", ""}), InputError);
+}
+
+TEST(AppArgs, ReadsDumpParamsOnExit) {
+  EXPECT_EQ(parse_app_args({"--dump-params-on-exit", "p.toml"}).dump_params_path, "p.toml");
+  EXPECT_EQ(parse_app_args({"--dump-params-on-exit=q.toml"}).dump_params_path, "q.toml");
+  EXPECT_TRUE(parse_app_args({}).dump_params_path.empty());
+  EXPECT_THROW(parse_app_args({"--dump-params-on-exit"}), InputError);
 }
 
 TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
-  for (const char* option : {"--trace=", "--screenshot-on-exit=", "--record="}) {
+  for (const char* option : {"--trace=", "--screenshot-on-exit=", "--record=", "--dump-params-on-exit="}) {
     EXPECT_THROW(parse_app_args({option}), InputError) << option;
   }
 }
@@ -93,7 +118,7 @@ TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
 TEST(AppArgs, TheUsageNamesEveryOption) {
   const std::string usage = app_usage();
   for (const char* option : {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record",
-                             "--paused", "--strict", "--print-target-pixel",
+                             "--dump-params-on-exit", "--paused", "--strict", "--print-target-pixel",
                              "--print-item", "--echo-input"}) {
     EXPECT_NE(usage.find(option), std::string::npos) << option;
   }
@@ -114,6 +139,37 @@ TEST(AppArgs, RejectsBadValues) {
   EXPECT_THROW(parse_app_args({"--exit-after", "-1"}), InputError);
   EXPECT_THROW(parse_app_args({"--frobnicate"}), InputError);
   EXPECT_TRUE(parse_app_args({"--help"}).help);
+}
+
+namespace fs = std::filesystem;
+
+// Runs a test in a fresh empty working directory.
+class InTempDir : public testing::Test {
+ protected:
+  void SetUp() override {
+    old_ = fs::current_path();
+    dir_ = fs::path(testing::TempDir()) / ("app_logic_test." + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::current_path(dir_);
+  }
+  void TearDown() override {
+    fs::current_path(old_);
+    fs::remove_all(dir_);
+  }
+  fs::path old_, dir_;
+};
+
+using ScenarioFileTest = InTempDir;
+
+TEST_F(ScenarioFileTest, DumpOnExitWritesAndReportsFailure) {
+  Scenario s = load_scenario_arg("");
+  s.controller.rho_switch = 3.5;
+  EXPECT_TRUE(dump_params_on_exit("", s));  // not asked: nothing written
+  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dump_params_on_exit("dump.toml", s));
+  EXPECT_DOUBLE_EQ(load_scenario_arg("dump.toml").controller.rho_switch, 3.5);
+  EXPECT_FALSE(dump_params_on_exit("no/such/dir/dump.toml", s));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # mmsim on a cooperative scenario without a display, where nothing needs a
-# window: the single-robot options --record, --print-target-pixel and
-# --print-item are refused with one message naming the option and the file
+# window: the single-robot options --record, --print-target-pixel,
+# --print-item and --dump-params-on-exit are refused with one message naming the option and the file
 # (exit 2, nothing written); without those, no display means exit 3 with
 # the fallback line and no trace left behind, as for one robot.
 #   coop_options_test.sh MMSIM
@@ -17,7 +17,8 @@ run() {
   env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER HOME="$work" \
     "$MMSIM" coop_bar --exit-after 1 --trace "$work/trace.csv" "$@" >"$work/out.txt" 2>"$work/err.txt"
 }
-for option in "--record $work/frames" --print-target-pixel "--print-item controller.rho"; do
+for option in "--record $work/frames" --print-target-pixel "--print-item controller.rho" \
+  "--dump-params-on-exit $work/params.toml"; do
   # shellcheck disable=SC2086  # the option and its value are two words
   run $option
   rc=$?
@@ -26,7 +27,8 @@ for option in "--record $work/frames" --print-target-pixel "--print-item control
   [ "$(wc -l <"$work/err.txt")" -eq 1 ] || fail "$name: more than one line on stderr: $(cat "$work/err.txt")"
   grep -q "^mmsim: error: option '$name': .*not available for a cooperative scenario (.*coop_bar.toml)$" "$work/err.txt" ||
     fail "$name: unexpected message: $(cat "$work/err.txt")"
-  [ ! -e "$work/trace.csv" ] && [ ! -e "$work/frames" ] || fail "$name: an output was left behind"
+  [ ! -e "$work/trace.csv" ] && [ ! -e "$work/frames" ] && [ ! -e "$work/params.toml" ] ||
+    fail "$name: an output was left behind"
 done
 run
 rc=$?

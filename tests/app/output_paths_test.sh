@@ -47,6 +47,7 @@ refused --record "$work/out/afile" "'$work/out/afile': it is not a directory"
 refused --record "$work/out/missing/frames" "cannot create directory '$work/out/missing/frames': No such file or directory"
 refused --trace "$work/out/missing/trace.csv" "No such file or directory"
 refused --trace "$work/out" "it exists and is not a regular file"
+refused --dump-params-on-exit "$work/out/missing/params.toml" "No such file or directory"
 # An unwritable directory: /proc takes no new files, whoever runs this.
 refused --trace /proc/mmsim-trace.csv "cannot write '/proc/mmsim-trace.csv'"
 refused --record /proc/mmsim-frames "cannot create directory '/proc/mmsim-frames'"
@@ -58,7 +59,7 @@ fi
 # Writable paths pass the check; the run then stops at the missing display
 # (exit 3), leaving neither the directory the check made nor a temporary.
 run --exit-after 0.1 --record "$work/out/frames" --trace "$work/out/t.csv" \
-  --screenshot-on-exit "$work/out/s.png"
+  --screenshot-on-exit "$work/out/s.png" --dump-params-on-exit "$work/out/p.toml"
 left=$(find "$work/out" -newer "$work/stamp" ! -path "$work/out")
 if [ "$rc" -eq 3 ] && [ -z "$left" ]; then
   echo "$TEST_NAME: ok: writable paths pass, nothing left behind"
@@ -69,7 +70,7 @@ fi
 
 run --help
 if [ "$rc" -eq 0 ] && head -1 "$work/stdout.txt" | grep -q '^usage: mmsim ' && [ ! -s "$work/stderr.txt" ] &&
-  grep -q -- '--record DIR' "$work/stdout.txt"; then
+  grep -q -- '--dump-params-on-exit' "$work/stdout.txt"; then
   echo "$TEST_NAME: ok: --help"
 else
   echo "$TEST_NAME: FAIL: --help: exit $rc; $(head -3 "$work/stdout.txt") $(cat "$work/stderr.txt")"
