@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/scenario_file.hpp"
 #include "core/scenario/scenario_loader.hpp"
-#include "core/scenario/scenario_writer.hpp"
-#include "core/util/atomic_file.hpp"
 
 namespace mm::app {
 
@@ -22,24 +21,28 @@ bool limits_edited(const Robot& running, const Robot& draft) {
   return false;
 }
 
-// A built-in scenario has no file to write back to.
-std::string save_path(const std::string& path) {
-  return path.empty() || path.front() == '<' ? std::string("mmsim-scenario.toml") : path;
-}
-
-// Save: the scenario with the parameters in force (limits, thresholds,
-// gains, target); reopening it restores them exactly.
-void save_scenario(AppState& app) {
+// Writes the scenario with the parameters in force (limits, thresholds,
+// gains, target) to path; reopening it restores them exactly.
+void save_scenario_to(AppState& app, const std::string& path) {
   ui::PanelModel& m = app.panel;
-  const std::string path = save_path(m.scenario_path);
   try {
-    AtomicFile file(path);
-    file.stream() << scenario_to_toml(app.sim.scenario());
-    file.commit();
+    write_scenario_file(app.sim.scenario(), path);
     m.scenario_path = path;
     m.status = "saved " + path;
   } catch (const std::exception& e) {
     m.status = std::string("not saved: ") + e.what();
+  }
+}
+
+// Save: always NAME.toml; an existing file is overwritten only after the
+// dialog's Yes.
+void save_scenario(AppState& app, OverwriteDialog& overwrite) {
+  const SavePlan plan = plan_save(app.panel.scenario_path);
+  if (plan.confirm) {
+    overwrite.ask(plan.path);
+    app.panel.status = "overwrite " + plan.path + "?";
+  } else {
+    save_scenario_to(app, plan.path);
   }
 }
 
@@ -65,7 +68,8 @@ void open_scenario(AppState& app) {
 
 }  // namespace
 
-void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder) {
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
+                    OverwriteDialog& overwrite) {
   ui::PanelModel& m = app.panel;
   if (r.toggle_pause) m.paused = !m.paused;
   if (r.step) {
@@ -91,7 +95,7 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   if (r.apply_target && std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y())) {
     app.sim.set_target(m.draft_target);
   }
-  if (r.save_scenario) save_scenario(app);
+  if (r.save_scenario) save_scenario(app, overwrite);
   if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {
     try {
@@ -111,6 +115,14 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     } catch (const std::exception& e) {
       m.status = std::string("recording not finished: ") + e.what();
     }
+  }
+}
+
+void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite) {
+  switch (overwrite.draw()) {
+    case OverwriteDialog::Answer::Yes: save_scenario_to(app, overwrite.path()); break;
+    case OverwriteDialog::Answer::No: app.panel.status = "not saved: kept " + overwrite.path(); break;
+    case OverwriteDialog::Answer::None: break;
   }
 }
 

@@ -5,10 +5,17 @@
 
 #include "app/app_state.hpp"
 #include "app/capture.hpp"
+#include "app/overwrite_dialog.hpp"
 #include "ui/panel.hpp"
 
 namespace mm::app {
 
-void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder);
+// Save asks through overwrite ("Overwrite FILE?") before it replaces a file.
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
+                    OverwriteDialog& overwrite);
+
+// Draws Save's "Overwrite FILE?" when it is open, and saves on Yes. Call
+// every frame, whether the panel is shown or not.
+void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite);
 
 }  // namespace mm::app

@@ -100,6 +100,7 @@ int run_window(const AppArgs& args) {
   ItemProbe probe(args.print_item);
   PanelDock dock;
   FrameRecorder recorder;
+  OverwriteDialog overwrite;
   if (!args.record_dir.empty()) {
     app.panel.record_dir = args.record_dir;
     recorder.start(args.record_dir, app.sim, app.camera);  // IoError: exit 2 before the loop
@@ -148,8 +149,9 @@ int run_window(const AppArgs& args) {
           ui::draw_panel(app.sim, app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
                          io.DisplaySize.y);
       if (!args.print_item.empty()) probe.after_panel();
-      apply_requests(requests, app, recorder);
+      apply_requests(requests, app, recorder, overwrite);
     }
+    draw_overwrite_dialog(app, overwrite);
     gui.render();
 
     take_pictures(app, recorder, view.width, view.height, pixels);

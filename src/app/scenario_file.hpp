@@ -1,6 +1,7 @@
-// The window's scenario files: writing the parameters in force as a
-// scenario (--dump-params-on-exit). Plain functions, apart from the panel
-// and SDL, so that they can be tested without a window.
+// The window's scenario files: the name Save writes to and whether it must
+// ask first, and the write itself (Save and --dump-params-on-exit). Plain
+// functions, apart from the panel and SDL, so that they can be tested
+// without a window.
 #pragma once
 
 #include <string>
@@ -8,6 +9,18 @@
 #include "core/scenario/scenario.hpp"
 
 namespace mm::app {
+
+// What Save does with the name in the panel's path field.
+struct SavePlan {
+  std::string path;      // always ends in ".toml"
+  bool confirm = false;  // a regular file of that name exists: ask before overwriting it
+};
+
+// name: the panel's path field. Empty or a built-in ("<built-in paper_3r>")
+// gives mmsim-scenario.toml; a name without ".toml" gets it appended, so
+// that Save never writes an extensionless file that a later run by name
+// would take for the scenario (resolve_scenario_path).
+SavePlan plan_save(const std::string& name);
 
 // scenario as TOML (scenario_writer.hpp) into path, atomically: the file
 // appears complete or not at all. Throws IoError naming path.

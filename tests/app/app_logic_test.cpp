@@ -1,5 +1,5 @@
 // The window's logic that needs no display: the fixed-step clock, the
-// command line, and the parameters written on exit.
+// command line, and Save's file name and its overwrite question.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -161,6 +161,40 @@ class InTempDir : public testing::Test {
 };
 
 using ScenarioFileTest = InTempDir;
+
+TEST_F(ScenarioFileTest, AlwaysWritesATomlFile) {
+  EXPECT_EQ(plan_save("paper_3r").path, "paper_3r.toml");
+  EXPECT_EQ(plan_save("runs/tuned").path, "runs/tuned.toml");
+  EXPECT_EQ(plan_save("tuned.toml").path, "tuned.toml");
+  EXPECT_EQ(plan_save("v1.2").path, "v1.2.toml");
+  EXPECT_EQ(plan_save("").path, "mmsim-scenario.toml");
+  EXPECT_EQ(plan_save("<built-in paper_3r>").path, "mmsim-scenario.toml");
+  EXPECT_EQ(plan_save("runs/").path, "runs/mmsim-scenario.toml");
+}
+
+TEST_F(ScenarioFileTest, AsksOnlyBeforeOverwritingAFile) {
+  EXPECT_FALSE(plan_save("paper_3r").confirm);
+  std::ofstream("paper_3r") << "x";  // an extensionless file is not what Save writes
+  EXPECT_FALSE(plan_save("paper_3r").confirm);
+  std::ofstream("paper_3r.toml") << "x";
+  EXPECT_TRUE(plan_save("paper_3r").confirm);
+  EXPECT_TRUE(plan_save("paper_3r.toml").confirm);
+  std::ofstream("mmsim-scenario.toml") << "x";
+  EXPECT_TRUE(plan_save("<built-in paper_3r>").confirm);
+  // A directory is not overwritten: the write fails with its own message.
+  fs::create_directory("d.toml");
+  EXPECT_FALSE(plan_save("d.toml").confirm);
+}
+
+TEST_F(ScenarioFileTest, TheWrittenFileLoadsBackToTheSameParameters) {
+  Scenario s = load_scenario_arg("");
+  s.controller.rho_switch = 3.25;
+  const SavePlan plan = plan_save("tuned");
+  write_scenario_file(s, plan.path);
+  EXPECT_DOUBLE_EQ(load_scenario_arg("tuned.toml").controller.rho_switch, 3.25);
+  EXPECT_TRUE(plan_save("tuned").confirm);
+  EXPECT_THROW(write_scenario_file(s, "no/such/dir/x.toml"), IoError);
+}
 
 TEST_F(ScenarioFileTest, DumpOnExitWritesAndReportsFailure) {
   Scenario s = load_scenario_arg("");
