@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
 
+#include "app/bindings.hpp"
 #include "core/scenario/input_error.hpp"
 #include "headless/cli_args.hpp"
 
@@ -12,6 +14,20 @@ namespace {
 
 // Window size bounds [screen points].
 constexpr int kMinSide = 64, kMaxSide = 16384;
+
+// The key and mouse table (bindings.hpp), as the usage lists it.
+std::string bindings_text() {
+  const auto row = [](const std::string& input, const char* what) {
+    return "  " + input + std::string(input.size() < 25 ? 25 - input.size() : 1, ' ') + what + "\n";
+  };
+  std::string text = "keys:\n";
+  for (const KeyBinding& b : key_bindings()) text += row(b.keys, b.what);
+  text += "mouse (one robot; in a cooperative scene a left drag pans):\n";
+  for (const MouseBinding& b : mouse_bindings()) {
+    if (b.scope != Scope::Coop) text += row(b.input, b.what);
+  }
+  return text;
+}
 
 }  // namespace
 
@@ -65,7 +81,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
 }
 
 const char* app_usage() {
-  return "usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
+  static const std::string text = std::string("usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
          "\n"
          "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
          "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
@@ -96,17 +112,15 @@ const char* app_usage() {
          "                             for more fields, printed in the order given\n"
          "  --echo-input               print a line for every key, wheel notch, button and\n"
          "                             mouse motion once its frame is drawn (scripted tests)\n"
-         "\n"
-         "mouse: drag the target crosshair to move it, double-click to set it, drag a prop\n"
-         "       to pull it; right/middle drag (or left drag on empty space) pans, wheel zooms\n"
-         "keys:  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow\n"
-         "       F12 screenshot (mmsim-screenshot-N.png)  Esc/Q quit\n"
+         "\n") +
+         bindings_text() +
          "\n"
          "The output paths (--trace, --screenshot-on-exit, --record, --dump-params-on-exit)\n"
          "are checked before the window opens.\n"
          "\n"
          "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
          "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";
+  return text.c_str();
 }
 
 }  // namespace mm::app

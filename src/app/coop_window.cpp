@@ -14,6 +14,7 @@
 #include "app/capture.hpp"
 #include "app/coop_app_state.hpp"
 #include "app/frame_stats.hpp"
+#include "app/help_overlay.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
 #include "app/input_echo.hpp"
@@ -148,6 +149,7 @@ int run_coop_window(const AppArgs& args, const CoopScenario& scenario) {
                                 io.DisplaySize.y),
             app);
     }
+    draw_help_overlay(input.help_visible(), view, Scope::Coop);
     gui.render();
 
     take_screenshot(app, view.width, view.height, pixels);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/bindings.hpp"
+
 namespace mm::app {
 
 template <class App>
@@ -106,48 +108,39 @@ void Input::release(App& app) {
 
 template <class App>
 void Input::key(const SDL_Event& event, const View& view, App& app) {
-  const SDL_Keycode k = event.key.keysym.sym;
   const bool repeat = event.key.repeat != 0;
-  switch (k) {
-    case SDLK_SPACE:
+  switch (action_for_key(event.key.keysym.sym)) {
+    case KeyAction::RunPause:
       if (!repeat) app.panel.paused = !app.panel.paused;
       break;
-    case SDLK_n:
+    case KeyAction::Step:
       // Stepped here, in the order of the frame's events: at a low frame
       // rate two presses (or N, R, N) can arrive in one frame.
       app.panel.paused = true;
       app.step();
       break;
-    case SDLK_r:
+    case KeyAction::Reset:
       if (!repeat) app.reset();
       break;
-    case SDLK_PLUS:
-    case SDLK_EQUALS:  // the + key without shift
-    case SDLK_KP_PLUS:
-      app.set_speed(app.panel.speed * kSpeedStep);
-      break;
-    case SDLK_MINUS:
-    case SDLK_KP_MINUS:
-      app.set_speed(app.panel.speed / kSpeedStep);
-      break;
-    case SDLK_h:
+    case KeyAction::Faster: app.set_speed(app.panel.speed * kSpeedStep); break;
+    case KeyAction::Slower: app.set_speed(app.panel.speed / kSpeedStep); break;
+    case KeyAction::TogglePanel:
       if (!repeat) app.panel_visible = !app.panel_visible;
       break;
-    case SDLK_c:
+    case KeyAction::Centre:
       if (!repeat) app.fit_camera(view.width, view.height, view.panel_px);
       break;
-    case SDLK_f:
+    case KeyAction::Follow:
       if (!repeat) app.follow = !app.follow;
       break;
-    case SDLK_F12:
+    case KeyAction::Help:
+      if (!repeat) help_ = !help_;
+      break;
+    case KeyAction::Screenshot:
       if (!repeat) app.screenshot_requested = true;
       break;
-    case SDLK_ESCAPE:
-    case SDLK_q:
-      app.quit = true;
-      break;
-    default:
-      break;
+    case KeyAction::Quit: app.quit = true; break;
+    case KeyAction::None: break;
   }
 }
 

@@ -1,12 +1,13 @@
 // Mouse and keys -> actions on the app. Events that Dear ImGui wants (the
 // pointer over the panel, a field being typed into) never reach the scene.
 //
+// The keys and mouse actions are listed, with what each does, in one table
+// (bindings.hpp); keys are dispatched through it, so F1's help and mmsim
+// --help cannot drift from what happens here.
 // Mouse: left-drag on the target crosshair moves the set-point live,
 // double-click puts it under the cursor, left-drag on a prop pulls it with
 // the world's mouse joint, left-drag elsewhere or right/middle-drag pans,
 // the wheel zooms about the cursor.
-// Keys: Space run/pause, N step, R reset, +/- speed, H panel, C centre,
-// F follow, F12 screenshot, Esc/Q quit.
 // A cooperative run (CoopAppState) has the same pan, zoom and keys; it has
 // no target to drag and no props, so a left drag there always pans.
 #pragma once
@@ -33,6 +34,8 @@ class Input {
   template <class App>
   void handle(const SDL_Event& event, const ImGuiLayer& gui, const View& view, App& app);
   bool dragging() const { return drag_ != Drag::None; }
+  // F1 toggles the help overlay; the overlay's close button clears it.
+  bool& help_visible() { return help_; }
 
  private:
   enum class Drag { None, Target, Prop, Pan };
@@ -56,6 +59,7 @@ class Input {
   Drag drag_ = Drag::None;
   unsigned button_ = 0;        // the button that started the drag
   Vec2 last_px_ = Vec2::Zero(); // last pointer position [drawable px]
+  bool help_ = false;          // the F1 overlay is shown
 };
 
 }  // namespace mm::app

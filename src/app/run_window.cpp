@@ -15,6 +15,7 @@
 #include "app/capture.hpp"
 #include "app/coop_window.hpp"
 #include "app/frame_stats.hpp"
+#include "app/help_overlay.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
 #include "app/input_echo.hpp"
@@ -152,6 +153,7 @@ int run_window(const AppArgs& args) {
       apply_requests(requests, app, recorder, overwrite);
     }
     draw_overwrite_dialog(app, overwrite);
+    draw_help_overlay(input.help_visible(), view, Scope::OneRobot);
     gui.render();
 
     take_pictures(app, recorder, view.width, view.height, pixels);

@@ -411,7 +411,7 @@ void files_section(PanelModel& m, PanelRequests& r) {
 }  // namespace
 
 const char* key_help() {
-  return "Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";
+  return "F1 help  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";
 }
 
 void sync_drafts(const Simulation& sim, PanelModel& m) {

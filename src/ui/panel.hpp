@@ -68,7 +68,7 @@ PanelRequests draw_panel(const Simulation& sim, PanelModel& m, float width, floa
 // The panel's width [px] in a frame width px wide: docked on the right.
 inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }
 
-// One line of key help, shown in the panel and used by the window.
+// One line of key help, shown in the panel; F1 in the window lists them all.
 const char* key_help();
 
 }  // namespace mm::ui

@@ -8,8 +8,13 @@ endif()
 
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
         ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/headless/cli_args.cpp
-        ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp)
+        ${CMAKE_SOURCE_DIR}/src/app/bindings.cpp ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
+# The key codes of the bindings table (SDL_keycode.h); nothing of SDL runs.
+target_link_libraries(app_logic_test PRIVATE ${MM_SDL2_LIB})
+if(SDL2_INCLUDE_DIRS)
+  target_include_directories(app_logic_test PRIVATE ${SDL2_INCLUDE_DIRS})
+endif()
 
 set(MM_APP_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME app.no_display COMMAND ${MM_APP_TESTS}/no_display_test.sh $<TARGET_FILE:mmsim>)
@@ -35,3 +40,5 @@ set_tests_properties(app.push PROPERTIES TIMEOUT 60)
 add_test(NAME app.dump_params
          COMMAND ${MM_APP_TESTS}/dump_params_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
 set_tests_properties(app.dump_params PROPERTIES TIMEOUT 150)
+add_test(NAME app.help_overlay COMMAND ${MM_APP_TESTS}/help_overlay_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.help_overlay PROPERTIES TIMEOUT 120)

@@ -1,14 +1,18 @@
 // The window's logic that needs no display: the fixed-step clock, the
-// command line, and Save's file name and its overwrite question.
+// command line, Save's file name and its overwrite question, and the key
+// and mouse table.
 #include <gtest/gtest.h>
+#include <SDL_keycode.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "app/app_args.hpp"
+#include "app/bindings.hpp"
 #include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
 #include "core/scenario/input_error.hpp"
@@ -204,6 +208,52 @@ TEST_F(ScenarioFileTest, DumpOnExitWritesAndReportsFailure) {
   EXPECT_TRUE(dump_params_on_exit("dump.toml", s));
   EXPECT_DOUBLE_EQ(load_scenario_arg("dump.toml").controller.rho_switch, 3.5);
   EXPECT_FALSE(dump_params_on_exit("no/such/dir/dump.toml", s));
+}
+
+TEST(Bindings, KeysDispatchToTheirActions) {
+  EXPECT_EQ(action_for_key(SDLK_SPACE), KeyAction::RunPause);
+  EXPECT_EQ(action_for_key(SDLK_n), KeyAction::Step);
+  EXPECT_EQ(action_for_key(SDLK_r), KeyAction::Reset);
+  EXPECT_EQ(action_for_key(SDLK_PLUS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_EQUALS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_KP_PLUS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_MINUS), KeyAction::Slower);
+  EXPECT_EQ(action_for_key(SDLK_KP_MINUS), KeyAction::Slower);
+  EXPECT_EQ(action_for_key(SDLK_h), KeyAction::TogglePanel);
+  EXPECT_EQ(action_for_key(SDLK_c), KeyAction::Centre);
+  EXPECT_EQ(action_for_key(SDLK_f), KeyAction::Follow);
+  EXPECT_EQ(action_for_key(SDLK_F1), KeyAction::Help);
+  EXPECT_EQ(action_for_key(SDLK_F12), KeyAction::Screenshot);
+  EXPECT_EQ(action_for_key(SDLK_ESCAPE), KeyAction::Quit);
+  EXPECT_EQ(action_for_key(SDLK_q), KeyAction::Quit);
+  EXPECT_EQ(action_for_key(SDLK_z), KeyAction::None);
+  EXPECT_EQ(action_for_key(SDLK_F2), KeyAction::None);
+}
+
+TEST(Bindings, EachActionHasOneRowAndNoKeyTwoActions) {
+  std::set<KeyAction> actions;
+  std::set<int> codes;
+  for (const KeyBinding& b : key_bindings()) {
+    EXPECT_TRUE(actions.insert(b.action).second) << b.keys << ": a second row for one action";
+    EXPECT_NE(b.codes[0], 0) << b.keys << ": no key";
+    for (const int code : b.codes) {
+      if (code == 0) continue;
+      EXPECT_TRUE(codes.insert(code).second) << b.keys << ": key " << code << " is bound twice";
+    }
+  }
+  EXPECT_EQ(actions.size(), 11u);  // every KeyAction but None
+}
+
+TEST(Bindings, TheUsageListsEveryKeyAndMouseAction) {
+  const std::string usage = app_usage();
+  for (const KeyBinding& b : key_bindings()) {
+    EXPECT_NE(usage.find(std::string(b.keys) + " "), std::string::npos) << b.keys;
+    EXPECT_NE(usage.find(b.what), std::string::npos) << b.what;
+  }
+  for (const MouseBinding& b : mouse_bindings()) {
+    if (b.scope == Scope::Coop) continue;
+    EXPECT_NE(usage.find(b.input), std::string::npos) << b.input;
+  }
 }
 
 }  // namespace

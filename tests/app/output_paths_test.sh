@@ -70,7 +70,7 @@ fi
 
 run --help
 if [ "$rc" -eq 0 ] && head -1 "$work/stdout.txt" | grep -q '^usage: mmsim ' && [ ! -s "$work/stderr.txt" ] &&
-  grep -q -- '--dump-params-on-exit' "$work/stdout.txt"; then
+  grep -q -- '--dump-params-on-exit' "$work/stdout.txt" && grep -q 'F1 ' "$work/stdout.txt"; then
   echo "$TEST_NAME: ok: --help"
 else
   echo "$TEST_NAME: FAIL: --help: exit $rc; $(head -3 "$work/stdout.txt") $(cat "$work/stderr.txt")"
