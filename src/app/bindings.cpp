@@ -29,6 +29,7 @@ const MouseBinding kMouse[] = {
     {"left-drag", "pan", Scope::Coop},
     {"right- or middle-drag", "pan", Scope::Both},
     {"wheel", "zoom about the cursor", Scope::Both},
+    {"drop a .toml file", "open it (as the panel's Open)", Scope::OneRobot},
 };
 
 }  // namespace

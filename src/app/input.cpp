@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "app/bindings.hpp"
+#include "app/panel_actions.hpp"
 
 namespace mm::app {
 
@@ -34,6 +36,16 @@ void Input::handle(const SDL_Event& event, const ImGuiLayer& gui, const View& vi
     }
     case SDL_KEYDOWN:
       if (!gui.wants_keyboard()) key(event, view, app);
+      break;
+    case SDL_DROPFILE:
+      if (event.drop.file != nullptr) {
+        const std::string path = event.drop.file;
+        SDL_free(event.drop.file);  // SDL hands the string over to the handler
+        drop(path, app);
+      }
+      break;
+    case SDL_DROPTEXT:
+      SDL_free(event.drop.file);  // dropped text is not a file: nothing to open
       break;
     default:
       break;
@@ -72,6 +84,12 @@ Input::Drag Input::grab(int clicks, const View& view, const Vec2& px, const Vec2
 }
 
 Input::Drag Input::grab(int, const View&, const Vec2&, const Vec2&, CoopAppState&) { return Drag::Pan; }
+
+void Input::drop(const std::string& path, AppState& app) { open_dropped_file(app, path); }
+
+void Input::drop(const std::string& path, CoopAppState& app) {
+  app.panel.status = "not opened: " + path + ": a cooperative scene cannot open another scenario";
+}
 
 void Input::drag_grab(Drag drag, const Vec2& world, AppState& app) {
   if (drag == Drag::Target) app.set_target(world);

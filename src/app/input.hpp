@@ -7,10 +7,13 @@
 // Mouse: left-drag on the target crosshair moves the set-point live,
 // double-click puts it under the cursor, left-drag on a prop pulls it with
 // the world's mouse joint, left-drag elsewhere or right/middle-drag pans,
-// the wheel zooms about the cursor.
+// the wheel zooms about the cursor; a .toml file dropped on the window is
+// opened as the panel's Open does.
 // A cooperative run (CoopAppState) has the same pan, zoom and keys; it has
 // no target to drag and no props, so a left drag there always pans.
 #pragma once
+
+#include <string>
 
 #include "app/app_state.hpp"
 #include "app/coop_app_state.hpp"
@@ -55,6 +58,9 @@ class Input {
   static void drag_grab(Drag, const Vec2&, CoopAppState&) {}
   static void release_grab(Drag drag, AppState& app);
   static void release_grab(Drag, CoopAppState&) {}
+  // A file dropped on the window (SDL_DROPFILE).
+  static void drop(const std::string& path, AppState& app);
+  static void drop(const std::string& path, CoopAppState& app);
 
   Drag drag_ = Drag::None;
   unsigned button_ = 0;        // the button that started the drag

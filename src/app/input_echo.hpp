@@ -5,6 +5,7 @@
 // and an input sent after the line reaches a later frame:
 //   mmsim: input key N | key ctrl+A | text 3 | wheel 1 | button 1 down | button 1 up
 //   mmsim: input motion X Y      (window points)
+//   mmsim: input drop            (a file dropped on the window)
 //   mmsim: status TEXT           (the panel's status line changed, e.g. a screenshot saved)
 #pragma once
 

@@ -118,6 +118,15 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   }
 }
 
+void open_dropped_file(AppState& app, const std::string& path) {
+  if (!is_scenario_file_name(path)) {
+    app.panel.status = "not opened: " + path + ": not a .toml scenario file";
+    return;
+  }
+  app.panel.scenario_path = path;
+  open_scenario(app);
+}
+
 void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite) {
   switch (overwrite.draw()) {
     case OverwriteDialog::Answer::Yes: save_scenario_to(app, overwrite.path()); break;

@@ -3,6 +3,8 @@
 // paper's conditions, so applying them never breaks the run.
 #pragma once
 
+#include <string>
+
 #include "app/app_state.hpp"
 #include "app/capture.hpp"
 #include "app/overwrite_dialog.hpp"
@@ -13,6 +15,10 @@ namespace mm::app {
 // Save asks through overwrite ("Overwrite FILE?") before it replaces a file.
 void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
                     OverwriteDialog& overwrite);
+
+// A file dropped on the window: a .toml file is opened as the panel's Open
+// does (validated; the status line says why not), anything else refused.
+void open_dropped_file(AppState& app, const std::string& path);
 
 // Draws Save's "Overwrite FILE?" when it is open, and saves on Yes. Call
 // every frame, whether the panel is shown or not.

@@ -49,4 +49,6 @@ bool dump_params_on_exit(const std::string& path, const Scenario& running) {
   }
 }
 
+bool is_scenario_file_name(const std::string& path) { return ends_with_toml(path); }
+
 }  // namespace mm::app

@@ -1,7 +1,7 @@
 // The window's scenario files: the name Save writes to and whether it must
-// ask first, and the write itself (Save and --dump-params-on-exit). Plain
-// functions, apart from the panel and SDL, so that they can be tested
-// without a window.
+// ask first, the write itself (Save and --dump-params-on-exit), and which
+// dropped files are opened as scenarios. Plain functions, apart from the
+// panel and SDL, so that they can be tested without a window.
 #pragma once
 
 #include <string>
@@ -31,5 +31,8 @@ void write_scenario_file(const Scenario& scenario, const std::string& path);
 // failure prints the option, the path and why on stderr and returns false
 // (the caller exits 2).
 bool dump_params_on_exit(const std::string& path, const Scenario& running);
+
+// A file dropped on the window is opened when it names a .toml file.
+bool is_scenario_file_name(const std::string& path);
 
 }  // namespace mm::app

@@ -42,3 +42,13 @@ add_test(NAME app.dump_params
 set_tests_properties(app.dump_params PROPERTIES TIMEOUT 150)
 add_test(NAME app.help_overlay COMMAND ${MM_APP_TESTS}/help_overlay_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.help_overlay PROPERTIES TIMEOUT 120)
+# Drag and drop needs an XDND source; xdotool has none, so a small one is
+# built here (Xlib comes with SDL2's development package).
+find_package(X11)
+if(TARGET X11::X11)
+  add_executable(xdnd_drop xdnd_drop.cpp)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11)
+  add_test(NAME app.drop_file
+           COMMAND ${MM_APP_TESTS}/drop_file_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:xdnd_drop>)
+  set_tests_properties(app.drop_file PROPERTIES TIMEOUT 120)
+endif()

@@ -210,6 +210,14 @@ TEST_F(ScenarioFileTest, DumpOnExitWritesAndReportsFailure) {
   EXPECT_FALSE(dump_params_on_exit("no/such/dir/dump.toml", s));
 }
 
+TEST(DroppedFiles, OnlyTomlFilesAreOpened) {
+  EXPECT_TRUE(is_scenario_file_name("/home/u/runs/tuned.toml"));
+  EXPECT_TRUE(is_scenario_file_name("a.b.toml"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/trace.csv"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/paper_3r"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/x.toml.bak"));
+}
+
 TEST(Bindings, KeysDispatchToTheirActions) {
   EXPECT_EQ(action_for_key(SDLK_SPACE), KeyAction::RunPause);
   EXPECT_EQ(action_for_key(SDLK_n), KeyAction::Step);
