@@ -32,6 +32,11 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SDL2 REQUIRED)
 find_package(OpenGL REQUIRED)
+if(TARGET SDL2::SDL2)
+  set(MM_SDL2_LIB SDL2::SDL2)
+else()
+  set(MM_SDL2_LIB ${SDL2_LIBRARIES})
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -23,6 +23,7 @@ endfunction()
 mm_test(kinematics_test core/model/kinematics_test.cpp)
 mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
 mm_test(scenario_loader_test core/io/scenario_loader_test.cpp)
+mm_test(scenario_arg_test core/io/scenario_arg_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)
@@ -95,6 +96,14 @@ mm_test(number_text_test core/util/number_text_test.cpp)
 mm_test(keys_command_test headless/keys_command_test.cpp)
 target_compile_definitions(keys_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(keys_command_test mmsim-headless)
+
+mm_test(help_test headless/help_test.cpp)
+target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(help_test mmsim-headless)
+
+mm_test(scenario_arg_cli_test headless/scenario_arg_cli_test.cpp)
+target_compile_definitions(scenario_arg_cli_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
+add_dependencies(scenario_arg_cli_test mmsim-headless)
 
 mm_test(sweep_command_test headless/sweep_command_test.cpp)
 target_compile_definitions(sweep_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")

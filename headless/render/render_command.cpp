@@ -33,7 +33,7 @@
 #include "offscreen/finished_frames.hpp"
 #include "render/frames_manifest.hpp"
 #include "offscreen/osmesa_context.hpp"
-#include "offscreen/output_dir.hpp"
+#include "core/util/output_dir.hpp"
 #include "headless/render/panel_hook.hpp"
 #include "ui/panel.hpp"
 #include "offscreen/plot.hpp"
@@ -177,7 +177,7 @@ int render_command(const std::vector<std::string>& argv) {
   }
 
   // Outputs, in the order they are checked; each removes itself on failure.
-  offscreen::OutputDir dir(opt.frames_dir);
+  OutputDir dir(opt.frames_dir);
   std::unique_ptr<AtomicFile> plot_file;
   if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
   std::unique_ptr<offscreen::VideoPipe> video;

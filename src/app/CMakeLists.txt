@@ -6,7 +6,9 @@
 add_executable(mmsim
   app_args.cpp
   app_state.cpp
+  bindings.cpp
   capture.cpp
+  help_overlay.cpp
   imgui_layer.cpp
   ini_path.cpp
   input.cpp
@@ -14,18 +16,18 @@ add_executable(mmsim
   item_probe.cpp
   main.cpp
   malloc_tuning.cpp
+  output_checks.cpp
+  overwrite_dialog.cpp
   panel_actions.cpp
   panel_dock.cpp
   png_file.cpp
   run_window.cpp
+  scenario_file.cpp
   sim_clock.cpp
   view.cpp
   window.cpp)
 target_include_directories(mmsim PRIVATE /usr/include/imgui/backends)
-if(TARGET SDL2::SDL2)
-  set(MM_SDL2_LIB SDL2::SDL2)
-else()
-  set(MM_SDL2_LIB ${SDL2_LIBRARIES})
+if(SDL2_INCLUDE_DIRS)
   target_include_directories(mmsim PRIVATE ${SDL2_INCLUDE_DIRS})
 endif()
 target_link_libraries(mmsim PRIVATE mm_cli mm_core mm_scene mm_world mm_render mm_ui mm_imgui_gl3

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
 
-#include "core/util/input_error.hpp"
+#include "app/bindings.hpp"
 #include "cli/cli_args.hpp"
+#include "core/util/input_error.hpp"
 
 namespace mm::app {
 
@@ -12,6 +14,20 @@ namespace {
 
 // Window size bounds [screen points].
 constexpr int kMinSide = 64, kMaxSide = 16384;
+
+// The key and mouse table (bindings.hpp), as the usage lists it.
+std::string bindings_text() {
+  const auto row = [](const std::string& input, const char* what) {
+    return "  " + input + std::string(input.size() < 25 ? 25 - input.size() : 1, ' ') + what + "\n";
+  };
+  std::string text = "keys:\n";
+  for (const KeyBinding& b : key_bindings()) text += row(b.keys, b.what);
+  text += "mouse (one robot; in a cooperative scene a left drag pans):\n";
+  for (const MouseBinding& b : mouse_bindings()) {
+    if (b.scope != Scope::Coop) text += row(b.input, b.what);
+  }
+  return text;
+}
 
 }  // namespace
 
@@ -22,25 +38,50 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.help = true;
     return out;
   }
-  const cli::Args a = cli::parse_args(argv, {"exit-after", "trace", "size", "screenshot-on-exit", "print-item", "record"},
-                                      {"paused", "print-target-pixel", "echo-input"});
+  // --print-item may repeat; the shared reader keeps one value per option,
+  // so its values are taken out here, in order.
+  std::vector<std::string> rest;
+  for (size_t i = 0; i < argv.size(); ++i) {
+    const std::string& arg = argv[i];
+    if (arg.rfind("--print-item=", 0) == 0) {
+      out.print_item.push_back(arg.substr(arg.find('=') + 1));
+    } else if (arg == "--print-item") {
+      if (i + 1 >= argv.size()) throw InputError(arg, "option '--print-item' needs a value");
+      out.print_item.push_back(argv[++i]);
+    } else {
+      rest.push_back(arg);
+    }
+  }
+  const cli::Args a = cli::parse_args(
+      rest, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit"},
+      {"paused", "print-target-pixel", "echo-input"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
+  // An output option with an empty value would silently write nothing.
+  for (const char* option : {"trace", "screenshot-on-exit", "record", "dump-params-on-exit"}) {
+    if (a.has(option) && a.get(option, "").empty()) {
+      throw InputError(std::string("--") + option,
+                       std::string("option '--") + option + "' needs a file or directory name");
+    }
+  }
+  for (const std::string& key : out.print_item) {
+    if (key.empty()) throw InputError("--print-item", "option '--print-item' needs a key, e.g. controller.rho_switch");
+  }
   out.trace_path = a.get("trace", "");
   out.screenshot_path = a.get("screenshot-on-exit", "");
   out.record_dir = a.get("record", "");
   if (a.has("size")) cli::parse_size(a.get("size", ""), kMinSide, kMaxSide, out.width, out.height);
   out.paused = a.has("paused");
   out.print_target_pixel = a.has("print-target-pixel");
-  out.print_item = a.get("print-item", "");
+  out.dump_params_path = a.get("dump-params-on-exit", "");
   out.echo_input = a.has("echo-input");
   out.strict = a.has("strict");
   return out;
 }
 
 const char* app_usage() {
-  return "usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
+  static const std::string text = std::string("usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
          "\n"
          "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
          "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
@@ -56,24 +97,31 @@ const char* app_usage() {
          "  --size WxH                 window size in screen points (default 1280x720)\n"
          "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
          "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
-         "                             second, as mmsim-headless render (with frames.json)\n"
+         "                             second, as mmsim-headless render (with frames.json);\n"
+         "                             DIR is created if missing (its parent must exist)\n"
+         "  --dump-params-on-exit FILE.toml\n"
+         "                             on exit, write the parameters in force (limits,\n"
+         "                             thresholds, gains, target; not unapplied panel edits)\n"
+         "                             as a scenario file that mmsim and mmsim-headless load\n"
          "  --paused                   start paused (Space runs)\n"
          "  --strict                   refuse a scenario that the load-time conditions warn\n"
          "                             about (they are printed on stderr otherwise)\n"
          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
          "                             controller.rho_switch, or robots.1 for the robot\n"
-         "                             chooser of a cooperative run (for scripted tests)\n"
+         "                             chooser of a cooperative run (for scripted tests);\n"
+         "                             repeat it for more fields, printed in the order given\n"
          "  --echo-input               print a line for every key, wheel notch, button and\n"
          "                             mouse motion once its frame is drawn (scripted tests)\n"
+         "\n") +
+         bindings_text() +
          "\n"
-         "mouse: drag the target crosshair to move it, double-click to set it, drag a prop\n"
-         "       to pull it; right/middle drag (or left drag on empty space) pans, wheel zooms\n"
-         "keys:  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow\n"
-         "       F12 screenshot (mmsim-screenshot-N.png)  Esc/Q quit\n"
+         "The output paths (--trace, --screenshot-on-exit, --record, --dump-params-on-exit)\n"
+         "are checked before the window opens.\n"
          "\n"
          "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
          "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";
+  return text.c_str();
 }
 
 }  // namespace mm::app

@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/scenario_file.hpp"
 #include "core/io/run_loader.hpp"
-#include "core/io/scenario_writer.hpp"
-#include "core/util/atomic_file.hpp"
 
 namespace mm::app {
 
@@ -20,19 +19,6 @@ bool limits_edited(const Robot& running, const Robot& draft) {
     }
   }
   return false;
-}
-
-// A built-in scenario has no file to write back to.
-std::string save_path(const std::string& path) {
-  return path.empty() || path.front() == '<' ? std::string("mmsim-scenario.toml") : path;
-}
-
-// What Save writes: the run with each robot's parameters in force (the
-// Run's robots hold the live edits, its spec the file as loaded).
-std::string saved_text(const Run& run) {
-  RunSpec spec = run.spec();
-  for (int i = 0; i < run.num_robots(); ++i) spec.robots[static_cast<std::size_t>(i)] = run.robot(i).scenario();
-  return run_to_toml(spec);
 }
 
 // The trace's columns: the number of robots, their joints and whether they
@@ -53,19 +39,28 @@ std::string columns_text(const RunSpec& s) {
   return text + " joints";
 }
 
-// Save: the scenario with the parameters in force (limits, thresholds,
-// gains, target); reopening it restores them exactly.
-void save_scenario(AppState& app) {
+// Writes the run with the parameters in force (limits, thresholds, gains,
+// target; every robot's) to path; reopening it restores them exactly.
+void save_scenario_to(AppState& app, const std::string& path) {
   ui::PanelModel& m = app.panel;
-  const std::string path = save_path(m.scenario_path);
   try {
-    AtomicFile file(path);
-    file.stream() << saved_text(app.run());
-    file.commit();
+    write_scenario_file(text_in_force(app.run()), path);
     m.scenario_path = path;
     m.status = "saved " + path;
   } catch (const std::exception& e) {
     m.status = std::string("not saved: ") + e.what();
+  }
+}
+
+// Save: always NAME.toml; an existing file is overwritten only after the
+// dialog's Yes.
+void save_scenario(AppState& app, OverwriteDialog& overwrite) {
+  const SavePlan plan = plan_save(app.panel.scenario_path);
+  if (plan.confirm) {
+    overwrite.ask(plan.path);
+    app.panel.status = "overwrite " + plan.path + "?";
+  } else {
+    save_scenario_to(app, plan.path);
   }
 }
 
@@ -88,7 +83,8 @@ void open_scenario(AppState& app) {
 
 }  // namespace
 
-void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder) {
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
+                    OverwriteDialog& overwrite) {
   ui::PanelModel& m = app.panel;
   if (r.toggle_pause) m.paused = !m.paused;
   if (r.step) {
@@ -120,7 +116,7 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     }
   }
   if (r.apply_target) app.set_target(m.draft_target);
-  if (r.save_scenario) save_scenario(app);
+  if (r.save_scenario) save_scenario(app, overwrite);
   if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {
     try {
@@ -140,6 +136,23 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     } catch (const std::exception& e) {
       m.status = std::string("recording not finished: ") + e.what();
     }
+  }
+}
+
+void open_dropped_file(AppState& app, const std::string& path) {
+  if (!is_scenario_file_name(path)) {
+    app.panel.status = "not opened: " + path + ": not a .toml scenario file";
+    return;
+  }
+  app.panel.scenario_path = path;
+  open_scenario(app);
+}
+
+void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite) {
+  switch (overwrite.draw()) {
+    case OverwriteDialog::Answer::Yes: save_scenario_to(app, overwrite.path()); break;
+    case OverwriteDialog::Answer::No: app.panel.status = "not saved: kept " + overwrite.path(); break;
+    case OverwriteDialog::Answer::None: break;
   }
 }
 

@@ -14,12 +14,14 @@
 #include "app/app_state.hpp"
 #include "app/capture.hpp"
 #include "app/frame_stats.hpp"
+#include "app/help_overlay.hpp"
 #include "app/imgui_layer.hpp"
 #include "app/input.hpp"
 #include "app/input_echo.hpp"
 #include "app/item_probe.hpp"
 #include "app/panel_actions.hpp"
 #include "app/panel_dock.hpp"
+#include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
@@ -82,6 +84,7 @@ int run_window(const AppArgs& args) {
   }
   for (const Scenario& robot : spec.robots) cli::show_warnings(robot.warnings, args.strict, "mmsim");
   AppState app(spec, args.scenario);
+  app.panel.status = "opened " + spec.source;  // the file a name resolved to
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);
   const double dt = spec.sim.dt;
@@ -101,6 +104,7 @@ int run_window(const AppArgs& args) {
   ItemProbe probe(args.print_item);
   PanelDock dock;
   FrameRecorder recorder;
+  OverwriteDialog overwrite;
   if (!args.record_dir.empty()) {
     app.panel.record_dir = args.record_dir;
     recorder.start(args.record_dir, app.run(), app.camera);  // IoError: exit 2 before the loop
@@ -151,8 +155,10 @@ int run_window(const AppArgs& args) {
           ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
                          io.DisplaySize.y);
       if (!args.print_item.empty()) probe.after_panel();
-      apply_requests(requests, app, recorder);
+      apply_requests(requests, app, recorder, overwrite);
     }
+    draw_overwrite_dialog(app, overwrite);
+    draw_help_overlay(input.help_visible(), view, app.single_robot() ? Scope::OneRobot : Scope::Coop);
     gui.render();
 
     take_pictures(app, recorder, view.width, view.height, pixels);
@@ -185,12 +191,13 @@ int run_window(const AppArgs& args) {
     }
   }
   stats.print(stderr);
+  const bool dumped = dump_params_on_exit(args.dump_params_path, app.run());
   if (!exit_error.empty()) {
     std::fprintf(stderr, "mmsim: error: --screenshot-on-exit %s: %s\n", args.screenshot_path.c_str(),
                  exit_error.c_str());
     return 2;
   }
-  return 0;
+  return dumped ? 0 : 2;
 }
 
 }  // namespace mm::app

@@ -5,7 +5,6 @@ add_library(mm_offscreen STATIC
   finished_frames.cpp
   frame_sink.cpp
   osmesa_context.cpp
-  output_dir.cpp
   plot.cpp
   resume.cpp
   video_pipe.cpp)

@@ -78,7 +78,7 @@ const char* path_state_name(PathState s);
 // The panel's width [px] in a frame width px wide: docked on the right.
 inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }
 
-// One line of key help, shown in the panel and used by the window.
+// One line of key help, shown in the panel; F1 in the window lists them all.
 const char* key_help();
 
 }  // namespace mm::ui

@@ -7,9 +7,15 @@ if(NOT TARGET mmsim)
 endif()
 
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
-        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp)
+        ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/src/app/bindings.cpp
+        ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp)
 target_link_libraries(app_logic_test PRIVATE mm_cli)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
+# The key codes of the bindings table (SDL_keycode.h); nothing of SDL runs.
+target_link_libraries(app_logic_test PRIVATE ${MM_SDL2_LIB})
+if(SDL2_INCLUDE_DIRS)
+  target_include_directories(app_logic_test PRIVATE ${SDL2_INCLUDE_DIRS})
+endif()
 
 set(MM_APP_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME app.no_display COMMAND ${MM_APP_TESTS}/no_display_test.sh $<TARGET_FILE:mmsim>)
@@ -20,6 +26,8 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 # per second (make test-app-slow) the sim gets 0.1 s per frame, 5x slower.
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 300)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
+add_test(NAME app.output_paths COMMAND ${MM_APP_TESTS}/output_paths_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.output_paths PROPERTIES TIMEOUT 60)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)
 add_test(NAME app.coop_window
          COMMAND ${MM_APP_TESTS}/coop_window_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
@@ -30,3 +38,18 @@ set_tests_properties(app.coop_options PROPERTIES TIMEOUT 30)
 add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>
          ${CMAKE_SOURCE_DIR}/assets/scenarios/obstacle_push.toml)
 set_tests_properties(app.push PROPERTIES TIMEOUT 60)
+add_test(NAME app.dump_params
+         COMMAND ${MM_APP_TESTS}/dump_params_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
+set_tests_properties(app.dump_params PROPERTIES TIMEOUT 150)
+add_test(NAME app.help_overlay COMMAND ${MM_APP_TESTS}/help_overlay_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.help_overlay PROPERTIES TIMEOUT 120)
+# Drag and drop needs an XDND source; xdotool has none, so a small one is
+# built here (Xlib comes with SDL2's development package).
+find_package(X11)
+if(TARGET X11::X11)
+  add_executable(xdnd_drop xdnd_drop.cpp)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11)
+  add_test(NAME app.drop_file
+           COMMAND ${MM_APP_TESTS}/drop_file_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:xdnd_drop>)
+  set_tests_properties(app.drop_file PROPERTIES TIMEOUT 120)
+endif()

@@ -1,9 +1,23 @@
-// The window's logic that needs no display: the fixed-step clock and the
-// command line.
+// The window's logic that needs no display: the fixed-step clock, the
+// command line, Save's file name and its overwrite question, and the key
+// and mouse table.
 #include <gtest/gtest.h>
+#include <SDL_keycode.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "app/app_args.hpp"
+#include "app/bindings.hpp"
+#include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
+#include "core/io/scenario_loader.hpp"
+#include "core/io/scenario_writer.hpp"
+#include "core/util/atomic_file.hpp"
 #include "core/util/input_error.hpp"
 
 namespace mm::app {
@@ -78,7 +92,41 @@ TEST(AppArgs, ReadsEveryOption) {
   EXPECT_EQ(a.screenshot_path, "s.png");
   EXPECT_TRUE(a.paused);
   EXPECT_TRUE(a.print_target_pixel);
-  EXPECT_EQ(a.print_item, "controller.rho_switch");
+  EXPECT_EQ(a.print_item, std::vector<std::string>{"controller.rho_switch"});
+}
+
+TEST(AppArgs, PrintItemRepeatsInOrder) {
+  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r",
+                                    "--print-item=joints.0.max", "--paused", "--print-item",
+                                    "controller.eps_e_switch"});
+  EXPECT_EQ(a.print_item, (std::vector<std::string>{"controller.rho_switch", "joints.0.max",
+                                                    "controller.eps_e_switch"}));
+  EXPECT_EQ(a.scenario, "paper_3r");
+  EXPECT_TRUE(a.paused);
+  EXPECT_THROW(parse_app_args({"--print-item"}), InputError);
+  EXPECT_THROW(parse_app_args({"--print-item", ""}), InputError);
+}
+
+TEST(AppArgs, ReadsDumpParamsOnExit) {
+  EXPECT_EQ(parse_app_args({"--dump-params-on-exit", "p.toml"}).dump_params_path, "p.toml");
+  EXPECT_EQ(parse_app_args({"--dump-params-on-exit=q.toml"}).dump_params_path, "q.toml");
+  EXPECT_TRUE(parse_app_args({}).dump_params_path.empty());
+  EXPECT_THROW(parse_app_args({"--dump-params-on-exit"}), InputError);
+}
+
+TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
+  for (const char* option : {"--trace=", "--screenshot-on-exit=", "--record=", "--dump-params-on-exit="}) {
+    EXPECT_THROW(parse_app_args({option}), InputError) << option;
+  }
+}
+
+TEST(AppArgs, TheUsageNamesEveryOption) {
+  const std::string usage = app_usage();
+  for (const char* option : {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record",
+                             "--dump-params-on-exit", "--paused", "--strict", "--print-target-pixel",
+                             "--print-item", "--echo-input"}) {
+    EXPECT_NE(usage.find(option), std::string::npos) << option;
+  }
 }
 
 TEST(AppArgs, Defaults) {
@@ -96,6 +144,129 @@ TEST(AppArgs, RejectsBadValues) {
   EXPECT_THROW(parse_app_args({"--exit-after", "-1"}), InputError);
   EXPECT_THROW(parse_app_args({"--frobnicate"}), InputError);
   EXPECT_TRUE(parse_app_args({"--help"}).help);
+}
+
+namespace fs = std::filesystem;
+
+// Runs a test in a fresh empty working directory.
+class InTempDir : public testing::Test {
+ protected:
+  void SetUp() override {
+    old_ = fs::current_path();
+    dir_ = fs::path(testing::TempDir()) / ("app_logic_test." + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::current_path(dir_);
+  }
+  void TearDown() override {
+    fs::current_path(old_);
+    fs::remove_all(dir_);
+  }
+  fs::path old_, dir_;
+};
+
+using ScenarioFileTest = InTempDir;
+
+TEST_F(ScenarioFileTest, AlwaysWritesATomlFile) {
+  EXPECT_EQ(plan_save("paper_3r").path, "paper_3r.toml");
+  EXPECT_EQ(plan_save("runs/tuned").path, "runs/tuned.toml");
+  EXPECT_EQ(plan_save("tuned.toml").path, "tuned.toml");
+  EXPECT_EQ(plan_save("v1.2").path, "v1.2.toml");
+  EXPECT_EQ(plan_save("").path, "mmsim-scenario.toml");
+  EXPECT_EQ(plan_save("<built-in paper_3r>").path, "mmsim-scenario.toml");
+  EXPECT_EQ(plan_save("runs/").path, "runs/mmsim-scenario.toml");
+}
+
+TEST_F(ScenarioFileTest, AsksOnlyBeforeOverwritingAFile) {
+  EXPECT_FALSE(plan_save("paper_3r").confirm);
+  std::ofstream("paper_3r") << "x";  // an extensionless file is not what Save writes
+  EXPECT_FALSE(plan_save("paper_3r").confirm);
+  std::ofstream("paper_3r.toml") << "x";
+  EXPECT_TRUE(plan_save("paper_3r").confirm);
+  EXPECT_TRUE(plan_save("paper_3r.toml").confirm);
+  std::ofstream("mmsim-scenario.toml") << "x";
+  EXPECT_TRUE(plan_save("<built-in paper_3r>").confirm);
+  // A directory is not overwritten: the write fails with its own message.
+  fs::create_directory("d.toml");
+  EXPECT_FALSE(plan_save("d.toml").confirm);
+}
+
+TEST_F(ScenarioFileTest, TheWrittenFileLoadsBackToTheSameParameters) {
+  Scenario s = load_scenario_arg("");
+  s.controller.rho_switch = 3.25;
+  const SavePlan plan = plan_save("tuned");
+  write_scenario_file(scenario_to_toml(s), plan.path);
+  EXPECT_DOUBLE_EQ(load_scenario_arg("tuned.toml").controller.rho_switch, 3.25);
+  EXPECT_TRUE(plan_save("tuned").confirm);
+  EXPECT_THROW(write_scenario_file(scenario_to_toml(s), "no/such/dir/x.toml"), IoError);
+}
+
+TEST_F(ScenarioFileTest, DumpOnExitWritesAndReportsFailure) {
+  Scenario s = load_scenario_arg("");
+  mm::Run run(s);
+  // In force: a live edit of the running robot, not the loaded file's value.
+  ControllerParams edited = run.robot(0).controller().params();
+  edited.rho_switch = 3.5;
+  run.robot(0).set_controller_params(edited);
+  EXPECT_TRUE(dump_params_on_exit("", run));  // not asked: nothing written
+  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dump_params_on_exit("dump.toml", run));
+  EXPECT_DOUBLE_EQ(load_scenario_arg("dump.toml").controller.rho_switch, 3.5);
+  EXPECT_FALSE(dump_params_on_exit("no/such/dir/dump.toml", run));
+}
+
+TEST(DroppedFiles, OnlyTomlFilesAreOpened) {
+  EXPECT_TRUE(is_scenario_file_name("/home/u/runs/tuned.toml"));
+  EXPECT_TRUE(is_scenario_file_name("a.b.toml"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/trace.csv"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/paper_3r"));
+  EXPECT_FALSE(is_scenario_file_name("/home/u/x.toml.bak"));
+}
+
+TEST(Bindings, KeysDispatchToTheirActions) {
+  EXPECT_EQ(action_for_key(SDLK_SPACE), KeyAction::RunPause);
+  EXPECT_EQ(action_for_key(SDLK_n), KeyAction::Step);
+  EXPECT_EQ(action_for_key(SDLK_r), KeyAction::Reset);
+  EXPECT_EQ(action_for_key(SDLK_PLUS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_EQUALS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_KP_PLUS), KeyAction::Faster);
+  EXPECT_EQ(action_for_key(SDLK_MINUS), KeyAction::Slower);
+  EXPECT_EQ(action_for_key(SDLK_KP_MINUS), KeyAction::Slower);
+  EXPECT_EQ(action_for_key(SDLK_h), KeyAction::TogglePanel);
+  EXPECT_EQ(action_for_key(SDLK_c), KeyAction::Centre);
+  EXPECT_EQ(action_for_key(SDLK_f), KeyAction::Follow);
+  EXPECT_EQ(action_for_key(SDLK_F1), KeyAction::Help);
+  EXPECT_EQ(action_for_key(SDLK_F12), KeyAction::Screenshot);
+  EXPECT_EQ(action_for_key(SDLK_ESCAPE), KeyAction::Quit);
+  EXPECT_EQ(action_for_key(SDLK_q), KeyAction::Quit);
+  EXPECT_EQ(action_for_key(SDLK_z), KeyAction::None);
+  EXPECT_EQ(action_for_key(SDLK_F2), KeyAction::None);
+}
+
+TEST(Bindings, EachActionHasOneRowAndNoKeyTwoActions) {
+  std::set<KeyAction> actions;
+  std::set<int> codes;
+  for (const KeyBinding& b : key_bindings()) {
+    EXPECT_TRUE(actions.insert(b.action).second) << b.keys << ": a second row for one action";
+    EXPECT_NE(b.codes[0], 0) << b.keys << ": no key";
+    for (const int code : b.codes) {
+      if (code == 0) continue;
+      EXPECT_TRUE(codes.insert(code).second) << b.keys << ": key " << code << " is bound twice";
+    }
+  }
+  EXPECT_EQ(actions.size(), 11u);  // every KeyAction but None
+}
+
+TEST(Bindings, TheUsageListsEveryKeyAndMouseAction) {
+  const std::string usage = app_usage();
+  for (const KeyBinding& b : key_bindings()) {
+    EXPECT_NE(usage.find(std::string(b.keys) + " "), std::string::npos) << b.keys;
+    EXPECT_NE(usage.find(b.what), std::string::npos) << b.what;
+  }
+  for (const MouseBinding& b : mouse_bindings()) {
+    if (b.scope == Scope::Coop) continue;
+    EXPECT_NE(usage.find(b.input), std::string::npos) << b.input;
+  }
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 # mmsim on a cooperative scenario without a display, where nothing needs a
 # window: --print-target-pixel, the one option that needs a draggable
 # target, is refused with one message naming the option and the file
-# (exit 2, nothing written); --record and --print-item are taken as for one
-# robot, so without a display they exit 3 with the fallback line and no
-# trace left behind.
+# (exit 2, nothing written); --record, --print-item and
+# --dump-params-on-exit are taken as for one robot, so without a display
+# they exit 3 with the fallback line and no trace left behind.
 #   coop_options_test.sh MMSIM
 set -u
 MMSIM=$1
@@ -27,9 +27,10 @@ for option in --print-target-pixel; do
   [ "$(wc -l <"$work/err.txt")" -eq 1 ] || fail "$name: more than one line on stderr: $(cat "$work/err.txt")"
   grep -q "^mmsim: error: option '$name': a cooperative run (.*coop_bar.toml) has no draggable target$" "$work/err.txt" ||
     fail "$name: unexpected message: $(cat "$work/err.txt")"
-  [ ! -e "$work/trace.csv" ] && [ ! -e "$work/frames" ] || fail "$name: an output was left behind"
+  [ ! -e "$work/trace.csv" ] && [ ! -e "$work/frames" ] && [ ! -e "$work/params.toml" ] ||
+    fail "$name: an output was left behind"
 done
-for option in "" "--record $work/frames" "--print-item controller.rho"; do
+for option in "" "--record $work/frames" "--print-item controller.rho" "--dump-params-on-exit $work/params.toml"; do
   # shellcheck disable=SC2086  # the option and its value are two words
   run $option
   rc=$?

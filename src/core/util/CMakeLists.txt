@@ -4,6 +4,7 @@
 add_library(mm_util STATIC
   atomic_file.cpp
   number_text.cpp
+  output_dir.cpp
   progress.cpp)
 target_include_directories(mm_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mm_util PUBLIC Eigen3::Eigen)

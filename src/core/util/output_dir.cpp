@@ -1,4 +1,4 @@
-#include "offscreen/output_dir.hpp"
+#include "core/util/output_dir.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 
 #include "core/util/atomic_file.hpp"
 
-namespace mm::offscreen {
+namespace mm {
 
 OutputDir::OutputDir(std::string path) : path_(std::move(path)) {
   while (path_.size() > 1 && path_.back() == '/') path_.pop_back();
@@ -29,4 +29,4 @@ OutputDir::~OutputDir() {
   if (created_ && !keep_) ::rmdir(path_.c_str());  // fails, harmlessly, unless empty
 }
 
-}  // namespace mm::offscreen
+}  // namespace mm

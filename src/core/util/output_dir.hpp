@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace mm::offscreen {
+namespace mm {
 
 class OutputDir {
  public:
@@ -25,4 +25,4 @@ class OutputDir {
   bool keep_ = false;
 };
 
-}  // namespace mm::offscreen
+}  // namespace mm

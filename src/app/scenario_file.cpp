@@ -1,0 +1,60 @@
+#include "app/scenario_file.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <system_error>
+
+#include "core/io/scenario_writer.hpp"
+#include "core/util/atomic_file.hpp"
+
+namespace mm::app {
+
+namespace {
+
+constexpr const char* kDefaultSaveName = "mmsim-scenario.toml";
+
+bool ends_with_toml(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".toml";
+}
+
+}  // namespace
+
+SavePlan plan_save(const std::string& name) {
+  SavePlan plan;
+  if (name.empty() || name.front() == '<' || name.back() == '/') {
+    plan.path = name.empty() || name.front() == '<' ? kDefaultSaveName : name + kDefaultSaveName;
+  } else {
+    plan.path = ends_with_toml(name) ? name : name + ".toml";
+  }
+  std::error_code ec;
+  plan.confirm = std::filesystem::is_regular_file(plan.path, ec);
+  return plan;
+}
+
+std::string text_in_force(const Run& run) {
+  RunSpec spec = run.spec();
+  for (int i = 0; i < run.num_robots(); ++i) spec.robots[static_cast<std::size_t>(i)] = run.robot(i).scenario();
+  return run_to_toml(spec);
+}
+
+void write_scenario_file(const std::string& text, const std::string& path) {
+  AtomicFile file(path);
+  file.stream() << text;
+  file.commit();
+}
+
+bool dump_params_on_exit(const std::string& path, const Run& running) {
+  if (path.empty()) return true;
+  try {
+    write_scenario_file(text_in_force(running), path);
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mmsim: error: option '--dump-params-on-exit %s': %s\n", path.c_str(), e.what());
+    return false;
+  }
+}
+
+bool is_scenario_file_name(const std::string& path) { return ends_with_toml(path); }
+
+}  // namespace mm::app
