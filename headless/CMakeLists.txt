@@ -16,3 +16,5 @@ target_include_directories(mmsim-headless PRIVATE ${PROJECT_SOURCE_DIR})
 # mm_ui before mm_imgui_gl3 and libimgui: render --panel draws the window's panel.
 target_link_libraries(mmsim-headless PRIVATE mm_cli mm_core mm_world mm_scene mm_offscreen mm_render mm_ui
                       mm_imgui_gl3)
+# build/mmsim-headless, as the README's commands run it.
+set_target_properties(mmsim-headless PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

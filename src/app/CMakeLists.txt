@@ -32,3 +32,5 @@ if(SDL2_INCLUDE_DIRS)
 endif()
 target_link_libraries(mmsim PRIVATE mm_cli mm_core mm_scene mm_world mm_render mm_ui mm_imgui_gl3
                       PkgConfig::IMGUI ${MM_SDL2_LIB} OpenGL::GL PNG::PNG)
+# build/mmsim, as the README's commands run it.
+set_target_properties(mmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
