@@ -33,6 +33,8 @@ add_test(NAME app.coop_window
          COMMAND ${MM_APP_TESTS}/coop_window_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
 add_test(NAME app.coop_keys COMMAND ${MM_APP_TESTS}/coop_keys_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.coop_window app.coop_keys PROPERTIES TIMEOUT 90)
+add_test(NAME app.coop_edit COMMAND ${MM_APP_TESTS}/coop_edit_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.coop_edit PROPERTIES TIMEOUT 240)
 add_test(NAME app.coop_options COMMAND ${MM_APP_TESTS}/coop_options_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.coop_options PROPERTIES TIMEOUT 30)
 add_test(NAME app.push COMMAND ${MM_APP_TESTS}/push_window_test.sh $<TARGET_FILE:mmsim>

@@ -4,7 +4,8 @@
 # columns and is byte-identical to mmsim-headless run's trace of the same
 # 3 s (so the window took exactly the steps of the core, none missed); the
 # screenshot shows the panel, the carried bar in the object's colour and
-# the robots' links in mode e's colour outside the overlay.
+# the robots' links in mode e's colour outside the overlay; --record wrote
+# 30 frames per simulated second, listed in frames.json with a mode each.
 #   coop_window_test.sh MMSIM MMSIM_HEADLESS
 set -u
 TEST_NAME=app.coop_window
@@ -15,7 +16,7 @@ HEADLESS=$2
 
 start_xvfb 1280x720
 timeout 120 "$MMSIM" coop_bar --size 1280x720 --exit-after 3 --trace "$WORK/trace.csv" \
-  --screenshot-on-exit "$WORK/shot.png" >"$WORK/out.txt" 2>"$WORK/err.txt"
+  --screenshot-on-exit "$WORK/shot.png" --record "$WORK/rec" >"$WORK/out.txt" 2>"$WORK/err.txt"
 rc=$?
 [ "$rc" -eq 0 ] || fail "mmsim exited with $rc"
 
@@ -34,6 +35,14 @@ awk -F, -v l="$last" 'BEGIN { split(l, a, ","); exit !(a[1] == 3 && a[2] > 0.2) 
   fail "the trace ends at t, s = $last, not at t = 3 s with the object moved"
 
 check_screenshot "$WORK/shot.png" 400
+/usr/bin/python3 - "$WORK/rec" <<'PY' || fail "the recording is not 91 frames with a mode each"
+import json, os, sys
+m = json.load(open(os.path.join(sys.argv[1], "frames.json")))
+files = sorted(f for f in os.listdir(sys.argv[1]) if f.endswith(".png"))
+modes = {f["mode"] for f in m["frames"]}
+print(f"app.coop_window: recorded {m['count']} frames, {len(files)} PNGs, modes {sorted(modes)}")
+sys.exit(0 if m["count"] == 91 and len(files) == 91 and modes <= set("emtp") and m["scenario"]["name"].startswith("Cooperative") else 1)
+PY
 # Pixels of colour $3 (within $4 %) in the crop $2 of the screenshot.
 count() {
   convert "$WORK/shot.png" -crop "$1" +repage -fuzz "$3%" -fill black +opaque "$2" -fill white -opaque "$2" \
