@@ -166,6 +166,13 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
     add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true,
                RobotHits{}, out);
     add_target(r.reference().p, out);
+    // Each robot named beside its platform, in its mode's colour, as the
+    // overlay, the panel and the trace (rI.) number it.
+    char name[16];
+    std::snprintf(name, sizeof name, "robot %d", i);
+    const Vec2 at = r.kinematics().p_m + Vec2(-0.25, -0.5 * rs.world.body.chassis_width - 0.18);
+    labels.add(name, {static_cast<float>(at.x()), static_cast<float>(at.y())}, false, kOverlayText,
+               mode_color(r.mode().mode));
   }
   add_coop_overlay(sim, out, labels);
   add_scale_bar(cam, out, labels);
