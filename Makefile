@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test test-app-slow mutate bench clean san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
+.PHONY: build run test test-app-slow mutate bench clean format san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -90,3 +90,9 @@ fuzz-ci: fuzz-build
 
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) build-mutate
+
+# The C++ style of .clang-format on every source (clang-format, Debian's
+# clang-format package).
+format:
+	clang-format --style=file -i $$(git ls-files 'src/*.cpp' 'src/*.hpp' 'headless/*.cpp' 'headless/*.hpp' \
+	  'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'fuzz/*.cpp' 'fuzz/*.hpp')

@@ -102,8 +102,7 @@ void step_loop(benchmark::State& state, const mm::Scenario& scenario) {
       k = 0;
     }
   }
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // Loads a shipped scenario; false (and the benchmark skipped) if it fails.
@@ -184,8 +183,7 @@ void BM_Kinematics(benchmark::State& state) {
     mm::compute_kinematics(scenario.robot, s, kin);
     benchmark::DoNotOptimize(kin);
   }
-  state.counters["calls/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["calls/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // The generated arm's model without the loader, which refuses N = 1 (see
@@ -210,8 +208,7 @@ void BM_Kinematics_joints(benchmark::State& state) {
     mm::compute_kinematics(robot, s, kin);
     benchmark::DoNotOptimize(kin);
   }
-  state.counters["calls/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["calls/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(BM_Step, paper_3r, "paper_3r");

@@ -21,12 +21,11 @@ void BM_Sweep(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(converged);
   state.SetItemsProcessed(state.iterations() * spec.samples);
-  state.counters["steps/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * spec.samples) * 1e4, benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * spec.samples) * 1e4, benchmark::Counter::kIsRate);
 }
 // Wall time, and the CPU time of all threads (the process).
-BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(
-    benchmark::kMillisecond);
+BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -54,8 +54,7 @@ void BM_StepWithWorld(benchmark::State& state, const char* scenario_name) {
       k = 0;
     }
   }
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // range(0) kinematic capsules 0.7 m long, spread out so that they never
@@ -86,8 +85,7 @@ void BM_B2WorldStep(benchmark::State& state) {
     }
     benchmark::ClobberMemory();
   }
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(BM_StepWithWorld, paper_3r, "paper_3r");

@@ -32,8 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
       overrides.push_back(mm::parse_override(line));
     }
-    scenario = mm::load_scenario_text(mm::default_scenario_text(), "<built-in paper_3r>", overrides,
-                                      mm::DryRun::Skip);
+    scenario = mm::load_scenario_text(mm::default_scenario_text(), "<built-in paper_3r>", overrides, mm::DryRun::Skip);
   } catch (const mm::InputError& e) {
     if (std::string_view(e.what()).empty()) mm::fuzz::report_bug("InputError without a message");
     return 0;

@@ -43,20 +43,18 @@ std::string check_numbers(const Scenario& s) {
     if (!finite(r.A.row(k).transpose().eval(), r.n) || !std::isfinite(r.b[k])) return "constraints";
   }
   const State& q0 = s.initial;
-  if (!std::isfinite(q0.x) || !std::isfinite(q0.y) || !std::isfinite(q0.theta) ||
-      !finite(q0.q, r.n)) {
+  if (!std::isfinite(q0.x) || !std::isfinite(q0.y) || !std::isfinite(q0.theta) || !finite(q0.q, r.n)) {
     return "initial state";
   }
   const ControllerParams& c = s.controller;
-  for (const double v : {c.rho, c.rho_switch, c.eps_e, c.eps_e_switch, c.delta_m_switch, c.eps_m,
-                         c.eps_m_switch, c.delta_p, c.dtau_t, c.k_e, c.v_e_max, c.k_m, c.w_p,
-                         c.k_assist, c.u_v_max, c.u_w_max}) {
+  for (const double v : {c.rho, c.rho_switch, c.eps_e, c.eps_e_switch, c.delta_m_switch, c.eps_m, c.eps_m_switch,
+                         c.delta_p, c.dtau_t, c.k_e, c.v_e_max, c.k_m, c.w_p, c.k_assist, c.u_v_max, c.u_w_max}) {
     if (!std::isfinite(v)) return "controller parameter";
   }
   if (!finite(c.u_q_max, r.n) || !finite(c.q_star, r.n)) return "u_q_max or q_star";
   const Path& p = s.path;
-  if (!finite(p.target) || !finite(p.center) || !std::isfinite(p.radius) ||
-      !std::isfinite(p.start_angle) || !std::isfinite(p.speed)) {
+  if (!finite(p.target) || !finite(p.center) || !std::isfinite(p.radius) || !std::isfinite(p.start_angle) ||
+      !std::isfinite(p.speed)) {
     return "path";
   }
   for (const Vec2& v : p.points) {
@@ -66,20 +64,17 @@ std::string check_numbers(const Scenario& s) {
     if (!std::isfinite(v) || v <= 0) return "sim";
   }
   const BodySpec& b = s.world.body;
-  for (const double v :
-       {b.chassis_length, b.chassis_width, b.wheel_radius, b.wheel_width, b.link_width}) {
+  for (const double v : {b.chassis_length, b.chassis_width, b.wheel_radius, b.wheel_width, b.link_width}) {
     if (!std::isfinite(v)) return "body outline";
   }
   for (const PropSpec& prop : s.world.props) {
-    if (!finite(prop.size) || !finite(prop.position) || !std::isfinite(prop.radius) ||
-        !std::isfinite(prop.angle) || !std::isfinite(prop.density) ||
-        !std::isfinite(prop.friction) || !std::isfinite(prop.damping)) {
+    if (!finite(prop.size) || !finite(prop.position) || !std::isfinite(prop.radius) || !std::isfinite(prop.angle) ||
+        !std::isfinite(prop.density) || !std::isfinite(prop.friction) || !std::isfinite(prop.damping)) {
       return "prop";
     }
   }
   for (const WallSpec& w : s.world.walls) {
-    if (!finite(w.from) || !finite(w.to) || !finite(w.position) || !finite(w.size) ||
-        !std::isfinite(w.angle)) {
+    if (!finite(w.from) || !finite(w.to) || !finite(w.position) || !finite(w.size) || !std::isfinite(w.angle)) {
       return "wall";
     }
   }

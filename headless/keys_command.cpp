@@ -26,7 +26,8 @@ std::string default_text(const ParamInfo& p, const Scenario& s) {
 }
 
 std::string rule_text(const ParamInfo& p) {
-  return p.type == ParamType::Flag ? "true or false" : std::string(kParamNumberRule.substr(kParamNumberRule.find('>')));  // "> 0"
+  return p.type == ParamType::Flag ? "true or false"
+                                   : std::string(kParamNumberRule.substr(kParamNumberRule.find('>')));  // "> 0"
 }
 
 // A table cell: '|' would end it.
@@ -69,8 +70,8 @@ std::string markdown(const Scenario& s) {
 std::string plain(const Scenario& s) {
   std::ostringstream o;
   for (const ParamInfo& p : param_table()) {
-    o << p.key() << " (" << p.label << (p.unit.empty() ? "" : ", " + std::string(p.unit)) << ") = "
-      << default_text(p, s) << ", " << rule_text(p) << ": " << p.meaning << "\n";
+    o << p.key() << " (" << p.label << (p.unit.empty() ? "" : ", " + std::string(p.unit))
+      << ") = " << default_text(p, s) << ", " << rule_text(p) << ": " << p.meaning << "\n";
   }
   return o.str();
 }

@@ -48,10 +48,9 @@ const Command kCommands[] = {
      "--margin M and --target-radius R: the draw of q and of the target;\n"
      "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n",
      mm::cli::sweep_command},
-    {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "",
-     mm::cli::sweep_merge_command},
-    {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning",
-     "[--markdown]", "--markdown: as docs/parameters.md\n", mm::cli::keys_command},
+    {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
+    {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",
+     "--markdown: as docs/parameters.md\n", mm::cli::keys_command},
 };
 
 // text with every line after the first indented by indent spaces.
@@ -79,13 +78,14 @@ const char* kExitNotes =
     "             4 run: a guarantee of the paper was broken (the summary says which)\n";
 
 std::string usage() {
-  std::string u = "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
-                  "       mmsim-headless COMMAND --help: the options of COMMAND\n\ncommands:\n";
+  std::string u =
+      "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
+      "       mmsim-headless COMMAND --help: the options of COMMAND\n\ncommands:\n";
   constexpr std::size_t kColumn = 10;  // where the summaries start
   for (const Command& c : kCommands) {
     const std::string name = c.name;
-    u += "  " + name + std::string(name.size() + 2 < kColumn ? kColumn - 2 - name.size() : 1, ' ') +
-         c.summary + "\n" + std::string(kColumn, ' ') + indent_lines(c.synopsis, kColumn) + "\n";
+    u += "  " + name + std::string(name.size() + 2 < kColumn ? kColumn - 2 - name.size() : 1, ' ') + c.summary + "\n" +
+         std::string(kColumn, ' ') + indent_lines(c.synopsis, kColumn) + "\n";
   }
   return u + "\n" + kScenarioNotes + kExitNotes;
 }
@@ -95,8 +95,8 @@ std::string command_usage(const Command& c) {
   const std::string head = std::string("usage: mmsim-headless ") + c.name + " ";
   const bool takes_scenario = std::string_view(c.synopsis).starts_with("[SCENARIO]");
   return head + indent_lines(c.synopsis, head.size()) + "\n\n" + c.summary + "\n" +
-         (*c.details != '\0' ? std::string("\n") + c.details : "") + "\n" +
-         (takes_scenario ? kScenarioNotes : "") + kExitNotes;
+         (*c.details != '\0' ? std::string("\n") + c.details : "") + "\n" + (takes_scenario ? kScenarioNotes : "") +
+         kExitNotes;
 }
 
 bool is_help(const std::string& arg) { return arg == "--help" || arg == "-h"; }

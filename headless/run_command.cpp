@@ -25,8 +25,7 @@
 namespace mm::cli {
 
 int run_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample",
-                                      "samples"};
+  std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample", "samples"};
   options.insert(options.end(), sample_options().begin(), sample_options().end());
   const Args a = parse_args(argv, options, {});
   // --sample I: sample I of the sweep with the same arguments.
@@ -35,14 +34,12 @@ int run_command(const std::vector<std::string>& argv) {
   for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
   const double duration = a.get_positive("duration", spec.sim.duration);
   if (duration / spec.sim.dt > 1e10) {
-    throw InputError("--duration", "option '--duration " + a.get("duration", "") +
-                                       "': more than 1e10 steps of sim.dt");
+    throw InputError("--duration", "option '--duration " + a.get("duration", "") + "': more than 1e10 steps of sim.dt");
   }
   const long every = a.get_count("trace-every", 1);
   const std::string format = a.get("summary", "text");
   if (format != "text" && format != "json" && !(format == "csv" && replay)) {
-    throw InputError("--summary", "option '--summary " + format +
-                                      "': expected text or json (or csv, with --sample)");
+    throw InputError("--summary", "option '--summary " + format + "': expected text or json (or csv, with --sample)");
   }
 
   // Open the output before the run, so an unwritable path fails at once.
@@ -76,8 +73,8 @@ int run_command(const std::vector<std::string>& argv) {
     monitor.observe(run);
     if (trace && (k % every == 0 || k == steps)) trace->write_row(run);
     if (!run.finite()) {
-      std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                << run.time() << " s; no trace was written\n";
+      std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time()
+                << " s; no trace was written\n";
       return 1;
     }
   }

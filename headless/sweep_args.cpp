@@ -10,8 +10,7 @@
 namespace mm::cli {
 
 const std::vector<std::string>& sample_options() {
-  static const std::vector<std::string> names = {"seed", "vary", "duration", "margin",
-                                                 "target-radius"};
+  static const std::vector<std::string> names = {"seed", "vary", "duration", "margin", "target-radius"};
   return names;
 }
 
@@ -22,8 +21,8 @@ std::uint64_t get_index(const Args& a, const std::string& name, std::uint64_t fa
   errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
   if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
-    throw InputError("--" + name, "option '--" + name + " " + text +
-                                      "': expected a whole number >= 0 (at most 2^64 - 1)");
+    throw InputError("--" + name,
+                     "option '--" + name + " " + text + "': expected a whole number >= 0 (at most 2^64 - 1)");
   }
   return v;
 }

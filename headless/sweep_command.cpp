@@ -34,13 +34,12 @@ Shard parse_shard(const Args& a) {
   const std::string& text = a.values.at("shard");
   const size_t slash = text.find('/');
   const auto whole = [](const std::string& t, long& out) {
-    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
-      return false;
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
     out = std::stol(t);
     return true;
   };
-  if (slash == std::string::npos || !whole(text.substr(0, slash), s.index) ||
-      !whole(text.substr(slash + 1), s.count) || s.count < 1 || s.index >= s.count) {
+  if (slash == std::string::npos || !whole(text.substr(0, slash), s.index) || !whole(text.substr(slash + 1), s.count) ||
+      s.count < 1 || s.index >= s.count) {
     throw InputError("--shard", "option '--shard " + text +
                                     "': expected I/M with 0 <= I < M, e.g. 0/4 (shards are "
                                     "numbered from 0, like a Slurm array 0-3)");
@@ -72,8 +71,8 @@ int sweep_command(const std::vector<std::string>& argv) {
   for (const study::VaryRange& v : spec.varies) vary_keys.push_back(v.key);
   const std::string columns = study::csv_header(vary_keys, base.robot.n);
   const std::string header = study::sweep_identity(spec, base) + "\n" +
-                             study::shard_line(shard.index, shard.count, range.first, range.last) +
-                             "\n" + columns + "\n";
+                             study::shard_line(shard.index, shard.count, range.first, range.last) + "\n" + columns +
+                             "\n";
   const std::vector<std::string> column_names = study::split_csv(columns);
 
   SweepResultsFile out(a.get("out", ""), header, range.first, a.has("resume"));
@@ -82,15 +81,14 @@ int sweep_command(const std::vector<std::string>& argv) {
     try {
       digests.push_back(study::digest_row(column_names, study::split_csv(row)));
     } catch (const std::invalid_argument& e) {
-      throw InputError("--resume",
-                       "cannot resume from '" + a.get("out", "") + ".partial': row " +
-                           std::to_string(range.first + static_cast<long>(digests.size())) + ": " +
-                           e.what() + "; remove the file to start again");
+      throw InputError("--resume", "cannot resume from '" + a.get("out", "") + ".partial': row " +
+                                       std::to_string(range.first + static_cast<long>(digests.size())) + ": " +
+                                       e.what() + "; remove the file to start again");
     }
   }
   if (!out.kept_rows().empty()) {
-    std::cerr << "sweep: resuming " << a.get("out", "") << ".partial at row " << out.next_index()
-              << " (" << out.kept_rows().size() << " rows kept)\n";
+    std::cerr << "sweep: resuming " << a.get("out", "") << ".partial at row " << out.next_index() << " ("
+              << out.kept_rows().size() << " rows kept)\n";
   }
 
   const long total = range.last - range.first;
@@ -108,8 +106,8 @@ int sweep_command(const std::vector<std::string>& argv) {
   out.commit();
   progress.finish(done);
 
-  std::cerr << study::sweep_summary_text(digests) << "wrote " << a.get("out", "") << " (" << total
-            << " rows, indices " << range.first << " to " << range.last - 1 << ")\n";
+  std::cerr << study::sweep_summary_text(digests) << "wrote " << a.get("out", "") << " (" << total << " rows, indices "
+            << range.first << " to " << range.last - 1 << ")\n";
   return 0;
 }
 

@@ -51,8 +51,8 @@ ShardFile read_shard(const std::string& path) {
   }
   long shard = 0, count = 0;
   char tail = 0;
-  if (std::sscanf(shard_line.c_str(), "# shard: %ld/%ld rows [%ld, %ld%c", &shard, &count, &s.first,
-                  &s.last, &tail) != 5 ||
+  if (std::sscanf(shard_line.c_str(), "# shard: %ld/%ld rows [%ld, %ld%c", &shard, &count, &s.first, &s.last, &tail) !=
+          5 ||
       tail != ')') {
     fail(path, "its second line is not '# shard: I/M rows [FIRST, LAST)'");
   }
@@ -63,13 +63,12 @@ ShardFile read_shard(const std::string& path) {
     char* end = nullptr;
     const long index = std::strtol(fields[0].c_str(), &end, 10);
     if (fields.size() != names.size() || fields[0].empty() || *end != '\0') {
-      fail(path, "row '" + line.substr(0, 40) + "...' does not match the header (" +
-                     std::to_string(fields.size()) + " fields, " + std::to_string(names.size()) +
-                     " columns)");
+      fail(path, "row '" + line.substr(0, 40) + "...' does not match the header (" + std::to_string(fields.size()) +
+                     " fields, " + std::to_string(names.size()) + " columns)");
     }
     if (index < s.first || index >= s.last) {
-      fail(path, "row " + std::to_string(index) + " is outside the shard's rows [" +
-                     std::to_string(s.first) + ", " + std::to_string(s.last) + ")");
+      fail(path, "row " + std::to_string(index) + " is outside the shard's rows [" + std::to_string(s.first) + ", " +
+                     std::to_string(s.last) + ")");
     }
     s.rows.emplace_back(index, line);
   }
@@ -93,19 +92,17 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
   const ShardFile& ref = shards.front();
   for (const ShardFile& s : shards) {
     if (s.identity != ref.identity) {
-      fail(s.path, "belongs to another sweep than '" + ref.path + "' (first lines differ:\n  " +
-                       s.identity + "\n  " + ref.identity + ")");
+      fail(s.path, "belongs to another sweep than '" + ref.path + "' (first lines differ:\n  " + s.identity + "\n  " +
+                       ref.identity + ")");
     }
-    if (s.columns != ref.columns)
-      fail(s.path, "its columns differ from those of '" + ref.path + "'");
+    if (s.columns != ref.columns) fail(s.path, "its columns differ from those of '" + ref.path + "'");
   }
   const long samples = samples_of(ref);
   std::map<long, std::pair<const std::string*, const std::string*>> rows;  // index -> row, file
   for (const ShardFile& s : shards) {
     for (const auto& [index, line] : s.rows) {
       if (index >= samples)
-        fail(s.path,
-             "row " + std::to_string(index) + " is past samples=" + std::to_string(samples));
+        fail(s.path, "row " + std::to_string(index) + " is past samples=" + std::to_string(samples));
       const auto [it, fresh] = rows.emplace(index, std::make_pair(&line, &s.path));
       if (!fresh) {
         fail(s.path, "row " + std::to_string(index) + " is also in '" + *it->second.second +
@@ -121,17 +118,14 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
     }
     std::string files;
     for (size_t i = 1; i < argv.size(); ++i) files += (i > 1 ? ", " : "") + argv[i];
-    throw InputError("", "sweep-merge: the shards (" + files + ") hold " +
-                             std::to_string(rows.size()) + " of the " + std::to_string(samples) +
-                             " rows; missing: " + missing +
+    throw InputError("", "sweep-merge: the shards (" + files + ") hold " + std::to_string(rows.size()) + " of the " +
+                             std::to_string(samples) + " rows; missing: " + missing +
                              (samples - static_cast<long>(rows.size()) > 10 ? ", ..." : "") +
                              "; every index must be in exactly one shard");
   }
 
   AtomicFile out(argv[0]);
-  out.stream() << ref.identity << "\n"
-               << study::shard_line(0, 1, 0, samples) << "\n"
-               << ref.columns << "\n";
+  out.stream() << ref.identity << "\n" << study::shard_line(0, 1, 0, samples) << "\n" << ref.columns << "\n";
   const std::vector<std::string> names = study::split_csv(ref.columns);
   std::vector<study::RowDigest> digests;
   for (const auto& [index, row] : rows) {
@@ -143,8 +137,8 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
     }
   }
   out.commit();
-  std::cerr << study::sweep_summary_text(digests) << "wrote " << argv[0] << " (" << samples
-            << " rows from " << shards.size() << " shards)\n";
+  std::cerr << study::sweep_summary_text(digests) << "wrote " << argv[0] << " (" << samples << " rows from "
+            << shards.size() << " shards)\n";
   return 0;
 }
 

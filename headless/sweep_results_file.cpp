@@ -41,8 +41,7 @@ size_t complete_rows(const std::string& text, size_t header_size, size_t columns
 
 }  // namespace
 
-SweepResultsFile::SweepResultsFile(std::string path, const std::string& header, long first,
-                                   bool resume)
+SweepResultsFile::SweepResultsFile(std::string path, const std::string& header, long first, bool resume)
     : path_(std::move(path)), partial_(path_ + ".partial"), next_(first) {
   struct stat st {};
   if (path_.empty()) throw IoError("--out: empty file name");
@@ -98,8 +97,8 @@ void SweepResultsFile::write_all(const std::string& text) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
-      throw IoError("writing '" + partial_ + "' failed before row " + std::to_string(next_) + ": " +
-                    why + "; the rows before it are kept there, continue with --resume");
+      throw IoError("writing '" + partial_ + "' failed before row " + std::to_string(next_) + ": " + why +
+                    "; the rows before it are kept there, continue with --resume");
     }
     done += static_cast<size_t>(n);
   }
@@ -108,8 +107,8 @@ void SweepResultsFile::write_all(const std::string& text) {
 void SweepResultsFile::check_in_place() {
   struct stat mine {
   }, there{};
-  if (::fstat(fd_, &mine) != 0 || ::stat(partial_.c_str(), &there) != 0 ||
-      mine.st_dev != there.st_dev || mine.st_ino != there.st_ino) {
+  if (::fstat(fd_, &mine) != 0 || ::stat(partial_.c_str(), &there) != 0 || mine.st_dev != there.st_dev ||
+      mine.st_ino != there.st_ino) {
     throw IoError("'" + partial_ +
                   "' is no longer there (its directory was moved, removed or "
                   "replaced) after row " +
@@ -126,8 +125,7 @@ void SweepResultsFile::append(const std::string& row) {
 void SweepResultsFile::commit() {
   check_in_place();
   if (::fsync(fd_) != 0) {
-    throw IoError("writing '" + partial_ + "' failed: " + std::strerror(errno) +
-                  "; continue with --resume");
+    throw IoError("writing '" + partial_ + "' failed: " + std::strerror(errno) + "; continue with --resume");
   }
   ::close(fd_);
   fd_ = -1;

@@ -64,7 +64,6 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-
 // The chart of the whole run, rendered by the same renderer after the
 // frames, into a buffer of the plot's own size.
 std::vector<std::uint8_t> render_plot(offscreen::OsMesaContext& gl, render::Renderer& renderer,
@@ -96,15 +95,13 @@ std::string run_text(const RunSpec& spec) {
     }
     for (const Pose2& p : t.object_path.poses) {
       text += "pose = " + number_text(p.p.x(), NumberStyle::TomlFloat) + " " +
-              number_text(p.p.y(), NumberStyle::TomlFloat) + " " + number_text(p.phi, NumberStyle::TomlFloat) +
-              "\n";
+              number_text(p.p.y(), NumberStyle::TomlFloat) + " " + number_text(p.phi, NumberStyle::TomlFloat) + "\n";
     }
   }
   return text;
 }
 
-render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& spec,
-                                      const scene::Camera& camera) {
+render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& spec, const scene::Camera& camera) {
   render::FramesManifest m;
   m.fps = opt.fps;
   m.width = opt.width;
@@ -121,20 +118,18 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& s
 
 // Per frame [ms]: PNG is the worker's time, simulation the stepping; the
 // rest (scene, GL in llvmpipe's threads, read back) is the rendering.
-void print_summary(const RenderOptions& opt, const std::string& dir, long first_frame,
-                   double wall_s, double cpu_s, double png_cpu_s, double sim_cpu_s) {
+void print_summary(const RenderOptions& opt, const std::string& dir, long first_frame, double wall_s, double cpu_s,
+                   double png_cpu_s, double sim_cpu_s) {
   const double n = static_cast<double>(std::max(1L, opt.frame_count - first_frame));
   if (first_frame > 0) {
     std::printf("resumed          frames 0 .. %ld were already complete\n", first_frame - 1);
   }
   const double cpu_ms = 1e3 * cpu_s / n, png_ms = 1e3 * png_cpu_s / n, sim_ms = 1e3 * sim_cpu_s / n;
-  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n",
-              opt.frame_count - first_frame,
-              dir.c_str(), opt.width, opt.height, opt.fps,
-              static_cast<double>(opt.frame_count - 1) / opt.fps);
+  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n", opt.frame_count - first_frame, dir.c_str(),
+              opt.width, opt.height, opt.fps, static_cast<double>(opt.frame_count - 1) / opt.fps);
   std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s, 1e3 * wall_s / n);
-  std::printf("cpu time         %.2f ms per frame: render %.2f, PNG %.2f, simulation %.2f\n",
-              cpu_ms, cpu_ms - png_ms - sim_ms, png_ms, sim_ms);
+  std::printf("cpu time         %.2f ms per frame: render %.2f, PNG %.2f, simulation %.2f\n", cpu_ms,
+              cpu_ms - png_ms - sim_ms, png_ms, sim_ms);
   if (!opt.plot_path.empty()) std::printf("plot             %s\n", opt.plot_path.c_str());
   if (!opt.video_path.empty()) std::printf("video            %s\n", opt.video_path.c_str());
 }
@@ -171,8 +166,8 @@ int render_command(const std::vector<std::string>& argv) {
   if (!opt.video_path.empty()) {
     ffmpeg = offscreen::find_ffmpeg();
     if (ffmpeg.empty()) {
-      throw InputError("--video", "option '--video " + opt.video_path +
-                                      "': ffmpeg is not on PATH; install it or leave out --video");
+      throw InputError(
+          "--video", "option '--video " + opt.video_path + "': ffmpeg is not on PATH; install it or leave out --video");
     }
   }
 
@@ -182,8 +177,7 @@ int render_command(const std::vector<std::string>& argv) {
   if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
   std::unique_ptr<offscreen::VideoPipe> video;
   if (!opt.video_path.empty()) {
-    video = std::make_unique<offscreen::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height,
-                                                  opt.fps);
+    video = std::make_unique<offscreen::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height, opt.fps);
   }
   if (!opt.exact_steps) {
     std::cerr << "mmsim-headless: note: 1/fps is not a multiple of sim.dt = " << spec.sim.dt
@@ -214,8 +208,7 @@ int render_command(const std::vector<std::string>& argv) {
   };
 
   render::FramesManifest manifest = start_manifest(opt, spec, camera);
-  const long first_frame =
-      opt.resume ? offscreen::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
+  const long first_frame = opt.resume ? offscreen::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
   if (first_frame == 0) offscreen::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
   for (offscreen::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
   record();
@@ -234,14 +227,12 @@ int render_command(const std::vector<std::string>& argv) {
       world.advance(run);
       record();
       if (!run.finite()) {
-        std::cerr << "mmsim-headless: internal error: the state became non-finite at t = "
-                  << run.time() << " s\n";
+        std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time() << " s\n";
         return 1;
       }
     }
     sim_cpu_s += thread_cpu_seconds() - sim0;
-    manifest.frames.push_back(
-        {k, static_cast<double>(k) / opt.fps, run.step_count(), run.headline_mode()});
+    manifest.frames.push_back({k, static_cast<double>(k) / opt.fps, run.step_count(), run.headline_mode()});
     if (k < first_frame && !panel) continue;  // already on disk
     const std::optional<WorldSnapshot> snapshot = world.snapshot();
     const std::optional<Pose2> object = world.object_pose();
@@ -259,8 +250,7 @@ int render_command(const std::vector<std::string>& argv) {
   }
   sink.finish();
   progress.finish(opt.frame_count);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu_s = process_cpu_seconds() - cpu0;
 
   if (video) video->commit();
@@ -268,8 +258,7 @@ int render_command(const std::vector<std::string>& argv) {
     offscreen::PlotInfo info{spec.name, {}, opt.duration};
     for (const Scenario& robot : spec.robots) info.robots.push_back(robot.controller);
     const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
-    plot_file->stream().write(reinterpret_cast<const char*>(png.data()),
-                              static_cast<std::streamsize>(png.size()));
+    plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     plot_file->commit();
   }
   manifest.complete = true;

@@ -13,19 +13,15 @@ constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
 
 }  // namespace
 
-const std::vector<std::string> kRenderValueOptions = {"frames",   "fps",  "size",
-                                                      "duration", "plot", "video"};
+const std::vector<std::string> kRenderValueOptions = {"frames", "fps", "size", "duration", "plot", "video"};
 const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
-long RenderOptions::step_of(long k) const {
-  return std::lround(static_cast<double>(k) * steps_per_frame);
-}
+long RenderOptions::step_of(long k) const { return std::lround(static_cast<double>(k) * steps_per_frame); }
 
 RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   RenderOptions o;
   if (!a.has("frames") || a.get("frames", "").empty()) {
-    throw InputError("--frames",
-                     "option '--frames DIR' is required: the directory for the PNG frames");
+    throw InputError("--frames", "option '--frames DIR' is required: the directory for the PNG frames");
   }
   o.frames_dir = a.get("frames", "");
   o.fps = a.get_positive("fps", 30.0);
@@ -42,24 +38,22 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   }
   o.resume = a.has("resume");
   if (o.resume && !o.video_path.empty()) {
-    throw InputError("--resume", "option '--resume' cannot be combined with '--video': a video "
-                                 "cannot be continued; encode the frames afterwards instead");
+    throw InputError("--resume",
+                     "option '--resume' cannot be combined with '--video': a video "
+                     "cannot be continued; encode the frames afterwards instead");
   }
   if (!o.video_path.empty() && (o.width % 2 != 0 || o.height % 2 != 0)) {
-    throw InputError("--size", "option '--size " + std::to_string(o.width) + "x" +
-                                   std::to_string(o.height) +
+    throw InputError("--size", "option '--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                                    "': --video (yuv420p) needs an even width and height");
   }
 
   const double dt = scenario.sim.dt;
   o.steps_per_frame = 1.0 / (o.fps * dt);
   if (o.steps_per_frame < 1.0 - 1e-9) {
-    throw InputError("--fps", "option '--fps " + a.get("fps", "30") +
-                                  "': more frames than sim steps; at most 1/dt = " +
+    throw InputError("--fps", "option '--fps " + a.get("fps", "30") + "': more frames than sim steps; at most 1/dt = " +
                                   std::to_string(1.0 / dt) + " frames per second");
   }
-  o.exact_steps =
-      std::abs(o.steps_per_frame - std::round(o.steps_per_frame)) <= 1e-9 * o.steps_per_frame;
+  o.exact_steps = std::abs(o.steps_per_frame - std::round(o.steps_per_frame)) <= 1e-9 * o.steps_per_frame;
   o.frame_count = static_cast<long>(std::floor(o.duration * o.fps + 1e-9)) + 1;
   return o;
 }

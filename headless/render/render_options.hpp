@@ -32,5 +32,4 @@ extern const std::vector<std::string> kRenderFlagOptions;
 
 RenderOptions read_render_options(const Args& a, const Scenario& scenario);
 
-
 }  // namespace mm::cli

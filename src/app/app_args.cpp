@@ -33,8 +33,8 @@ std::string bindings_text() {
 
 AppArgs parse_app_args(const std::vector<std::string>& argv) {
   AppArgs out;
-  if (std::find_if(argv.begin(), argv.end(),
-                   [](const std::string& a) { return a == "--help" || a == "-h"; }) != argv.end()) {
+  if (std::find_if(argv.begin(), argv.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) !=
+      argv.end()) {
     out.help = true;
     return out;
   }
@@ -52,9 +52,9 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
       rest.push_back(arg);
     }
   }
-  const cli::Args a = cli::parse_args(
-      rest, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit"},
-      {"paused", "print-target-pixel", "echo-input"});
+  const cli::Args a =
+      cli::parse_args(rest, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit"},
+                      {"paused", "print-target-pixel", "echo-input"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.exit_after = a.get_positive("exit-after", -1.0);
@@ -81,46 +81,48 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
 }
 
 const char* app_usage() {
-  static const std::string text = std::string("usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
-         "\n"
-         "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
-         "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
-         "without it the built-in paper_3r is used. --set overrides any scenario key.\n"
-         "A cooperative scenario (coop_bar, coop_triangle) shows every robot and the object;\n"
-         "the panel's editors act on the robot chosen under Robots (--set robots.I.KEY sets\n"
-         "them from the command line); it has no target to drag (no --print-target-pixel).\n"
-         "\n"
-         "options:\n"
-         "  --exit-after S             quit after S seconds of SIMULATED time (not wall time)\n"
-         "  --trace FILE.csv           write every step, same columns as mmsim-headless run;\n"
-         "                             written when the window closes (R restarts it at t = 0)\n"
-         "  --size WxH                 window size in screen points (default 1280x720)\n"
-         "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
-         "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
-         "                             second, as mmsim-headless render (with frames.json);\n"
-         "                             DIR is created if missing (its parent must exist)\n"
-         "  --dump-params-on-exit FILE.toml\n"
-         "                             on exit, write the parameters in force (limits,\n"
-         "                             thresholds, gains, target; not unapplied panel edits)\n"
-         "                             as a scenario file that mmsim and mmsim-headless load\n"
-         "  --paused                   start paused (Space runs)\n"
-         "  --strict                   refuse a scenario that the load-time conditions warn\n"
-         "                             about (they are printed on stderr otherwise)\n"
-         "  --print-target-pixel       print the camera and the target's window pixel at start\n"
-         "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
-         "                             controller.rho_switch, or robots.1 for the robot\n"
-         "                             chooser of a cooperative run (for scripted tests);\n"
-         "                             repeat it for more fields, printed in the order given\n"
-         "  --echo-input               print a line for every key, wheel notch, button and\n"
-         "                             mouse motion once its frame is drawn (scripted tests)\n"
-         "\n") +
-         bindings_text() +
-         "\n"
-         "The output paths (--trace, --screenshot-on-exit, --record, --dump-params-on-exit)\n"
-         "are checked before the window opens.\n"
-         "\n"
-         "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
-         "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";
+  static const std::string text =
+      std::string(
+          "usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
+          "\n"
+          "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
+          "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
+          "without it the built-in paper_3r is used. --set overrides any scenario key.\n"
+          "A cooperative scenario (coop_bar, coop_triangle) shows every robot and the object;\n"
+          "the panel's editors act on the robot chosen under Robots (--set robots.I.KEY sets\n"
+          "them from the command line); it has no target to drag (no --print-target-pixel).\n"
+          "\n"
+          "options:\n"
+          "  --exit-after S             quit after S seconds of SIMULATED time (not wall time)\n"
+          "  --trace FILE.csv           write every step, same columns as mmsim-headless run;\n"
+          "                             written when the window closes (R restarts it at t = 0)\n"
+          "  --size WxH                 window size in screen points (default 1280x720)\n"
+          "  --screenshot-on-exit FILE  write the last frame (scene and panel) as a PNG\n"
+          "  --record DIR               record a PNG sequence from the start, 30 per simulated\n"
+          "                             second, as mmsim-headless render (with frames.json);\n"
+          "                             DIR is created if missing (its parent must exist)\n"
+          "  --dump-params-on-exit FILE.toml\n"
+          "                             on exit, write the parameters in force (limits,\n"
+          "                             thresholds, gains, target; not unapplied panel edits)\n"
+          "                             as a scenario file that mmsim and mmsim-headless load\n"
+          "  --paused                   start paused (Space runs)\n"
+          "  --strict                   refuse a scenario that the load-time conditions warn\n"
+          "                             about (they are printed on stderr otherwise)\n"
+          "  --print-target-pixel       print the camera and the target's window pixel at start\n"
+          "  --print-item KEY           print where the panel draws the field of KEY, e.g.\n"
+          "                             controller.rho_switch, or robots.1 for the robot\n"
+          "                             chooser of a cooperative run (for scripted tests);\n"
+          "                             repeat it for more fields, printed in the order given\n"
+          "  --echo-input               print a line for every key, wheel notch, button and\n"
+          "                             mouse motion once its frame is drawn (scripted tests)\n"
+          "\n") +
+      bindings_text() +
+      "\n"
+      "The output paths (--trace, --screenshot-on-exit, --record, --dump-params-on-exit)\n"
+      "are checked before the window opens.\n"
+      "\n"
+      "exit status: 0 ok; 2 bad input or an output that cannot be written;\n"
+      "             3 no display (use mmsim-headless render SCENARIO --frames DIR)\n";
   return text.c_str();
 }
 

@@ -38,13 +38,13 @@ class AppState {
 
   ui::PanelModel panel;
   scene::Camera camera;
-  bool follow = false;         // the camera tracks p_m (one robot) or the object
-  bool view_moved = false;     // panned or zoomed by the user: a resize keeps the camera
+  bool follow = false;      // the camera tracks p_m (one robot) or the object
+  bool view_moved = false;  // panned or zoomed by the user: a resize keeps the camera
   bool panel_visible = true;
   bool quit = false;
-  bool step_requested = false; // the panel's Step, taken this frame (N steps at once, input.cpp)
+  bool step_requested = false;        // the panel's Step, taken this frame (N steps at once, input.cpp)
   bool screenshot_requested = false;  // F12, taken after the next frame is drawn
-  bool halted = false;         // the state went non-finite: no more steps until reset
+  bool halted = false;                // the state went non-finite: no more steps until reset
 
   // Writes every step to path (and the current state now); commit_trace()
   // renames it into place. Throws IoError.

@@ -25,9 +25,9 @@ enum class KeyAction {
 
 struct KeyBinding {
   KeyAction action;
-  const char* keys;    // as shown to the user: "Space", "Esc / Q"
-  const char* what;    // what it does, a few words
-  int codes[3];        // SDL_Keycode values; 0 ends the list
+  const char* keys;  // as shown to the user: "Space", "Esc / Q"
+  const char* what;  // what it does, a few words
+  int codes[3];      // SDL_Keycode values; 0 ends the list
 };
 
 // Which window a mouse action belongs to.

@@ -30,14 +30,12 @@ std::string next_screenshot_name() {
   }
 }
 
-void save_framebuffer(const std::string& path, int width, int height,
-                      std::vector<std::uint8_t>& scratch) {
+void save_framebuffer(const std::string& path, int width, int height, std::vector<std::uint8_t>& scratch) {
   read_framebuffer(width, height, scratch);
   write_png(path, scratch, width, height);
 }
 
-void FrameRecorder::start(const std::string& dir, const Run& sim, const scene::Camera& camera,
-                          double fps) {
+void FrameRecorder::start(const std::string& dir, const Run& sim, const scene::Camera& camera, double fps) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir, ec)) {
@@ -71,16 +69,14 @@ void FrameRecorder::capture(int width, int height, const Run& sim) {
   for (long index = frames(); sim.time() - t0_ + 1e-9 >= index / manifest_.fps; ++index) {
     if (!have_pixels) read_framebuffer(width, height, pixels_);
     have_pixels = true;
-    write_png((std::filesystem::path(dir_) / render::frame_file_name(index)).string(), pixels_,
-              width, height);
+    write_png((std::filesystem::path(dir_) / render::frame_file_name(index)).string(), pixels_, width, height);
     manifest_.width = width;
     manifest_.height = height;
     manifest_.frames.push_back({index, index / manifest_.fps, sim.step_count(), sim.headline_mode()});
   }
 }
 
-void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height,
-                   std::vector<std::uint8_t>& scratch) {
+void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height, std::vector<std::uint8_t>& scratch) {
   ui::PanelModel& m = app.panel;
   if (recorder.active()) {
     try {

@@ -20,8 +20,7 @@ std::string next_screenshot_name();
 
 // Reads the current framebuffer (width x height drawable pixels) and writes
 // it as a PNG. Throws IoError or std::runtime_error.
-void save_framebuffer(const std::string& path, int width, int height,
-                      std::vector<std::uint8_t>& scratch);
+void save_framebuffer(const std::string& path, int width, int height, std::vector<std::uint8_t>& scratch);
 
 // A PNG sequence, frame_000000.png, frame_000001.png, ... in one directory,
 // as mmsim-headless render names them; one file per drawn frame.
@@ -33,8 +32,7 @@ void save_framebuffer(const std::string& path, int width, int height,
 class FrameRecorder {
  public:
   // Creates dir if needed; throws IoError.
-  void start(const std::string& dir, const Run& run, const scene::Camera& camera,
-             double fps = 30.0);
+  void start(const std::string& dir, const Run& run, const scene::Camera& camera, double fps = 30.0);
   // Writes frames.json (atomically); throws IoError.
   void stop();
   bool active() const { return active_; }
@@ -53,7 +51,6 @@ class FrameRecorder {
 // After a frame is drawn: the next recorded frame, if recording, and the
 // F12 screenshot, if asked for. Failures go to the panel's status line;
 // they never stop the run.
-void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height,
-                   std::vector<std::uint8_t>& scratch);
+void take_pictures(AppState& app, FrameRecorder& recorder, int width, int height, std::vector<std::uint8_t>& scratch);
 
 }  // namespace mm::app

@@ -17,8 +17,7 @@ class FrameStats {
   double mean_ms() const { return frames_ > 0 ? 1e3 * total_s_ / frames_ : 0.0; }
   void print(std::FILE* out) const {
     if (frames_ == 0) return;
-    std::fprintf(out, "mmsim: %ld frames, %.1f ms/frame mean (%.0f frames/s)\n", frames_, mean_ms(),
-                 1e3 / mean_ms());
+    std::fprintf(out, "mmsim: %ld frames, %.1f ms/frame mean (%.0f frames/s)\n", frames_, mean_ms(), 1e3 / mean_ms());
   }
 
  private:

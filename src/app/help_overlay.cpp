@@ -31,20 +31,21 @@ void draw_help_overlay(bool& open, const View& view, Scope scope) {
   const ImGuiIO& io = ImGui::GetIO();
   // The free part of the window [window points]: left of the panel.
   const float free_width = io.DisplaySize.x - static_cast<float>(view.panel_px / view.scale.x());
-  ImGui::SetNextWindowPos(ImVec2(0.5f * free_width, 0.5f * io.DisplaySize.y), ImGuiCond_Always,
-                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowPos(ImVec2(0.5f * free_width, 0.5f * io.DisplaySize.y), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove;
   if (ImGui::Begin("Keys and mouse (F1 hides)###help", &open, flags)) {
     ImGui::TextUnformatted("Keys");
-    table("##keys", key_bindings(), [](const KeyBinding& b) { return b.keys; },
-          [](const KeyBinding& b) { return b.what; });
+    table(
+        "##keys", key_bindings(), [](const KeyBinding& b) { return b.keys; },
+        [](const KeyBinding& b) { return b.what; });
     ImGui::Spacing();
     ImGui::TextUnformatted("Mouse");
-    table("##mouse", mouse_bindings(),
-          [scope](const MouseBinding& b) { return b.scope == Scope::Both || b.scope == scope ? b.input : nullptr; },
-          [](const MouseBinding& b) { return b.what; });
+    table(
+        "##mouse", mouse_bindings(),
+        [scope](const MouseBinding& b) { return b.scope == Scope::Both || b.scope == scope ? b.input : nullptr; },
+        [](const MouseBinding& b) { return b.what; });
     ImGui::Spacing();
     ImGui::TextDisabled("Keys go to the panel while one of its fields is being typed into.");
   }

@@ -41,8 +41,8 @@ class ImGuiLayer {
 
  private:
   void forward(const SDL_Event& event);
-  std::string ini_path_;  // io.IniFilename points into it
-  bool key_went_down_ = false;  // since begin_events()
+  std::string ini_path_;         // io.IniFilename points into it
+  bool key_went_down_ = false;   // since begin_events()
   std::vector<SDL_Event> held_;  // releases for the next frame
 };
 

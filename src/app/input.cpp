@@ -100,13 +100,16 @@ void Input::motion(const SDL_Event& event, const View& view, AppState& app) {
   const Vec2 world = app.camera.to_world(px);
   switch (drag_) {
     case Drag::Target:
-    case Drag::Prop: drag_grab(drag_, world, app); break;
+    case Drag::Prop:
+      drag_grab(drag_, world, app);
+      break;
     case Drag::Pan:
       app.camera.pan_pixels(px - last_px_);
       app.view_moved = true;
       app.follow = false;  // a pan means the user wants the camera where they put it
       break;
-    case Drag::None: break;
+    case Drag::None:
+      break;
   }
   last_px_ = px;
 }
@@ -132,8 +135,12 @@ void Input::key(const SDL_Event& event, const View& view, AppState& app) {
     case KeyAction::Reset:
       if (!repeat) app.reset();
       break;
-    case KeyAction::Faster: app.set_speed(app.panel.speed * kSpeedStep); break;
-    case KeyAction::Slower: app.set_speed(app.panel.speed / kSpeedStep); break;
+    case KeyAction::Faster:
+      app.set_speed(app.panel.speed * kSpeedStep);
+      break;
+    case KeyAction::Slower:
+      app.set_speed(app.panel.speed / kSpeedStep);
+      break;
     case KeyAction::TogglePanel:
       if (!repeat) app.panel_visible = !app.panel_visible;
       break;
@@ -149,10 +156,12 @@ void Input::key(const SDL_Event& event, const View& view, AppState& app) {
     case KeyAction::Screenshot:
       if (!repeat) app.screenshot_requested = true;
       break;
-    case KeyAction::Quit: app.quit = true; break;
-    case KeyAction::None: break;
+    case KeyAction::Quit:
+      app.quit = true;
+      break;
+    case KeyAction::None:
+      break;
   }
 }
-
 
 }  // namespace mm::app

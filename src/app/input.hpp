@@ -53,9 +53,9 @@ class Input {
   static void drop(const std::string& path, AppState& app);
 
   Drag drag_ = Drag::None;
-  unsigned button_ = 0;        // the button that started the drag
-  Vec2 last_px_ = Vec2::Zero(); // last pointer position [drawable px]
-  bool help_ = false;          // the F1 overlay is shown
+  unsigned button_ = 0;          // the button that started the drag
+  Vec2 last_px_ = Vec2::Zero();  // last pointer position [drawable px]
+  bool help_ = false;            // the F1 overlay is shown
 };
 
 }  // namespace mm::app

@@ -19,15 +19,21 @@ std::string describe_input(const SDL_Event& event) {
       }
       return "key " + mods + SDL_GetKeyName(k) + (event.key.repeat != 0 ? " repeat" : "");
     }
-    case SDL_TEXTINPUT: return std::string("text ") + event.text.text;
-    case SDL_MOUSEWHEEL: return "wheel " + std::to_string(event.wheel.y);
-    case SDL_MOUSEBUTTONDOWN: return "button " + std::to_string(event.button.button) + " down";
-    case SDL_MOUSEBUTTONUP: return "button " + std::to_string(event.button.button) + " up";
+    case SDL_TEXTINPUT:
+      return std::string("text ") + event.text.text;
+    case SDL_MOUSEWHEEL:
+      return "wheel " + std::to_string(event.wheel.y);
+    case SDL_MOUSEBUTTONDOWN:
+      return "button " + std::to_string(event.button.button) + " down";
+    case SDL_MOUSEBUTTONUP:
+      return "button " + std::to_string(event.button.button) + " up";
     // The file's name is gone by now (the window frees it when it takes it).
-    case SDL_DROPFILE: return "drop";
+    case SDL_DROPFILE:
+      return "drop";
     case SDL_MOUSEMOTION:
       return "motion " + std::to_string(event.motion.x) + " " + std::to_string(event.motion.y);
-    default: return {};
+    default:
+      return {};
   }
 }
 

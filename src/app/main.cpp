@@ -30,8 +30,7 @@ int main(int argc, char** argv) {
     std::cerr << "mmsim: error: " << e.what() << "\n";
     return 2;
   } catch (const mm::app::NoDisplay& e) {
-    std::cerr << "mmsim: " << e.what()
-              << "; use mmsim-headless render SCENARIO --frames DIR for pictures\n";
+    std::cerr << "mmsim: " << e.what() << "; use mmsim-headless render SCENARIO --frames DIR for pictures\n";
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "mmsim: internal error: " << e.what() << "\n";

@@ -83,8 +83,7 @@ void open_scenario(AppState& app) {
 
 }  // namespace
 
-void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
-                    OverwriteDialog& overwrite) {
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder, OverwriteDialog& overwrite) {
   ui::PanelModel& m = app.panel;
   if (r.toggle_pause) m.paused = !m.paused;
   if (r.step) {
@@ -150,9 +149,14 @@ void open_dropped_file(AppState& app, const std::string& path) {
 
 void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite) {
   switch (overwrite.draw()) {
-    case OverwriteDialog::Answer::Yes: save_scenario_to(app, overwrite.path()); break;
-    case OverwriteDialog::Answer::No: app.panel.status = "not saved: kept " + overwrite.path(); break;
-    case OverwriteDialog::Answer::None: break;
+    case OverwriteDialog::Answer::Yes:
+      save_scenario_to(app, overwrite.path());
+      break;
+    case OverwriteDialog::Answer::No:
+      app.panel.status = "not saved: kept " + overwrite.path();
+      break;
+    case OverwriteDialog::Answer::None:
+      break;
   }
 }
 

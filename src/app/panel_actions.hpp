@@ -13,8 +13,7 @@
 namespace mm::app {
 
 // Save asks through overwrite ("Overwrite FILE?") before it replaces a file.
-void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder,
-                    OverwriteDialog& overwrite);
+void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder, OverwriteDialog& overwrite);
 
 // A file dropped on the window: a .toml file is opened as the panel's Open
 // does (validated; the status line says why not), anything else refused.

@@ -40,8 +40,7 @@ using Clock = std::chrono::steady_clock;
 
 // Runs the steps this frame owes, within the clock's wall-time budget.
 // exit_steps < 0: no --exit-after.
-void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double wall_dt,
-                 long exit_steps) {
+void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double wall_dt, long exit_steps) {
   const double dt = app.run().spec().sim.dt;
   if (app.panel.paused || app.halted) {
     clock.clear();
@@ -66,11 +65,9 @@ void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double w
 void print_camera(const AppState& app, const View& view) {
   const scene::Camera& c = app.camera;
   const Vec2 target_px = c.to_pixels(app.run().robot(0).reference().p);
-  std::printf("mmsim: camera center %.9g %.9g ppm %.9g viewport %d %d scale %.9g %.9g\n",
-              c.center.x(), c.center.y(), c.pixels_per_meter, c.width, c.height, view.scale.x(),
-              view.scale.y());
-  std::printf("mmsim: target at pixel %.2f %.2f\n", target_px.x() / view.scale.x(),
-              target_px.y() / view.scale.y());
+  std::printf("mmsim: camera center %.9g %.9g ppm %.9g viewport %d %d scale %.9g %.9g\n", c.center.x(), c.center.y(),
+              c.pixels_per_meter, c.width, c.height, view.scale.x(), view.scale.y());
+  std::printf("mmsim: target at pixel %.2f %.2f\n", target_px.x() / view.scale.x(), target_px.y() / view.scale.y());
   std::fflush(stdout);
 }
 
@@ -79,8 +76,8 @@ void print_camera(const AppState& app, const View& view) {
 int run_window(const AppArgs& args) {
   const RunSpec spec = load_run_arg(args.scenario, args.sets);
   if (spec.cooperative() && args.print_target_pixel) {
-    throw InputError("--print-target-pixel", "option '--print-target-pixel': a cooperative run (" + spec.source +
-                                                 ") has no draggable target");
+    throw InputError("--print-target-pixel",
+                     "option '--print-target-pixel': a cooperative run (" + spec.source + ") has no draggable target");
   }
   for (const Scenario& robot : spec.robots) cli::show_warnings(robot.warnings, args.strict, "mmsim");
   AppState app(spec, args.scenario);
@@ -152,8 +149,7 @@ int run_window(const AppArgs& args) {
       ui::validate_drafts(app.run(), app.panel);
       if (!args.print_item.empty()) probe.before_panel();
       const ui::PanelRequests requests =
-          ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)),
-                         io.DisplaySize.y);
+          ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)), io.DisplaySize.y);
       if (!args.print_item.empty()) probe.after_panel();
       apply_requests(requests, app, recorder, overwrite);
     }

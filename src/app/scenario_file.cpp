@@ -14,9 +14,7 @@ namespace {
 
 constexpr const char* kDefaultSaveName = "mmsim-scenario.toml";
 
-bool ends_with_toml(const std::string& path) {
-  return std::filesystem::path(path).extension() == ".toml";
-}
+bool ends_with_toml(const std::string& path) { return std::filesystem::path(path).extension() == ".toml"; }
 
 }  // namespace
 

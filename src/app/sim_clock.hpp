@@ -54,8 +54,8 @@ class SimClock {
 
  private:
   double dt_;
-  double owed_ = 0.0;       // simulated time owed, not yet stepped [s]
-  double since_drop_ = 0.0; // wall time since steps were last dropped [s]
+  double owed_ = 0.0;        // simulated time owed, not yet stepped [s]
+  double since_drop_ = 0.0;  // wall time since steps were last dropped [s]
   bool lagging_ = false;
 };
 

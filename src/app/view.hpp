@@ -21,9 +21,7 @@ struct View {
 };
 
 // The panel width [window points] for a window that many points wide.
-inline float panel_width(int window_width) {
-  return std::min(kPanelWidth, 0.45f * static_cast<float>(window_width));
-}
+inline float panel_width(int window_width) { return std::min(kPanelWidth, 0.45f * static_cast<float>(window_width)); }
 
 class Window;
 // The window's view this frame (view.cpp).

@@ -50,8 +50,7 @@ Window::Window(const std::string& title, int width, int height) : frame_delay_ms
   SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 0);  // 2D: no depth buffer
   SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 0);
   const Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI;
-  window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                             height, flags);
+  window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
   if (window_ == nullptr) {
     const std::string error = SDL_GetError();
     SDL_Quit();

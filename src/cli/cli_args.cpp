@@ -78,18 +78,14 @@ void parse_size(const std::string& text, int min_side, int max_side, int& width,
   const size_t x = text.find('x');
   int w = 0, h = 0;
   if (x == std::string::npos || !side(text.substr(0, x), w) || !side(text.substr(x + 1), h)) {
-    throw InputError("--size", "option '--size " + text +
-                                   "': expected WIDTHxHEIGHT in pixels, each from " +
-                                   std::to_string(min_side) + " to " + std::to_string(max_side) +
-                                   ", e.g. 1280x720");
+    throw InputError("--size", "option '--size " + text + "': expected WIDTHxHEIGHT in pixels, each from " +
+                                   std::to_string(min_side) + " to " + std::to_string(max_side) + ", e.g. 1280x720");
   }
   width = w;
   height = h;
 }
 
-bool Args::has(const std::string& name) const {
-  return values.count(name) > 0 || contains(flags, name);
-}
+bool Args::has(const std::string& name) const { return values.count(name) > 0 || contains(flags, name); }
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
   const auto it = values.find(name);
@@ -102,8 +98,7 @@ double Args::get_positive(const std::string& name, double fallback) const {
   char* end = nullptr;
   const double v = std::strtod(it->second.c_str(), &end);
   if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0) {
-    throw InputError("--" + name, "option '--" + name + " " + it->second +
-                                      "': expected a finite number > 0");
+    throw InputError("--" + name, "option '--" + name + " " + it->second + "': expected a finite number > 0");
   }
   return v;
 }
@@ -115,8 +110,8 @@ long Args::get_count(const std::string& name, long fallback) const {
   errno = 0;
   const long v = std::strtol(it->second.c_str(), &end, 10);
   if (end == it->second.c_str() || *end != '\0' || v < 1 || errno == ERANGE) {
-    throw InputError("--" + name, "option '--" + name + " " + it->second +
-                                      "': expected a whole number >= 1 that fits in 64 bits");
+    throw InputError("--" + name,
+                     "option '--" + name + " " + it->second + "': expected a whole number >= 1 that fits in 64 bits");
   }
   return v;
 }

@@ -13,12 +13,10 @@ namespace mm::offscreen {
 
 void save_manifest(const std::string& path, const render::FramesManifest& m) {
   const std::string json = render::manifest_json(m);
-  write_file_atomically(path.c_str(), reinterpret_cast<const std::uint8_t*>(json.data()),
-                        json.size());
+  write_file_atomically(path.c_str(), reinterpret_cast<const std::uint8_t*>(json.data()), json.size());
 }
 
-FinishedFramesGuard::FinishedFramesGuard(std::string dir, render::FramesManifest& manifest,
-                                         FrameSink& sink)
+FinishedFramesGuard::FinishedFramesGuard(std::string dir, render::FramesManifest& manifest, FrameSink& sink)
     : dir_(std::move(dir)), manifest_(manifest), sink_(sink) {}
 
 FinishedFramesGuard::~FinishedFramesGuard() {
@@ -37,9 +35,8 @@ FinishedFramesGuard::~FinishedFramesGuard() {
     // the start (or by the run that is being resumed) stays as it was.
   }
   if (on_disk > 0) {
-    std::cerr << "mmsim-headless: note: frames 0 .. " << on_disk - 1 << " are complete in '"
-              << dir_ << "'; the same command with --resume continues from frame " << on_disk
-              << "\n";
+    std::cerr << "mmsim-headless: note: frames 0 .. " << on_disk - 1 << " are complete in '" << dir_
+              << "'; the same command with --resume continues from frame " << on_disk << "\n";
   }
 }
 

@@ -25,8 +25,7 @@ double thread_cpu_seconds() {
 
 // dir/frame_NNNNNN.png into a fixed buffer: no allocation per frame.
 void frame_path(const std::string& dir, long index, char (&out)[PATH_MAX]) {
-  if (std::snprintf(out, sizeof out, "%s/frame_%06ld.png", dir.c_str(), index) >=
-      static_cast<int>(sizeof out)) {
+  if (std::snprintf(out, sizeof out, "%s/frame_%06ld.png", dir.c_str(), index) >= static_cast<int>(sizeof out)) {
     throw IoError("cannot write frames in '" + dir + "': the path is too long");
   }
 }
@@ -34,8 +33,12 @@ void frame_path(const std::string& dir, long index, char (&out)[PATH_MAX]) {
 }  // namespace
 
 FrameSink::FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index)
-    : dir_(std::move(dir)), width_(width), height_(height), video_(video),
-      next_index_(first_index), written_(first_index) {
+    : dir_(std::move(dir)),
+      width_(width),
+      height_(height),
+      video_(video),
+      next_index_(first_index),
+      written_(first_index) {
   const size_t bytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 4;
   for (int i = 0; i < kDepth; ++i) {
     buffers_[static_cast<size_t>(i)].resize(bytes);

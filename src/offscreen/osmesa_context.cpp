@@ -32,10 +32,9 @@ OsMesaContext::~OsMesaContext() {
 void OsMesaContext::resize(int width, int height) {
   if (width <= 0 || height <= 0) throw std::runtime_error("bad OSMesa buffer size");
   buffer_.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0);
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
-                         width, height)) {
-    throw std::runtime_error("cannot make the OSMesa context current at " + std::to_string(width) +
-                             "x" + std::to_string(height));
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    throw std::runtime_error("cannot make the OSMesa context current at " + std::to_string(width) + "x" +
+                             std::to_string(height));
   }
   width_ = width;
   height_ = height;

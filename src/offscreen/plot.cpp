@@ -67,9 +67,7 @@ void time_grid(Canvas& cv, const Panel& p, double t_end, double step, bool label
 }
 
 void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_end) {
-  const auto level_y = [&](int lv) {
-    return p.y1 - (static_cast<float>(lv) + 0.5f) * p.height() / 4;
-  };
+  const auto level_y = [&](int lv) { return p.y1 - (static_cast<float>(lv) + 0.5f) * p.height() / 4; };
   for (int lv = 0; lv < 4; ++lv) {
     cv.line(p.x0, level_y(lv), p.x1, level_y(lv), 1.0f, palette::grid_minor, Layer::Grid);
   }
@@ -86,8 +84,7 @@ void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_e
     const float xb = x_of(i < series.size() ? series.t(i) : series.t(i - 1));
     cv.line(xa, level_y(level(m)), xb, level_y(level(m)), 2.5f, scene::mode_color(m), Layer::Robot);
     if (i < series.size()) {
-      cv.line(xb, level_y(level(m)), xb, level_y(level(series.mode(i))), 1.0f, palette::ink_muted,
-              Layer::Path);
+      cv.line(xb, level_y(level(m)), xb, level_y(level(series.mode(i))), 1.0f, palette::ink_muted, Layer::Path);
     }
     start = i;
   }
@@ -97,11 +94,8 @@ void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_e
 // column (its first, lowest, highest and last, in time order), each at its
 // own time: spikes keep their height and steep stretches stay smooth.
 template <class Value>
-void series_line(Canvas& cv, const Panel& p, const PlotSeries& series, double t_end, double y_max,
-                 Value value) {
-  const auto x_of = [&](size_t i) {
-    return p.x0 + static_cast<float>(series.t(i) / t_end) * p.width();
-  };
+void series_line(Canvas& cv, const Panel& p, const PlotSeries& series, double t_end, double y_max, Value value) {
+  const auto x_of = [&](size_t i) { return p.x0 + static_cast<float>(series.t(i) / t_end) * p.width(); };
   const auto y_of = [&](size_t i) {
     const double v = value(i);
     const double clipped = std::isfinite(v) ? std::clamp(v, 0.0, y_max) : y_max;
@@ -139,7 +133,7 @@ void series_line(Canvas& cv, const Panel& p, const PlotSeries& series, double t_
 struct Threshold {
   std::string label;  // e.g. "rho' = 4"
   double value;
-  bool dashed;        // a switching threshold; solid: a bound the run must keep
+  bool dashed;  // a switching threshold; solid: a bound the run must keep
 };
 
 // y axis from 0 to y_max with ticks, the thresholds, then the series.
@@ -240,8 +234,8 @@ scene::Camera plot_camera(int width, int height) {
   return cam;
 }
 
-void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& info, const render::Font& font,
-                      int width, int height, scene::Scene& out) {
+void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& info, const render::Font& font, int width,
+                      int height, scene::Scene& out) {
   out.clear_all();
   out.clear = scene::srgb(0xFFFFFF);
   Canvas cv{height, font, out};
@@ -272,10 +266,10 @@ void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& inf
     // rho always in view with some room above; spikes past 2 rho are clipped.
     const auto jp = [&](size_t i) { return sr.jpinv(i); };
     const double jp_max = std::max(1.2 * c.rho, std::min(1.05 * peak_of(sr, 0.0, jp), 2.0 * c.rho));
-    value_panel(cv, jpinv, sr, t_end, jp_max,
-                {{"rho = " + number_text(c.rho), c.rho, false},
-                 {"rho' = " + number_text(c.rho_switch), c.rho_switch, true}},
-                jp);
+    value_panel(
+        cv, jpinv, sr, t_end, jp_max,
+        {{"rho = " + number_text(c.rho), c.rho, false}, {"rho' = " + number_text(c.rho_switch), c.rho_switch, true}},
+        jp);
     const auto df = [&](size_t i) { return sr.d_feas(i); };
     const double df_max = 1.05 * peak_of(sr, 1.5 * c.eps_e_switch, df);
     value_panel(cv, dfeas, sr, t_end, df_max,

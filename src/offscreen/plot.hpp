@@ -37,8 +37,8 @@ class PlotSeries {
   std::size_t size() const { return t_.size(); }
   double t(std::size_t i) const { return t_[i]; }
   Mode mode(std::size_t i) const { return mode_[i]; }
-  double jpinv(std::size_t i) const { return jpinv_[i]; }  // +inf at a singularity
-  double d_feas(std::size_t i) const { return d_feas_[i]; }  // [rad or m]
+  double jpinv(std::size_t i) const { return jpinv_[i]; }          // +inf at a singularity
+  double d_feas(std::size_t i) const { return d_feas_[i]; }        // [rad or m]
   double abs_align(std::size_t i) const { return abs_align_[i]; }  // [m]
 
  private:
@@ -58,7 +58,7 @@ scene::Camera plot_camera(int width, int height);
 
 // Fills out (cleared first): one block per series (robot), height
 // plot_height(series.size()). The font measures the tick labels.
-void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& info, const render::Font& font,
-                      int width, int height, scene::Scene& out);
+void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& info, const render::Font& font, int width,
+                      int height, scene::Scene& out);
 
 }  // namespace mm::offscreen

@@ -21,8 +21,7 @@ struct Canvas {
 
   scene::P2 at(float x, float y) const { return {x, static_cast<float>(height) - y}; }
   // A segment px pixels wide, round-capped.
-  void line(float x0, float y0, float x1, float y1, float px, const scene::Color& c,
-            scene::Layer layer) {
+  void line(float x0, float y0, float x1, float y1, float px, const scene::Color& c, scene::Layer layer) {
     scene::Capsule cap;
     cap.a = at(x0, y0);
     cap.b = at(x1, y1);
@@ -34,8 +33,7 @@ struct Canvas {
   // A horizontal dashed line from x0 to x1 at y.
   void dashed(float x0, float x1, float y, float px, const scene::Color& c, scene::Layer layer) {
     constexpr float kDash = 9.0f, kGap = 6.0f;
-    for (float x = x0; x < x1; x += kDash + kGap)
-      line(x, y, std::min(x + kDash, x1), y, px, c, layer);
+    for (float x = x0; x < x1; x += kDash + kGap) line(x, y, std::min(x + kDash, x1), y, px, c, layer);
   }
   // A 1 px outline of the rectangle.
   void frame(float x0, float y0, float x1, float y1, const scene::Color& c) {

@@ -17,8 +17,7 @@ namespace mm::offscreen {
 namespace {
 
 [[noreturn]] void refuse(const std::string& file, const std::string& why) {
-  throw InputError("--resume", "option '--resume': cannot continue the render in '" + file +
-                                   "': " + why);
+  throw InputError("--resume", "option '--resume': cannot continue the render in '" + file + "': " + why);
 }
 
 // The text after "\"key\": " up to the next ',' or '}' (frames.json is
@@ -34,8 +33,10 @@ std::optional<std::string> raw_value(const std::string& json, const std::string&
     if (to == std::string::npos) return std::nullopt;
     return json.substr(from + 1, to - from - 1);
   }
-  if (json[from] == '[') to = json.find(']', from) + 1;
-  else to = json.find_first_of(",}\n", from);
+  if (json[from] == '[')
+    to = json.find(']', from) + 1;
+  else
+    to = json.find_first_of(",}\n", from);
   if (to == std::string::npos || to <= from) return std::nullopt;
   return json.substr(from, to - from);
 }
@@ -47,8 +48,7 @@ std::string shortest(double v) {
 }
 
 // A full decode: a truncated or corrupt file fails its CRC or zlib checks.
-bool complete_png_of_size(const std::string& path, int width, int height,
-                          std::vector<png_byte>& buffer) {
+bool complete_png_of_size(const std::string& path, int width, int height, std::vector<png_byte>& buffer) {
   png_image image;
   std::memset(&image, 0, sizeof image);
   image.version = PNG_IMAGE_VERSION;
@@ -75,8 +75,7 @@ std::string text_digest(const std::string& text) {
   return hex;
 }
 
-long resumable_frames(const std::string& dir, const render::FramesManifest& expected,
-                      long frame_count) {
+long resumable_frames(const std::string& dir, const render::FramesManifest& expected, long frame_count) {
   const std::string file = dir + "/frames.json";
   std::ifstream in(file, std::ios::binary);
   if (!in) refuse(file, "there is no frames.json from an earlier render there");
@@ -93,8 +92,7 @@ long resumable_frames(const std::string& dir, const render::FramesManifest& expe
   };
   const Check checks[] = {
       {"fps", shortest(expected.fps), "--fps"},
-      {"size", "[" + std::to_string(expected.width) + ", " + std::to_string(expected.height) + "]",
-       "--size"},
+      {"size", "[" + std::to_string(expected.width) + ", " + std::to_string(expected.height) + "]", "--size"},
       {"duration", shortest(key.duration), "--duration"},
       {"panel", key.panel ? "true" : "false", "--panel"},
       {"scenario_key", key.scenario_key, "SCENARIO and --set"},
@@ -102,25 +100,22 @@ long resumable_frames(const std::string& dir, const render::FramesManifest& expe
   for (const Check& c : checks) {
     const std::optional<std::string> was = raw_value(json, c.json_key);
     if (!was) {
-      refuse(file, std::string("it has no \"") + c.json_key +
-                       "\" (not written by a render of this version)");
+      refuse(file, std::string("it has no \"") + c.json_key + "\" (not written by a render of this version)");
     }
     // Numbers are compared by value: the file has the shortest round trip.
     const bool number = c.json_key == std::string("fps") || c.json_key == std::string("duration");
-    const bool same = number ? std::strtod(was->c_str(), nullptr) == std::strtod(c.now.c_str(), nullptr)
-                             : *was == c.now;
+    const bool same =
+        number ? std::strtod(was->c_str(), nullptr) == std::strtod(c.now.c_str(), nullptr) : *was == c.now;
     if (!same) {
-      refuse(file, std::string("it was rendered with different ") + c.option + " (" +
-                       c.json_key + " " + *was + " there, " + c.now +
-                       " now); give the same arguments, or render into a new directory");
+      refuse(file, std::string("it was rendered with different ") + c.option + " (" + c.json_key + " " + *was +
+                       " there, " + c.now + " now); give the same arguments, or render into a new directory");
     }
   }
 
   std::vector<png_byte> buffer;
   long k = 0;
   while (k < frame_count &&
-         complete_png_of_size(dir + "/" + render::frame_file_name(k), expected.width,
-                              expected.height, buffer)) {
+         complete_png_of_size(dir + "/" + render::frame_file_name(k), expected.width, expected.height, buffer)) {
     ++k;
   }
   return k;

@@ -17,8 +17,7 @@ namespace mm::offscreen {
 // Throws InputError ("--resume") when there is no frames.json in dir, or it
 // does not match `expected` (the manifest this run would write); the message
 // names the file and the argument that differs.
-long resumable_frames(const std::string& dir, const render::FramesManifest& expected,
-                      long frame_count);
+long resumable_frames(const std::string& dir, const render::FramesManifest& expected, long frame_count);
 
 // A short digest (16 hex digits, FNV-1a 64) of text, for RenderKey.
 std::string text_digest(const std::string& text);

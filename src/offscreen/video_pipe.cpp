@@ -50,8 +50,7 @@ std::string find_ffmpeg() {
     const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
     const std::string candidate = dir + "/ffmpeg";
     struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-        ::access(candidate.c_str(), X_OK) == 0) {
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0) {
       return candidate;
     }
     start = end + 1;
@@ -147,8 +146,7 @@ void VideoPipe::commit() {
   committed_ = true;
   if (status != 0) {
     ::unlink(tmp_path_.c_str());
-    throw IoError("cannot write '" + path_ + "': ffmpeg failed (exit status " +
-                  std::to_string(status) + ")");
+    throw IoError("cannot write '" + path_ + "': ffmpeg failed (exit status " + std::to_string(status) + ")");
   }
   if (::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     const int error = errno;

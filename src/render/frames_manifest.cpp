@@ -15,7 +15,6 @@ std::string frame_file_name(long index) {
   return name;
 }
 
-
 namespace {
 
 void number(std::string& out, double v) {

@@ -22,7 +22,7 @@ struct FrameRecord {
 // What `mmsim-headless render --resume` compares before it reuses frames:
 // the arguments that decide the pictures, beyond fps and size.
 struct RenderKey {
-  double duration = 0.0;     // [s]
+  double duration = 0.0;  // [s]
   bool panel = false;
   std::string scenario_key;  // digest of the scenario in force (--set applied)
 };

@@ -17,8 +17,7 @@ Renderer::~Renderer() {
 void Renderer::init() {
   for (int kind = 0; kind < kShapeKinds; ++kind) {
     ShapeProgram& sp = shape_programs_[static_cast<size_t>(kind)];
-    sp.program.build("shape", kShapeVertSource, kShapeFragSource,
-                     "#define SHAPE_KIND " + std::to_string(kind) + "\n");
+    sp.program.build("shape", kShapeVertSource, kShapeFragSource, "#define SHAPE_KIND " + std::to_string(kind) + "\n");
     sp.center = sp.program.uniform("u_center");
     sp.scale = sp.program.uniform("u_scale");
     sp.ppm = sp.program.uniform("u_ppm");
@@ -34,8 +33,8 @@ void Renderer::init() {
   glGenTextures(1, &atlas_texture_);
   glBindTexture(GL_TEXTURE_2D, atlas_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font_.atlas_width(), font_.atlas_height(), 0, GL_RED,
-               GL_UNSIGNED_BYTE, font_.atlas_pixels());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font_.atlas_width(), font_.atlas_height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+               font_.atlas_pixels());
   // Glyphs land texel-on-pixel; linear only matters for the white texel
   // under a stretched rectangle, which is white all around.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -61,8 +60,8 @@ void Renderer::draw(const scene::Scene& scene, const scene::Camera& camera) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_FRAMEBUFFER_SRGB);
-  glClearColor(linear_to_srgb(scene.clear.r), linear_to_srgb(scene.clear.g),
-               linear_to_srgb(scene.clear.b), scene.clear.a);
+  glClearColor(linear_to_srgb(scene.clear.r), linear_to_srgb(scene.clear.g), linear_to_srgb(scene.clear.b),
+               scene.clear.a);
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_BLEND);
   // Straight alpha in colour; alpha accumulates as coverage.
@@ -73,10 +72,8 @@ void Renderer::draw(const scene::Scene& scene, const scene::Camera& camera) {
   const auto ppm = static_cast<float>(camera.pixels_per_meter);
   for (const ShapeProgram& sp : shape_programs_) {
     sp.program.use();
-    glUniform2f(sp.center, static_cast<float>(camera.center.x()),
-                static_cast<float>(camera.center.y()));
-    glUniform2f(sp.scale, 2.0f * ppm / static_cast<float>(width_),
-                2.0f * ppm / static_cast<float>(height_));
+    glUniform2f(sp.center, static_cast<float>(camera.center.x()), static_cast<float>(camera.center.y()));
+    glUniform2f(sp.scale, 2.0f * ppm / static_cast<float>(width_), 2.0f * ppm / static_cast<float>(height_));
     glUniform1f(sp.ppm, ppm);
   }
   for (const ShapeRun& run : runs_) {

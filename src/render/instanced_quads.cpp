@@ -31,9 +31,8 @@ void InstancedQuads::init() {
 void InstancedQuads::point_attributes(size_t first) {
   const size_t base = first * kStride;
   for (GLuint i = 0; i < 3; ++i) {
-    glVertexAttribPointer(
-        i, 4, GL_FLOAT, GL_FALSE, kStride,
-        reinterpret_cast<const void*>(base + static_cast<size_t>(i) * 4 * sizeof(float)));
+    glVertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, kStride,
+                          reinterpret_cast<const void*>(base + static_cast<size_t>(i) * 4 * sizeof(float)));
   }
 }
 
@@ -45,8 +44,7 @@ void InstancedQuads::upload(const void* instances, size_t count) {
     // Grow with headroom, so that a slowly growing scene (a trail)
     // reallocates rarely.
     capacity_bytes_ = bytes + bytes / 2;
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_bytes_), nullptr,
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_bytes_), nullptr, GL_STREAM_DRAW);
   }
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), instances);
 }

@@ -33,12 +33,10 @@ void on_warning(png_structp, png_const_charp) {}
 
 // Kept apart from any C++ object with a destructor: libpng reports errors
 // by longjmp, which must not cross one.
-bool encode(png_structp png, png_infop info, const std::uint8_t* rgba, int width, int height,
-            png_bytep* rows) {
+bool encode(png_structp png, png_infop info, const std::uint8_t* rgba, int width, int height, png_bytep* rows) {
   if (setjmp(png_jmpbuf(png)) != 0) return false;
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
@@ -55,8 +53,7 @@ bool encode(png_structp png, png_infop info, const std::uint8_t* rgba, int width
 
 }  // namespace
 
-void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height,
-                std::vector<std::uint8_t>& out) {
+void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height, std::vector<std::uint8_t>& out) {
   out.clear();
   Encoder enc{&out, nullptr};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &enc, on_error, on_warning);

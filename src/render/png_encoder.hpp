@@ -12,7 +12,6 @@ namespace mm::render {
 // 8-bit RGB PNG (frames are opaque), top row first as PNG wants. out is
 // replaced and reuses its capacity. Throws std::runtime_error on a libpng
 // error.
-void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height,
-                std::vector<std::uint8_t>& out);
+void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height, std::vector<std::uint8_t>& out);
 
 }  // namespace mm::render

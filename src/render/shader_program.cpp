@@ -21,8 +21,7 @@ GLuint compile(const char* name, GLenum stage, const char* source, const std::st
   // #version must stay the first line.
   const std::string text = source;
   const size_t eol = text.find('\n');
-  const std::string full =
-      eol == std::string::npos ? text : text.substr(0, eol + 1) + defines + text.substr(eol + 1);
+  const std::string full = eol == std::string::npos ? text : text.substr(0, eol + 1) + defines + text.substr(eol + 1);
   const char* full_source = full.c_str();
   const GLuint shader = glCreateShader(stage);
   glShaderSource(shader, 1, &full_source, nullptr);
@@ -32,8 +31,7 @@ GLuint compile(const char* name, GLenum stage, const char* source, const std::st
   if (ok != GL_TRUE) {
     const std::string log = shader_log(shader);
     glDeleteShader(shader);
-    throw std::runtime_error(std::string("shader '") + name +
-                             (stage == GL_VERTEX_SHADER ? ".vert'" : ".frag'") +
+    throw std::runtime_error(std::string("shader '") + name + (stage == GL_VERTEX_SHADER ? ".vert'" : ".frag'") +
                              " does not compile: " + log);
   }
   return shader;

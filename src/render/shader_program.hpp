@@ -15,8 +15,7 @@ class ShaderProgram {
 
   // name: for messages only. defines (e.g. "#define SHAPE_KIND 2\n") go
   // into both stages right after their #version line.
-  void build(const char* name, const char* vertex_source, const char* fragment_source,
-             const std::string& defines = "");
+  void build(const char* name, const char* vertex_source, const char* fragment_source, const std::string& defines = "");
   void use() const;
   // Location of a uniform; -1 (ignored by glUniform*) if the compiler
   // removed it.

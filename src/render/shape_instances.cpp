@@ -15,8 +15,7 @@ size_t layer_index(Layer layer) {
   return i < kLayers ? i : kLayers - 1;  // an out-of-range layer goes on top
 }
 
-ShapeInstance make(ShapeKind kind, float g0, float g1, float g2, float g3, float p0, float p1,
-                   const scene::Color& c) {
+ShapeInstance make(ShapeKind kind, float g0, float g1, float g2, float g3, float p0, float p1, const scene::Color& c) {
   return {{g0, g1, g2, g3}, {p0, p1, static_cast<float>(kind), 0.0f}, {c.r, c.g, c.b, c.a}};
 }
 
@@ -42,15 +41,13 @@ void count(const Shapes& shapes, std::array<size_t, kLayers>& n) {
 }
 
 template <class Shapes>
-void place(const Shapes& shapes, std::array<size_t, kLayers>& next,
-           std::vector<ShapeInstance>& out) {
+void place(const Shapes& shapes, std::array<size_t, kLayers>& next, std::vector<ShapeInstance>& out) {
   for (const auto& s : shapes) out[next[layer_index(s.layer)]++] = make(s);
 }
 
 }  // namespace
 
-void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out,
-                    std::vector<ShapeRun>& runs) {
+void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out, std::vector<ShapeRun>& runs) {
   // A counting sort by layer: stable, so within a layer the kinds keep the
   // order in which they are placed below.
   std::array<size_t, kLayers> next{};

@@ -41,7 +41,6 @@ struct ShapeRun {
 
 // Replaces the contents of out and runs (consecutive, covering out in
 // order); reuses their capacity, so a steady scene does not allocate.
-void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out,
-                    std::vector<ShapeRun>& runs);
+void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out, std::vector<ShapeRun>& runs);
 
 }  // namespace mm::render

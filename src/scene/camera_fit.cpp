@@ -25,8 +25,8 @@ Bounds content(const Simulation& sim) {
   const Path& path = sim.scenario().path;
   Bounds bb;
   // The chassis and wheels fit in a circle about p_m.
-  const double body_r = std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius),
-                                   0.5 * b.chassis_width + 0.5 * b.wheel_width);
+  const double body_r =
+      std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width);
   bb.add(k.p_m, body_r);
   for (int i = 0; i <= sim.scenario().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
   for (int i = 0; i < sim.scenario().robot.n; ++i) bb.add(k.link_end[i], 0.5 * b.link_width);  // the tips of a tree
@@ -39,9 +39,15 @@ Bounds content(const Simulation& sim) {
     bb.add(push.goal, push.tolerance);
   }
   switch (path.kind) {
-    case PathKind::SetPoint: bb.add(path.target); break;
-    case PathKind::Circle: bb.add(path.center, path.radius); break;
-    case PathKind::Lemniscate: bb.add(path.center, path.size); break;
+    case PathKind::SetPoint:
+      bb.add(path.target);
+      break;
+    case PathKind::Circle:
+      bb.add(path.center, path.radius);
+      break;
+    case PathKind::Lemniscate:
+      bb.add(path.center, path.size);
+      break;
     case PathKind::Polyline:
       for (const Vec2& p : path.points) bb.add(p);
       break;
@@ -57,8 +63,8 @@ Camera fit_camera(const Simulation& sim, int width, int height) {
 }
 
 Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height) {
-  constexpr double kPad = 0.3;      // [m]
-  constexpr double kEdge = 0.05;    // fraction of the viewport kept free on each side
+  constexpr double kPad = 0.3;    // [m]
+  constexpr double kEdge = 0.05;  // fraction of the viewport kept free on each side
   const Bounds bb{lo, hi};
   const Vec2 size = (bb.hi - bb.lo) + Vec2::Constant(2.0 * kPad);
   const double w = width, h = height;

@@ -38,8 +38,7 @@ int outline(const ObjectSpec& spec, const Pose2& pose, Vec2* out) {
   return n;
 }
 
-void add_outline(const Vec2* v, int n, float width, float pixel_width, const Color& c, Layer layer,
-                 Scene& out) {
+void add_outline(const Vec2* v, int n, float width, float pixel_width, const Color& c, Layer layer, Scene& out) {
   for (int i = 0; i < n; ++i) {
     Capsule cap;
     cap.a = p2(v[i]);
@@ -123,11 +122,10 @@ void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     const ModeState& m = sim.robot(i).mode();
     if (m.mode == Mode::T) {
-      std::snprintf(text[n], 96, "robot %d: t (%c -> %c)  error %.4f m", i, mode_char(m.from),
-                    mode_char(m.to), sim.robot(i).tracking_error());
-    } else {
-      std::snprintf(text[n], 96, "robot %d: %c  error %.4f m", i, mode_char(m.mode),
+      std::snprintf(text[n], 96, "robot %d: t (%c -> %c)  error %.4f m", i, mode_char(m.from), mode_char(m.to),
                     sim.robot(i).tracking_error());
+    } else {
+      std::snprintf(text[n], 96, "robot %d: %c  error %.4f m", i, mode_char(m.mode), sim.robot(i).tracking_error());
     }
     colors[n++] = &mode_color(m.mode);
   }
@@ -139,15 +137,14 @@ void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
   const float bottom = y0 + 2.0f * pad + n * line;
   out.screen_rects.push_back(
       {{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
-  for (int i = 0; i < n; ++i)
-    labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
+  for (int i = 0; i < n; ++i) labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
   add_legend(std::nullopt, bottom, out, labels);  // each robot has its own mode
 }
 
 }  // namespace
 
-void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object,
-                      const Camera& cam, Scene& out) {
+void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object, const Camera& cam,
+                      Scene& out) {
   out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
   const RunSpec& sc = sim.spec();
@@ -163,8 +160,8 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
       add_trail(h.trail(), r.kinematics().p_e, r.time(), h.options().trail_seconds, out);
     }
     add_robot(rs.robot, rs.world.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
-    add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true,
-               RobotHits{}, out);
+    add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{},
+               out);
     add_target(r.reference().p, out);
     // Each robot named beside its platform, in its mode's colour, as the
     // overlay, the panel and the trace (rI.) number it.
@@ -196,8 +193,8 @@ Camera fit_coop_camera(const Run& sim, int width, int height) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
     const BodySpec& b = r.scenario().world.body;
-    add(r.kinematics().p_m, std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius),
-                                       0.5 * b.chassis_width + 0.5 * b.wheel_width));
+    add(r.kinematics().p_m,
+        std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width));
     for (int j = 0; j <= r.scenario().robot.n; ++j) add(r.kinematics().points[j], 0.5 * b.link_width);
   }
   return fit_camera_box(lo, hi, width, height);

@@ -70,8 +70,7 @@ void add_scale_bar(const Camera& cam, Scene& out, LabelWriter& labels) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g m", len);
   const float tw = text_width_px(std::strlen(buf), text);
-  out.screen_rects.push_back({{x0 - 8.0f, top - 6.0f}, {std::max(x1, x0 + tw) + 8.0f, y1 + 8.0f},
-                              palette::panel});
+  out.screen_rects.push_back({{x0 - 8.0f, top - 6.0f}, {std::max(x1, x0 + tw) + 8.0f, y1 + 8.0f}, palette::panel});
   out.screen_rects.push_back({{x0, y0}, {x1, y1}, palette::ink});
   // End ticks, 2 px wide, narrower than the bar so the bar stays the widest.
   out.screen_rects.push_back({{x0, y0 - 6.0f}, {x0 + 2.0f, y1}, palette::ink});

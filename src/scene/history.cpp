@@ -52,8 +52,8 @@ void History::record(const Simulation& sim) {
     next_ghost_ = next_multiple(step, ghost_every_);
   }
   if (step >= next_series_) {
-    series_.push({sim.time(), sim.mode().mode, k.jpinv(), k.d_feas, k.align, sim.tracking_error(),
-                  sim.controls().u_v, sim.controls().u_w});
+    series_.push({sim.time(), sim.mode().mode, k.jpinv(), k.d_feas, k.align, sim.tracking_error(), sim.controls().u_v,
+                  sim.controls().u_w});
     next_series_ = next_multiple(step, series_every_);
   }
 }

@@ -15,17 +15,17 @@ class Simulation;
 namespace mm::scene {
 
 struct HistoryOptions {
-  double trail_seconds = 20.0;  // [s] how far back the EE trail reaches
-  double trail_period = 0.01;   // [s] one trail point per period (2000 points at 20 s)
-  double ghost_period = 1.0;    // [s] ghosts at whole multiples of this sim time
-  int ghost_count = 3;          // ghosts kept (the newest ones)
-  double series_seconds = 60.0; // [s] how far back the plot series reach
-  double series_period = 0.01;  // [s]
+  double trail_seconds = 20.0;   // [s] how far back the EE trail reaches
+  double trail_period = 0.01;    // [s] one trail point per period (2000 points at 20 s)
+  double ghost_period = 1.0;     // [s] ghosts at whole multiples of this sim time
+  int ghost_count = 3;           // ghosts kept (the newest ones)
+  double series_seconds = 60.0;  // [s] how far back the plot series reach
+  double series_period = 0.01;   // [s]
 };
 
 struct TrailPoint {
-  double t = 0.0;            // sim time [s]
-  Vec2 p = Vec2::Zero();     // EE, world frame [m]
+  double t = 0.0;         // sim time [s]
+  Vec2 p = Vec2::Zero();  // EE, world frame [m]
 };
 
 struct Ghost {
@@ -35,14 +35,14 @@ struct Ghost {
 
 // One row of the plot series, the trace's scalars at time t.
 struct SeriesSample {
-  double t = 0.0;        // [s]
+  double t = 0.0;  // [s]
   Mode mode = Mode::E;
-  double jpinv = 0.0;    // ||J^+|| [1/m], +inf at a singularity
-  double d_feas = 0.0;   // d(q, F^c), +inf without limits
-  double align = 0.0;    // [m]
-  double error = 0.0;    // ||p_ref - p_e|| [m]
-  double u_v = 0.0;      // [m/s]
-  double u_w = 0.0;      // [rad/s]
+  double jpinv = 0.0;   // ||J^+|| [1/m], +inf at a singularity
+  double d_feas = 0.0;  // d(q, F^c), +inf without limits
+  double align = 0.0;   // [m]
+  double error = 0.0;   // ||p_ref - p_e|| [m]
+  double u_v = 0.0;     // [m/s]
+  double u_w = 0.0;     // [rad/s]
 };
 
 class History {
@@ -58,13 +58,13 @@ class History {
   void clear();
 
   const Ring<TrailPoint>& trail() const { return trail_; }  // oldest first
-  const Ring<Ghost>& ghosts() const { return ghosts_; }  // oldest first
+  const Ring<Ghost>& ghosts() const { return ghosts_; }     // oldest first
   const Ring<SeriesSample>& series() const { return series_; }
   const HistoryOptions& options() const { return opt_; }
 
  private:
   HistoryOptions opt_;
-  long trail_every_, ghost_every_, series_every_;  // periods in steps
+  long trail_every_, ghost_every_, series_every_;           // periods in steps
   long next_trail_ = 0, next_ghost_ = 0, next_series_ = 0;  // next step to sample
   long last_step_ = -1;
   Ring<TrailPoint> trail_;

@@ -62,8 +62,10 @@ void add_push_goal(const PushSpec& push, Scene& out) {
   a.layer = Layer::Path;
   out.arcs.push_back(a);
   const double h = 0.06;  // half length of the cross bars [m]
-  out.capsules.push_back(hairline(push.goal - Vec2(h, 0), push.goal + Vec2(h, 0), 2.0f, palette::prop_edge, Layer::Path));
-  out.capsules.push_back(hairline(push.goal - Vec2(0, h), push.goal + Vec2(0, h), 2.0f, palette::prop_edge, Layer::Path));
+  out.capsules.push_back(
+      hairline(push.goal - Vec2(h, 0), push.goal + Vec2(h, 0), 2.0f, palette::prop_edge, Layer::Path));
+  out.capsules.push_back(
+      hairline(push.goal - Vec2(0, h), push.goal + Vec2(0, h), 2.0f, palette::prop_edge, Layer::Path));
 }
 
 void add_trail(const Ring<TrailPoint>& trail, const Vec2& p_e, double now, double span, Scene& out) {

@@ -50,10 +50,10 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   fmt_value(v, sizeof v, jp);
   std::snprintf(L.next(jp >= c.rho_switch), 96, "||J+|| = %s  (rho' %g, rho %g)", v, c.rho_switch, c.rho);
   fmt_value(v, sizeof v, k.d_feas);
-  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "d(q,F^c) = %s  (eps_e' %g, eps_e %g)", v,
-                c.eps_e_switch, c.eps_e);
-  std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (eps_m' %g, delta_p %g)",
-                k.align, c.eps_m_switch, c.delta_p);
+  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "d(q,F^c) = %s  (eps_e' %g, eps_e %g)", v, c.eps_e_switch,
+                c.eps_e);
+  std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (eps_m' %g, delta_p %g)", k.align,
+                c.eps_m_switch, c.delta_p);
   std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());
   if (world) {
     const bool now = any_overlap(*world);
@@ -66,8 +66,8 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   for (int i = 0; i < L.n; ++i) widest = std::max(widest, std::strlen(L.text[i]));
   const float x0 = kOverlayMargin, y0 = kOverlayMargin;
   const float bottom = y0 + 2.0f * pad + L.n * line;
-  out.screen_rects.push_back({{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom},
-                              palette::panel});
+  out.screen_rects.push_back(
+      {{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
   for (int i = 0; i < L.n; ++i) {
     labels.add(L.text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText,
                L.alarm[i] ? palette::alarm : palette::ink);
@@ -89,7 +89,8 @@ void add_legend(std::optional<Mode> current, float y, Scene& out, LabelWriter& l
     const bool now = current && e.mode == *current;
     const bool muted = current && !now;
     const Color& col = mode_color(e.mode);
-    if (now) out.screen_rects.push_back({{x0 + 2.0f, row - 2.0f}, {x1 - 2.0f, row + line - 2.0f}, with_alpha(col, 0.2f)});
+    if (now)
+      out.screen_rects.push_back({{x0 + 2.0f, row - 2.0f}, {x1 - 2.0f, row + line - 2.0f}, with_alpha(col, 0.2f)});
     const float sx = x0 + pad + marker;
     const float sy = row + 0.5f * (line - swatch) - 2.0f;
     out.screen_rects.push_back({{sx, sy}, {sx + swatch, sy + swatch}, col});

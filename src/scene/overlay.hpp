@@ -11,7 +11,7 @@
 
 namespace mm::scene {
 
-inline constexpr float kOverlayMargin = 8.0f;  // [px] from the top-left corner
+inline constexpr float kOverlayMargin = 8.0f;     // [px] from the top-left corner
 inline constexpr float kOverlayText = kTextSize;  // [px]
 inline constexpr float kLegendText = kTextSize;   // [px]
 

@@ -41,9 +41,9 @@ inline const Color grid_minor = srgb(0xDCDCDA);
 inline const Color grid_major = srgb(0xBDBDBA);
 inline const Color grid_axis = srgb(0x9A9A96);  // the world x and y axes
 
-inline const Color ink = srgb(0x202020);        // text, joints, EE, scale bar
-inline const Color ink_muted = srgb(0x707070);  // legend entries not current
-inline const Color alarm = srgb(0xD62728);      // past a threshold, overlaps
+inline const Color ink = srgb(0x202020);           // text, joints, EE, scale bar
+inline const Color ink_muted = srgb(0x707070);     // legend entries not current
+inline const Color alarm = srgb(0xD62728);         // past a threshold, overlaps
 inline const Color panel = srgb(0xFFFFFF, 0.78f);  // overlay background
 
 inline const Color chassis = srgb(0x8C96A0);
@@ -72,10 +72,14 @@ inline const Color grab = srgb(0xFFB000, 0.8f);
 
 inline const Color& mode_color(Mode m) {
   switch (m) {
-    case Mode::E: return palette::mode_e;
-    case Mode::M: return palette::mode_m;
-    case Mode::P: return palette::mode_p;
-    case Mode::T: return palette::mode_t;
+    case Mode::E:
+      return palette::mode_e;
+    case Mode::M:
+      return palette::mode_m;
+    case Mode::P:
+      return palette::mode_p;
+    case Mode::T:
+      return palette::mode_t;
   }
   return palette::ink;
 }

@@ -38,8 +38,8 @@ void add_arrow(const Vec2& from, const Vec2& to, double width, const Color& c, L
 
 double limit_arc_radius(const BodySpec& body) { return std::max(0.1, 2.5 * body.link_width); }
 
-void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
-               const Color& link_color, const RobotHits& hits, Scene& out) {
+void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k, const Color& link_color,
+               const RobotHits& hits, Scene& out) {
   const double theta = angle_of(k.heading);
   const Vec2 half(0.5 * body.chassis_length, 0.5 * body.chassis_width);
   const Color fill = hits.chassis ? with_alpha(palette::alarm, 0.55f) : palette::chassis;
@@ -51,8 +51,8 @@ void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
     out.boxes.push_back(box(wheel_center(body, k, side), wheel_half, theta, palette::wheel, Layer::Platform));
   }
   // Heading: an arrow along R e1 over the chassis, 60 % of its length.
-  add_arrow(k.p_m - 0.25 * body.chassis_length * k.heading, k.p_m + 0.35 * body.chassis_length * k.heading,
-            0.02, palette::heading, Layer::Robot, out);
+  add_arrow(k.p_m - 0.25 * body.chassis_length * k.heading, k.p_m + 0.35 * body.chassis_length * k.heading, 0.02,
+            palette::heading, Layer::Robot, out);
 
   for (int i = 0; i < robot.n; ++i) {
     const Color& c = hits.link(i) ? palette::alarm : link_color;
@@ -60,8 +60,8 @@ void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
   }
 }
 
-void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, const VecQ& q,
-                double warn, bool ranges, const RobotHits& hits, Scene& out) {
+void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, const VecQ& q, double warn, bool ranges,
+                const RobotHits& hits, Scene& out) {
   const double lw = body.link_width;
   const double r = limit_arc_radius(body);
   const double thin = 0.25 * lw;  // range strokes [m]
@@ -121,11 +121,11 @@ void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, c
 void add_ghost(const Robot& robot, const BodySpec& body, const Kinematics& k, Scene& out) {
   const double theta = angle_of(k.heading);
   const double edge = 0.012;  // outline width [m]
-  out.boxes.push_back(box(k.p_m, Vec2(0.5 * body.chassis_length, 0.5 * body.chassis_width), theta,
-                          palette::ghost, Layer::Ghosts, edge));
+  out.boxes.push_back(box(k.p_m, Vec2(0.5 * body.chassis_length, 0.5 * body.chassis_width), theta, palette::ghost,
+                          Layer::Ghosts, edge));
   for (double side : {1.0, -1.0}) {
-    out.boxes.push_back(box(wheel_center(body, k, side), Vec2(body.wheel_radius, 0.5 * body.wheel_width),
-                            theta, palette::ghost, Layer::Ghosts, edge));
+    out.boxes.push_back(box(wheel_center(body, k, side), Vec2(body.wheel_radius, 0.5 * body.wheel_width), theta,
+                            palette::ghost, Layer::Ghosts, edge));
   }
   for (int i = 0; i < robot.n; ++i) {
     out.capsules.push_back(capsule(k.points[i], k.link_end[i], body.link_width, palette::ghost, Layer::Ghosts));

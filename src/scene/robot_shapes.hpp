@@ -20,8 +20,8 @@ struct RobotHits {
 
 // Chassis and wheels (Layer::Platform), heading arrow and links as
 // capsules from points[i] to link_end[i] (Layer::Robot), link_color unless hit.
-void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
-               const Color& link_color, const RobotHits& hits, Scene& out);
+void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k, const Color& link_color,
+               const RobotHits& hits, Scene& out);
 
 // Layer::Joints: a disc at each joint; for a revolute joint with both
 // limits an arc over [prev + min, prev + max] (prev: world angle of the
@@ -32,8 +32,8 @@ void add_robot(const Robot& robot, const BodySpec& body, const Kinematics& k,
 // limit. Then the EE disc (red when hit); for a tree, a hand disc on every
 // tip (red when one is hit), a hairline from each tip of the operational
 // point to p_e, and p_e as a smaller disc with a light centre.
-void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, const VecQ& q,
-                double warn, bool ranges, const RobotHits& hits, Scene& out);
+void add_joints(const Robot& robot, const BodySpec& body, const Kinematics& k, const VecQ& q, double warn, bool ranges,
+                const RobotHits& hits, Scene& out);
 
 // Radius of the limit arcs [m], from the link width.
 double limit_arc_radius(const BodySpec& body);

@@ -16,7 +16,20 @@ struct Color {
 // Back to front. Items of a lower layer are drawn first. Platform (chassis
 // and wheels) sits under Robot (links, heading arrow) so that the links are
 // drawn over the chassis whatever order the renderer gives the kinds.
-enum class Layer : std::uint8_t { Background, Grid, Path, Walls, Props, Trail, Ghosts, Platform, Robot, Joints, Markers, Count };
+enum class Layer : std::uint8_t {
+  Background,
+  Grid,
+  Path,
+  Walls,
+  Props,
+  Trail,
+  Ghosts,
+  Platform,
+  Robot,
+  Joints,
+  Markers,
+  Count
+};
 
 struct P2 {
   float x = 0, y = 0;  // world [m]
@@ -98,12 +111,16 @@ struct Scene {
   std::vector<Box> boxes;
   std::vector<Arc> arcs;
   std::vector<Ellipse> ellipses;
-  std::vector<Label> labels;        // drawn after all shapes
+  std::vector<Label> labels;             // drawn after all shapes
   std::vector<ScreenRect> screen_rects;  // drawn after shapes, before labels
 
   // Every shape but the labels, which a LabelWriter reuses frame to frame.
   void clear_shapes() {
-    discs.clear(); capsules.clear(); boxes.clear(); arcs.clear(); ellipses.clear();
+    discs.clear();
+    capsules.clear();
+    boxes.clear();
+    arcs.clear();
+    ellipses.clear();
     screen_rects.clear();
   }
   void clear_all() {

@@ -10,8 +10,8 @@
 
 namespace mm::scene {
 
-void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world,
-                 const Camera& cam, const SceneOptions& opt, Scene& out) {
+void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world, const Camera& cam,
+                 const SceneOptions& opt, Scene& out) {
   out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
 

@@ -33,7 +33,7 @@ struct SceneOptions {
 
 // Fills out (everything but out.clear is replaced). Links take the colour
 // of the current mode (palette.hpp; t has its own colour).
-void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world,
-                 const Camera& cam, const SceneOptions& opt, Scene& out);
+void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world, const Camera& cam,
+                 const SceneOptions& opt, Scene& out);
 
 }  // namespace mm::scene

@@ -33,8 +33,7 @@ inline Disc disc(const Vec2& c, double r, const Color& col, Layer l, double stro
 }
 
 // half: half extents [m] along the box's own axes; angle [rad].
-inline Box box(const Vec2& c, const Vec2& half, double angle, const Color& col, Layer l,
-               double stroke = 0.0) {
+inline Box box(const Vec2& c, const Vec2& half, double angle, const Color& col, Layer l, double stroke = 0.0) {
   return {p2(c), p2(half), static_cast<float>(angle), static_cast<float>(stroke), col, l};
 }
 

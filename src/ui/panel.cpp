@@ -80,8 +80,8 @@ void commit(const Run& run, PanelModel& m, PanelRequests& r, const std::string& 
 }
 
 // One number field of the drafts: edited, validated, applied or reverted.
-void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::string& label,
-                  const std::string& key, double* v, const std::string& tooltip) {
+void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::string& label, const std::string& key,
+                  double* v, const std::string& tooltip) {
   if (param(label.c_str(), key.c_str(), v, m.interactive, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
     commit(run, m, r, key, number_text(*v));
   }
@@ -308,8 +308,8 @@ void reference_section(const Run& run, const Simulation& sim, PanelModel& m, Pan
     changed |= param("y", "target.y", &m.draft_target.y(), m.interactive);
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
   } else {
-    ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(),
-                path.speed, sim.path_s());
+    ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(), path.speed,
+                sim.path_s());
     ImGui::TextWrapped("s advances only in e and in the first half of e -> t (Remark 3).");
   }
   ImGui::Text("error %.4f m", sim.tracking_error());
@@ -343,11 +343,11 @@ void robots_section(const Run& run, PanelModel& m) {
     mode_badge(r.mode());
     ImGui::SameLine();
     // Red past the switching thresholds (e leaves there), as the overlay.
-    ImGui::TextColored(k.jpinv() > p.rho_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text),
-                       "||J+|| %.2f", k.jpinv());
+    ImGui::TextColored(k.jpinv() > p.rho_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "||J+|| %.2f",
+                       k.jpinv());
     ImGui::SameLine();
-    ImGui::TextColored(k.d_feas < p.eps_e_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text),
-                       "d(q,F^c) %.2f", k.d_feas);
+    ImGui::TextColored(k.d_feas < p.eps_e_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "d(q,F^c) %.2f",
+                       k.d_feas);
     ImGui::PopID();
   }
   ImGui::TextDisabled("the sections below are robot %d's", m.robot);
@@ -460,14 +460,17 @@ void plots_section(const Simulation& sim, PanelModel& m) {
   }
   mode_plot(m);
   const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
-  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f,
-       {{rho, kBoundCol}, {rho_s, kBoundCol, true}});
+  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}});
   const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
   plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}});
   const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
               dp = static_cast<float>(p.delta_p);
   plot("align [m]: eps_m, eps_m' (dashed), delta_p (grey)", m, kAlign, -2.0f, 2.0f,
-       {{em, kBoundCol}, {-em, kBoundCol}, {em_s, kBoundCol, true}, {-em_s, kBoundCol, true}, {dp, kZeroCol, true},
+       {{em, kBoundCol},
+        {-em, kBoundCol},
+        {em_s, kBoundCol, true},
+        {-em_s, kBoundCol, true},
+        {dp, kZeroCol, true},
         {-dp, kZeroCol, true}});
   const float uv = static_cast<float>(p.u_v_max), uw = static_cast<float>(p.u_w_max);
   plot("u_v [m/s]: +-U_v", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
@@ -506,9 +509,12 @@ PathState path_state(const Run& run) {
 
 const char* path_state_name(PathState s) {
   switch (s) {
-    case PathState::Moving: return "moving";
-    case PathState::Held: return "held (a robot is out of e)";
-    case PathState::Finished: return "at the end";
+    case PathState::Moving:
+      return "moving";
+    case PathState::Held:
+      return "held (a robot is out of e)";
+    case PathState::Finished:
+      return "at the end";
   }
   return "";
 }
@@ -529,8 +535,8 @@ void validate_drafts(const Run& run, PanelModel& m) {
   m.conditions = check_param_values(m.draft, m.draft_robot.n);
   if (m.conditions.empty()) m.conditions = check_joint_limits(m.draft_robot);
   if (m.conditions.empty()) {
-    m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt,
-                                    sim.scenario().sim.duration);
+    m.conditions =
+        check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt, sim.scenario().sim.duration);
   }
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {

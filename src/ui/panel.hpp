@@ -19,20 +19,20 @@ namespace mm::ui {
 struct PanelModel {
   bool interactive = true;  // false in headless frames: widgets show, nothing edits
   bool paused = false;
-  double speed = 1.0;       // simulated seconds per wall second, 0.1 .. 10
-  double frame_ms = 0.0;    // last frame's wall time [ms]
-  bool sim_lagging = false; // the sim cannot keep up at this speed
+  double speed = 1.0;        // simulated seconds per wall second, 0.1 .. 10
+  double frame_ms = 0.0;     // last frame's wall time [ms]
+  bool sim_lagging = false;  // the sim cannot keep up at this speed
 
   // The robot (0-based) whose parameters the editors show and edit.
   int robot = 0;
   // Drafts of the live edits of that robot: the running values, with at
   // most the one field being edited changed (ui/panel_edit.hpp).
   ControllerParams draft;
-  Robot draft_robot;        // joint limits
+  Robot draft_robot;  // joint limits
   Vec2 draft_target = Vec2::Zero();
   bool draft_valid = true;
   std::vector<Condition> conditions;  // of the draft, evaluated live
-  std::string status;       // last message for the user (applied, rejected, saved, ...)
+  std::string status;                 // last message for the user (applied, rejected, saved, ...)
   // The last rejected edit (ui/panel_edit.hpp): its field's key, and the
   // rule it broke, shown in red under that field until the next edit.
   std::string rejected_key;
@@ -51,7 +51,7 @@ struct PanelRequests {
   bool toggle_pause = false;
   bool step = false;
   bool reset = false;
-  bool apply_params = false;   // draft + draft_robot passed validation
+  bool apply_params = false;  // draft + draft_robot passed validation
   bool apply_target = false;
   bool open_scenario = false;  // path in model.scenario_path
   bool save_scenario = false;

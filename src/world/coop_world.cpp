@@ -109,9 +109,7 @@ void CoopWorld::advance(const Run& sim) {
 void CoopWorld::reset(const Run& sim) { impl_->place(sim); }
 
 namespace {
-BodyPose pose_of(const b2Body* body) {
-  return {Vec2(body->GetPosition().x, body->GetPosition().y), body->GetAngle()};
-}
+BodyPose pose_of(const b2Body* body) { return {Vec2(body->GetPosition().x, body->GetPosition().y), body->GetAngle()}; }
 }  // namespace
 
 int CoopWorld::num_robots() const { return static_cast<int>(impl_->bodies.size()); }

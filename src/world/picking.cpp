@@ -9,8 +9,8 @@ namespace mm {
 
 namespace {
 
-constexpr float kSpringHz = 5.0f;        // spring frequency [Hz]
-constexpr float kDampingRatio = 0.7f;    // of the spring
+constexpr float kSpringHz = 5.0f;            // spring frequency [Hz]
+constexpr float kDampingRatio = 0.7f;        // of the spring
 constexpr float kMaxAcceleration = 1000.0f;  // force cap per unit mass [m/s^2]
 
 b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }

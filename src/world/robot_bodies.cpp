@@ -65,8 +65,8 @@ void drive_body(b2Body* body, const BodyPose& target, double h) {
     body->SetTransform(body->GetPosition(), static_cast<float>(wrap_angle(body->GetAngle())));
   }
   const b2Vec2 p = body->GetPosition();
-  body->SetLinearVelocity(b2Vec2(static_cast<float>((target.position.x() - p.x) / h),
-                                 static_cast<float>((target.position.y() - p.y) / h)));
+  body->SetLinearVelocity(
+      b2Vec2(static_cast<float>((target.position.x() - p.x) / h), static_cast<float>((target.position.y() - p.y) / h)));
   body->SetAngularVelocity(static_cast<float>(wrap_angle(target.angle - body->GetAngle()) / h));
 }
 

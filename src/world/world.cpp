@@ -75,9 +75,7 @@ void World::reset(const Simulation& sim) {
 
 namespace {
 
-BodyPose pose_of(const b2Body* body) {
-  return {Vec2(body->GetPosition().x, body->GetPosition().y), body->GetAngle()};
-}
+BodyPose pose_of(const b2Body* body) { return {Vec2(body->GetPosition().x, body->GetPosition().y), body->GetAngle()}; }
 
 }  // namespace
 

@@ -38,8 +38,8 @@ struct RobotBodies {
   // A disc on every tip (a hand; the EE of a serial chain), in joint order.
   std::vector<b2Body*> hands;
   std::vector<int> hand_joint;  // the joint whose link end each hand is on
-  float half_width = 0.0f;  // links' half width = cap radius [m]
-  float ee_radius = 0.0f;   // hands' radius [m]
+  float half_width = 0.0f;      // links' half width = cap radius [m]
+  float ee_radius = 0.0f;       // hands' radius [m]
 };
 struct RobotTargets {
   BodyPose platform;

@@ -20,13 +20,13 @@ struct PropPose {
 
 struct WorldSnapshot {
   std::vector<PropPose> props;
-  std::vector<WallSpec> walls;   // static: as in the scenario
-  std::vector<bool> wall_hit;    // per wall: a robot body overlaps it now
-  bool chassis_hit = false;      // the chassis or a wheel overlaps a wall
-  std::vector<bool> link_hit;    // per link: it overlaps a wall
-  bool ee_hit = false;           // a hand disc (the EE of a chain) overlaps a wall
-  long overlap_steps = 0;        // steps so far with any robot-wall overlap
-  bool has_grab = false;         // mouse joint active
+  std::vector<WallSpec> walls;      // static: as in the scenario
+  std::vector<bool> wall_hit;       // per wall: a robot body overlaps it now
+  bool chassis_hit = false;         // the chassis or a wheel overlaps a wall
+  std::vector<bool> link_hit;       // per link: it overlaps a wall
+  bool ee_hit = false;              // a hand disc (the EE of a chain) overlaps a wall
+  long overlap_steps = 0;           // steps so far with any robot-wall overlap
+  bool has_grab = false;            // mouse joint active
   Vec2 grab_target = Vec2::Zero();  // where the mouse pulls [m]
 };
 

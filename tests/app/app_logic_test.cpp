@@ -78,10 +78,9 @@ TEST(SimClock, PayTakesTheDueStepsUpToTheLimitOrAHalt) {
 }
 
 TEST(AppArgs, ReadsEveryOption) {
-  const AppArgs a = parse_app_args({"paper_3r", "--set", "controller.rho=6", "--exit-after", "2.5",
-                                    "--trace", "t.csv", "--size", "800x600", "--screenshot-on-exit",
-                                    "s.png", "--paused", "--print-target-pixel", "--print-item",
-                                    "controller.rho_switch"});
+  const AppArgs a = parse_app_args({"paper_3r", "--set", "controller.rho=6", "--exit-after", "2.5", "--trace", "t.csv",
+                                    "--size", "800x600", "--screenshot-on-exit", "s.png", "--paused",
+                                    "--print-target-pixel", "--print-item", "controller.rho_switch"});
   EXPECT_EQ(a.scenario, "paper_3r");
   ASSERT_EQ(a.sets.size(), 1u);
   EXPECT_EQ(a.sets[0].key, "controller.rho");
@@ -96,11 +95,10 @@ TEST(AppArgs, ReadsEveryOption) {
 }
 
 TEST(AppArgs, PrintItemRepeatsInOrder) {
-  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r",
-                                    "--print-item=joints.0.max", "--paused", "--print-item",
-                                    "controller.eps_e_switch"});
-  EXPECT_EQ(a.print_item, (std::vector<std::string>{"controller.rho_switch", "joints.0.max",
-                                                    "controller.eps_e_switch"}));
+  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r", "--print-item=joints.0.max",
+                                    "--paused", "--print-item", "controller.eps_e_switch"});
+  EXPECT_EQ(a.print_item,
+            (std::vector<std::string>{"controller.rho_switch", "joints.0.max", "controller.eps_e_switch"}));
   EXPECT_EQ(a.scenario, "paper_3r");
   EXPECT_TRUE(a.paused);
   EXPECT_THROW(parse_app_args({"--print-item"}), InputError);
@@ -122,9 +120,9 @@ TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
 
 TEST(AppArgs, TheUsageNamesEveryOption) {
   const std::string usage = app_usage();
-  for (const char* option : {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record",
-                             "--dump-params-on-exit", "--paused", "--strict", "--print-target-pixel",
-                             "--print-item", "--echo-input"}) {
+  for (const char* option :
+       {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record", "--dump-params-on-exit",
+        "--paused", "--strict", "--print-target-pixel", "--print-item", "--echo-input"}) {
     EXPECT_NE(usage.find(option), std::string::npos) << option;
   }
 }

@@ -104,8 +104,9 @@ int main(int argc, char** argv) {
   int format = 0;
   unsigned long count = 0, after = 0;
   unsigned char* prop = nullptr;
-  if (XGetWindowProperty(d, target, a.aware, 0, 1, False, AnyPropertyType, &type, &format, &count, &after,
-                         &prop) != Success || count == 0) {
+  if (XGetWindowProperty(d, target, a.aware, 0, 1, False, AnyPropertyType, &type, &format, &count, &after, &prop) !=
+          Success ||
+      count == 0) {
     return fail("the window has no XdndAware property: it does not take drops");
   }
   const long version = std::min<long>(kXdndVersion, static_cast<long>(*reinterpret_cast<Atom*>(prop)));

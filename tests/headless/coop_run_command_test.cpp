@@ -20,8 +20,7 @@ using mm::test::run_binary;
 const std::string kBin = MMSIM_HEADLESS_BIN;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("mmsim_coop_run_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("mmsim_coop_run_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -51,8 +50,8 @@ TEST(CoopRun, SummaryJsonSaysConvergedWithEachRobot) {
 TEST(CoopRun, TraceHasTheObjectColumnsAndOneBlockPerRobot) {
   const fs::path dir = temp_dir("trace");
   const fs::path trace = dir / "bar.csv";
-  const auto r = run_binary(
-      kBin, {"run", "coop_bar", "--duration", "2", "--trace", trace.string(), "--trace-every", "100"});
+  const auto r =
+      run_binary(kBin, {"run", "coop_bar", "--duration", "2", "--trace", trace.string(), "--trace-every", "100"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(trace);
   std::string header;
@@ -77,13 +76,12 @@ TEST(CoopRun, TraceHasTheObjectColumnsAndOneBlockPerRobot) {
 
 TEST(CoopRun, SetReachesRobotKeys) {
   const auto base = run_binary(kBin, {"run", "coop_bar", "--summary", "json"});
-  const auto changed = run_binary(
-      kBin, {"run", "coop_bar", "--summary", "json", "--set", "robots.0.controller.rho_switch=3.0"});
+  const auto changed =
+      run_binary(kBin, {"run", "coop_bar", "--summary", "json", "--set", "robots.0.controller.rho_switch=3.0"});
   ASSERT_EQ(base.exit_code, 0) << base.err;
   ASSERT_EQ(changed.exit_code, 0) << changed.err;
   EXPECT_NE(changed.out.find("\"converged\": true"), std::string::npos);
-  EXPECT_NE(base.out.substr(0, base.out.find("\"wall_s\"")),
-            changed.out.substr(0, changed.out.find("\"wall_s\"")))
+  EXPECT_NE(base.out.substr(0, base.out.find("\"wall_s\"")), changed.out.substr(0, changed.out.find("\"wall_s\"")))
       << "robot 0's rho' should change the run";
 }
 
@@ -116,46 +114,38 @@ TEST_P(CoopRunRejects, ExitsTwoNamingKeyAndRule) {
 
 INSTANTIATE_TEST_SUITE_P(
     Setups, CoopRunRejects,
-    ::testing::Values(BadSetup{"beyond_reach",
-                               {"robots.1.grasp=[-4.0, -3.0]"},
-                               {"key 'robots.1.grasp'", "beyond the arm's reach of 2.1"}},
-                      BadSetup{
-                          "ee_off_grasp",
-                          {"robots.0.platform.x=-0.3"},
-                          {"key 'robots.0.platform'", "must start within 0.0001 m", "from its grasp point"}},
-                      BadSetup{"unknown_joint_key",
-                               {"robots.2.joints.1.mni=-1.0"},
-                               {"unknown key 'robots.2.joints.1.mni'", "did you mean 'min'"}},
-                      BadSetup{"bad_joint_min", {"robots.2.joints.1.min=3.0"}, {"robots.2.joints.1.min"}},
-                      BadSetup{"condition",
-                               {"robots.1.controller.rho_switch=6"},
-                               {"key 'robots.1.controller.rho_switch'", "rho' < rho"}},
-                      // The key the user set, not the rule's own (reported_key).
-                      BadSetup{"condition_names_the_set_key",
-                               {"robots.0.controller.eps_m=0.2"},
-                               {"key 'robots.0.controller.eps_m'", "eps^m < eps^m'"}},
-                      BadSetup{"shared_sim_key_named",
-                               {"sim.dt=0.2"},
-                               {"key 'sim.dt'", "dtau^t >= dt"}},
-                      BadSetup{"unknown_robot_key",
-                               {"robots.0.target.x=1"},
-                               {"unknown key 'robots.0.target'", "a [[robots]] entry"}},
-                      BadSetup{"too_fast",
-                               {"object_path.speed=2.0"},
-                               {"key 'object_path.speed'", "robots.0.controller.v_e_max"}},
-                      BadSetup{"repeated_pose",
-                               {"object_path.poses=[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]"},
-                               {"key 'object_path.poses.1'", "consecutive poses must differ"}},
-                      BadSetup{"one_robot", {"robots=[]"}, {"key 'robots'", "2 to 8"}},
-                      BadSetup{"bad_object", {"object.mass=-1"}, {"key 'object.mass' = -1", "must be > 0"}}),
+    ::testing::Values(
+        BadSetup{
+            "beyond_reach", {"robots.1.grasp=[-4.0, -3.0]"}, {"key 'robots.1.grasp'", "beyond the arm's reach of 2.1"}},
+        BadSetup{"ee_off_grasp",
+                 {"robots.0.platform.x=-0.3"},
+                 {"key 'robots.0.platform'", "must start within 0.0001 m", "from its grasp point"}},
+        BadSetup{"unknown_joint_key",
+                 {"robots.2.joints.1.mni=-1.0"},
+                 {"unknown key 'robots.2.joints.1.mni'", "did you mean 'min'"}},
+        BadSetup{"bad_joint_min", {"robots.2.joints.1.min=3.0"}, {"robots.2.joints.1.min"}},
+        BadSetup{
+            "condition", {"robots.1.controller.rho_switch=6"}, {"key 'robots.1.controller.rho_switch'", "rho' < rho"}},
+        // The key the user set, not the rule's own (reported_key).
+        BadSetup{"condition_names_the_set_key",
+                 {"robots.0.controller.eps_m=0.2"},
+                 {"key 'robots.0.controller.eps_m'", "eps^m < eps^m'"}},
+        BadSetup{"shared_sim_key_named", {"sim.dt=0.2"}, {"key 'sim.dt'", "dtau^t >= dt"}},
+        BadSetup{"unknown_robot_key", {"robots.0.target.x=1"}, {"unknown key 'robots.0.target'", "a [[robots]] entry"}},
+        BadSetup{"too_fast", {"object_path.speed=2.0"}, {"key 'object_path.speed'", "robots.0.controller.v_e_max"}},
+        BadSetup{"repeated_pose",
+                 {"object_path.poses=[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]"},
+                 {"key 'object_path.poses.1'", "consecutive poses must differ"}},
+        BadSetup{"one_robot", {"robots=[]"}, {"key 'robots'", "2 to 8"}},
+        BadSetup{"bad_object", {"object.mass=-1"}, {"key 'object.mass' = -1", "must be > 0"}}),
     [](const ::testing::TestParamInfo<BadSetup>& info) { return std::string(info.param.name); });
 
 // The chattering rule's dry run, per robot (docs/controller.md,
 // "Chattering"): coop_bar with robot 0's q2 held to 1.5 +- 0.3 rad makes 35
 // e, m and p intervals in 60 s; +- 0.35 rad makes 25 and runs.
 TEST(CoopRun, AChatteringRobotIsRefusedAtLoad) {
-  const auto r = run_binary(kBin, {"run", "coop_bar", "--set", "robots.0.joints.1.min=1.2", "--set",
-                                   "robots.0.joints.1.max=1.8"});
+  const auto r =
+      run_binary(kBin, {"run", "coop_bar", "--set", "robots.0.joints.1.min=1.2", "--set", "robots.0.joints.1.max=1.8"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const char* e : {"(with --set robots.0.joints.1.min=1.2", "robots.0: the run chatters", "more than 30"})
     EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;

@@ -76,8 +76,7 @@ TEST_P(EveryScenario, RunsToConvergenceWithinItsDuration) {
 long count_colour(const mm::test::Image& img, int r, int g, int b) {
   long n = 0;
   for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
-    if (std::abs(img.rgba[i] - r) <= 8 && std::abs(img.rgba[i + 1] - g) <= 8 &&
-        std::abs(img.rgba[i + 2] - b) <= 8) {
+    if (std::abs(img.rgba[i] - r) <= 8 && std::abs(img.rgba[i + 1] - g) <= 8 && std::abs(img.rgba[i + 2] - b) <= 8) {
       ++n;
     }
   }
@@ -86,8 +85,8 @@ long count_colour(const mm::test::Image& img, int r, int g, int b) {
 
 TEST_P(EveryScenario, FirstRenderedFrameShowsTheRobot) {
   const fs::path dir = tmp_ / "frames";
-  const std::vector<std::string> args = {"render", GetParam().string(), "--frames", dir.string(),
-                                         "--duration", "0.01", "--size", "960x600"};
+  const std::vector<std::string> args = {
+      "render", GetParam().string(), "--frames", dir.string(), "--duration", "0.01", "--size", "960x600"};
   const mm::test::RunResult r = mm::test::run_binary(kBin, args);
   ASSERT_EQ(r.exit_code, 0) << describe(args, r);
   const mm::test::Image img = mm::test::read_png((dir / "frame_000000.png").string());
@@ -98,8 +97,7 @@ TEST_P(EveryScenario, FirstRenderedFrameShowsTheRobot) {
   const std::uint8_t* bg = img.at(img.width - 1, img.height - 1);
   long ink = 0;
   for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
-    ink += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) +
-                   std::abs(img.rgba[i + 2] - bg[2]) > 60
+    ink += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) + std::abs(img.rgba[i + 2] - bg[2]) > 60
                ? 1
                : 0;
   }
@@ -116,8 +114,7 @@ INSTANTIATE_TEST_SUITE_P(AssetScenarios, EveryScenario, ::testing::ValuesIn(scen
 TEST(EveryScenarioListing, FindsTheShippedScenarios) {
   std::vector<std::string> stems;
   for (const fs::path& p : scenario_files()) stems.push_back(p.stem().string());
-  for (const char* name : {"paper_3r", "prismatic_4", "props_walls", "path_circle", "path_figure8",
-                           "obstacle_push"}) {
+  for (const char* name : {"paper_3r", "prismatic_4", "props_walls", "path_circle", "path_figure8", "obstacle_push"}) {
     EXPECT_NE(std::find(stems.begin(), stems.end(), name), stems.end()) << name;
   }
 }

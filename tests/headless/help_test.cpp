@@ -78,8 +78,7 @@ TEST(Help, EveryOptionInAUsageIsAccepted) {
   int checked = 0;
   for (const std::string& c : kCommands) {
     const std::string usage = synopsis_of(run_binary(kBin, {c, "--help"}).out);
-    for (auto it = std::sregex_iterator(usage.begin(), usage.end(), option); it != std::sregex_iterator();
-         ++it) {
+    for (auto it = std::sregex_iterator(usage.begin(), usage.end(), option); it != std::sregex_iterator(); ++it) {
       const std::string name = "--" + (*it)[1].str();
       const bool flag = (*it)[2].str() == "]";
       // A value option as the last argument: "needs a value". A flag

@@ -57,10 +57,10 @@ double json_number(const std::string& text, const std::string& key) {
 }
 
 void check_tracking(const std::string& scenario) {
-  const fs::path trace = fs::temp_directory_path() /
-                         ("path_tracking_test." + std::to_string(::getpid()) + "." + scenario + ".csv");
-  const mm::test::RunResult r = mm::test::run_binary(
-      MMSIM_HEADLESS_BIN, {"run", scenario, "--trace", trace.string(), "--summary", "json"});
+  const fs::path trace =
+      fs::temp_directory_path() / ("path_tracking_test." + std::to_string(::getpid()) + "." + scenario + ".csv");
+  const mm::test::RunResult r =
+      mm::test::run_binary(MMSIM_HEADLESS_BIN, {"run", scenario, "--trace", trace.string(), "--summary", "json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<Row> rows = read_trace(trace);
   fs::remove(trace);
@@ -94,8 +94,7 @@ TEST(PathTracking, Figure8SummaryMatchesTheTrace) { check_tracking("path_figure8
 
 // A set-point has no moving reference: the figures are null, 0 steps.
 TEST(PathTracking, SetPointHasNoTrackingFigures) {
-  const mm::test::RunResult r =
-      mm::test::run_binary(MMSIM_HEADLESS_BIN, {"run", "paper_3r", "--summary", "json"});
+  const mm::test::RunResult r = mm::test::run_binary(MMSIM_HEADLESS_BIN, {"run", "paper_3r", "--summary", "json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"track_max_e\": null"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"track_steps_e\": 0"), std::string::npos) << r.out;

@@ -27,7 +27,6 @@
 #include <system_error>
 #include <vector>
 
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -69,8 +68,8 @@ std::string command_line(const std::vector<std::string>& args) {
 
 // For failure messages: what was run and everything it said.
 std::string describe(const std::vector<std::string>& args, const RunResult& r) {
-  return command_line(args) + "\nexit code " + std::to_string(r.exit_code) + "\n--- stdout\n" +
-         r.out + "--- stderr\n" + r.err;
+  return command_line(args) + "\nexit code " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" +
+         r.err;
 }
 
 // Runs mmsim-headless with args and collects its exit code, stdout and stderr.
@@ -92,8 +91,8 @@ class Csv {
     while (std::getline(in, line)) {
       rows_.push_back(split(line));
       if (rows_.back().size() != header_.size()) {
-        ADD_FAILURE() << path << " row " << rows_.size() << " has " << rows_.back().size()
-                      << " fields, the header " << header_.size() << ": " << line;
+        ADD_FAILURE() << path << " row " << rows_.size() << " has " << rows_.back().size() << " fields, the header "
+                      << header_.size() << ": " << line;
       }
     }
   }
@@ -101,9 +100,7 @@ class Csv {
   const std::string& header_line() const { return header_line_; }
   std::size_t rows() const { return rows_.size(); }
 
-  const std::string& text(std::size_t row, const std::string& column) const {
-    return rows_.at(row).at(index(column));
-  }
+  const std::string& text(std::size_t row, const std::string& column) const { return rows_.at(row).at(index(column)); }
 
   double number(std::size_t row, const std::string& column) const {
     const std::string& field = text(row, column);
@@ -215,8 +212,7 @@ TEST_F(RunCommandTest, DefaultRunPrintsTextSummary) {
   const RunResult r = run(args);
   ASSERT_EQ(r.exit_code, 0) << describe(args, r);
   EXPECT_NE(r.out.find("Paper example, section V"), std::string::npos) << describe(args, r);
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"((^|\n)converged\s+yes)")))
-      << describe(args, r);
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"((^|\n)converged\s+yes)"))) << describe(args, r);
 }
 
 TEST_F(RunCommandTest, JsonSummaryIsOneObjectWithEveryKey) {
@@ -243,8 +239,7 @@ TEST_F(RunCommandTest, JsonSummaryIsOneObjectWithEveryKey) {
 
   EXPECT_EQ(json_field(json, "converged"), "true") << json;
   EXPECT_EQ(json_field(json, "steps"), "20000") << json;  // 20 s at dt = 1 ms
-  for (const char* key : {"t_converged", "final_error", "max_jpinv_e", "min_d_feas",
-                          "max_ee_drift_mp", "wall_s"}) {
+  for (const char* key : {"t_converged", "final_error", "max_jpinv_e", "min_d_feas", "max_ee_drift_mp", "wall_s"}) {
     const std::optional<std::string> value = json_field(json, key);
     ASSERT_TRUE(value.has_value()) << "no key '" << key << "' in " << json;
     EXPECT_TRUE(is_number(*value)) << key << " = " << *value;
@@ -291,10 +286,9 @@ TEST_F(RunCommandTest, WarningsArePrintedOnceAndStrictRefusesThem) {
 
 // Absurd transitions are refused with the rule, naming the key the user set.
 TEST_F(RunCommandTest, AbsurdTransitionsAreRefusedNamingTheKey) {
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"run", "--set", "controller.dtau_t=1000"},
-        std::vector<std::string>{"run", "--set", "sim.dt=0.2"},
-        std::vector<std::string>{"run", "--set", "controller.eps_m=0.2"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"run", "--set", "controller.dtau_t=1000"},
+                                               std::vector<std::string>{"run", "--set", "sim.dt=0.2"},
+                                               std::vector<std::string>{"run", "--set", "controller.eps_m=0.2"}}) {
     const RunResult r = run(args);
     EXPECT_EQ(r.exit_code, 2) << describe(args, r);
     const std::string key = args[2].substr(0, args[2].find('='));
@@ -385,9 +379,8 @@ TEST_F(RunCommandTest, SummaryCountsRobotWallOverlaps) {
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_GT(std::stol(r.out.substr(at + 22)), 100) << r.out;
   // Moving that wall out of the way leaves nothing to count.
-  const std::vector<std::string> away = {"run", "props_walls", "--summary", "json",
-                                         "--set", "walls.0.from=[5.0, 5.0]", "--set",
-                                         "walls.0.to=[5.0, 6.0]"};
+  const std::vector<std::string> away = {
+      "run", "props_walls", "--summary", "json", "--set", "walls.0.from=[5.0, 5.0]", "--set", "walls.0.to=[5.0, 6.0]"};
   const RunResult r2 = run(away);
   ASSERT_EQ(r2.exit_code, 0) << describe(away, r2);
   EXPECT_NE(r2.out.find("\"wall_overlap_steps\": 0,"), std::string::npos) << r2.out;
@@ -450,8 +443,7 @@ int first_changed_line(const std::string& base, const std::string& edited) {
 
 std::string substitute(std::string text, const std::map<std::string, std::string>& vars) {
   for (const auto& [name, value] : vars) {
-    for (std::size_t pos = text.find(name); pos != std::string::npos;
-         pos = text.find(name, pos + value.size())) {
+    for (std::size_t pos = text.find(name); pos != std::string::npos; pos = text.find(name, pos + value.size())) {
       text.replace(pos, name.size(), value);
     }
   }
@@ -473,45 +465,35 @@ BadInput bad_file(const std::string& name, Edit edit, std::vector<std::string> e
   return {name, std::move(edit), {"run", "{file}"}, std::move(expected)};
 }
 
-BadInput bad_args(const std::string& name, std::vector<std::string> args,
-                  std::vector<std::string> expected) {
+BadInput bad_args(const std::string& name, std::vector<std::string> args, std::vector<std::string> expected) {
   return {name, nullptr, std::move(args), std::move(expected)};
 }
 
 std::vector<BadInput> bad_inputs() {
   return {
       // The scenario file.
-      bad_file("toml_syntax_error", replace_first("\nrho = 5.0", "\nrho = = 5.0"),
-               {"{file}:{line}", "syntax"}),
+      bad_file("toml_syntax_error", replace_first("\nrho = 5.0", "\nrho = = 5.0"), {"{file}:{line}", "syntax"}),
       bad_file("unknown_key", replace_first("\nrho = 5.0", "\nrhoo = 5.0"),
                {"{file}:{line}", "controller.rhoo", "did you mean", "'rho'"}),
       bad_file("wrong_type_number", replace_first("\nrho = 5.0", "\nrho = \"five\""),
                {"{file}:{line}", "controller.rho"}),
-      bad_file("wrong_type_bool",
-               replace_first("platform_assist = false", "platform_assist = \"no\""),
+      bad_file("wrong_type_bool", replace_first("platform_assist = false", "platform_assist = \"no\""),
                {"{file}:{line}", "controller.platform_assist"}),
-      bad_file("nan_value", replace_first("\nrho = 5.0", "\nrho = nan"),
-               {"{file}:{line}", "controller.rho"}),
-      bad_file("inf_value", replace_first("\ndt = 0.001", "\ndt = inf"),
-               {"{file}:{line}", "sim.dt"}),
+      bad_file("nan_value", replace_first("\nrho = 5.0", "\nrho = nan"), {"{file}:{line}", "controller.rho"}),
+      bad_file("inf_value", replace_first("\ndt = 0.001", "\ndt = inf"), {"{file}:{line}", "sim.dt"}),
       bad_file("dt_zero", replace_first("\ndt = 0.001", "\ndt = 0"), {"{file}:{line}", "sim.dt"}),
-      bad_file("dt_negative", replace_first("\ndt = 0.001", "\ndt = -1"),
-               {"{file}:{line}", "sim.dt"}),
+      bad_file("dt_negative", replace_first("\ndt = 0.001", "\ndt = -1"), {"{file}:{line}", "sim.dt"}),
       bad_file("rho_switch_equal_to_rho", replace_first("rho_switch = 4.0", "rho_switch = 5.0"),
                {"{file}:{line}", "controller.rho_switch"}),
       bad_file("rho_switch_above_rho", replace_first("rho_switch = 4.0", "rho_switch = 6.0"),
                {"{file}:{line}", "controller.rho_switch"}),
-      bad_file("min_above_max", replace_first("min = -2.0944", "min = 2.5"),
-               {"{file}:{line}", "joints.1.min"}),
-      bad_file("q0_outside_limits", replace_first("q0 = 1.5", "q0 = 3.0"),
-               {"{file}:{line}", "joints.1.q0"}),
+      bad_file("min_above_max", replace_first("min = -2.0944", "min = 2.5"), {"{file}:{line}", "joints.1.min"}),
+      bad_file("q0_outside_limits", replace_first("q0 = 1.5", "q0 = 3.0"), {"{file}:{line}", "joints.1.q0"}),
       bad_file("q_star_outside_limits", replace_first("q_star = 1.5", "q_star = 3.0"),
                {"{file}:{line}", "joints.1.q_star"}),
-      bad_file("prismatic_first_joint",
-               replace_first("type = \"revolute\"", "type = \"prismatic\""),
+      bad_file("prismatic_first_joint", replace_first("type = \"revolute\"", "type = \"prismatic\""),
                {"{file}:{line}", "joints.0.type"}),
-      bad_file("limits_on_first_joint",
-               replace_first("length = 0.7\nq0 = 0.8", "length = 0.7\nmin = -1.0\nq0 = 0.8"),
+      bad_file("limits_on_first_joint", replace_first("length = 0.7\nq0 = 0.8", "length = 0.7\nmin = -1.0\nq0 = 0.8"),
                {"{file}:{line}", "joints.0.min"}),
       bad_file("no_joints", remove_all_joints(), {"{file}", "joints"}),
       bad_file("nine_joints", add_joints(6), {"{file}", "joints", "9"}),
@@ -519,15 +501,13 @@ std::vector<BadInput> bad_inputs() {
       bad_args("unknown_scenario_name", {"run", "no_such_scenario"}, {"no_such_scenario"}),
       bad_args("nonexistent_file", {"run", "{dir}/missing.toml"}, {"{dir}/missing.toml"}),
       // --set.
-      bad_args("set_without_equals", {"run", "--set", "controller.rho"},
-               {"--set", "controller.rho"}),
+      bad_args("set_without_equals", {"run", "--set", "controller.rho"}, {"--set", "controller.rho"}),
       bad_args("set_unknown_key", {"run", "--set", "controller.rhoo=3"}, {"controller.rhoo"}),
-      bad_args("set_not_a_number", {"run", "--set", "controller.rho=abc"},
-               {"controller.rho", "abc"}),
+      bad_args("set_not_a_number", {"run", "--set", "controller.rho=abc"}, {"controller.rho", "abc"}),
       // The chattering rule's dry run (docs/controller.md, "Chattering").
       bad_args("chattering_run",
-               {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set", "target.x=-4",
-                "--set", "target.y=3", "--set", "sim.duration=60"},
+               {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set", "target.x=-4", "--set",
+                "target.y=3", "--set", "sim.duration=60"},
                {"<built-in paper_3r> (with --set joints.1.min=1.2", "the run chatters", "more than 30"}),
       // Options.
       bad_args("duration_negative", {"run", "--duration", "-3"}, {"--duration", "-3"}),
@@ -535,8 +515,7 @@ std::vector<BadInput> bad_inputs() {
       bad_args("trace_every_zero", {"run", "--trace-every", "0"}, {"--trace-every"}),
       bad_args("summary_xml", {"run", "--summary", "xml"}, {"--summary", "xml"}),
       bad_args("trace_into_a_directory", {"run", "--trace", "/tmp"}, {"/tmp", "not a regular file"}),
-      bad_args("trace_over_a_device", {"run", "--trace", "/dev/null"},
-               {"/dev/null", "not a regular file"}),
+      bad_args("trace_over_a_device", {"run", "--trace", "/dev/null"}, {"/dev/null", "not a regular file"}),
       bad_args("run_too_long", {"run", "--duration", "1e12"}, {"--duration", "1e10"}),
       bad_args("unknown_option", {"run", "--bogus"}, {"--bogus"}),
       bad_args("unknown_command", {"frobnicate"}, {"frobnicate"}),
@@ -565,22 +544,19 @@ TEST_P(BadInputTest, ExitsWithCode2AndNamesTheProblem) {
   EXPECT_EQ(r.out, "") << describe(args, r);
   for (const std::string& e : c.expected) {
     const std::string wanted = substitute(e, vars);
-    EXPECT_NE(r.err.find(wanted), std::string::npos)
-        << "stderr does not contain '" << wanted << "'\n" << describe(args, r);
+    EXPECT_NE(r.err.find(wanted), std::string::npos) << "stderr does not contain '" << wanted << "'\n"
+                                                     << describe(args, r);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Malformed, BadInputTest, ::testing::ValuesIn(bad_inputs()),
-                         [](const ::testing::TestParamInfo<BadInput>& info) {
-                           return info.param.name;
-                         });
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 // ---- 6. No half-written output ----
 
 bool has_temporary_of(const std::set<std::string>& names, const std::string& file) {
-  return std::any_of(names.begin(), names.end(), [&](const std::string& name) {
-    return name.rfind(file + ".tmp.", 0) == 0;
-  });
+  return std::any_of(names.begin(), names.end(),
+                     [&](const std::string& name) { return name.rfind(file + ".tmp.", 0) == 0; });
 }
 
 TEST_F(RunCommandTest, TraceIntoMissingDirectoryFailsAndCreatesNothing) {
@@ -635,8 +611,7 @@ TEST_F(RunCommandTest, TraceThatCannotBeMovedIntoPlaceLeavesNoTemporary) {
 
 TEST_F(RunCommandTest, LowerRhoSwitchMakesTheFirstSwitchEarlier) {
   const Csv base = trace({"run", "--duration", "3"}, "default.csv");
-  const Csv lowered =
-      trace({"run", "--duration", "3", "--set", "controller.rho_switch=3.5"}, "lowered.csv");
+  const Csv lowered = trace({"run", "--duration", "3", "--set", "controller.rho_switch=3.5"}, "lowered.csv");
   const std::optional<std::size_t> base_row = base.find_first("mode", "t");
   const std::optional<std::size_t> row = lowered.find_first("mode", "t");
   ASSERT_TRUE(base_row.has_value()) << "no switch in the default run";

@@ -31,9 +31,7 @@ using test::RunResult;
 
 const std::string kBin = MMSIM_HEADLESS_BIN;
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+void write_file(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // The lines of a results file with the wall_s field blanked: everything
 // else must match byte for byte.
@@ -61,8 +59,7 @@ size_t data_rows(const std::string& text) {
   size_t n = 0;
   std::istringstream in(text);
   std::string line;
-  while (std::getline(in, line))
-    n += !line.empty() && line[0] != '#' && line.rfind("index,", 0) != 0;
+  while (std::getline(in, line)) n += !line.empty() && line[0] != '#' && line.rfind("index,", 0) != 0;
   return n;
 }
 
@@ -79,8 +76,7 @@ struct Child {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
+    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::vector<std::string> text = cat({kBin}, args);
     std::vector<char*> argv;
     for (std::string& s : text) argv.push_back(s.data());
@@ -141,9 +137,8 @@ class SweepCommandTest : public ::testing::Test {
 };
 
 // A short sweep with a --vary and a --set.
-const std::vector<std::string> kArgs = {
-    "--samples", "12",     "--duration",           "3",     "--seed",
-    "5",         "--vary", "controller.k_e=0.5:2", "--set", "controller.k_m=1.5"};
+const std::vector<std::string> kArgs = {"--samples", "12",     "--duration",           "3",     "--seed",
+                                        "5",         "--vary", "controller.k_e=0.5:2", "--set", "controller.k_m=1.5"};
 
 TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
   const RunResult full = sweep(cat(kArgs, {"--threads", "2"}), "full.csv");
@@ -156,8 +151,7 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
   std::vector<std::string> merge = {"sweep-merge", path("merged.csv")};
   for (int i = 0; i < 3; ++i) {
     const std::string name = "shard" + std::to_string(i) + ".csv";
-    const RunResult r =
-        sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3", "--threads", "1"}), name);
+    const RunResult r = sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3", "--threads", "1"}), name);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(data_rows(read_file(path(name))), 4u);
     merge.push_back(path(name));
@@ -172,10 +166,7 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
 
 TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
   for (int i = 0; i < 3; ++i) {
-    ASSERT_EQ(
-        sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3"}), "s" + std::to_string(i) + ".csv")
-            .exit_code,
-        0);
+    ASSERT_EQ(sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3"}), "s" + std::to_string(i) + ".csv").exit_code, 0);
   }
   std::vector<std::string> other = kArgs;
   other[5] = "6";  // --seed 6
@@ -197,8 +188,7 @@ TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
     const RunResult r = run_binary(kBin, args);
     EXPECT_EQ(r.exit_code, 2) << c.says;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1 + (c.says == "another sweep" ? 2 : 0))
-        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1 + (c.says == "another sweep" ? 2 : 0)) << r.err;
     EXPECT_FALSE(fs::exists(path("m.csv")));
   }
 }
@@ -207,17 +197,14 @@ TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
 // both (props_walls has props and walls), and gives the same row.
 TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
   const std::vector<std::string> args = {
-      "props_walls", "--samples", "4",
-      "--duration",  "8",         "--seed",
-      "9",           "--vary",    "controller.rho_switch=3.5:4.2"};
+      "props_walls", "--samples", "4", "--duration", "8", "--seed", "9", "--vary", "controller.rho_switch=3.5:4.2"};
   ASSERT_EQ(sweep(args, "s.csv").exit_code, 0);
   const std::vector<std::string> rows = without_wall(read_file(path("s.csv")));
   ASSERT_EQ(rows.size(), 7u);
   for (const int i : {1, 3}) {
     const std::string trace = path("trace" + std::to_string(i) + ".csv");
     const RunResult r = run_binary(
-        kBin, cat(cat({"run"}, args),
-                  {"--sample", std::to_string(i), "--trace", trace, "--summary", "csv"}));
+        kBin, cat(cat({"run"}, args), {"--sample", std::to_string(i), "--trace", trace, "--summary", "csv"}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::vector<std::string> replay = without_wall(r.out);
     ASSERT_EQ(replay.size(), 2u) << r.out;
@@ -240,8 +227,8 @@ TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
     const auto tf = study::split_csv(first), tl = study::split_csv(last);
     EXPECT_NEAR(col(tn, tf, "q2"), col(names, fields, "q0_2"), 1e-9);
     EXPECT_NEAR(col(tn, tf, "theta"), col(names, fields, "theta0"), 1e-9);
-    const double err = std::hypot(col(tn, tl, "ee_x") - col(tn, tl, "ref_x"),
-                                  col(tn, tl, "ee_y") - col(tn, tl, "ref_y"));
+    const double err =
+        std::hypot(col(tn, tl, "ee_x") - col(tn, tl, "ref_x"), col(tn, tl, "ee_y") - col(tn, tl, "ref_y"));
     EXPECT_NEAR(err, col(names, fields, "final_error"), 1e-8 + 1e-6 * err);
   }
 }
@@ -262,8 +249,7 @@ TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
   ASSERT_FALSE(fs::exists(path("r.csv"))) << "the sweep finished before it was killed";
   const size_t kept = data_rows(read_file(path("r.csv.partial")));
   EXPECT_LT(kept, 400u);
-  const RunResult r =
-      run_binary(kBin, cat(cat(args, {"--out", path("r.csv")}), {"--resume", "--threads", "2"}));
+  const RunResult r = run_binary(kBin, cat(cat(args, {"--out", path("r.csv")}), {"--resume", "--threads", "2"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("resuming"), std::string::npos) << r.err;
   EXPECT_EQ(without_wall(read_file(path("r.csv"))), without_wall(read_file(path("ref.csv"))));
@@ -287,8 +273,7 @@ TEST_F(SweepCommandTest, ResumeDropsAnIncompleteLineAndChecksTheArguments) {
   const RunResult wrong = sweep(cat(other, {"--resume"}), "r.csv");
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_NE(wrong.err.find("different sweep"), std::string::npos) << wrong.err;
-  EXPECT_EQ(read_file(path("r.csv.partial")), partial)
-      << "a refused resume must not touch the file";
+  EXPECT_EQ(read_file(path("r.csv.partial")), partial) << "a refused resume must not touch the file";
 
   const RunResult r = sweep(cat(kArgs, {"--resume"}), "r.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -302,12 +287,10 @@ TEST_F(SweepCommandTest, ResumeDropsAnIncompleteLineAndChecksTheArguments) {
 // ignores SIGXFSZ, so the write fails with EFBIG, as root too.
 TEST_F(SweepCommandTest, FullDiskEndsWithExit2AndResumes) {
   ASSERT_EQ(sweep(kArgs, "ref.csv").exit_code, 0);
-  std::vector<std::string> limited = {"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", kBin,
-                                      "sweep"};
+  std::vector<std::string> limited = {"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", kBin, "sweep"};
   const RunResult r = run_binary("/bin/sh", cat(cat(limited, kArgs), {"--out", path("r.csv")}));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("writing '" + path("r.csv.partial") + "' failed"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("writing '" + path("r.csv.partial") + "' failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(path("r.csv"))) << "no half-written results file";
@@ -322,8 +305,7 @@ TEST_F(SweepCommandTest, FullDiskEndsWithExit2AndResumes) {
 // would not stop root): the sweep stops with exit 2 at the next row.
 TEST_F(SweepCommandTest, ReplacedOutputDirectoryEndsWithExit2) {
   fs::create_directory(path("out"));
-  Child child({"sweep", "--samples", "100000", "--duration", "1", "--threads", "1", "--out",
-               path("out/r.csv")},
+  Child child({"sweep", "--samples", "100000", "--duration", "1", "--threads", "1", "--out", path("out/r.csv")},
               path("err.txt"));
   ASSERT_GT(child.pid, 0);
   ASSERT_TRUE(wait_for_rows(path("out/r.csv.partial"), 1));
@@ -349,14 +331,10 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"sweep", "--samples", "3", "--shard", "x", "--out", out}, "--shard x"},
       {{"sweep", "--samples", "3", "--threads", "0", "--out", out}, "--threads 0"},
       {{"sweep", "--samples", "3", "--seed", "-1", "--out", out}, "--seed -1"},
-      {{"sweep", "--samples", "3", "--vary", "controller.k_e=2:1", "--out", out},
-       "LO must be <= HI"},
-      {{"sweep", "--samples", "3", "--vary", "joints.1.q0=0:1", "--out", out},
-       "draws the initial joints"},
-      {{"sweep", "--samples", "3", "--set", "target.x=1", "--out", out},
-       "draws the initial joints"},
-      {{"sweep", "--samples", "3", "--vary", "controller.rho_swich=3:4", "--out", out},
-       "rho_swich"},
+      {{"sweep", "--samples", "3", "--vary", "controller.k_e=2:1", "--out", out}, "LO must be <= HI"},
+      {{"sweep", "--samples", "3", "--vary", "joints.1.q0=0:1", "--out", out}, "draws the initial joints"},
+      {{"sweep", "--samples", "3", "--set", "target.x=1", "--out", out}, "draws the initial joints"},
+      {{"sweep", "--samples", "3", "--vary", "controller.rho_swich=3:4", "--out", out}, "rho_swich"},
       {{"sweep", "--samples", "3", "--margin", "2.5", "--out", out}, "half its range"},
       {{"sweep", "--samples", "3", "--out", dir_}, "not a regular file"},
       {{"sweep", "--samples", "3", "--out", path("no/such/dir/x.csv")}, "cannot write"},
@@ -380,12 +358,9 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
     EXPECT_FALSE(fs::exists(out + ".partial"));
   }
   // A rejected sample (rho' drawn at 5.7 >= rho = 5) replays as the same rejection.
-  const RunResult rejected =
-      run_binary(kBin, {"run", "--sample", "0", "--vary", "controller.rho_switch=3:6"});
+  const RunResult rejected = run_binary(kBin, {"run", "--sample", "0", "--vary", "controller.rho_switch=3:6"});
   EXPECT_EQ(rejected.exit_code, 2) << rejected.err;
-  EXPECT_NE(
-      rejected.err.find("sample 0 is rejected by the sweep: --vary controller.rho_switch=5.6"),
-      std::string::npos)
+  EXPECT_NE(rejected.err.find("sample 0 is rejected by the sweep: --vary controller.rho_switch=5.6"), std::string::npos)
       << rejected.err;
   EXPECT_NE(rejected.err.find("rho' < rho"), std::string::npos) << rejected.err;
 }

@@ -45,17 +45,15 @@ TEST(TreeRun, TraceEeIsTheMidpointOfTheHands) {
   const fs::path dir = fs::temp_directory_path() / ("mm_tree_run_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string trace = (dir / "dual.csv").string();
-  const std::vector<std::string> args = {"run", "dual_arm", "--trace", trace,
-                                         "--trace-every", "500"};
+  const std::vector<std::string> args = {"run", "dual_arm", "--trace", trace, "--trace-every", "500"};
   const RunResult r = mm::test::run_binary(kBin, args);
   ASSERT_EQ(r.exit_code, 0) << describe(args, r);
   std::ifstream in(trace);
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(
-      header,
-      "t,mode,from,to,x,y,theta,q1,q2,q3,q4,q5,ee_x,ee_y,ref_x,ref_y,u_v,u_w,u_q1,u_q2,u_q3,u_q4,"
-      "u_q5,jpinv,d_feas,align,s");
+  EXPECT_EQ(header,
+            "t,mode,from,to,x,y,theta,q1,q2,q3,q4,q5,ee_x,ee_y,ref_x,ref_y,u_v,u_w,u_q1,u_q2,u_q3,u_q4,"
+            "u_q5,jpinv,d_feas,align,s");
   int rows = 0;
   while (std::getline(in, line)) {
     const std::vector<double> v = split_numbers(line);
@@ -99,37 +97,27 @@ TEST_P(BadTreeTest, ExitsWithCode2AndNamesTheJoint) {
   EXPECT_EQ(r.out, "") << describe(args, r);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << describe(args, r);
   for (const std::string& e : c.expected) {
-    EXPECT_NE(r.err.find(e), std::string::npos) << "stderr lacks '" << e << "'\n"
-                                                << describe(args, r);
+    EXPECT_NE(r.err.find(e), std::string::npos) << "stderr lacks '" << e << "'\n" << describe(args, r);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Trees, BadTreeTest,
     ::testing::Values(
-        BadTree{"cycle",
-                {"joints.1.parent=3", "joints.2.parent=2"},
-                {"joints.1.parent", "joint 2", "cycle (2 -> 3 -> 2)"}},
         BadTree{
-            "own_parent", {"joints.2.parent=3"}, {"joints.2.parent", "joint 3", "cycle (3 -> 3)"}},
-        BadTree{"missing_parent",
-                {"joints.3.parent=9"},
-                {"joints.3.parent", "= 9", "joint 4: parent 9 does not exist"}},
-        BadTree{"parent_zero",
-                {"joints.3.parent=0"},
-                {"joints.3.parent", "joint 4: parent 0 does not exist"}},
+            "cycle", {"joints.1.parent=3", "joints.2.parent=2"}, {"joints.1.parent", "joint 2", "cycle (2 -> 3 -> 2)"}},
+        BadTree{"own_parent", {"joints.2.parent=3"}, {"joints.2.parent", "joint 3", "cycle (3 -> 3)"}},
+        BadTree{
+            "missing_parent", {"joints.3.parent=9"}, {"joints.3.parent", "= 9", "joint 4: parent 9 does not exist"}},
+        BadTree{"parent_zero", {"joints.3.parent=0"}, {"joints.3.parent", "joint 4: parent 0 does not exist"}},
         BadTree{"parent_listed_later",
                 {"joints.1.parent=4"},
                 {"joints.1.parent", "joint 2: parent 4 must be listed before it"}},
-        BadTree{
-            "parent_on_root", {"joints.0.parent=2"}, {"joints.0.parent", "joint 1 is the root"}},
-        BadTree{"parent_not_an_integer",
-                {"joints.3.parent=1.5"},
-                {"joints.3.parent", "1.5", "integer"}},
+        BadTree{"parent_on_root", {"joints.0.parent=2"}, {"joints.0.parent", "joint 1 is the root"}},
+        BadTree{"parent_not_an_integer", {"joints.3.parent=1.5"}, {"joints.3.parent", "1.5", "integer"}},
         BadTree{"tip_with_children",
                 {"ee.tips=[2, 5]"},
-                {"ee.tips.0", "= 2", "joint 2 is no tip: joint 3 sits on its link",
-                 "the tips are joints 3, 5"}},
+                {"ee.tips.0", "= 2", "joint 2 is no tip: joint 3 sits on its link", "the tips are joints 3, 5"}},
         BadTree{"tip_out_of_range", {"ee.tips=[3, 7]"}, {"ee.tips.1", "joint 7 does not exist"}},
         BadTree{"tip_zero", {"ee.tips=[0]"}, {"ee.tips.0", "joint 0 does not exist"}},
         BadTree{"no_tips", {"ee.tips=[]"}, {"ee.tips", "names no tip"}},
@@ -148,17 +136,14 @@ TEST(BadTreeFile, NamesTheFileAndLine) {
   const std::size_t at = toml.find(from);
   ASSERT_NE(at, std::string::npos);
   toml.replace(at, from.size(), "parent = 6\n");
-  const int line =
-      1 + static_cast<int>(std::count(toml.begin(), toml.begin() + static_cast<long>(at), '\n'));
-  const fs::path file =
-      fs::temp_directory_path() / ("mm_bad_tree_" + std::to_string(::getpid()) + ".toml");
+  const int line = 1 + static_cast<int>(std::count(toml.begin(), toml.begin() + static_cast<long>(at), '\n'));
+  const fs::path file = fs::temp_directory_path() / ("mm_bad_tree_" + std::to_string(::getpid()) + ".toml");
   std::ofstream(file) << toml;
   const std::vector<std::string> args = {"run", file.string()};
   const RunResult r = mm::test::run_binary(kBin, args);
   fs::remove(file);
   EXPECT_EQ(r.exit_code, 2) << describe(args, r);
-  EXPECT_NE(r.err.find(file.string() + ":" + std::to_string(line)), std::string::npos)
-      << describe(args, r);
+  EXPECT_NE(r.err.find(file.string() + ":" + std::to_string(line)), std::string::npos) << describe(args, r);
   EXPECT_NE(r.err.find("joints.3.parent"), std::string::npos) << describe(args, r);
   EXPECT_NE(r.err.find("joint 4: parent 6 does not exist"), std::string::npos) << describe(args, r);
 }

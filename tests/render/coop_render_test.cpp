@@ -66,21 +66,19 @@ int count_in(const mm::test::Image& img, int x0, int y0, int x1, int y1, int cr,
 }
 // Outside the legend: the rows below it, and the columns right of it.
 int count_clear(const mm::test::Image& img, int cr, int cg, int cb) {
-  return count_in(img, 0, 210, 300, img.height, cr, cg, cb) +
-         count_in(img, 300, 0, img.width, img.height, cr, cg, cb);
+  return count_in(img, 0, 210, 300, img.height, cr, cg, cb) + count_in(img, 300, 0, img.width, img.height, cr, cg, cb);
 }
 
 TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
   const fs::path dir = tmp_ / "frames";
-  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "1", "--fps",
-                                   "10", "--size", "640x360"});
+  const auto r = run_binary(
+      kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "1", "--fps", "10", "--size", "640x360"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string manifest = read_text(dir / "frames.json");
   EXPECT_NE(manifest.find("\"count\": 11"), std::string::npos) << manifest;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      manifest, m,
-      std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
+      manifest, m, std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
   const double cx = std::stod(m[1]), cy = std::stod(m[2]), ppm = std::stod(m[3]);
   for (int k : {0, 10}) {
     char name[32];
@@ -105,12 +103,11 @@ TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
 TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
   const fs::path dir = tmp_ / "frames";
   // coop_bar: robot 0 is in m from about 6.5 s to 9.7 s (its trace says so).
-  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps",
-                                   "1", "--size", "640x360"});
+  const auto r = run_binary(
+      kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps", "1", "--size", "640x360"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string manifest = read_text(dir / "frames.json");
-  EXPECT_NE(manifest.find("\"index\": 8, \"t\": 8, \"step\": 8000, \"mode\": \"m\""), std::string::npos)
-      << manifest;
+  EXPECT_NE(manifest.find("\"index\": 8, \"t\": 8, \"step\": 8000, \"mode\": \"m\""), std::string::npos) << manifest;
   const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
   ASSERT_TRUE(img.error.empty()) << img.error;
   EXPECT_GT(count_clear(img, 0xE6, 0x9F, 0x00), 300) << "no link in the m colour";
@@ -144,8 +141,8 @@ TEST_F(CoopRender, PlotHasABlockPerRobot) {
 // in the mode table's colours, in the panel's part of the frame.
 TEST_F(CoopRender, PanelShowsEveryRobotsMode) {
   const fs::path dir = tmp_ / "frames";
-  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps",
-                                   "1", "--size", "1280x720", "--panel"});
+  const auto r = run_binary(kBin, {"render", "coop_bar", "--frames", dir.string(), "--duration", "8", "--fps", "1",
+                                   "--size", "1280x720", "--panel"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
   ASSERT_TRUE(img.error.empty()) << img.error;

@@ -292,10 +292,8 @@ mm::scene::Scene busy_scene() {
   s.clear = {0.9f, 0.9f, 0.9f, 1};
   for (int i = 0; i < 50; ++i) {
     const float x = -1.0f + 0.04f * static_cast<float>(i);
-    s.capsules.push_back(
-        {{x, -0.5f}, {x + 0.3f, 0.5f}, 0.01f, 0.0f, {0.2f, 0.3f, 0.8f, 0.7f}, Layer::Trail});
-    s.discs.push_back(
-        {{x, 0.1f * std::sin(static_cast<float>(i))}, 0.03f, 0.0f, {1, 0.5f, 0, 1}, Layer::Joints});
+    s.capsules.push_back({{x, -0.5f}, {x + 0.3f, 0.5f}, 0.01f, 0.0f, {0.2f, 0.3f, 0.8f, 0.7f}, Layer::Trail});
+    s.discs.push_back({{x, 0.1f * std::sin(static_cast<float>(i))}, 0.03f, 0.0f, {1, 0.5f, 0, 1}, Layer::Joints});
   }
   s.arcs.push_back({{0, 0}, 0.3f, 0.2f, 2.5f, 0.02f, {0, 0, 0, 0.5f}, Layer::Joints});
   s.ellipses.push_back({{0.3f, 0}, {0.2f, 0.05f}, 0.7f, 0.01f, {0, 0.6f, 0.3f, 1}, Layer::Markers});

@@ -30,8 +30,7 @@ const std::string kBin = MMSIM_HEADLESS_BIN;
 std::string describe(const std::vector<std::string>& args, const RunResult& r) {
   std::string cmd = "mmsim-headless";
   for (const std::string& a : args) cmd += " " + a;
-  return cmd + "\nexit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" +
-         r.err;
+  return cmd + "\nexit " + std::to_string(r.exit_code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
 }
 
 std::vector<std::string> files_in(const fs::path& dir) {
@@ -89,10 +88,9 @@ Manifest read_manifest(const fs::path& path) {
   const std::regex frame_re(
       "\\{\"index\": (\\d+), \"t\": ([-+0-9.eE]+), \"step\": (\\d+), \"mode\": \"(.)\", "
       "\"file\": \"([^\"]+)\"\\}");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), frame_re);
-       it != std::sregex_iterator(); ++it) {
-    m.frames.push_back({std::stol((*it)[1].str()), std::stol((*it)[3].str()),
-                        std::stod((*it)[2].str()), (*it)[4].str(), (*it)[5].str()});
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), frame_re); it != std::sregex_iterator(); ++it) {
+    m.frames.push_back({std::stol((*it)[1].str()), std::stol((*it)[3].str()), std::stod((*it)[2].str()), (*it)[4].str(),
+                        (*it)[5].str()});
   }
   return m;
 }
@@ -100,9 +98,8 @@ Manifest read_manifest(const fs::path& path) {
 class RenderCommandTest : public ::testing::Test {
  protected:
   RenderCommandTest() {
-    tmp_ = fs::temp_directory_path() /
-           ("render_command_test." + std::to_string(::getpid()) + "." +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    tmp_ = fs::temp_directory_path() / ("render_command_test." + std::to_string(::getpid()) + "." +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(tmp_);
     fs::create_directories(tmp_);
   }
@@ -129,9 +126,7 @@ TEST_F(RenderCommandTest, EveryShippedScenarioRendersAFirstFrame) {
     if (entry.path().extension() != ".toml") continue;
     ++scenarios;
     const fs::path dir = tmp_ / entry.path().stem();
-    EXPECT_RUN(render({entry.path().string(), "--frames", dir.string(), "--duration", "0.01",
-                       "--size", "320x200"}),
-               0);
+    EXPECT_RUN(render({entry.path().string(), "--frames", dir.string(), "--duration", "0.01", "--size", "320x200"}), 0);
     const mm::test::Image img = mm::test::read_png((dir / "frame_000000.png").string());
     ASSERT_TRUE(img.error.empty()) << entry.path() << ": " << img.error;
     // Not one flat colour: count pixels away from the background.
@@ -186,8 +181,7 @@ TEST_F(RenderCommandTest, FramesHaveTheRequestedSize) {
 
 TEST_F(RenderCommandTest, ManifestTimesStepsAndModesMatchTheFrameRate) {
   const fs::path dir = tmp_ / "f";
-  EXPECT_RUN(
-      render({"--frames", dir.string(), "--fps", "10", "--duration", "3", "--size", "160x100"}), 0);
+  EXPECT_RUN(render({"--frames", dir.string(), "--fps", "10", "--duration", "3", "--size", "160x100"}), 0);
   const Manifest m = read_manifest(dir / "frames.json");
   EXPECT_EQ(m.fps, 10.0);
   EXPECT_EQ(m.dt, 0.001);
@@ -211,8 +205,7 @@ TEST_F(RenderCommandTest, ManifestTimesStepsAndModesMatchTheFrameRate) {
 
 TEST_F(RenderCommandTest, InexactFrameTimesTakeTheNearestStepAndSaySo) {
   const fs::path dir = tmp_ / "f";
-  const RunResult r =
-      render({"--frames", dir.string(), "--fps", "30", "--duration", "0.1", "--size", "160x100"});
+  const RunResult r = render({"--frames", dir.string(), "--fps", "30", "--duration", "0.1", "--size", "160x100"});
   EXPECT_RUN(r, 0);
   EXPECT_NE(r.err.find("nearest step"), std::string::npos) << r.err;
   const Manifest m = read_manifest(dir / "frames.json");
@@ -223,9 +216,8 @@ TEST_F(RenderCommandTest, InexactFrameTimesTakeTheNearestStepAndSaySo) {
 
 TEST_F(RenderCommandTest, TargetCrosshairIsAtItsProjectedPixel) {
   const fs::path dir = tmp_ / "f";
-  EXPECT_RUN(render({"--frames", dir.string(), "--duration", "0.01", "--set", "target.x=0.5",
-                     "--set", "target.y=-0.25"}),
-             0);
+  EXPECT_RUN(
+      render({"--frames", dir.string(), "--duration", "0.01", "--set", "target.x=0.5", "--set", "target.y=-0.25"}), 0);
   const Manifest m = read_manifest(dir / "frames.json");
   ASSERT_EQ(m.frames.size(), 1u);
   ASSERT_GT(m.ppm, 0);
@@ -234,8 +226,7 @@ TEST_F(RenderCommandTest, TargetCrosshairIsAtItsProjectedPixel) {
 
   // scene/camera.hpp, pixels from the top-left, y down.
   const auto project = [&](double x, double y) {
-    return std::pair<double, double>{0.5 * m.width + (x - m.cx) * m.ppm,
-                                     0.5 * m.height - (y - m.cy) * m.ppm};
+    return std::pair<double, double>{0.5 * m.width + (x - m.cx) * m.ppm, 0.5 * m.height - (y - m.cy) * m.ppm};
   };
   // palette::target, 0xD62728.
   const int target[3] = {0xD6, 0x27, 0x28};
@@ -297,8 +288,8 @@ TEST_F(RenderCommandTest, ConsecutiveFramesDifferWhileTheRobotMoves) {
 
 TEST_F(RenderCommandTest, PlotIsAChartPng) {
   const fs::path dir = tmp_ / "f", plot = tmp_ / "plot.png";
-  const RunResult r = render({"--frames", dir.string(), "--size", "160x100", "--fps", "5",
-                              "--duration", "6", "--plot", plot.string()});
+  const RunResult r =
+      render({"--frames", dir.string(), "--size", "160x100", "--fps", "5", "--duration", "6", "--plot", plot.string()});
   EXPECT_RUN(r, 0);
   const mm::test::Image img = mm::test::read_png(plot.string());
   ASSERT_TRUE(img.error.empty()) << img.error;
@@ -309,10 +300,8 @@ TEST_F(RenderCommandTest, PlotIsAChartPng) {
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
       const std::uint8_t* p = img.at(x, y);
-      e_pixels +=
-          (std::abs(p[0] - 0x00) < 8 && std::abs(p[1] - 0x72) < 8 && std::abs(p[2] - 0xB2) < 8);
-      rho_pixels +=
-          (std::abs(p[0] - 0xD6) < 8 && std::abs(p[1] - 0x27) < 8 && std::abs(p[2] - 0x28) < 8);
+      e_pixels += (std::abs(p[0] - 0x00) < 8 && std::abs(p[1] - 0x72) < 8 && std::abs(p[2] - 0xB2) < 8);
+      rho_pixels += (std::abs(p[0] - 0xD6) < 8 && std::abs(p[1] - 0x27) < 8 && std::abs(p[2] - 0x28) < 8);
     }
   }
   EXPECT_GT(e_pixels, 200);
@@ -334,8 +323,7 @@ TEST_F(RenderCommandTest, ZeroFpsIsRefused) {
 
 TEST_F(RenderCommandTest, MalformedSizeIsRefused) {
   const fs::path dir = tmp_ / "f";
-  for (const std::string size :
-       {"12x", "x200", "1280", "0x10", "1280x720x3", "-5x10", "99999x10"}) {
+  for (const std::string size : {"12x", "x200", "1280", "0x10", "1280x720x3", "-5x10", "99999x10"}) {
     const RunResult r = render({"--frames", dir.string(), "--size", size});
     EXPECT_EQ(r.exit_code, 2) << describe(last_args_, r);
     EXPECT_NE(r.err.find("--size " + size), std::string::npos) << r.err;
@@ -426,8 +414,8 @@ TEST_F(RenderCommandTest, PanelFramesContainThePanel) {
 
 TEST_F(RenderCommandTest, VideoWithoutFfmpegIsRefusedBeforeRendering) {
   const fs::path dir = tmp_ / "f";
-  const RunResult r = render({"--frames", dir.string(), "--video", (tmp_ / "v.mp4").string()},
-                             {"PATH=" + tmp_.string()});
+  const RunResult r =
+      render({"--frames", dir.string(), "--video", (tmp_ / "v.mp4").string()}, {"PATH=" + tmp_.string()});
   EXPECT_RUN(r, 2);
   EXPECT_NE(r.err.find("ffmpeg is not on PATH"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(tmp_), std::vector<std::string>{});
@@ -438,8 +426,8 @@ TEST_F(RenderCommandTest, VideoThroughFfmpeg) {
     GTEST_SKIP() << "ffmpeg is not on PATH";
   }
   const fs::path dir = tmp_ / "f", video = tmp_ / "clip.mp4";
-  const RunResult r = render({"--frames", dir.string(), "--size", "320x200", "--duration", "0.5",
-                              "--video", video.string()});
+  const RunResult r =
+      render({"--frames", dir.string(), "--size", "320x200", "--duration", "0.5", "--video", video.string()});
   EXPECT_RUN(r, 0);
   const std::string bytes = mm::test::read_file(video);
   ASSERT_GT(bytes.size(), 1000u);
@@ -447,8 +435,7 @@ TEST_F(RenderCommandTest, VideoThroughFfmpeg) {
   EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"clip.mp4", "f"}));
 
   // Odd sizes cannot be yuv420p.
-  const RunResult odd = render(
-      {"--frames", dir.string(), "--size", "321x200", "--video", (tmp_ / "odd.mp4").string()});
+  const RunResult odd = render({"--frames", dir.string(), "--size", "321x200", "--video", (tmp_ / "odd.mp4").string()});
   EXPECT_EQ(odd.exit_code, 2) << describe(last_args_, odd);
   EXPECT_NE(odd.err.find("--size 321x200"), std::string::npos) << odd.err;
 }

@@ -59,8 +59,7 @@ Listing read_listing(const fs::path& path) {
   if (!std::regex_search(text, m, std::regex("\"complete\": (true|false)"))) return l;
   l.complete = m[1].str() == "true";
   const std::regex file_re("\"file\": \"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), file_re);
-       it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), file_re); it != std::sregex_iterator(); ++it) {
     l.files.push_back((*it)[1].str());
   }
   l.parsed = true;
@@ -70,9 +69,8 @@ Listing read_listing(const fs::path& path) {
 class RenderFaultsTest : public ::testing::Test {
  protected:
   RenderFaultsTest() {
-    tmp_ = fs::temp_directory_path() /
-           ("render_faults_test." + std::to_string(::getpid()) + "." +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    tmp_ = fs::temp_directory_path() / ("render_faults_test." + std::to_string(::getpid()) + "." +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(tmp_);
     fs::create_directories(tmp_);
   }
@@ -135,11 +133,9 @@ TEST_F(RenderFaultsTest, FileSizeLimitMidRunKeepsCompleteFramesAndResumeMatchesA
   limited.insert(limited.end(), args.begin(), args.end());
   const RunResult r = mm::test::run_binary("/usr/bin/prlimit", limited);
   ASSERT_EQ(r.exit_code, 2) << describe(r);
-  EXPECT_NE(r.err.find("cannot write '" + (dir / frame_name(cut)).string() + "': File too large"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("cannot write '" + (dir / frame_name(cut)).string() + "': File too large"), std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("--resume continues from frame " + std::to_string(cut)), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("--resume continues from frame " + std::to_string(cut)), std::string::npos) << r.err;
 
   // Frames 0 .. cut-1, exactly those of the full run; no temporaries.
   EXPECT_EQ(check_frames_complete(dir, 160, 100), cut);
@@ -159,8 +155,7 @@ TEST_F(RenderFaultsTest, FileSizeLimitMidRunKeepsCompleteFramesAndResumeMatchesA
   again.push_back("--resume");
   const RunResult resumed = mm::test::run_binary(kBin, again);
   ASSERT_EQ(resumed.exit_code, 0) << describe(resumed);
-  EXPECT_NE(resumed.out.find("frames 0 .. " + std::to_string(cut - 1) + " were already complete"),
-            std::string::npos)
+  EXPECT_NE(resumed.out.find("frames 0 .. " + std::to_string(cut - 1) + " were already complete"), std::string::npos)
       << resumed.out;
   expect_same_files(dir, ref);  // every frame and frames.json
 }
@@ -171,15 +166,18 @@ TEST_F(RenderFaultsTest, FileSizeLimitMidRunKeepsCompleteFramesAndResumeMatchesA
 TEST_F(RenderFaultsTest, DirectoryReplacedByAFileMidRunEndsCleanlyAndResumes) {
   const fs::path dir = tmp_ / "frames", moved = tmp_ / "moved";
   const std::vector<std::string> opts = {"--size", "160x100", "--fps", "30", "--duration", "20"};
-  std::vector<std::string> script = {
-      "-c",
-      "\"$0\" \"$@\" & pid=$!\n"
-      "while [ ! -e '" + (dir / frame_name(5)).string() + "' ] && kill -0 $pid 2>/dev/null; do\n"
-      "  sleep 0.002\n"
-      "done\n"
-      "mv '" + dir.string() + "' '" + moved.string() + "' && echo x > '" + dir.string() + "'\n"
-      "wait $pid",
-      kBin};
+  std::vector<std::string> script = {"-c",
+                                     "\"$0\" \"$@\" & pid=$!\n"
+                                     "while [ ! -e '" +
+                                         (dir / frame_name(5)).string() +
+                                         "' ] && kill -0 $pid 2>/dev/null; do\n"
+                                         "  sleep 0.002\n"
+                                         "done\n"
+                                         "mv '" +
+                                         dir.string() + "' '" + moved.string() + "' && echo x > '" + dir.string() +
+                                         "'\n"
+                                         "wait $pid",
+                                     kBin};
   const std::vector<std::string> args = render_args(dir, opts);
   script.insert(script.end(), args.begin(), args.end());
   const RunResult r = mm::test::run_binary("/bin/sh", script);
@@ -223,8 +221,7 @@ TEST_F(RenderFaultsTest, ResumeRendersAgainFromTheFirstDamagedFrame) {
   ASSERT_EQ(mm::test::run_binary(kBin, render_args(ref, opts)).exit_code, 0);
   fs::copy(ref, dir);
   const std::string frame7 = mm::test::read_file(dir / frame_name(7));
-  std::ofstream(dir / frame_name(7), std::ios::binary | std::ios::trunc)
-      << frame7.substr(0, frame7.size() / 2);
+  std::ofstream(dir / frame_name(7), std::ios::binary | std::ios::trunc) << frame7.substr(0, frame7.size() / 2);
   fs::remove(dir / frame_name(9));
   std::vector<std::string> again = render_args(dir, opts);
   again.push_back("--resume");
@@ -238,8 +235,7 @@ TEST_F(RenderFaultsTest, ResumeRendersAgainFromTheFirstDamagedFrame) {
 // --panel frames depend on the frames before them (the panel's plots): the
 // resumed run replays the panel over the frames it keeps.
 TEST_F(RenderFaultsTest, ResumeWithThePanelMatchesAFullRun) {
-  const std::vector<std::string> opts = {"--size", "640x360", "--fps", "10", "--duration", "0.7",
-                                         "--panel"};
+  const std::vector<std::string> opts = {"--size", "640x360", "--fps", "10", "--duration", "0.7", "--panel"};
   const fs::path ref = tmp_ / "ref", dir = tmp_ / "dir";
   ASSERT_EQ(mm::test::run_binary(kBin, render_args(ref, opts)).exit_code, 0);
   fs::copy(ref, dir);
@@ -289,8 +285,7 @@ TEST_F(RenderFaultsTest, ResumeRefusesOtherArgumentsAndSaysWhich) {
     args.push_back("--resume");
     const RunResult r = mm::test::run_binary(kBin, args);
     EXPECT_EQ(r.exit_code, 2) << describe(r);
-    EXPECT_NE(r.err.find("option '--resume': cannot continue the render in '" +
-                         (dir / "frames.json").string() + "'"),
+    EXPECT_NE(r.err.find("option '--resume': cannot continue the render in '" + (dir / "frames.json").string() + "'"),
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;

@@ -12,9 +12,7 @@ using mm::render::ShapeKind;
 using mm::render::ShapeRun;
 using mm::scene::Layer;
 
-ShapeKind kind_of(const ShapeInstance& s) {
-  return static_cast<ShapeKind>(static_cast<int>(s.param[2]));
-}
+ShapeKind kind_of(const ShapeInstance& s) { return static_cast<ShapeKind>(static_cast<int>(s.param[2])); }
 
 mm::scene::Disc disc(float x, Layer layer) {
   mm::scene::Disc d;

@@ -222,9 +222,8 @@ TEST(Ranges, LimitArcsSpanMinToMaxInWorldAngles) {
       const Joint& j = r.joints[i];
       if (j.type != JointType::Revolute || !j.has_min() || !j.has_max()) continue;
       ++expected;
-      const auto arc = std::find_if(s.arcs.begin(), s.arcs.end(), [&](const Arc& a) {
-        return a.layer == Layer::Joints && near(a.c, k.points[i]);
-      });
+      const auto arc = std::find_if(s.arcs.begin(), s.arcs.end(),
+                                    [&](const Arc& a) { return a.layer == Layer::Joints && near(a.c, k.points[i]); });
       ASSERT_NE(arc, s.arcs.end()) << name << " joint " << i;
       const double prev = prev_angle(r, st, i);
       EXPECT_NEAR(wrap_angle(arc->a0 - (prev + j.min)), 0.0, 1e-5) << name << " joint " << i;
@@ -250,8 +249,7 @@ TEST(Ranges, PrismaticStrokeRunsAlongTheAxisFromMinToMax) {
   ASSERT_EQ(j.type, JointType::Prismatic);
   const Kinematics& k = run.sim.kinematics();
   const Vec2 d = k.link_dir[1];
-  EXPECT_NE(find_capsule(s, Layer::Joints, k.points[1] + (j.length + j.min) * d,
-                         k.points[1] + (j.length + j.max) * d),
+  EXPECT_NE(find_capsule(s, Layer::Joints, k.points[1] + (j.length + j.min) * d, k.points[1] + (j.length + j.max) * d),
             nullptr);
 }
 
@@ -415,7 +413,7 @@ TEST(Grid, ScaleBarLabelMatchesItsPixelLength) {
     EXPECT_NEAR(bar->max.x - bar->min.x, meters * ppm, 0.01) << label->text;
     EXPECT_LE(bar->max.x - bar->min.x, kScaleBarMaxPx);
     EXPECT_GE(bar->max.x - bar->min.x, kScaleBarMaxPx / 2.5 - 1e-3);  // 1-2-5 steps
-    EXPECT_LT(label->at.y, bar->min.y);  // above the bar
+    EXPECT_LT(label->at.y, bar->min.y);                               // above the bar
   }
 }
 
@@ -527,8 +525,7 @@ TEST(World, HitWallIsRedAndPropSitsAtItsPose) {
   // The overlapping chassis and link 1 turn red; the others keep the mode colour.
   const Kinematics& k = run.sim.kinematics();
   EXPECT_TRUE(same(find_capsule(s, Layer::Robot, k.points[1], k.points[2])->color, palette::alarm));
-  EXPECT_TRUE(same(find_capsule(s, Layer::Robot, k.points[0], k.points[1])->color,
-                   mode_color(run.sim.mode().mode)));
+  EXPECT_TRUE(same(find_capsule(s, Layer::Robot, k.points[0], k.points[1])->color, mode_color(run.sim.mode().mode)));
   const bool chassis_red = std::any_of(s.boxes.begin(), s.boxes.end(), [&](const Box& b) {
     return b.layer == Layer::Platform && b.stroke > 0 && same(b.color, palette::alarm);
   });
@@ -598,8 +595,8 @@ TEST(Allocation, SecondBuildReusesEveryBuffer) {
   Scene s;
   build_scene(run.sim, run.hist, &w, cam, {}, s);
   const auto caps = [&] {
-    return std::vector<std::size_t>{s.discs.capacity(), s.capsules.capacity(), s.boxes.capacity(),
-                                    s.arcs.capacity(),  s.ellipses.capacity(), s.labels.capacity(),
+    return std::vector<std::size_t>{s.discs.capacity(),       s.capsules.capacity(), s.boxes.capacity(),
+                                    s.arcs.capacity(),        s.ellipses.capacity(), s.labels.capacity(),
                                     s.screen_rects.capacity()};
   };
   const auto before = caps();

@@ -21,9 +21,7 @@ namespace {
 
 constexpr double kTol = 1e-6;  // [m]: positions go through float
 
-bool near(const P2& p, const Vec2& v) {
-  return std::abs(p.x - v.x()) <= kTol && std::abs(p.y - v.y()) <= kTol;
-}
+bool near(const P2& p, const Vec2& v) { return std::abs(p.x - v.x()) <= kTol && std::abs(p.y - v.y()) <= kTol; }
 
 const Capsule* find_capsule(const Scene& s, Layer l, const Vec2& a, const Vec2& b) {
   for (const Capsule& c : s.capsules) {
@@ -33,8 +31,8 @@ const Capsule* find_capsule(const Scene& s, Layer l, const Vec2& a, const Vec2& 
 }
 
 int discs_at(const Scene& s, Layer l, const Vec2& c) {
-  return static_cast<int>(std::count_if(
-      s.discs.begin(), s.discs.end(), [&](const Disc& d) { return d.layer == l && near(d.c, c); }));
+  return static_cast<int>(
+      std::count_if(s.discs.begin(), s.discs.end(), [&](const Disc& d) { return d.layer == l && near(d.c, c); }));
 }
 
 // Joint origins, link ends and link angles from the state, walking each
@@ -65,8 +63,7 @@ Geometry geometry(const Robot& r, const State& s) {
 }
 
 struct TreeRun {
-  explicit TreeRun(const char* name)
-      : sim(load_scenario_arg(name)), hist(sim.scenario().sim.dt, {}) {
+  explicit TreeRun(const char* name) : sim(load_scenario_arg(name)), hist(sim.scenario().sim.dt, {}) {
     hist.record(sim);
     for (int i = 0; i < 2500; ++i) {  // into the first p interval
       sim.step();
@@ -121,13 +118,11 @@ TEST(TreeScene, HandsAndOperationalPointAreMarked) {
   ASSERT_LT((run.sim.kinematics().p_e - mid).norm(), 1e-12);
   for (int tip : {2, 4}) {
     EXPECT_EQ(discs_at(s, Layer::Joints, g.end[tip]), 1) << "hand of joint " << tip + 1;
-    EXPECT_NE(find_capsule(s, Layer::Joints, g.end[tip], mid), nullptr)
-        << "line from hand " << tip + 1;
+    EXPECT_NE(find_capsule(s, Layer::Joints, g.end[tip], mid), nullptr) << "line from hand " << tip + 1;
   }
   // p_e: a dark disc with a light centre; nothing marks the inner joints' ends as hands.
   EXPECT_EQ(discs_at(s, Layer::Joints, mid), 2);
-  EXPECT_EQ(discs_at(s, Layer::Joints, g.end[1]), 2)
-      << "the left elbow: a joint disc and its centre";
+  EXPECT_EQ(discs_at(s, Layer::Joints, g.end[1]), 2) << "the left elbow: a joint disc and its centre";
 }
 
 TEST(TreeScene, CameraFramesBothHands) {

@@ -69,7 +69,8 @@ void GuaranteeChecker::observe(const Simulation& sim) {
     sequence.push_back(mode_char(ms.mode));
     if (!first_) {
       if (ms.mode == Mode::T) {
-        if (ms.from != last_mode_) fail(t, "t from " + std::string(1, mode_char(ms.from)) + " after " + mode_char(last_mode_));
+        if (ms.from != last_mode_)
+          fail(t, "t from " + std::string(1, mode_char(ms.from)) + " after " + mode_char(last_mode_));
         if (!allowed(ms.from, ms.to)) {
           fail(t, std::string("transition ") + mode_char(ms.from) + "->" + mode_char(ms.to) + " not allowed");
         }
@@ -79,7 +80,8 @@ void GuaranteeChecker::observe(const Simulation& sim) {
       } else if (last_mode_ != Mode::T) {
         fail(t, std::string("direct switch ") + mode_char(last_mode_) + "->" + mode_char(ms.mode));
       } else {
-        if (ms.mode != t_to_) fail(t, "t announced " + std::string(1, mode_char(t_to_)) + ", went to " + mode_char(ms.mode));
+        if (ms.mode != t_to_)
+          fail(t, "t announced " + std::string(1, mode_char(t_to_)) + ", went to " + mode_char(ms.mode));
         // t lasts 2 dtau^t rounded to whole steps (at least one each half).
         const double half = std::max(1.0, std::round(p.dtau_t / dt)) * dt;
         const double err = std::abs((t - t_start_) - 2 * half);
@@ -93,8 +95,8 @@ void GuaranteeChecker::observe(const Simulation& sim) {
 
   // (10) in e and in the first half of a t that left e.
   const double half_t = std::max(1.0, std::round(p.dtau_t / dt)) * dt;
-  const bool guarded = ms.mode == Mode::E ||
-                       (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= half_t + 1e-9);
+  const bool guarded =
+      ms.mode == Mode::E || (ms.mode == Mode::T && t_from_ == Mode::E && t - t_start_ <= half_t + 1e-9);
   if (guarded) {
     max_jpinv_guarded = std::max(max_jpinv_guarded, k.jpinv());
     if (!(k.jpinv() <= p.rho)) fail(t, "(10): ||J^+|| = " + num(k.jpinv()) + " > rho");
@@ -131,7 +133,9 @@ void GuaranteeChecker::observe(const Simulation& sim) {
     double jump = std::max(std::abs(u.u_v - last_u_.u_v), std::abs(u.u_w - last_u_.u_w));
     jump = std::max(jump, (u.u_q - last_u_.u_q).cwiseAbs().maxCoeff());
     max_jump = std::max(max_jump, jump);
-    if (!(jump <= jump_limit_)) fail(t, "controls jumped by " + num(jump) + " in one step in " + mode_char(ms.mode) + " (" + mode_char(ms.from) + "->" + mode_char(ms.to) + ", t_step " + std::to_string(ms.t_step) + ", align " + num(k.align) + ")");
+    if (!(jump <= jump_limit_))
+      fail(t, "controls jumped by " + num(jump) + " in one step in " + mode_char(ms.mode) + " (" + mode_char(ms.from) +
+                  "->" + mode_char(ms.to) + ", t_step " + std::to_string(ms.t_step) + ", align " + num(k.align) + ")");
   }
   last_u_ = u;
   last_mode_ = ms.mode;

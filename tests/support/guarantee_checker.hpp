@@ -33,10 +33,10 @@ class GuaranteeChecker {
   // Worst values seen, for messages and summaries.
   double max_jpinv_guarded = 0.0;  // over e and first halves of t from e
   double min_d_feas = 1e300;
-  double max_drift_mp = 0.0;       // EE displacement within one m/p stretch [m]
-  double max_jump = 0.0;           // largest |u(k+1) - u(k)| component
+  double max_drift_mp = 0.0;          // EE displacement within one m/p stretch [m]
+  double max_jump = 0.0;              // largest |u(k+1) - u(k)| component
   double max_transition_error = 0.0;  // | duration of t - 2 dtau | [s]
-  std::vector<char> sequence;      // modes in order of their intervals
+  std::vector<char> sequence;         // modes in order of their intervals
 
  private:
   void fail(double t, std::string what);

@@ -49,8 +49,8 @@ inline RunResult run_binary(const std::string& bin, const std::vector<std::strin
   for (std::string& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(),
-                                  env.empty() ? environ : envp.data());
+  const int spawned =
+      posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), env.empty() ? environ : envp.data());
   posix_spawn_file_actions_destroy(&actions);
   close(out_pipe[1]);
   close(err_pipe[1]);

@@ -2,8 +2,7 @@
 
 namespace mm::testing {
 
-Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index,
-                     const SampleSpec& spec) {
+Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
   Scenario s = base;
   study::draw_initial(s, seed, index, spec);
   return s;

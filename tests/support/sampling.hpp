@@ -12,7 +12,6 @@ namespace mm::testing {
 
 using SampleSpec = study::SampleSpec;
 
-Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index,
-                     const SampleSpec& spec = {});
+Scenario draw_sample(const Scenario& base, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec = {});
 
 }  // namespace mm::testing

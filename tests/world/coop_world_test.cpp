@@ -36,8 +36,7 @@ TEST_P(CoopWorldFollows, ObjectBodyRidesOnTheGrasp) {
   for (int i = 0; i < sim.num_robots(); ++i) {
     EXPECT_LE((world.ee_pose(i).position - sim.robot(i).kinematics().p_e).norm(), 1e-5) << "robot " << i;
   }
-  std::cout << GetParam() << ": object body within " << max_dp << " m and " << max_dphi
-            << " rad of the fitted pose\n";
+  std::cout << GetParam() << ": object body within " << max_dp << " m and " << max_dphi << " rad of the fitted pose\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, CoopWorldFollows, ::testing::Values("coop_bar", "coop_triangle"));

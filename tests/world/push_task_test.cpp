@@ -71,8 +71,8 @@ TEST(PushTask, RunSummaryReportsThePropDistance) {
 // With a goal out of its reach in the time given, the run does not count
 // as converged even though the EE rests at its target.
 TEST(PushTask, RunIsNotConvergedUnlessThePropIsAtItsGoal) {
-  const test::RunResult r = test::run_binary(
-      MMSIM_HEADLESS_BIN, {"run", "obstacle_push", "--duration", "3", "--summary", "json"});
+  const test::RunResult r =
+      test::run_binary(MMSIM_HEADLESS_BIN, {"run", "obstacle_push", "--duration", "3", "--summary", "json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"converged\": false"), std::string::npos) << r.out;
 }
@@ -99,30 +99,28 @@ TEST_P(PushKeys, AreRefusedNamingTheKey) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Bad, PushKeys,
-    ::testing::Values(
-        BadPush{{{"push.prop", "\"barel\""}}, "push.prop", "did you mean 'barrel'"},
-        BadPush{{{"push.prop", "3"}}, "push.prop", "expected a string"},
-        BadPush{{{"push.goal", "[1.0, nan]"}}, "push.goal.1", "finite"},
-        BadPush{{{"push.goal", "[1.0]"}}, "push.goal", "[x, y]"},
-        BadPush{{{"push.tolerance", "-0.1"}}, "push.tolerance", "> 0"},
-        BadPush{{{"push.press", "0.5"}}, "push.press", "<= 0.1"},
-        BadPush{{{"push.target_speed", "1.5"}}, "push.target_speed", "v_e_max"},
-        BadPush{{{"push.gaol", "[0, 0]"}}, "push.gaol", "did you mean 'goal'"},
-        BadPush{{{"props.0.name", "\"crate\""}}, "push.prop", "'crate'"}),
-    [](const ::testing::TestParamInfo<BadPush>& info) {
-      std::string name = info.param.sets.front().key;
-      for (char& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      }
-      return name + "_" + std::to_string(info.index);
-    });
+INSTANTIATE_TEST_SUITE_P(Bad, PushKeys,
+                         ::testing::Values(BadPush{{{"push.prop", "\"barel\""}}, "push.prop", "did you mean 'barrel'"},
+                                           BadPush{{{"push.prop", "3"}}, "push.prop", "expected a string"},
+                                           BadPush{{{"push.goal", "[1.0, nan]"}}, "push.goal.1", "finite"},
+                                           BadPush{{{"push.goal", "[1.0]"}}, "push.goal", "[x, y]"},
+                                           BadPush{{{"push.tolerance", "-0.1"}}, "push.tolerance", "> 0"},
+                                           BadPush{{{"push.press", "0.5"}}, "push.press", "<= 0.1"},
+                                           BadPush{{{"push.target_speed", "1.5"}}, "push.target_speed", "v_e_max"},
+                                           BadPush{{{"push.gaol", "[0, 0]"}}, "push.gaol", "did you mean 'goal'"},
+                                           BadPush{{{"props.0.name", "\"crate\""}}, "push.prop", "'crate'"}),
+                         [](const ::testing::TestParamInfo<BadPush>& info) {
+                           std::string name = info.param.sets.front().key;
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name + "_" + std::to_string(info.index);
+                         });
 
 // Through the binary: exit 2 and one message naming the key.
 TEST(PushKeys, BinaryExitsTwoNamingTheKey) {
-  const test::RunResult r = test::run_binary(
-      MMSIM_HEADLESS_BIN, {"run", "obstacle_push", "--set", "push.prop=nope", "--summary", "json"});
+  const test::RunResult r =
+      test::run_binary(MMSIM_HEADLESS_BIN, {"run", "obstacle_push", "--set", "push.prop=nope", "--summary", "json"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("push.prop"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;

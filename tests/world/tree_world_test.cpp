@@ -23,15 +23,14 @@ TEST(TreeWorld, HandsAndLinksFollowTheDualArm) {
   auto compare = [&] {
     const Kinematics& k = sim.kinematics();
     for (int h = 0; h < 2; ++h) {
-      worst =
-          std::max(worst, (world.hand_pose(h).position - k.link_end[world.hand_joint(h)]).norm());
+      worst = std::max(worst, (world.hand_pose(h).position - k.link_end[world.hand_joint(h)]).norm());
       gap = std::min(gap, (world.hand_pose(h).position - k.p_e).norm());
     }
     for (int i = 0; i < 5; ++i) {
       worst = std::max(worst, (world.link_pose(i).position - k.points[i]).norm());
-      worst_angle = std::max(
-          worst_angle, std::abs(wrap_angle(world.link_pose(i).angle -
-                                           std::atan2(k.link_dir[i].y(), k.link_dir[i].x()))));
+      worst_angle =
+          std::max(worst_angle,
+                   std::abs(wrap_angle(world.link_pose(i).angle - std::atan2(k.link_dir[i].y(), k.link_dir[i].x()))));
     }
   };
   compare();

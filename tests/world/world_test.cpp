@@ -76,8 +76,7 @@ TEST(WorldTracking, PrismaticLinkFollowsItsChangingLength) {
   EXPECT_LT(e.position, 1e-4);
   EXPECT_LT(e.angle, 1e-4);
   EXPECT_LT(e.length, 1e-5);  // the shape is refitted within 1e-6 m plus float rounding
-  std::printf("prismatic_4: max position error %.3g m, angle %.3g rad, length %.3g m\n", e.position, e.angle,
-              e.length);
+  std::printf("prismatic_4: max position error %.3g m, angle %.3g rad, length %.3g m\n", e.position, e.angle, e.length);
 }
 
 TEST(WorldTracking, PrismaticJointActuallySlides) {
@@ -211,8 +210,10 @@ q0 = 1.5
 x = 1.0
 y = 0.5
 [[walls]]
-from = [)" + std::to_string(wall_x) + R"(, -1.0]
-to = [)" + std::to_string(wall_x) + R"(, 1.0]
+from = [)" + std::to_string(wall_x) +
+                                R"(, -1.0]
+to = [)" + std::to_string(wall_x) +
+                                R"(, 1.0]
 )",
                             "inline.toml");
 }

@@ -23,8 +23,8 @@ constexpr double kMaxTransition = 10.0;
 
 class Checklist {
  public:
-  Condition& add(std::string key, std::vector<std::string> related, std::string rule, bool ok,
-                 std::string detail, Severity sev = Severity::Error) {
+  Condition& add(std::string key, std::vector<std::string> related, std::string rule, bool ok, std::string detail,
+                 Severity sev = Severity::Error) {
     out.push_back({std::move(key), std::move(related), std::move(rule), std::move(detail), ok, sev, false});
     return out.back();
   }
@@ -127,20 +127,18 @@ double sigma_min_lipschitz(const Robot& robot) {
   return std::sqrt(sum);
 }
 
-std::vector<Condition> check_conditions(const Robot& robot, const ControllerParams& p,
-                                        const State& initial, double dt, double duration) {
+std::vector<Condition> check_conditions(const Robot& robot, const ControllerParams& p, const State& initial, double dt,
+                                        double duration) {
   Checklist c;
   // --- Orderings of the thresholds (sections IV-B to IV-D) ---
   c.add("controller.rho_switch", {"controller.rho"}, "0 < rho' < rho", p.rho_switch > 0 && p.rho_switch < p.rho,
         "rho' = " + fmt(p.rho_switch) + ", rho = " + fmt(p.rho));
-  c.add("controller.eps_e_switch", {"controller.eps_e"}, "0 < eps^e < eps^e'",
-        p.eps_e > 0 && p.eps_e < p.eps_e_switch,
+  c.add("controller.eps_e_switch", {"controller.eps_e"}, "0 < eps^e < eps^e'", p.eps_e > 0 && p.eps_e < p.eps_e_switch,
         "eps^e = " + fmt(p.eps_e) + ", eps^e' = " + fmt(p.eps_e_switch));
   c.add("controller.eps_m_switch", {"controller.eps_m", "controller.delta_p"}, "0 < eps^m < eps^m' < delta^p",
         p.eps_m > 0 && p.eps_m < p.eps_m_switch && p.eps_m_switch < p.delta_p,
         "eps^m = " + fmt(p.eps_m) + ", eps^m' = " + fmt(p.eps_m_switch) + ", delta^p = " + fmt(p.delta_p));
-  c.add("controller.delta_m_switch", {}, "delta^m' > 0", p.delta_m_switch > 0,
-        "delta^m' = " + fmt(p.delta_m_switch));
+  c.add("controller.delta_m_switch", {}, "delta^m' > 0", p.delta_m_switch > 0, "delta^m' = " + fmt(p.delta_m_switch));
   // --- The transition's length ---
   c.add("controller.dtau_t", {"sim.dt"}, "dtau^t >= dt (t lasts a whole number of steps)", p.dtau_t >= dt,
         "dtau^t = " + fmt(p.dtau_t) + " s, dt = " + fmt(dt) + " s");
@@ -160,15 +158,14 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   // p turns the platform with the arm fixed in the world, so |align| =
   // ||f|| |cos| <= ||f||: it can hand back to m only if ||f|| > eps^m'.
   c.add("joints.q_star", {"controller.eps_m_switch"}, "||f(q*)|| > eps^m' (p can reach its exit)",
-        ks.f_norm() > p.eps_m_switch,
-        "||f(q*)|| = " + fmt(ks.f_norm()) + " m, eps^m' = " + fmt(p.eps_m_switch) + " m");
+        ks.f_norm() > p.eps_m_switch, "||f(q*)|| = " + fmt(ks.f_norm()) + " m, eps^m' = " + fmt(p.eps_m_switch) + " m");
   c.add("controller.delta_p", {"joints.q_star"}, "delta^p < ||f(q*)|| (p exit reachable)", p.delta_p < ks.f_norm(),
         "delta^p = " + fmt(p.delta_p) + ", ||f(q*)|| = " + fmt(ks.f_norm()) +
             "; p ends at a reachable threshold instead, between eps^m' and ||f||",
         Severity::Warning);
   if (p.platform_assist) {
-    c.add("controller.platform_assist", {"joints.q_star"},
-          "|align(q*)| > eps^m' (platform-assist point off the axle)", std::abs(ks.align) > p.eps_m_switch,
+    c.add("controller.platform_assist", {"joints.q_star"}, "|align(q*)| > eps^m' (platform-assist point off the axle)",
+          std::abs(ks.align) > p.eps_m_switch,
           "|align(q*)| = " + fmt(std::abs(ks.align)) + ", eps^m' = " + fmt(p.eps_m_switch));
   }
 
@@ -193,16 +190,14 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   }
   for (int k = 0; k < robot.num_constraints(); ++k) {
     const double norm = robot.A.row(k).stableNorm();
-    plane((robot.b[k] - robot.A.row(k).dot(p.q_star)) / norm,
-          robot.A.row(k).cwiseAbs().dot(p.u_q_max) / norm);
+    plane((robot.b[k] - robot.A.row(k).dot(p.q_star)) / norm, robot.A.row(k).cwiseAbs().dot(p.u_q_max) / norm);
   }
-  c.add("controller.delta_m_switch",
-        joined({star.key, "controller.eps_e_switch", "controller.dtau_t", "controller.u_q_max", "sim.dt"},
-               star.related),
-        "min over limits of d_i(q*) - delta^m' - (dtau^t/2 + dt) U_i > eps^e' (dwell time in e)",
-        dwell_margin > p.eps_e_switch,
-        "min d_i(q*) - delta^m' - (dtau^t/2 + dt) U_i = " + fmt(dwell_margin) + ", eps^e' = " +
-            fmt(p.eps_e_switch));
+  c.add(
+      "controller.delta_m_switch",
+      joined({star.key, "controller.eps_e_switch", "controller.dtau_t", "controller.u_q_max", "sim.dt"}, star.related),
+      "min over limits of d_i(q*) - delta^m' - (dtau^t/2 + dt) U_i > eps^e' (dwell time in e)",
+      dwell_margin > p.eps_e_switch,
+      "min d_i(q*) - delta^m' - (dtau^t/2 + dt) U_i = " + fmt(dwell_margin) + ", eps^e' = " + fmt(p.eps_e_switch));
   // The same for sigma_min, which is L_J-Lipschitz, with the e law's joint
   // speed at most ||U_q|| and, without platform_assist, at most
   // v_e_max ||J^+|| <= v_e_max / sigma_low on the ball. Only sufficient: L_J
@@ -230,8 +225,8 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   const double d0 = feasible_distance(robot, initial.q);
   const LimitKeys q0 = closest_limit(robot, initial.q, "q0");
   c.add(q0.key, q0.related, "q0 in F (d(q0, F^c) >= 0)", d0 >= 0, "d(q0, F^c) = " + fmt(d0)).about_q0 = true;
-  c.add(q0.key, joined({"controller.eps_e"}, q0.related), "d(q0, F^c) >= eps^e, so (11) holds from t = 0", d0 >= p.eps_e,
-        "d(q0, F^c) = " + fmt(d0) + ", eps^e = " + fmt(p.eps_e))
+  c.add(q0.key, joined({"controller.eps_e"}, q0.related), "d(q0, F^c) >= eps^e, so (11) holds from t = 0",
+        d0 >= p.eps_e, "d(q0, F^c) = " + fmt(d0) + ", eps^e = " + fmt(p.eps_e))
       .about_q0 = true;
   return c.out;
 }

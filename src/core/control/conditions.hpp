@@ -20,7 +20,7 @@ namespace mm {
 enum class Severity { Error, Warning };
 
 struct Condition {
-  std::string key;     // scenario key it is reported against, e.g. "controller.rho_switch"
+  std::string key;  // scenario key it is reported against, e.g. "controller.rho_switch"
   // Every other key the rule reads: a message names the one the user set
   // (an override) when it is among them, else `key`.
   std::vector<std::string> related;
@@ -33,8 +33,8 @@ struct Condition {
 
 // dt: the simulation step [s]; duration: the run's length [s]. initial:
 // the state at t = 0 (for q0).
-std::vector<Condition> check_conditions(const Robot& robot, const ControllerParams& params,
-                                        const State& initial, double dt, double duration);
+std::vector<Condition> check_conditions(const Robot& robot, const ControllerParams& params, const State& initial,
+                                        double dt, double duration);
 
 // L_J [m]: a Lipschitz constant of sigma_min(J(q)) in q (Euclidean norm),
 // over the joints' whole ranges, with joint 1 left out (it turns J as a

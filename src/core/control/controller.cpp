@@ -30,8 +30,7 @@ void Controller::set_params(const ControllerParams& params) {
   r_star_ = k.p_em;
 }
 
-void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref,
-                       double path_speed) {
+void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed) {
   ms_ = ModeState{};
   // No step has been taken yet: measure the rates along the e command
   // instead, over one step (||J^+|| and d(q, F^c) depend on q only).
@@ -96,35 +95,35 @@ void Controller::update_mode(const State& s, const Kinematics& k, const Controls
       if (std::abs(k.align) >= ms_.p_exit) begin_transition(Mode::P, Mode::M, s, k);
       break;
   }
-  prev_was_e_ = ms_.mode == Mode::E ||
-                (ms_.mode == Mode::T && ms_.to == Mode::E && ms_.t_step >= half_steps_);
+  prev_was_e_ = ms_.mode == Mode::E || (ms_.mode == Mode::T && ms_.to == Mode::E && ms_.t_step >= half_steps_);
   // From 1, the ramp down reaches 0 exactly when the first half of e -> t
   // ends, as g does; outside e it is 0 from then on.
   const double slope = 1.0 / half_steps_;
-  path_rate_ = ms_.mode == Mode::E ? std::min(1.0, path_rate_ + slope)
-                                   : std::max(0.0, path_rate_ - slope);
+  path_rate_ = ms_.mode == Mode::E ? std::min(1.0, path_rate_ + slope) : std::max(0.0, path_rate_ - slope);
 }
 
 bool Controller::in_rho_guarantee() const {
-  return ms_.mode == Mode::E ||
-         (ms_.mode == Mode::T && ms_.from == Mode::E && ms_.t_step <= half_steps_);
+  return ms_.mode == Mode::E || (ms_.mode == Mode::T && ms_.from == Mode::E && ms_.t_step <= half_steps_);
 }
 
-
-Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefSample& ref,
-                         double path_speed, double ref_moving) const {
+Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
+                         double ref_moving) const {
   const LawInput in{*robot_, params_, s, k, guard_horizon()};
   switch (m) {
-    case Mode::E: return e_law(in, ref, path_speed, ref_moving, r_star_);
-    case Mode::M: return m_law(in);
-    case Mode::P: return p_law(in, ms_.p_dir);
-    case Mode::T: break;
+    case Mode::E:
+      return e_law(in, ref, path_speed, ref_moving, r_star_);
+    case Mode::M:
+      return m_law(in);
+    case Mode::P:
+      return p_law(in, ms_.p_dir);
+    case Mode::T:
+      break;
   }
   return Controls::zero(robot_->n);
 }
 
-Controls Controller::compute(const State& s, const Kinematics& k, const RefSample& ref,
-                             double path_speed, double tau) const {
+Controls Controller::compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
+                             double tau) const {
   if (ms_.mode != Mode::T) return law(ms_.mode, s, k, ref, path_speed, path_rate_);
   // (23): the previous law in the first half, the next law in the second,
   // both at the current state and scaled by g.

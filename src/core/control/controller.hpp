@@ -14,8 +14,8 @@ class Controller {
  public:
   Controller(const Robot& robot, const ControllerParams& params, double dt);
 
-  // Chooses the first mode by the switching conditions (docs/controller.md, "Where mmsim departs": the first mode): e, else m,
-  // else p. ref and path_speed: the reference at t = 0.
+  // Chooses the first mode by the switching conditions (docs/controller.md, "Where mmsim departs": the first mode): e,
+  // else m, else p. ref and path_speed: the reference at t = 0.
   void reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed);
 
   // The switching rules at the start of a step, at the state of that
@@ -24,8 +24,7 @@ class Controller {
 
   // The command of the current mode at state s, tau [s] into the current
   // step (the sim evaluates it at the step's midpoint).
-  Controls compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
-                   double tau) const;
+  Controls compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed, double tau) const;
 
   // ds/dt divided by the path speed over the current step (Remark 3): it
   // rises to 1 in e and falls to 0 in the first half of e -> t, with slope
@@ -42,7 +41,7 @@ class Controller {
 
   const ModeState& mode() const { return ms_; }
   const ControllerParams& params() const { return params_; }
-  int half_steps() const { return half_steps_; }  // steps in one half of t
+  int half_steps() const { return half_steps_; }     // steps in one half of t
   double dtau() const { return half_steps_ * dt_; }  // effective dtau^t [s]
   // T of the e-law guard [s] (e_guard.hpp): half a transition plus a step,
   // the time the e law can run on after (12) is last found clear.
@@ -52,8 +51,8 @@ class Controller {
 
  private:
   void begin_transition(Mode from, Mode to, const State& s, const Kinematics& k);
-  Controls law(Mode m, const State& s, const Kinematics& k, const RefSample& ref,
-               double path_speed, double path_rate) const;
+  Controls law(Mode m, const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
+               double path_rate) const;
 
   const Robot* robot_;
   ControllerParams params_;
@@ -65,7 +64,7 @@ class Controller {
   SwitchRates rates_;
   double prev_sigma_min_sq_ = 0.0;
   double prev_abs_align_ = 0.0;  // |align| at the last step [m]
-  bool prev_was_e_ = false;  // the last step ran the e law at full gain
+  bool prev_was_e_ = false;      // the last step ran the e law at full gain
   double path_rate_ = 0.0;
 };
 

@@ -18,12 +18,10 @@ double guard_sigma_sq_bound(const ControllerParams& p) {
   return hard + kGuardFraction * (sw - hard);
 }
 
-double guard_distance_bound(const ControllerParams& p) {
-  return p.eps_e + kGuardFraction * (p.eps_e_switch - p.eps_e);
-}
+double guard_distance_bound(const ControllerParams& p) { return p.eps_e + kGuardFraction * (p.eps_e_switch - p.eps_e); }
 
-double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s,
-                     const Kinematics& k, const VecQ& u_q, double horizon) {
+double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s, const Kinematics& k,
+                     const VecQ& u_q, double horizon) {
   double scale = 1.0;
   // Each guarded quantity tightens the factor; its eta is a hundredth of
   // the gap between its hard bound and its switching threshold.

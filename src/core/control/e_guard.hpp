@@ -44,7 +44,7 @@ double guard_distance_bound(const ControllerParams& p);
 
 // The factor in [0, 1] for joint rates u_q at configuration q (kinematics
 // k at q; k.JJt must be set). horizon: T [s], > 0.
-double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s,
-                     const Kinematics& k, const VecQ& u_q, double horizon);
+double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s, const Kinematics& k,
+                     const VecQ& u_q, double horizon);
 
 }  // namespace mm

@@ -33,11 +33,12 @@ inline char mode_char(Mode m) { return mode_info(m).letter; }
 // Where the controller is in its switching sequence.
 struct ModeState {
   Mode mode = Mode::E;
-  Mode from = Mode::E;   // mode before the current transition (== mode outside t)
-  Mode to = Mode::E;     // mode after the current transition (== mode outside t)
-  int t_step = 0;        // steps since t began (valid in t)
-  double p_dir = 1.0;    // sign of u_w in p, chosen at m -> t -> p (docs/controller.md, "Where mmsim departs": p's turning direction)
-  double p_exit = 0.0;   // |align| that ends p [m], reachable for ||f|| (docs/controller.md, "Folded arms and p")
+  Mode from = Mode::E;  // mode before the current transition (== mode outside t)
+  Mode to = Mode::E;    // mode after the current transition (== mode outside t)
+  int t_step = 0;       // steps since t began (valid in t)
+  double p_dir = 1.0;   // sign of u_w in p, chosen at m -> t -> p (docs/controller.md, "Where mmsim departs": p's
+                        // turning direction)
+  double p_exit = 0.0;  // |align| that ends p [m], reachable for ||f|| (docs/controller.md, "Folded arms and p")
 };
 
 // The allowed sequences e->t->m, m->t->e, m->t->p, p->t->m.

@@ -47,8 +47,7 @@ VecQ joint_error_to_star(const VecQ& q, const VecQ& q_star) {
   return e;
 }
 
-Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate,
-               const Vec2& r_star) {
+Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate, const Vec2& r_star) {
   const Kinematics& k = in.kin;
   const ControllerParams& p = in.params;
   const Vec2 feed_forward = (path_rate * path_speed) * ref.tangent;

@@ -25,16 +25,14 @@ struct LawInput {
 // e -> t, 0 when s is frozen). u_v = u_w = 0 unless platform_assist.
 // r_star: body-frame p_em at q* (for platform_assist). With
 // in.guard_horizon > 0 the command is then scaled by the guard (e_guard.hpp).
-Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate,
-               const Vec2& r_star);
+Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate, const Vec2& r_star);
 
 // m: u_q = s(align) k_m (q* - q) with q1 wrapped, and (u_v, u_w) solving (9)
-// with u_e = 0 (docs/controller.md, "m (18), with the sign corrected"): u_v = -<p_em, J u_q> / align, u_w = -<R e2, J u_q> / align.
-// s(align) = min(1, (align / eps^m')^2) keeps u_v, u_w bounded and
-// continuous through align = 0 (docs/controller.md, "m (18)") and the EE exactly still. It is 1
-// wherever m itself runs (|align| > eps^m', else m hands over to p); below
-// eps^m' (transitions only) it ramps the law down with a slope of at most
-// 1 / eps^m'^2, which keeps the controls' rate of change moderate.
+// with u_e = 0 (docs/controller.md, "m (18), with the sign corrected"): u_v = -<p_em, J u_q> / align, u_w = -<R e2, J
+// u_q> / align. s(align) = min(1, (align / eps^m')^2) keeps u_v, u_w bounded and continuous through align = 0
+// (docs/controller.md, "m (18)") and the EE exactly still. It is 1 wherever m itself runs (|align| > eps^m', else m
+// hands over to p); below eps^m' (transitions only) it ramps the law down with a slope of at most 1 / eps^m'^2, which
+// keeps the controls' rate of change moderate.
 Controls m_law(const LawInput& in);
 
 // p (19)-(22): u_w = dir * w_p, u_v = d u_w keeps p_j still, u_q1 = -u_w keeps

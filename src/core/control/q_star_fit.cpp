@@ -17,8 +17,7 @@ std::string fit_q_star_to_limits(const Robot& robot, ControllerParams& params) {
     const double fitted = std::clamp(params.q_star[i], lo, hi);
     if (fitted == params.q_star[i]) continue;
     char text[80];
-    std::snprintf(text, sizeof text, "%sq*%d %.3f -> %.3f", moved.empty() ? "" : ", ", i + 1,
-                  params.q_star[i], fitted);
+    std::snprintf(text, sizeof text, "%sq*%d %.3f -> %.3f", moved.empty() ? "" : ", ", i + 1, params.q_star[i], fitted);
     moved += text;
     params.q_star[i] = fitted;
   }

@@ -7,8 +7,8 @@
 
 namespace mm {
 
-bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
-                    const ControllerParams& p, const SwitchRates& rates, double horizon) {
+bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
+                    const SwitchRates& rates, double horizon) {
   // ||J^+|| >= rho'  <=>  sigma_min^2 <= 1 / rho'^2
   if (k.sigma_min_sq * p.rho_switch * p.rho_switch <= 1.0 || k.d_feas <= p.eps_e_switch) return true;
   if (!p.predictive_switch || !rates.valid) return false;
@@ -31,8 +31,7 @@ double ee_hold_weight(const Kinematics& k, const ControllerParams& p) {
   return r >= 1.0 ? 1.0 : r * r;
 }
 
-bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
-                       double horizon) {
+bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate, double horizon) {
   if (k.f_norm() < p.eps_m) return false;
   const double a = std::abs(k.align);
   const double eps_switch = effective_eps_m_switch(k, p);
@@ -49,8 +48,7 @@ double p_exit_threshold(const Kinematics& k, const ControllerParams& p) {
   return std::min(p.delta_p, reachable);
 }
 
-double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p,
-                   double align_at_star) {
+double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p, double align_at_star) {
   const double dq1 = wrap_angle(p.q_star[0] - q[0]);
   if (std::abs(dq1) > 1e-3) return dq1 > 0 ? -1.0 : 1.0;
   // In p, d(align)/dt = u_w <R e2, f>.

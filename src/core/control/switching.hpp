@@ -16,10 +16,10 @@ struct SwitchRates {
 // (12): leave e when ||J^+|| >= rho' or d(q, F^c) <= eps^e'. With
 // predictive_switch, also when sigma_min^2, extrapolated at its measured
 // rate, or the distance to a constraint plane, at the joint rates, would
-// reach the hard bounds of (10)/(11) within horizon [s] (docs/controller.md, "Where mmsim departs": predictive switching): the
-// transition's first half still runs the e law.
-bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k,
-                    const ControllerParams& p, const SwitchRates& rates, double horizon);
+// reach the hard bounds of (10)/(11) within horizon [s] (docs/controller.md, "Where mmsim departs": predictive
+// switching): the transition's first half still runs the e law.
+bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
+                    const SwitchRates& rates, double horizon);
 
 // (16): q within delta^m' of q* (q1 wrapped).
 bool reached_q_star(const VecQ& q, const ControllerParams& p);
@@ -43,17 +43,15 @@ double ee_hold_weight(const Kinematics& k, const ControllerParams& p);
 // extrapolated at its measured rate abs_align_rate [m/s] over horizon [s],
 // would fall below eps^m: section IV-C needs |align| >= eps^m through the
 // first half of m -> t -> p, where the m law still divides by align.
-bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate,
-                       double horizon);
+bool platform_blocks_m(const Kinematics& k, const ControllerParams& p, double abs_align_rate, double horizon);
 
 // The |align| that ends p (21). delta^p when ||f|| allows it, else a value
 // between eps^m' and ||f|| that rotation can reach (docs/controller.md, "Folded arms and p").
 double p_exit_threshold(const Kinematics& k, const ControllerParams& p);
 
-// Sign of u_w in p (docs/controller.md, "Where mmsim departs": p's turning direction): turn so that q1 (q1' = -u_w) keeps moving
-// toward q1*, the way m moves it, so p and m cannot undo each other. When q1
-// is already at q1*, turn so that align heads for its sign at q*.
-double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p,
-                   double align_at_star);
+// Sign of u_w in p (docs/controller.md, "Where mmsim departs": p's turning direction): turn so that q1 (q1' = -u_w)
+// keeps moving toward q1*, the way m moves it, so p and m cannot undo each other. When q1 is already at q1*, turn so
+// that align heads for its sign at q*.
+double p_direction(const Kinematics& k, const VecQ& q, const ControllerParams& p, double align_at_star);
 
 }  // namespace mm

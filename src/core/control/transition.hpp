@@ -14,8 +14,6 @@ inline int transition_half_steps(double dtau_t, double dt) {
 
 // g(tau) = |1 - tau / dtau|: Lipschitz (constant 1/dtau), g(0) = 1,
 // g(dtau) = 0, g(2 dtau) = 1, and g in [0, 1] on [0, 2 dtau].
-inline double transition_gain(double tau, double dtau) {
-  return std::min(1.0, std::abs(1.0 - tau / dtau));
-}
+inline double transition_gain(double tau, double dtau) { return std::min(1.0, std::abs(1.0 - tau / dtau)); }
 
 }  // namespace mm

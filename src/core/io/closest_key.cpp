@@ -23,8 +23,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[m][n];
 }
 
-std::optional<std::string> closest_key(std::string_view key,
-                                       std::span<const std::string_view> candidates) {
+std::optional<std::string> closest_key(std::string_view key, std::span<const std::string_view> candidates) {
   // About one edit per three characters reads as a typo; beyond that the
   // suggestion is more confusing than helpful. Replacing the whole key (e.g.
   // 'z' -> 'x') is never a typo.

@@ -28,8 +28,7 @@ using scenario_io::TableReader;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "robots", "object", "object_path", "sim"};
 // A robot entry takes the robot keys of a single scenario and its grasp point.
-constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller",
-                                                        "grasp"};
+constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller", "grasp"};
 
 // Built by appending: GCC 12 warns falsely about "literal" + std::string.
 std::string robot_key(std::size_t i) {
@@ -70,8 +69,8 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
     const std::string key = named.rfind("sim.", 0) == 0 ? named : prefix + named;
     const std::string rule = c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
     if (c.severity == Severity::Error) fail_near(doc, s.source, key, rule);
-    s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" +
-                         key + "': " + rule);
+    s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" + key +
+                         "': " + rule);
   }
 }
 
@@ -133,9 +132,9 @@ void check_path(const toml::table& doc, const RunSpec& c) {
     const double v_max = c.robots[i].controller.v_e_max;
     if (v >= v_max) {
       fail_near(doc, c.source, "object_path.speed",
-                "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) +
-                    " would move at up to " + short_text(v) + " m/s; must be < " + robot_key(i) +
-                    ".controller.v_e_max = " + number_text(v_max) + " (the EE could not keep up)");
+                "= " + number_text(path.speed) + ": the grasp point of " + robot_key(i) + " would move at up to " +
+                    short_text(v) + " m/s; must be < " + robot_key(i) + ".controller.v_e_max = " + number_text(v_max) +
+                    " (the EE could not keep up)");
     }
   }
 }
@@ -154,8 +153,8 @@ void check_start(const toml::table& doc, const RunSpec& c) {
     if (distance > s.robot.reach()) {
       fail_near(doc, c.source, prefix + ".grasp",
                 "the grasp point is at " + vec_text(grasp) + " at t = 0, " + short_text(distance) +
-                    " m from the robot's first joint at " + vec_text(k.points[0]) +
-                    ", beyond the arm's reach of " + short_text(s.robot.reach()) + " m");
+                    " m from the robot's first joint at " + vec_text(k.points[0]) + ", beyond the arm's reach of " +
+                    short_text(s.robot.reach()) + " m");
     }
     const double miss = (grasp - k.p_e).norm();
     if (miss > kGraspStartTolerance) {
@@ -184,7 +183,8 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
                                   "; cooperative transport takes 2 to " + std::to_string(kMaxCoopRobots));
   }
   t.grasps.resize(robots->size());
-  for (std::size_t i = 0; i < robots->size(); ++i) c.robots.push_back(read_robot(doc, root, i, c, overrides, t.grasps[i]));
+  for (std::size_t i = 0; i < robots->size(); ++i)
+    c.robots.push_back(read_robot(doc, root, i, c, overrides, t.grasps[i]));
   coop_io::read_object(root, t.object);
   coop_io::read_object_path(root, t.object_path);
   // A turn of the object moves the farthest grasp point by this much per radian.
@@ -219,15 +219,16 @@ void check_coop_interval_budget(const RunSpec& c, const std::vector<Override>& o
   const long steps = std::lround(std::min(c.sim.duration, kIntervalWindow) / c.sim.dt);
   for (long k = 1; k <= steps; ++k) {
     sim.step();
-    for (int i = 0; i < sim.num_robots(); ++i) counters[static_cast<std::size_t>(i)].observe(k, sim.robot(i).mode().mode);
+    for (int i = 0; i < sim.num_robots(); ++i)
+      counters[static_cast<std::size_t>(i)].observe(k, sim.robot(i).mode().mode);
     if ((k & 255) == 0 && !sim.finite()) break;  // the run itself reports it
   }
   for (int i = 0; i < sim.num_robots(); ++i) {
     const IntervalCount& n = counters[static_cast<std::size_t>(i)].count();
     if (!n.over()) continue;
     throw InputError(robot_key(static_cast<std::size_t>(i)),
-                     source_with_sets(c.source, overrides) + ": " + robot_key(static_cast<std::size_t>(i)) + ": " + chatter_message(n) +
-                         ", found by a dry run at load (docs/controller.md, \"Chattering\")");
+                     source_with_sets(c.source, overrides) + ": " + robot_key(static_cast<std::size_t>(i)) + ": " +
+                         chatter_message(n) + ", found by a dry run at load (docs/controller.md, \"Chattering\")");
   }
 }
 

@@ -12,8 +12,7 @@ constexpr std::array<std::string_view, 2> kConstraintKeys = {"A", "b"};
 
 // Row i of A: n finite numbers, not all zero (a zero row constrains nothing
 // and has no distance to its hyperplane), and 0 for q1, which wraps around.
-void read_row(const toml::node& node, int i, int n, const std::string& key_a,
-              const std::string& source, ConsMat& A) {
+void read_row(const toml::node& node, int i, int n, const std::string& key_a, const std::string& source, ConsMat& A) {
   const std::string key = key_a + "." + std::to_string(i);
   const toml::array* row = node.as_array();
   if (row == nullptr) {
@@ -21,12 +20,10 @@ void read_row(const toml::node& node, int i, int n, const std::string& key_a,
   }
   if (static_cast<int>(row->size()) != n) {
     fail_at(node, key, source,
-            "has " + std::to_string(row->size()) +
-                " entries, expected one per joint (n = " + std::to_string(n) + ")");
+            "has " + std::to_string(row->size()) + " entries, expected one per joint (n = " + std::to_string(n) + ")");
   }
   for (int j = 0; j < n; ++j) {
-    A(i, j) =
-        to_number(*row->get(static_cast<std::size_t>(j)), key + "." + std::to_string(j), source);
+    A(i, j) = to_number(*row->get(static_cast<std::size_t>(j)), key + "." + std::to_string(j), source);
   }
   if (A(i, 0) != 0.0) fail_at(*row->get(0), key + ".0", source, "must be 0: q1 is unconstrained");
   if (A.row(i).norm() == 0.0) {
@@ -48,20 +45,20 @@ void read_constraints(const TableReader& root, Scenario& out) {
   const toml::array& b = c->required_array("b", "right-hand sides of A q <= b");
   const int k = static_cast<int>(a.size());
   if (k > kMaxConstraints) {
-    c->fail_value("A", std::to_string(k) + " rows given, at most " +
-                           std::to_string(kMaxConstraints) + " are supported");
+    c->fail_value("A",
+                  std::to_string(k) + " rows given, at most " + std::to_string(kMaxConstraints) + " are supported");
   }
   if (static_cast<int>(b.size()) != k) {
-    c->fail_value("b", "has " + std::to_string(b.size()) + " entries, expected one per row of A (" +
-                           std::to_string(k) + ")");
+    c->fail_value(
+        "b", "has " + std::to_string(b.size()) + " entries, expected one per row of A (" + std::to_string(k) + ")");
   }
 
   out.robot.A.resize(k, n);
   out.robot.b.resize(k);
   for (int i = 0; i < k; ++i) {
     read_row(*a.get(static_cast<std::size_t>(i)), i, n, c->key_path("A"), c->source(), out.robot.A);
-    out.robot.b[i] = to_number(*b.get(static_cast<std::size_t>(i)),
-                               c->key_path("b") + "." + std::to_string(i), c->source());
+    out.robot.b[i] =
+        to_number(*b.get(static_cast<std::size_t>(i)), c->key_path("b") + "." + std::to_string(i), c->source());
   }
 }
 

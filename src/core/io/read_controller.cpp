@@ -27,8 +27,7 @@ VecQ read_joint_rates(const TableReader& controller, int n) {
   }
   const toml::array& array = *node->as_array();
   if (static_cast<int>(array.size()) != n) {
-    controller.fail_value(kJointRateKey,
-                          "expected one number or one per joint (n = " + std::to_string(n) + ")");
+    controller.fail_value(kJointRateKey, "expected one number or one per joint (n = " + std::to_string(n) + ")");
   }
   VecQ rates(n);
   for (int i = 0; i < n; ++i) {

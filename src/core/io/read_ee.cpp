@@ -37,16 +37,13 @@ void read_tips(const TableReader& root, Robot& robot) {
   const std::optional<TableReader> ee = root.child("ee");
   if (!ee) return;
   ee->check_keys(kEeKeys);
-  const toml::array& tips =
-      ee->required_array("tips", "the joints whose link ends (tips) the EE is the mean of");
+  const toml::array& tips = ee->required_array("tips", "the joints whose link ends (tips) the EE is the mean of");
   if (tips.empty()) ee->fail_value("tips", "names no tip; list at least one of " + tip_list(robot));
   for (std::size_t t = 0; t < tips.size(); ++t) {
     const toml::node& node = *tips.get(t);
     const std::string key = ee->key_path("tips") + "." + std::to_string(t);
     const toml::value<std::int64_t>* k = node.as_integer();
-    if (k == nullptr)
-      fail_at(node, key, root.source(),
-              "expected a joint number (an integer, joints count from 1)");
+    if (k == nullptr) fail_at(node, key, root.source(), "expected a joint number (an integer, joints count from 1)");
     const std::int64_t joint = k->get();
     if (joint < 1 || joint > robot.n) {
       fail_at(node, key, root.source(),
@@ -56,9 +53,8 @@ void read_tips(const TableReader& root, Robot& robot) {
     const int i = static_cast<int>(joint) - 1;
     if (!robot.is_tip(i)) {
       fail_at(node, key, root.source(),
-              "joint " + std::to_string(joint) + " is no tip: joint " +
-                  std::to_string(first_child(robot, i) + 1) + " sits on its link; the tips are " +
-                  tip_list(robot));
+              "joint " + std::to_string(joint) + " is no tip: joint " + std::to_string(first_child(robot, i) + 1) +
+                  " sits on its link; the tips are " + tip_list(robot));
     }
     if ((robot.ee_tips >> i) & 1u)
       fail_at(node, key, root.source(), "joint " + std::to_string(joint) + " is listed twice");

@@ -42,11 +42,10 @@ void check_limits(const TableReader& j, int index, const Joint& joint) {
 }
 
 // q0 and q_star must lie within the joint's limits.
-void check_inside(const TableReader& j, std::string_view key, double q, const Joint& joint,
-                  int index) {
+void check_inside(const TableReader& j, std::string_view key, double q, const Joint& joint, int index) {
   if (q >= joint.min && q <= joint.max) return;
-  const std::string range = "outside [min, max] = [" + number_text(joint.min) + ", " +
-                            number_text(joint.max) + "] of joint " + std::to_string(index + 1);
+  const std::string range = "outside [min, max] = [" + number_text(joint.min) + ", " + number_text(joint.max) +
+                            "] of joint " + std::to_string(index + 1);
   if (j.has(key)) j.fail_value(key, range);
   j.fail_key(key, "the default " + number_text(q) + " is " + range);
 }
@@ -106,8 +105,8 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
   if (joints->empty()) root.fail_value("joints", "no joints given, at least 1 is required");
   const int n = static_cast<int>(joints->size());
   if (n > kMaxJoints) {
-    root.fail_key("joints", std::to_string(n) + " joints given, at most " +
-                                std::to_string(kMaxJoints) + " are supported");
+    root.fail_key("joints",
+                  std::to_string(n) + " joints given, at most " + std::to_string(kMaxJoints) + " are supported");
   }
 
   out.robot.n = n;
@@ -119,8 +118,7 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
     const std::string path = root.key_path("joints") + "." + std::to_string(i);  // under robots.I in a cooperative file
     const toml::table* table = element.as_table();
     if (table == nullptr) fail_at(element, path, root.source(), "expected a table ([[joints]])");
-    read_joint(TableReader(*table, path, root.source()), i, out,
-               rates[static_cast<std::size_t>(i)]);
+    read_joint(TableReader(*table, path, root.source()), i, out, rates[static_cast<std::size_t>(i)]);
   }
   if (const std::optional<TreeError> e = check_tree(out.robot)) {
     const TableReader joint(*joints->get(static_cast<std::size_t>(e->joint))->as_table(),

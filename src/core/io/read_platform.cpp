@@ -19,8 +19,7 @@ constexpr PoseKey kPoseKeys[] = {
 };
 
 constexpr std::array<std::string_view, 9> kPlatformKeys = {
-    "x", "y", "theta", "joint_offset", "length", "width", "wheel_radius", "wheel_width",
-    "link_width"};
+    "x", "y", "theta", "joint_offset", "length", "width", "wheel_radius", "wheel_width", "link_width"};
 
 }  // namespace
 

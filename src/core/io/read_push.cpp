@@ -11,8 +11,7 @@ namespace mm::scenario_io {
 
 namespace {
 
-constexpr std::array<std::string_view, 5> kPushKeys = {"prop", "goal", "tolerance", "press",
-                                                       "target_speed"};
+constexpr std::array<std::string_view, 5> kPushKeys = {"prop", "goal", "tolerance", "press", "target_speed"};
 
 // The index of the prop called name, or a message listing the names.
 int find_prop(const TableReader& t, const std::string& name, const std::vector<PropSpec>& props) {
@@ -37,8 +36,7 @@ void read_push(const TableReader& root, Scenario& out) {
   t.check_keys(kPushKeys, "[push]");
   PushSpec& p = out.world.push;
   p.enabled = true;
-  p.prop = find_prop(t, t.required_string("prop", "the name of the [[props]] entry to push"),
-                     out.world.props);
+  p.prop = find_prop(t, t.required_string("prop", "the name of the [[props]] entry to push"), out.world.props);
   if (!t.has("goal")) t.fail_key("goal", "missing; required: where the prop should go [x, y]");
   p.goal = to_vec2(*t.get("goal"), t.key_path("goal"), t.source());
   p.tolerance = t.positive("tolerance", p.tolerance);

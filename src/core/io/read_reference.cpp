@@ -67,14 +67,8 @@ struct PathType {
 
 const std::vector<PathType>& path_types() {
   static const std::vector<PathType> types = {
-      {"circle",
-       PathKind::Circle,
-       {"type", "center", "radius", "start_angle", "speed", "laps"},
-       read_circle},
-      {"lemniscate",
-       PathKind::Lemniscate,
-       {"type", "center", "size", "angle", "speed", "laps"},
-       read_lemniscate},
+      {"circle", PathKind::Circle, {"type", "center", "radius", "start_angle", "speed", "laps"}, read_circle},
+      {"lemniscate", PathKind::Lemniscate, {"type", "center", "size", "angle", "speed", "laps"}, read_lemniscate},
       {"polyline", PathKind::Polyline, {"type", "points", "speed", "loop"}, read_polyline},
   };
   return types;

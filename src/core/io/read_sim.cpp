@@ -20,8 +20,8 @@ void read_sim(const TableReader& root, Scenario& out) {
   // A run is counted in steps (a long): keep it countable and finishable.
   if (out.sim.duration / out.sim.dt > kMaxSteps) {
     sim.fail_key(sim.has("duration") ? "duration" : "dt",
-                 "duration / dt = " + number_text(out.sim.duration / out.sim.dt) +
-                     " steps; at most " + number_text(kMaxSteps) + " are supported");
+                 "duration / dt = " + number_text(out.sim.duration / out.sim.dt) + " steps; at most " +
+                     number_text(kMaxSteps) + " are supported");
   }
 }
 

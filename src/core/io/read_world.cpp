@@ -9,8 +9,8 @@ namespace mm::scenario_io {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kPropKeys = {
-    "name", "shape", "size", "radius", "x", "y", "angle", "density", "friction", "damping"};
+constexpr std::array<std::string_view, 10> kPropKeys = {"name", "shape", "size",    "radius",   "x",
+                                                        "y",    "angle", "density", "friction", "damping"};
 constexpr std::array<std::string_view, 7> kWallKeys = {"shape", "from", "to", "x", "y", "size", "angle"};
 
 // Calls read(table, index) for each table of the array at key.

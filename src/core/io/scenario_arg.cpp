@@ -69,13 +69,13 @@ std::string resolve_scenario_path(const std::string& arg) {
     if (arg == kDefaultName) return {};
   }
   if (fs::is_directory(arg, ec)) {
-    throw InputError("", "scenario '" + arg + "' is a directory; expected a TOML file or the name of one in "
-                         "assets/scenarios");
+    throw InputError("", "scenario '" + arg +
+                             "' is a directory; expected a TOML file or the name of one in "
+                             "assets/scenarios");
   }
   if (fs::exists(arg, ec)) return arg;
   throw InputError("", "scenario '" + arg +
-                           "': no such file, and no built-in scenario of that name (known: " +
-                           known_names(dirs) + ")");
+                           "': no such file, and no built-in scenario of that name (known: " + known_names(dirs) + ")");
 }
 
 Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides, DryRun dry_run) {

@@ -26,8 +26,7 @@ using scenario_io::TableReader;
 
 // Every top-level key; a new section is one entry here plus its reader.
 constexpr std::array<std::string_view, 12> kTopLevelKeys = {
-    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim",
-    "props", "walls", "ee", "push"};
+    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim", "props", "walls", "ee", "push"};
 
 // Whether a condition's key pattern names an override's key: the same key,
 // or "joints.X" for any "joints.N.X" (a rule on the whole q* or q0).
@@ -83,11 +82,11 @@ void check_paper_conditions(const toml::table& doc, const std::vector<Override>&
 void check_path_speed(const toml::table& doc, const Scenario& s) {
   if (s.path.kind == PathKind::SetPoint || s.path.speed < s.controller.v_e_max) return;
   const toml::node* where = scenario_io::find_nearest(doc, "path.speed");
-  throw InputError("path.speed", scenario_io::node_location(where, s.source) +
-                                     ": key 'path.speed' = " + scenario_io::number_text(s.path.speed) +
-                                     ": must be < controller.v_e_max = " +
-                                     scenario_io::number_text(s.controller.v_e_max) +
-                                     " (the EE could not keep up with the path)");
+  throw InputError("path.speed",
+                   scenario_io::node_location(where, s.source) +
+                       ": key 'path.speed' = " + scenario_io::number_text(s.path.speed) +
+                       ": must be < controller.v_e_max = " + scenario_io::number_text(s.controller.v_e_max) +
+                       " (the EE could not keep up with the path)");
 }
 
 // The chattering rule (sim/interval_budget.hpp), checked by a dry run once
@@ -98,8 +97,9 @@ void check_interval_budget(const std::vector<Override>& overrides, const Scenari
   // No one key breaks this rule, so the message names every --set instead.
   const std::string where = source_with_sets(s.source, overrides);
   if (!n.finite) {
-    throw InputError("", where + ": the state became non-finite in the load-time dry run; "
-                                 "please report this scenario as a bug");
+    throw InputError("", where +
+                             ": the state became non-finite in the load-time dry run; "
+                             "please report this scenario as a bug");
   }
   if (!n.over()) return;
   throw InputError("", where + ": " + chatter_message(n) +
@@ -113,8 +113,9 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
   const TableReader root(doc, "", source);
   // A cooperative file (core/io/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
-    root.fail_key("robots", "a cooperative scenario ([[robots]]) has several robots: mmsim, mmsim-headless run "
-                            "and render take it; sweep and run --sample take single-robot scenarios only");
+    root.fail_key("robots",
+                  "a cooperative scenario ([[robots]]) has several robots: mmsim, mmsim-headless run "
+                  "and render take it; sweep and run --sample take single-robot scenarios only");
   }
   root.check_keys(kTopLevelKeys);
   Scenario s;
@@ -142,8 +143,8 @@ Scenario scenario_io::load_scenario_document(const toml::table& doc, const std::
   return build_scenario(doc, source, overrides, dry_run);
 }
 
-Scenario load_scenario_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides, DryRun dry_run) {
+Scenario load_scenario_text(std::string_view text, const std::string& source, const std::vector<Override>& overrides,
+                            DryRun dry_run) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
   return build_scenario(doc, source, overrides, dry_run);

@@ -26,8 +26,7 @@ Override parse_override(std::string_view arg) {
   const std::string_view key = trim(arg.substr(0, eq));
   const std::string_view value = eq == std::string_view::npos ? "" : trim(arg.substr(eq + 1));
   if (eq == std::string_view::npos || key.empty() || value.empty()) {
-    throw InputError(std::string(key),
-                     "--set " + std::string(arg) + ": expected KEY=VALUE, e.g. controller.rho=6");
+    throw InputError(std::string(key), "--set " + std::string(arg) + ": expected KEY=VALUE, e.g. controller.rho=6");
   }
   return {std::string(key), std::string(value)};
 }
@@ -48,8 +47,7 @@ struct Target {
 }
 
 bool is_bare_word(std::string_view s) {
-  return std::all_of(s.begin(), s.end(),
-                     [](unsigned char c) { return std::isalpha(c) != 0 || c == '_'; });
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalpha(c) != 0 || c == '_'; });
 }
 
 // The value text as a TOML node, parsed as the document "v = VALUE" so that it
@@ -73,14 +71,13 @@ toml::table parse_value(const Target& t, const std::string& value) {
 
 // One step down from node (at dotted path walked) to component, creating a
 // table when it is missing.
-toml::node& descend(const Target& t, toml::node& node, const std::string& component,
-                    const std::string& walked) {
+toml::node& descend(const Target& t, toml::node& node, const std::string& component, const std::string& walked) {
   if (toml::array* array = node.as_array()) {
     const std::optional<std::size_t> index = parse_index(component);
     if (!index) fail(t, "'" + walked + "' is an array: expected an index, not '" + component + "'");
     if (*index >= array->size()) {
-      fail(t, "index " + component + " is out of range: '" + walked + "' has " +
-                  std::to_string(array->size()) + " entries");
+      fail(t, "index " + component + " is out of range: '" + walked + "' has " + std::to_string(array->size()) +
+                  " entries");
     }
     return *array->get(*index);
   }
@@ -90,13 +87,13 @@ toml::node& descend(const Target& t, toml::node& node, const std::string& compon
   return *table->get(component);
 }
 
-void put_leaf(const Target& t, toml::node& parent, const std::string& leaf,
-              const std::string& walked, toml::node&& value) {
+void put_leaf(const Target& t, toml::node& parent, const std::string& leaf, const std::string& walked,
+              toml::node&& value) {
   if (toml::array* array = parent.as_array()) {
     const std::optional<std::size_t> index = parse_index(leaf);
     if (!index || *index >= array->size()) {
-      fail(t, "'" + leaf + "' is not an index of '" + walked + "' (it has " +
-                  std::to_string(array->size()) + " entries)");
+      fail(t,
+           "'" + leaf + "' is not an index of '" + walked + "' (it has " + std::to_string(array->size()) + " entries)");
     }
     array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(*index), std::move(value));
     return;

@@ -18,8 +18,8 @@ std::vector<std::string> split_key(std::string_view dotted) {
 
 std::optional<std::size_t> parse_index(std::string_view component) {
   if (component.empty() || component.size() > 9) return std::nullopt;
-  const bool digits = std::all_of(component.begin(), component.end(),
-                                  [](unsigned char c) { return std::isdigit(c) != 0; });
+  const bool digits =
+      std::all_of(component.begin(), component.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
   if (!digits) return std::nullopt;
   return static_cast<std::size_t>(std::stoul(std::string(component)));
 }

@@ -21,8 +21,7 @@ std::string quoted(std::string_view s) {
   return text.append(s).append(1, '\'');
 }
 
-[[noreturn]] void fail(const std::string& key, const std::string& location,
-                       std::string_view message) {
+[[noreturn]] void fail(const std::string& key, const std::string& location, std::string_view message) {
   throw InputError(key, location + ": " + std::string(message));
 }
 
@@ -81,12 +80,10 @@ std::string value_text(const toml::node& node) {
   return os.str();
 }
 
-void fail_at(const toml::node& node, const std::string& key, const std::string& fallback,
-             std::string_view rule) {
+void fail_at(const toml::node& node, const std::string& key, const std::string& fallback, std::string_view rule) {
   const std::string value = value_text(node);
   const std::string shown = value.empty() ? "" : " = " + value;
-  fail(key, node_location(&node, fallback),
-       "key " + quoted(key) + shown + ": " + std::string(rule));
+  fail(key, node_location(&node, fallback), "key " + quoted(key) + shown + ": " + std::string(rule));
 }
 
 double to_number(const toml::node& node, const std::string& key, const std::string& fallback) {

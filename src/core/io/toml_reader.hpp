@@ -36,8 +36,8 @@ using ::mm::number_text;
 std::string value_text(const toml::node& node);
 
 // Throws "LOC: key 'KEY' = VALUE: RULE" (without " = VALUE" for tables).
-[[noreturn]] void fail_at(const toml::node& node, const std::string& key,
-                          const std::string& fallback, std::string_view rule);
+[[noreturn]] void fail_at(const toml::node& node, const std::string& key, const std::string& fallback,
+                          std::string_view rule);
 
 // A finite number (integers accepted), else fail_at.
 double to_number(const toml::node& node, const std::string& key, const std::string& fallback);

@@ -104,8 +104,8 @@ class Scanner {
   // A quote opens a string only where a token starts; inside a bare token
   // (2.x'y) the parser reads on through it to the next value terminator.
   bool starts_token() const {
-    return prev_ == '\0' || is_blank(prev_) || prev_ == '\n' || prev_ == '\r' || prev_ == '=' ||
-           prev_ == '[' || prev_ == ',' || prev_ == '{' || prev_ == '.';
+    return prev_ == '\0' || is_blank(prev_) || prev_ == '\n' || prev_ == '\r' || prev_ == '=' || prev_ == '[' ||
+           prev_ == ',' || prev_ == '{' || prev_ == '.';
   }
 
   void skip_comment() {
@@ -150,8 +150,7 @@ class Scanner {
         const std::size_t end = i_;
         i_ += multi ? 3 : 1;
         if (first_non_ascii != std::string_view::npos && (after_dot || is_key())) {
-          refuse(non_ascii_line, t_, first_non_ascii,
-                 "in a quoted key: keys must be ASCII");
+          refuse(non_ascii_line, t_, first_non_ascii, "in a quoted key: keys must be ASCII");
         }
         return close(end);
       }
@@ -182,8 +181,7 @@ class Scanner {
       ++i_;
     }
     if (i_ < t_.size() && static_cast<unsigned char>(t_[i_]) >= 0x80) {
-      refuse(line_, t_, i_,
-             "right after a line-ending backslash: start the line with an ASCII character");
+      refuse(line_, t_, i_, "right after a line-ending backslash: start the line with an ASCII character");
     }
   }
 
@@ -236,7 +234,8 @@ ParserText to_parser_text(std::string_view text) {
       return out;
     }
     if (!inside) {  // the scanner refuses these; kept as a guard
-      out.unsafe = UnsafeChar{line, describe_char(text, i), "outside a string or comment: TOML allows only ASCII there"};
+      out.unsafe =
+          UnsafeChar{line, describe_char(text, i), "outside a string or comment: TOML allows only ASCII there"};
       return out;
     }
     if (ranges[r].basic_string) {
@@ -260,8 +259,8 @@ std::optional<UnsafeChar> find_unsafe_char(std::string_view text) { return to_pa
 std::string check_toml_text(std::string_view text, const std::string& source) {
   ParserText p = to_parser_text(text);
   if (p.unsafe) {
-    throw InputError("", source + ":" + std::to_string(p.unsafe->line) + ": character " + p.unsafe->what +
-                             " " + p.unsafe->rule);
+    throw InputError(
+        "", source + ":" + std::to_string(p.unsafe->line) + ": character " + p.unsafe->what + " " + p.unsafe->rule);
   }
   return std::move(p.text);
 }

@@ -15,9 +15,9 @@
 namespace mm::scenario_io {
 
 struct UnsafeChar {
-  int line = 0;          // 1-based
-  std::string what;      // "U+00E9" (or "byte 0xFF" if not UTF-8)
-  std::string rule;      // "outside a string or comment: ..."
+  int line = 0;      // 1-based
+  std::string what;  // "U+00E9" (or "byte 0xFF" if not UTF-8)
+  std::string rule;  // "outside a string or comment: ..."
 };
 
 // The text as the parser gets it, pure ASCII: non-ASCII characters in basic

@@ -19,8 +19,7 @@ double min_eigenvalue_sym2(const Mat2& m) {
 namespace {
 
 // The scalars from J J^T = [[a, b], [b, c]] and q.
-void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, double c, Kinematics& k,
-                    Scope scope) {
+void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, double c, Kinematics& k, Scope scope) {
   k.JJt << a, b, b, c;
   k.align = k.heading.dot(k.p_em);
   if (scope == Scope::Laws) {
@@ -157,8 +156,7 @@ void link_directions(const Robot& robot, const State& s, Kinematics& k) {
 // the revolute joints' on its path from the root. True when every one is
 // within the rotation series' range.
 template <bool kTree>
-bool link_turns(const Robot& robot, const State& from, const State& to,
-                std::array<double, kMaxJoints>& link_turn) {
+bool link_turns(const Robot& robot, const State& from, const State& to, std::array<double, kMaxJoints>& link_turn) {
   const double platform_turn = to.theta - from.theta;
   bool small = std::abs(platform_turn) <= kSmallAngle;
   for (int i = 0; i < robot.n; ++i) {
@@ -195,11 +193,11 @@ void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
   finish(robot, s.q, k, Scope::All);
 }
 
-void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
-                             const State& to, Kinematics& k, Scope scope) {
+void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to,
+                             Kinematics& k, Scope scope) {
   std::array<double, kMaxJoints> link_turn{};
-  const bool small = robot.tree.active ? link_turns<true>(robot, from, to, link_turn)
-                                       : link_turns<false>(robot, from, to, link_turn);
+  const bool small =
+      robot.tree.active ? link_turns<true>(robot, from, to, link_turn) : link_turns<false>(robot, from, to, link_turn);
   if (!small) {
     compute_kinematics(robot, to, k);
     return;

@@ -20,17 +20,17 @@ struct Kinematics {
   // Unit direction of link i after joint i, world frame (the prismatic
   // axis for a prismatic joint).
   std::array<Vec2, kMaxJoints> link_dir;
-  Vec2 p_m;        // platform axle midpoint [m]
-  Vec2 p_j;        // first joint [m]
-  Vec2 p_e;        // operational point ("EE"): mean of the robot's op tips [m]
-  Vec2 p_em;       // p_e - p_m [m]
-  Vec2 f;          // p_e - p_j = f(q) rotated to world [m]
-  Vec2 heading;    // R e1 (unit)
-  Vec2 lateral;    // R e2 (unit)
+  Vec2 p_m;      // platform axle midpoint [m]
+  Vec2 p_j;      // first joint [m]
+  Vec2 p_e;      // operational point ("EE"): mean of the robot's op tips [m]
+  Vec2 p_em;     // p_e - p_m [m]
+  Vec2 f;        // p_e - p_j = f(q) rotated to world [m]
+  Vec2 heading;  // R e1 (unit)
+  Vec2 lateral;  // R e2 (unit)
   // d p_e / d q, world frame, 2 x n: column j averages, over the op tips
   // that descend from joint j, that joint's effect on the tip.
   Jac J;
-  Mat2 JJt;        // J J^T [m^2]
+  Mat2 JJt;                   // J J^T [m^2]
   double sigma_min_sq = 0.0;  // smallest eigenvalue of J J^T [m^2]
   double d_feas = 0.0;        // d(q, F^c)
   double align = 0.0;         // <R e1, p_em> [m], conditions (17) and (21)
@@ -57,8 +57,8 @@ void compute_kinematics(const Robot& robot, const State& state, Kinematics& out)
 // mode laws do not read; the midpoint evaluation saves a square root, a
 // division and the constraint loop that way.
 enum class Scope { All, Laws };
-void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from,
-                             const State& to, Kinematics& out, Scope scope = Scope::All);
+void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to,
+                             Kinematics& out, Scope scope = Scope::All);
 
 // Smallest eigenvalue of a symmetric 2x2 PSD matrix, computed without
 // cancellation when it is tiny: lambda_min = det / lambda_max.

@@ -10,8 +10,7 @@ namespace {
 
 // Longest extent of joint i's link [m] (a prismatic joint at its larger limit).
 double max_extent(const Joint& j) {
-  return j.type == JointType::Revolute ? j.length
-                                       : std::abs(j.length) + std::max(std::abs(j.min), std::abs(j.max));
+  return j.type == JointType::Revolute ? j.length : std::abs(j.length) + std::max(std::abs(j.min), std::abs(j.max));
 }
 
 std::string joint_name(int i) { return "joint " + std::to_string(i + 1); }
@@ -85,8 +84,8 @@ std::optional<TreeError> check_tree(const Robot& robot) {
     for (int at = robot.parent[i], steps = 0; at > 0 && steps < robot.n; at = robot.parent[at], ++steps) {
       loop += " -> " + std::to_string(at + 1);
       if (at == i) {
-        return TreeError{i, joint_name(i) + ": the parents form a cycle (" + loop +
-                                "); every joint must descend from joint 1"};
+        return TreeError{
+            i, joint_name(i) + ": the parents form a cycle (" + loop + "); every joint must descend from joint 1"};
       }
     }
   }

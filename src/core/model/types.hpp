@@ -16,8 +16,7 @@ using VecQ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 // 2 x n manipulator Jacobian d p_e / d q, world frame.
 using Jac = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxJoints>;
 // k x n constraint matrix and k-vector of A q <= b.
-using ConsMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor,
-                              kMaxConstraints, kMaxJoints>;
+using ConsMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxConstraints, kMaxJoints>;
 using ConsVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxConstraints, 1>;
 
 // S = [[0,-1],[1,0]]: rotation by +90 degrees, S v = (-v.y, v.x).

@@ -19,8 +19,7 @@ double gerono_speed(double a, double t) { return gerono_dt(a, t).norm(); }
 
 // Simpson's rule of |p'(t)| over [t0, t1].
 double gerono_arc(double a, double t0, double t1) {
-  return (t1 - t0) / 6.0 *
-         (gerono_speed(a, t0) + 4.0 * gerono_speed(a, 0.5 * (t0 + t1)) + gerono_speed(a, t1));
+  return (t1 - t0) / 6.0 * (gerono_speed(a, t0) + 4.0 * gerono_speed(a, 0.5 * (t0 + t1)) + gerono_speed(a, t1));
 }
 
 // The parameter t at arc length u in [0, lap) from the table: linear in the
@@ -153,10 +152,14 @@ void on_lap(const Path& path, double sigma, Vec2& p, Vec2& tangent) {
 
 std::string_view path_kind_name(PathKind kind) {
   switch (kind) {
-    case PathKind::SetPoint: return "target";
-    case PathKind::Circle: return "circle";
-    case PathKind::Polyline: return "polyline";
-    case PathKind::Lemniscate: return "lemniscate";
+    case PathKind::SetPoint:
+      return "target";
+    case PathKind::Circle:
+      return "circle";
+    case PathKind::Polyline:
+      return "polyline";
+    case PathKind::Lemniscate:
+      return "lemniscate";
   }
   return "?";
 }
@@ -179,20 +182,26 @@ void Path::prepare() {
 
 double Path::total_length() const {
   switch (kind) {
-    case PathKind::SetPoint: return 0.0;
-    case PathKind::Circle: return kTwoPi * radius;
+    case PathKind::SetPoint:
+      return 0.0;
+    case PathKind::Circle:
+      return kTwoPi * radius;
     case PathKind::Polyline:
-    case PathKind::Lemniscate: return cumulative.empty() ? 0.0 : cumulative.back();
+    case PathKind::Lemniscate:
+      return cumulative.empty() ? 0.0 : cumulative.back();
   }
   return 0.0;
 }
 
 bool Path::open() const {
   switch (kind) {
-    case PathKind::SetPoint: return false;
-    case PathKind::Polyline: return !loop;
+    case PathKind::SetPoint:
+      return false;
+    case PathKind::Polyline:
+      return !loop;
     case PathKind::Circle:
-    case PathKind::Lemniscate: return laps > 0.0;
+    case PathKind::Lemniscate:
+      return laps > 0.0;
   }
   return false;
 }

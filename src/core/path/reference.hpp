@@ -30,12 +30,12 @@ struct Path {
   // rotated by angle [rad] about the centre; s = 0 at the centre, heading
   // at 45 degrees to the rotated +x axis (p'(0) = (a, a)). Smooth: its largest curvature is about
   // 4.79 / a, on the inner bends of the lobes (1 / a at the tips).
-  double size = 1.0;           // [m]
-  double angle = 0.0;          // [rad]
-  double laps = 0.0;           // circle, lemniscate: > 0 an open path of that many laps; 0 repeat forever
-  std::vector<Vec2> points;    // polyline vertices [m]
-  bool loop = false;           // polyline: close and repeat
-  double speed = 0.2;          // ds/dt while s advances [m/s]
+  double size = 1.0;         // [m]
+  double angle = 0.0;        // [rad]
+  double laps = 0.0;         // circle, lemniscate: > 0 an open path of that many laps; 0 repeat forever
+  std::vector<Vec2> points;  // polyline vertices [m]
+  bool loop = false;         // polyline: close and repeat
+  double speed = 0.2;        // ds/dt while s advances [m/s]
 
   // Polyline: cumulative arc length at each vertex. Lemniscate: cumulative
   // arc length at the table parameters t_k = 2 pi k / kLemniscateTable.
@@ -58,11 +58,11 @@ struct Path {
 inline constexpr int kLemniscateTable = 1024;
 
 struct RefSample {
-  Vec2 p = Vec2::Zero();        // reference point [m]
+  Vec2 p = Vec2::Zero();  // reference point [m]
   // d p / d s: unit along the path, shorter while stopping, 0 at rest; on a
   // polyline it turns linearly through each corner over +-5 cm (reference.cpp)
   Vec2 tangent = Vec2::Zero();
-  bool finished = true;         // the reference no longer moves (set-point, or end of an open path)
+  bool finished = true;  // the reference no longer moves (set-point, or end of an open path)
 };
 
 RefSample sample_path(const Path& path, double s);

@@ -33,8 +33,8 @@ IntervalCount count_mode_intervals(const Scenario& scenario) {
 
 std::string chatter_message(const IntervalCount& count) {
   return "the run chatters: " + std::to_string(count.intervals) +
-         " mode intervals (e, m and p; the transitions between them not counted) in its first " + number_text(count.window) +
-         " s, more than " + std::to_string(kMaxModeIntervals);
+         " mode intervals (e, m and p; the transitions between them not counted) in its first " +
+         number_text(count.window) + " s, more than " + std::to_string(kMaxModeIntervals);
 }
 
 }  // namespace mm

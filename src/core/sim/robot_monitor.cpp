@@ -17,13 +17,20 @@ bool ee_held(const ModeState& m) {
 
 const char* guarantee_name(Guarantee g) {
   switch (g) {
-    case Guarantee::Rho: return "(10) ||J^+|| <= rho in e and the first half of e -> t";
-    case Guarantee::EpsE: return "(11) d(q, F^c) >= eps^e in every mode";
-    case Guarantee::EeHold: return "EE held still in m and p";
-    case Guarantee::Align: return "|align| >= eps^m in m and the first half of m -> t -> p";
-    case Guarantee::Bounds: return "input bounds (8)";
-    case Guarantee::Sequence: return "allowed mode sequences only";
-    case Guarantee::Count: break;
+    case Guarantee::Rho:
+      return "(10) ||J^+|| <= rho in e and the first half of e -> t";
+    case Guarantee::EpsE:
+      return "(11) d(q, F^c) >= eps^e in every mode";
+    case Guarantee::EeHold:
+      return "EE held still in m and p";
+    case Guarantee::Align:
+      return "|align| >= eps^m in m and the first half of m -> t -> p";
+    case Guarantee::Bounds:
+      return "input bounds (8)";
+    case Guarantee::Sequence:
+      return "allowed mode sequences only";
+    case Guarantee::Count:
+      break;
   }
   return "?";
 }
@@ -67,9 +74,8 @@ void RobotMonitor::observe(const Simulation& sim) {
   // |align| >= eps^m where the m law divides by align: in m and in the
   // first half of m -> t -> p. The bound shrinks with eps^m' for a folded
   // arm (switching.hpp); below ||f|| = eps^m m does not hold the EE.
-  const bool m_law_to_p =
-      m.mode == Mode::M ||
-      (m.mode == Mode::T && m.from == Mode::M && m.to == Mode::P && m.t_step < sim.controller().half_steps());
+  const bool m_law_to_p = m.mode == Mode::M || (m.mode == Mode::T && m.from == Mode::M && m.to == Mode::P &&
+                                                m.t_step < sim.controller().half_steps());
   if (m_law_to_p && ee_hold_weight(k, p) >= 1.0) {
     const double hard = p.eps_m * effective_eps_m_switch(k, p) / p.eps_m_switch;
     // Only a fall below the bound counts: m can begin below it (e -> t ->

@@ -17,12 +17,12 @@ inline constexpr double kEeHoldTolerance = 1e-5;
 // The guarantees the monitor checks over a whole run (docs/controller.md,
 // "Guarantees"), one slot each in RobotSummary::broken.
 enum class Guarantee : int {
-  Rho,      // (10) ||J^+|| <= rho in e and the first half of e -> t
-  EpsE,     // (11) d(q, F^c) >= eps^e in every mode
-  EeHold,   // the EE still in m, p and t between them (while ||f|| >= eps^m)
-  Align,    // |align| >= eps^m in m and the first half of m -> t -> p
-  Bounds,   // the input bounds (8)
-  Sequence, // only e->t->m, m->t->e, m->t->p, p->t->m
+  Rho,       // (10) ||J^+|| <= rho in e and the first half of e -> t
+  EpsE,      // (11) d(q, F^c) >= eps^e in every mode
+  EeHold,    // the EE still in m, p and t between them (while ||f|| >= eps^m)
+  Align,     // |align| >= eps^m in m and the first half of m -> t -> p
+  Bounds,    // the input bounds (8)
+  Sequence,  // only e->t->m, m->t->e, m->t->p, p->t->m
   Count
 };
 const char* guarantee_name(Guarantee g);  // e.g. "(10) ||J^+|| <= rho in e"
@@ -30,19 +30,19 @@ const char* guarantee_name(Guarantee g);  // e.g. "(10) ||J^+|| <= rho in e"
 // Where a guarantee was broken: the first time, the worst value, and the
 // number of observed states that broke it.
 struct Breach {
-  long steps = 0;  // 0: kept
+  long steps = 0;                                             // 0: kept
   double t_first = std::numeric_limits<double>::quiet_NaN();  // [s]
   double worst = std::numeric_limits<double>::quiet_NaN();    // the guarded quantity at its worst
 };
 
 struct RobotSummary {
-  bool converged = false;  // ends in e with ||p_e - p_ref|| <= tolerance
+  bool converged = false;                                         // ends in e with ||p_e - p_ref|| <= tolerance
   double t_converged = std::numeric_limits<double>::quiet_NaN();  // start of the final converged stretch [s]
-  double final_error = 0.0;      // ||p_e - p_ref|| at the end [m]
+  double final_error = 0.0;                                       // ||p_e - p_ref|| at the end [m]
   std::array<int, 4> intervals{};  // maximal intervals per mode, indexed by Mode (e, m, p, t)
-  double max_jpinv_e = 0.0;      // max ||J^+|| over e and first halves of t that left e
+  double max_jpinv_e = 0.0;        // max ||J^+|| over e and first halves of t that left e
   double min_d_feas = std::numeric_limits<double>::infinity();  // min d(q, F^c) over the run
-  double max_ee_drift_mp = 0.0;  // largest EE displacement within one m/p stretch [m]
+  double max_ee_drift_mp = 0.0;                                 // largest EE displacement within one m/p stretch [m]
   // Path tracking in e: ||p_e - p_ref|| over the observed states in mode e
   // (not t) while the reference still moves, from the first such state at
   // which the EE was within sim.tolerance of it (it reached the path) on.
@@ -55,8 +55,8 @@ struct RobotSummary {
   // without a push task; the caller fills it and clears converged unless
   // the prop is within push.tolerance.
   double push_distance = std::numeric_limits<double>::quiet_NaN();
-  long wall_overlap_steps = 0;   // steps with a robot body inside a wall (Box2D world; caller fills)
-  double wall_s = 0.0;           // filled by the caller
+  long wall_overlap_steps = 0;  // steps with a robot body inside a wall (Box2D world; caller fills)
+  double wall_s = 0.0;          // filled by the caller
   std::array<Breach, static_cast<int>(Guarantee::Count)> broken{};
   bool guarantees_kept() const {
     for (const Breach& b : broken) {
@@ -82,7 +82,7 @@ class RobotMonitor {
   bool started_ = false;
   Mode last_mode_ = Mode::E;
   double prev_abs_align_ = 0.0;  // |align| at the last observation [m]
-  bool in_still_ = false;      // inside a stretch of m, p and t between them
+  bool in_still_ = false;        // inside a stretch of m, p and t between them
   Vec2 still_start_ = Vec2::Zero();
   bool converged_now_ = false;
   bool on_path_ = false;       // the EE has reached the moving reference in e

@@ -33,7 +33,7 @@ struct RunSummary {
   // reference) and, in a transport, s is at the end of the object path.
   bool converged = false;
   double t_converged = std::numeric_limits<double>::quiet_NaN();  // start of the final stretch [s]
-  double final_error = 0.0;  // largest robot final error [m]
+  double final_error = 0.0;                                       // largest robot final error [m]
   long steps = 0;
   double wall_s = 0.0;  // filled by the caller
   bool guarantees_kept() const {

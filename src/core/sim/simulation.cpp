@@ -7,7 +7,9 @@
 namespace mm {
 
 Simulation::Simulation(const Scenario& scenario, const ReferenceSource* reference)
-    : scenario_(scenario), reference_source_(reference), controller_(scenario_.robot, scenario_.controller, scenario_.sim.dt) {
+    : scenario_(scenario),
+      reference_source_(reference),
+      controller_(scenario_.robot, scenario_.controller, scenario_.sim.dt) {
   scenario_.path.prepare();
   reset();
 }
@@ -77,9 +79,8 @@ void Simulation::set_target(const Vec2& target) {
 }
 
 bool Simulation::finite() const {
-  return std::isfinite(state_.x) && std::isfinite(state_.y) && std::isfinite(state_.theta) &&
-         state_.q.allFinite() && std::isfinite(controls_.u_v) && std::isfinite(controls_.u_w) &&
-         controls_.u_q.allFinite();
+  return std::isfinite(state_.x) && std::isfinite(state_.y) && std::isfinite(state_.theta) && state_.q.allFinite() &&
+         std::isfinite(controls_.u_v) && std::isfinite(controls_.u_w) && controls_.u_q.allFinite();
 }
 
 void Simulation::replace_scenario(const Scenario& scenario) {

@@ -23,8 +23,8 @@ std::string breaches_json(const RobotSummary& s) {
     const Breach& b = s.broken[g];
     if (b.steps == 0) continue;
     o << (first ? "" : ", ") << "{\"guarantee\": \"" << guarantee_name(static_cast<Guarantee>(g))
-      << "\", \"t_first\": " << jnum(b.t_first) << ", \"worst\": " << jnum(b.worst)
-      << ", \"steps\": " << b.steps << "}";
+      << "\", \"t_first\": " << jnum(b.t_first) << ", \"worst\": " << jnum(b.worst) << ", \"steps\": " << b.steps
+      << "}";
     first = false;
   }
   o << "]";
@@ -35,19 +35,15 @@ std::string breaches_json(const RobotSummary& s) {
 std::string robot_summary_json(const RobotSummary& s) {
   std::ostringstream o;
   o << "{\"ok\": " << (s.ok() ? "true" : "false")
-    << ", \"guarantees_kept\": " << (s.guarantees_kept() ? "true" : "false")
-    << ", \"violations\": " << breaches_json(s)
-    << ", \"converged\": " << (s.converged ? "true" : "false")
-    << ", \"t_converged\": " << jnum(s.t_converged) << ", \"final_error\": " << jnum(s.final_error)
-    << ", \"intervals\": {\"e\": " << s.intervals[0] << ", \"m\": " << s.intervals[1]
-    << ", \"p\": " << s.intervals[2] << ", \"t\": " << s.intervals[3] << "}"
+    << ", \"guarantees_kept\": " << (s.guarantees_kept() ? "true" : "false") << ", \"violations\": " << breaches_json(s)
+    << ", \"converged\": " << (s.converged ? "true" : "false") << ", \"t_converged\": " << jnum(s.t_converged)
+    << ", \"final_error\": " << jnum(s.final_error) << ", \"intervals\": {\"e\": " << s.intervals[0]
+    << ", \"m\": " << s.intervals[1] << ", \"p\": " << s.intervals[2] << ", \"t\": " << s.intervals[3] << "}"
     << ", \"max_jpinv_e\": " << jnum(s.max_jpinv_e) << ", \"min_d_feas\": " << jnum(s.min_d_feas)
-    << ", \"max_ee_drift_mp\": " << jnum(s.max_ee_drift_mp)
-    << ", \"track_max_e\": " << jnum(s.track_max_e) << ", \"track_rms_e\": " << jnum(s.track_rms_e)
-    << ", \"track_steps_e\": " << s.track_steps_e << ", \"push_distance\": " << jnum(s.push_distance)
-    << ", \"steps\": " << s.steps
-    << ", \"wall_overlap_steps\": " << s.wall_overlap_steps
-    << ", \"wall_s\": " << jnum(s.wall_s) << "}";
+    << ", \"max_ee_drift_mp\": " << jnum(s.max_ee_drift_mp) << ", \"track_max_e\": " << jnum(s.track_max_e)
+    << ", \"track_rms_e\": " << jnum(s.track_rms_e) << ", \"track_steps_e\": " << s.track_steps_e
+    << ", \"push_distance\": " << jnum(s.push_distance) << ", \"steps\": " << s.steps
+    << ", \"wall_overlap_steps\": " << s.wall_overlap_steps << ", \"wall_s\": " << jnum(s.wall_s) << "}";
   return o.str();
 }
 
@@ -55,9 +51,9 @@ std::string robot_summary_text(const RobotSummary& s) {
   std::ostringstream o;
   o.precision(6);
   o << "result           "
-    << (s.ok() ? "ok: converged, every guarantee kept"
-               : s.guarantees_kept() ? "not converged (every guarantee kept)"
-                                     : "GUARANTEE BROKEN (see below)");
+    << (s.ok()                ? "ok: converged, every guarantee kept"
+        : s.guarantees_kept() ? "not converged (every guarantee kept)"
+                              : "GUARANTEE BROKEN (see below)");
   for (int g = 0; g < static_cast<int>(Guarantee::Count); ++g) {
     const Breach& b = s.broken[g];
     if (b.steps == 0) continue;
@@ -67,17 +63,16 @@ std::string robot_summary_text(const RobotSummary& s) {
   o << "\nconverged        " << (s.converged ? "yes" : "no");
   if (s.converged) o << " (at t = " << s.t_converged << " s)";
   o << "\nfinal error      " << s.final_error << " m"
-    << "\nintervals        e " << s.intervals[0] << ", m " << s.intervals[1] << ", p "
-    << s.intervals[2] << ", t " << s.intervals[3] << "\nmax ||J^+|| in e " << s.max_jpinv_e
-    << "\nmin d(q, F^c)    " << s.min_d_feas << "\nmax EE drift m/p " << s.max_ee_drift_mp
-    << " m";
+    << "\nintervals        e " << s.intervals[0] << ", m " << s.intervals[1] << ", p " << s.intervals[2] << ", t "
+    << s.intervals[3] << "\nmax ||J^+|| in e " << s.max_jpinv_e << "\nmin d(q, F^c)    " << s.min_d_feas
+    << "\nmax EE drift m/p " << s.max_ee_drift_mp << " m";
   if (s.track_steps_e > 0) {
-    o << "\ntracking in e    max " << s.track_max_e << " m, rms " << s.track_rms_e << " m over "
-      << s.track_steps_e << " steps";
+    o << "\ntracking in e    max " << s.track_max_e << " m, rms " << s.track_rms_e << " m over " << s.track_steps_e
+      << " steps";
   }
   if (std::isfinite(s.push_distance)) o << "\nprop to goal     " << s.push_distance << " m";
-  o << "\nsteps            " << s.steps << "\nwall overlaps    " << s.wall_overlap_steps
-    << " steps\nwall time        " << s.wall_s << " s\n";
+  o << "\nsteps            " << s.steps << "\nwall overlaps    " << s.wall_overlap_steps << " steps\nwall time        "
+    << s.wall_s << " s\n";
   return o.str();
 }
 
@@ -131,8 +126,8 @@ std::string summary_text(const RunSummary& s) {
     const RobotSummary& r = s.robots[i];
     o << "robot " << i << ":\n  converged      " << (r.converged ? "yes" : "no") << "\n  final error    "
       << r.final_error << " m\n  intervals      e " << r.intervals[0] << ", m " << r.intervals[1] << ", p "
-      << r.intervals[2] << ", t " << r.intervals[3] << "\n  max ||J^+|| e  " << r.max_jpinv_e
-      << "\n  min d(q, F^c)  " << r.min_d_feas << "\n  max EE drift   " << r.max_ee_drift_mp << " m (m/p)\n";
+      << r.intervals[2] << ", t " << r.intervals[3] << "\n  max ||J^+|| e  " << r.max_jpinv_e << "\n  min d(q, F^c)  "
+      << r.min_d_feas << "\n  max EE drift   " << r.max_ee_drift_mp << " m (m/p)\n";
     for (int g = 0; g < static_cast<int>(Guarantee::Count); ++g) {
       const Breach& b = r.broken[g];
       if (b.steps == 0) continue;

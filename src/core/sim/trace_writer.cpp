@@ -16,7 +16,8 @@ void TraceWriter::write_header() {
   } else {
     for (int i = 0; i < spec_->num_robots(); ++i) {
       std::string prefix = "r";  // appended: GCC 12 warns falsely about "r" + std::string
-      header_columns(prefix.append(std::to_string(i)).append(1, '.'), spec_->robots[static_cast<std::size_t>(i)].robot.n);
+      header_columns(prefix.append(std::to_string(i)).append(1, '.'),
+                     spec_->robots[static_cast<std::size_t>(i)].robot.n);
     }
   }
   out_ << '\n';

@@ -33,7 +33,13 @@ ParamInfo sim(std::string_view name, std::string_view symbol, std::string_view u
 }
 
 ParamInfo joint_rates() {
-  ParamInfo p{"controller", "u_q_max", "U_q", "U_q", "rad/s or m/s", ParamType::JointNumbers, ParamGroup::Bounds,
+  ParamInfo p{"controller",
+              "u_q_max",
+              "U_q",
+              "U_q",
+              "rad/s or m/s",
+              ParamType::JointNumbers,
+              ParamGroup::Bounds,
               "Joint speed bounds (8): one number for every joint, or an array with one per joint. A joint's "
               "own [[joints]] u_q_max wins over this."};
   p.joint_numbers = &C::u_q_max;
@@ -115,10 +121,14 @@ std::vector<Condition> check_param_values(const ControllerParams& c, int n_joint
 
 std::string_view group_name(ParamGroup g) {
   switch (g) {
-    case ParamGroup::Switching: return "Switching";
-    case ParamGroup::Laws: return "Mode laws";
-    case ParamGroup::Bounds: return "Input bounds";
-    case ParamGroup::Sim: return "Simulation";
+    case ParamGroup::Switching:
+      return "Switching";
+    case ParamGroup::Laws:
+      return "Mode laws";
+    case ParamGroup::Bounds:
+      return "Input bounds";
+    case ParamGroup::Sim:
+      return "Simulation";
   }
   return "";
 }

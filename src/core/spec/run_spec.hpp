@@ -16,10 +16,10 @@ namespace mm {
 
 struct RunSpec {
   std::string name;
-  std::string source;             // the file, or "<built-in paper_3r>"
-  std::vector<Scenario> robots;   // 1 .. kMaxCoopRobots
+  std::string source;                      // the file, or "<built-in paper_3r>"
+  std::vector<Scenario> robots;            // 1 .. kMaxCoopRobots
   std::optional<TransportSpec> transport;  // cooperative transport; then 2 or more robots
-  SimParams sim;                  // shared by every robot (each robots[i].sim equals it)
+  SimParams sim;                           // shared by every robot (each robots[i].sim equals it)
   bool cooperative() const { return transport.has_value(); }
   int num_robots() const { return static_cast<int>(robots.size()); }
 };

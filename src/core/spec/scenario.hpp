@@ -22,11 +22,11 @@ struct Scenario {
   std::string name;    // human-readable title
   std::string source;  // file it came from, or "<built-in paper_3r>"
   Robot robot;
-  State initial;       // platform pose and q0
+  State initial;  // platform pose and q0
   ControllerParams controller;
-  Path path;           // reference: set-point ([target]) or [path]
+  Path path;  // reference: set-point ([target]) or [path]
   SimParams sim;
-  WorldSpec world;     // body outline, [[props]], [[walls]]
+  WorldSpec world;  // body outline, [[props]], [[walls]]
   // The failed warning conditions (control/conditions.hpp), each a message
   // that names the file, line, key and rule. The front ends print each once
   // on stderr; --strict refuses them.

@@ -23,15 +23,15 @@ enum class PropShape { Box, Disc };
 
 // A dynamic body the robot can push ([[props]]).
 struct PropSpec {
-  std::string name;            // optional; [push] names its prop by it
+  std::string name;  // optional; [push] names its prop by it
   PropShape shape = PropShape::Box;
-  Vec2 size = Vec2(0.3, 0.3);  // box: width x height [m]
-  double radius = 0.15;        // disc [m]
+  Vec2 size = Vec2(0.3, 0.3);    // box: width x height [m]
+  double radius = 0.15;          // disc [m]
   Vec2 position = Vec2::Zero();  // centre, world frame [m]
-  double angle = 0.0;          // [rad]
-  double density = 1.0;        // [kg/m^2]
-  double friction = 0.5;       // Coulomb coefficient against the robot and other props
-  double damping = 2.0;        // [1/s] linear and angular: the floor's drag in a top view
+  double angle = 0.0;            // [rad]
+  double density = 1.0;          // [kg/m^2]
+  double friction = 0.5;         // Coulomb coefficient against the robot and other props
+  double damping = 2.0;          // [1/s] linear and angular: the floor's drag in a top view
 };
 
 enum class WallShape { Segment, Box };
@@ -50,11 +50,11 @@ struct WallSpec {
 // EE's target lives above it (src/world/push_task.hpp).
 struct PushSpec {
   bool enabled = false;
-  int prop = -1;               // index into WorldSpec::props
-  Vec2 goal = Vec2::Zero();    // where the prop's centre should end [m], world frame
-  double tolerance = 0.05;     // done: centre within this of the goal [m]
-  double press = 0.05;         // how far the target sits inside the prop's back face [m]
-  double target_speed = 0.3;   // the target moves at most this fast [m/s]
+  int prop = -1;              // index into WorldSpec::props
+  Vec2 goal = Vec2::Zero();   // where the prop's centre should end [m], world frame
+  double tolerance = 0.05;    // done: centre within this of the goal [m]
+  double press = 0.05;        // how far the target sits inside the prop's back face [m]
+  double target_speed = 0.3;  // the target moves at most this fast [m/s]
 };
 
 struct WorldSpec {

@@ -28,7 +28,7 @@ bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const Sa
       if (j.has_min() && j.has_max()) {
         lo = j.min + spec.margin;
         hi = j.max - spec.margin;
-      } else if (j.has_min()) {  // one limit (revolute; load_sweep_base refuses prismatic):
+      } else if (j.has_min()) {    // one limit (revolute; load_sweep_base refuses prismatic):
         lo = j.min + spec.margin;  // one turn of angles beyond it
         hi = lo + 2 * std::numbers::pi;
       } else if (j.has_max()) {

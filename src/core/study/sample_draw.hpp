@@ -32,7 +32,6 @@ double unit_uniform(std::mt19937_64& rng);
 // A q <= b is not met with the margin), heading uniform in [-pi, pi), target
 // uniform in the disc. Returns false when 10000 draws found no such q (the
 // margin leaves no room); s.initial then holds the last draw.
-bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index,
-                  const SampleSpec& spec = {});
+bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec = {});
 
 }  // namespace mm::study

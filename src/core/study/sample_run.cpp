@@ -48,8 +48,7 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
     if ((k & 255) == 0 || k == steps) r.finite = sim.finite();
   }
   r.summary = monitor.summary();
-  r.summary.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   flag_violations(s, r);
   if (s.world.push.enabled || !chatter.count().over()) return r;
   r.rejected = true;

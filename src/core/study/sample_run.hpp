@@ -22,7 +22,7 @@ struct SampleResult {
   VecQ q0;                          // drawn initial joints [rad or m]
   double theta0 = 0.0;              // drawn heading [rad]
   Vec2 target = Vec2::Zero();       // drawn target [m]
-  RobotSummary summary;               // wall_s: this sample's wall time
+  RobotSummary summary;             // wall_s: this sample's wall time
   bool finite = true;               // false: the state became non-finite (the run stops there)
   bool viol_rho = false;            // (10): max ||J^+|| in e > rho
   bool viol_eps_e = false;          // (11): min d(q, F^c) < eps^e

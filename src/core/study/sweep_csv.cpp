@@ -23,9 +23,8 @@ std::string quoted(const std::string& s) {
 }
 
 constexpr const char* kResultColumns[] = {
-    "converged",   "t_converged", "final_error",  "intervals_e", "intervals_m",
-    "intervals_p", "intervals_t", "max_jpinv_e",  "min_d_feas",  "max_ee_drift_mp",
-    "viol_rho",    "viol_eps_e",  "viol_ee_hold", "steps"};
+    "converged",   "t_converged", "final_error",     "intervals_e", "intervals_m", "intervals_p",  "intervals_t",
+    "max_jpinv_e", "min_d_feas",  "max_ee_drift_mp", "viol_rho",    "viol_eps_e",  "viol_ee_hold", "steps"};
 
 // Appends ",field" (in place: GCC 12 warns falsely on "," + std::string).
 void add(std::string& row, const std::string& field) {
@@ -103,12 +102,11 @@ std::vector<std::string> split_csv(std::string_view line) {
 }
 
 std::string shard_line(long shard, long count, long first, long last) {
-  return "# shard: " + std::to_string(shard) + "/" + std::to_string(count) + " rows [" +
-         std::to_string(first) + ", " + std::to_string(last) + ")";
+  return "# shard: " + std::to_string(shard) + "/" + std::to_string(count) + " rows [" + std::to_string(first) + ", " +
+         std::to_string(last) + ")";
 }
 
-RowDigest digest_row(const std::vector<std::string>& header,
-                     const std::vector<std::string>& fields) {
+RowDigest digest_row(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
   if (fields.size() != header.size()) {
     throw std::invalid_argument(std::to_string(fields.size()) + " fields, the header has " +
                                 std::to_string(header.size()));
@@ -123,21 +121,18 @@ RowDigest digest_row(const std::vector<std::string>& header,
     const std::string& f = field(name);
     char* end = nullptr;
     const double v = std::strtod(f.c_str(), &end);
-    if (f.empty() || *end != '\0')
-      throw std::invalid_argument(std::string("bad ") + name + " '" + f + "'");
+    if (f.empty() || *end != '\0') throw std::invalid_argument(std::string("bad ") + name + " '" + f + "'");
     return v;
   };
   RowDigest d;
   const std::string& index = field("index");
   char* end = nullptr;
   d.index = std::strtol(index.c_str(), &end, 10);
-  if (index.empty() || *end != '\0' || d.index < 0)
-    throw std::invalid_argument("bad index '" + index + "'");
+  if (index.empty() || *end != '\0' || d.index < 0) throw std::invalid_argument("bad index '" + index + "'");
   d.status = field("status");
   d.reason = field("reason");
   if (d.status == "rejected") return d;
-  if (d.status != "ok" && d.status != "nonfinite")
-    throw std::invalid_argument("bad status '" + d.status + "'");
+  if (d.status != "ok" && d.status != "nonfinite") throw std::invalid_argument("bad status '" + d.status + "'");
   d.converged = number("converged") != 0;
   d.t_converged = number("t_converged");
   d.final_error = number("final_error");

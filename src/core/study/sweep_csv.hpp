@@ -34,7 +34,6 @@ struct RowDigest {
   std::string reason;
 };
 // Throws std::invalid_argument when a column is missing or a field is malformed.
-RowDigest digest_row(const std::vector<std::string>& header,
-                     const std::vector<std::string>& fields);
+RowDigest digest_row(const std::vector<std::string>& header, const std::vector<std::string>& fields);
 
 }  // namespace mm::study

@@ -39,9 +39,10 @@ Scenario load_sweep_base(const SweepSpec& spec) {
   }
   Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
   if (base.world.push.enabled) {
-    throw InputError("push", base.source + ": [push]: a sweep draws each sample's target and runs without the "
-                             "Box2D world, while [push] moves the target from the world; sweep a scenario "
-                             "without [push]");
+    throw InputError("push", base.source +
+                                 ": [push]: a sweep draws each sample's target and runs without the "
+                                 "Box2D world, while [push] moves the target from the world; sweep a scenario "
+                                 "without [push]");
   }
   for (int i = 0; i < base.robot.n; ++i) {
     const Joint& j = base.robot.joints[i];
@@ -52,9 +53,8 @@ Scenario load_sweep_base(const SweepSpec& spec) {
                            "max");
     }
     if (j.has_min() && j.has_max() && !(j.max - j.min > 2 * spec.draw.margin)) {
-      throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": joint " +
-                                       std::to_string(i + 1) + " (joints." + std::to_string(i) +
-                                       ") spans only " + exact_number(j.max - j.min) +
+      throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": joint " + std::to_string(i + 1) +
+                                       " (joints." + std::to_string(i) + ") spans only " + exact_number(j.max - j.min) +
                                        "; the margin must be less than half its range");
     }
   }
@@ -91,8 +91,7 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
     }
   }
   if (!draw_initial(s, spec.seed, static_cast<std::uint64_t>(index), spec.draw)) {
-    out.reason =
-        "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
+    out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;
   }
   // q0 is new: the conditions that involve it are checked again.
@@ -108,15 +107,13 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
 
 std::string sweep_identity(const SweepSpec& spec, const Scenario& base) {
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx",
-                static_cast<unsigned long long>(fnv1a(scenario_to_toml(base))));
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(scenario_to_toml(base))));
   // The hash, not the path: shards on other machines may keep the file elsewhere.
-  std::string id =
-      "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
-      " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
-      " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
-      " margin=" + exact_number(spec.draw.margin) +
-      " target_radius=" + exact_number(spec.draw.target_radius);
+  std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
+                   " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
+                   " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
+                   " margin=" + exact_number(spec.draw.margin) +
+                   " target_radius=" + exact_number(spec.draw.target_radius);
   for (const VaryRange& r : spec.varies) id += " --vary " + r.text;
   for (const Override& o : spec.sets) id += " --set " + o.key + "=" + o.value;
   return id;

@@ -16,8 +16,7 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   std::vector<RowDigest> by_index = rows;
-  std::sort(by_index.begin(), by_index.end(),
-            [](const RowDigest& a, const RowDigest& b) { return a.index < b.index; });
+  std::sort(by_index.begin(), by_index.end(), [](const RowDigest& a, const RowDigest& b) { return a.index < b.index; });
   long run = 0, converged = 0, rejected = 0, nonfinite = 0, v_rho = 0, v_eps = 0, v_hold = 0;
   std::vector<double> times;
   std::vector<const RowDigest*> failed, slow;
@@ -48,26 +47,22 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
     }
     return a->final_error > b->final_error;
   });
-  std::stable_sort(slow.begin(), slow.end(), [](const RowDigest* a, const RowDigest* b) {
-    return a->t_converged > b->t_converged;
-  });
+  std::stable_sort(slow.begin(), slow.end(),
+                   [](const RowDigest* a, const RowDigest* b) { return a->t_converged > b->t_converged; });
 
   std::ostringstream o;
   o.precision(4);
   o << "sweep: " << by_index.size() << " samples, " << run << " run, " << rejected << " rejected\n";
   o << "converged        " << converged << " of " << run;
-  if (run > 0)
-    o << " (" << 100.0 * static_cast<double>(converged) / static_cast<double>(run) << "%)";
+  if (run > 0) o << " (" << 100.0 * static_cast<double>(converged) / static_cast<double>(run) << "%)";
   o << "\n";
   if (!times.empty()) {
-    o << "time to target   p50 " << percentile(times, 50) << " s, p90 " << percentile(times, 90)
-      << " s, p99 " << percentile(times, 99) << " s, max " << times.back() << " s\n";
+    o << "time to target   p50 " << percentile(times, 50) << " s, p90 " << percentile(times, 90) << " s, p99 "
+      << percentile(times, 99) << " s, max " << times.back() << " s\n";
   }
-  o << "violations       (10) ||J^+|| > rho: " << v_rho << ", (11) d(q, F^c) < eps_e: " << v_eps
-    << ", EE hold > " << kEeHoldTolerance << " m: " << v_hold << ", non-finite: " << nonfinite
-    << "\n";
-  const auto list = [&](const char* title, const std::vector<const RowDigest*>& items,
-                        auto&& what) {
+  o << "violations       (10) ||J^+|| > rho: " << v_rho << ", (11) d(q, F^c) < eps_e: " << v_eps << ", EE hold > "
+    << kEeHoldTolerance << " m: " << v_hold << ", non-finite: " << nonfinite << "\n";
+  const auto list = [&](const char* title, const std::vector<const RowDigest*>& items, auto&& what) {
     if (items.empty()) return;
     o << title;
     for (size_t i = 0; i < items.size() && i < static_cast<size_t>(worst); ++i) {

@@ -33,8 +33,7 @@ VaryRange parse_vary(std::string_view arg) {
     fail("expected KEY=LO:HI, e.g. controller.rho_switch=3:4.5");
   }
   r.key = std::string(arg.substr(0, eq));
-  if (!parse_number(arg.substr(eq + 1, colon - eq - 1), r.lo) ||
-      !parse_number(arg.substr(colon + 1), r.hi)) {
+  if (!parse_number(arg.substr(eq + 1, colon - eq - 1), r.lo) || !parse_number(arg.substr(colon + 1), r.hi)) {
     fail("LO and HI must be finite numbers");
   }
   if (r.lo > r.hi) fail("LO must be <= HI");
@@ -49,12 +48,11 @@ bool is_drawn_key(std::string_view key) {
   const auto ends = [&](std::string_view s) {
     return key.size() >= s.size() && key.substr(key.size() - s.size()) == s;
   };
-  return key == "platform.theta" || key == "target" || key == "path" || starts("target.") ||
-         starts("path.") || (starts("joints.") && ends(".q0"));
+  return key == "platform.theta" || key == "target" || key == "path" || starts("target.") || starts("path.") ||
+         (starts("joints.") && ends(".q0"));
 }
 
-std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_t seed,
-                              std::uint64_t index) {
+std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_t seed, std::uint64_t index) {
   std::vector<double> values;
   if (ranges.empty()) return values;
   std::mt19937_64 rng = sample_generator(seed, index, 1);
@@ -62,11 +60,9 @@ std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_
   return values;
 }
 
-std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges,
-                                     const std::vector<double>& values) {
+std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges, const std::vector<double>& values) {
   std::vector<Override> out;
-  for (size_t i = 0; i < ranges.size(); ++i)
-    out.push_back({ranges[i].key, exact_number(values[i])});
+  for (size_t i = 0; i < ranges.size(); ++i) out.push_back({ranges[i].key, exact_number(values[i])});
   return out;
 }
 

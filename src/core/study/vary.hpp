@@ -25,12 +25,10 @@ VaryRange parse_vary(std::string_view arg);
 bool is_drawn_key(std::string_view key);
 
 // Sample `index`'s values, one per range in order, from stream 1 of its generator.
-std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_t seed,
-                              std::uint64_t index);
+std::vector<double> draw_vary(const std::vector<VaryRange>& ranges, std::uint64_t seed, std::uint64_t index);
 
 // "KEY=VALUE" overrides for drawn values, each printed so that it reads back exactly.
-std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges,
-                                     const std::vector<double>& values);
+std::vector<Override> vary_overrides(const std::vector<VaryRange>& ranges, const std::vector<double>& values);
 
 // Shortest text that reads back to exactly v ("nan", "inf", "-inf" for those).
 std::string exact_number(double v);

@@ -17,10 +17,16 @@ std::size_t write_number(char (&buf)[32], double v, NumberStyle style) {
   std::to_chars_result r{};
   switch (style) {
     case NumberStyle::Shortest:
-    case NumberStyle::TomlFloat: r = std::to_chars(buf, buf + sizeof buf, v); break;
+    case NumberStyle::TomlFloat:
+      r = std::to_chars(buf, buf + sizeof buf, v);
+      break;
     // to_chars with a precision in general format is printf's %.Ng.
-    case NumberStyle::Digits10: r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10); break;
-    case NumberStyle::Digits6: r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6); break;
+    case NumberStyle::Digits10:
+      r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+      break;
+    case NumberStyle::Digits6:
+      r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+      break;
   }
   std::size_t n = static_cast<std::size_t>(r.ptr - buf);
   if (style == NumberStyle::TomlFloat && std::memchr(buf, '.', n) == nullptr && std::memchr(buf, 'e', n) == nullptr) {

@@ -19,8 +19,7 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-std::string progress_text(const std::string& label, long done, long total, double elapsed_s,
-                          int bar_width) {
+std::string progress_text(const std::string& label, long done, long total, double elapsed_s, int bar_width) {
   const double frac = total > 0 ? std::clamp(static_cast<double>(done) / total, 0.0, 1.0) : 1.0;
   std::string text = label;
   if (bar_width > 0) {

@@ -10,8 +10,7 @@
 namespace mm {
 
 // "LABEL [#########...........]  412/1000  41%  35.2/s  ETA 0:17"; bar_width 0: no bar.
-std::string progress_text(const std::string& label, long done, long total, double elapsed_s,
-                          int bar_width);
+std::string progress_text(const std::string& label, long done, long total, double elapsed_s, int bar_width);
 
 // "0:17", "12:05", "1:02:03"; "?" when not finite.
 std::string clock_text(double seconds);

@@ -1,5 +1,6 @@
 // The mode machine: the first mode (docs/controller.md, "Where mmsim departs": the first mode), the t timing and the p
-// rotation direction that keeps q1 moving the way m moved it (docs/controller.md, "Where mmsim departs": p's turning direction).
+// rotation direction that keeps q1 moving the way m moved it (docs/controller.md, "Where mmsim departs": p's turning
+// direction).
 #include "core/control/controller.hpp"
 
 #include <gtest/gtest.h>
@@ -17,9 +18,7 @@ Mode first_mode(const Scenario& sc) {
   return sim.mode().mode;
 }
 
-TEST(InitialMode, IsEWhenTheArmIsWellConditioned) {
-  EXPECT_EQ(first_mode(load_scenario_arg("paper_3r")), Mode::E);
-}
+TEST(InitialMode, IsEWhenTheArmIsWellConditioned) { EXPECT_EQ(first_mode(load_scenario_arg("paper_3r")), Mode::E); }
 
 TEST(InitialMode, IsMWhenSwitchingConditionTwelveHoldsAtStart) {
   // q3 close to 0 stretches the 3R arm: ||J^+|| >= rho' at t = 0.
@@ -33,9 +32,8 @@ TEST(InitialMode, IsMWhenSwitchingConditionTwelveHoldsAtStart) {
 
 TEST(InitialMode, IsPWhenAlsoAlignIsSmall) {
   // Stretched arm pointing sideways: (12) and (17) both hold.
-  Scenario sc = load_scenario_arg("paper_3r", {{"joints.0.q0", "1.5707963"},
-                                               {"joints.1.q0", "0.02"},
-                                               {"joints.2.q0", "0.02"}});
+  Scenario sc =
+      load_scenario_arg("paper_3r", {{"joints.0.q0", "1.5707963"}, {"joints.1.q0", "0.02"}, {"joints.2.q0", "0.02"}});
   Kinematics k;
   compute_kinematics(sc.robot, sc.initial, k);
   ASSERT_LE(std::abs(k.align), sc.controller.eps_m_switch);

@@ -99,7 +99,7 @@ TEST_P(LawTest, PlatformModeTurnsAboutTheFirstJointAndHoldsTheArm) {
     const double dir = trial % 2 ? 1.0 : -1.0;
     const Controls u = p_law({sc.robot, sc.controller, s, k}, dir);
     EXPECT_LT(ee_velocity(k, u).norm(), 1e-12);
-    EXPECT_NEAR(u.u_w + u.u_q[0], 0.0, 1e-15);  // the arm keeps its world heading
+    EXPECT_NEAR(u.u_w + u.u_q[0], 0.0, 1e-15);                      // the arm keeps its world heading
     for (int i = 1; i < sc.robot.n; ++i) EXPECT_EQ(u.u_q[i], 0.0);  // (20)
     // p_j' = (u_v - d u_w) R e1 = 0
     EXPECT_NEAR(u.u_v - sc.robot.joint_offset * u.u_w, 0.0, 1e-15);
@@ -163,7 +163,7 @@ TEST(JointError, OnlyTheFirstJointWraps) {
   star << -3.0, -2.0, 2.0;
   const VecQ e = joint_error_to_star(q, star);
   EXPECT_NEAR(e[0], 2 * std::numbers::pi - 6.0, 1e-12);  // the short way round
-  EXPECT_DOUBLE_EQ(e[1], -4.0);  // through the feasible interval, not across the limit
+  EXPECT_DOUBLE_EQ(e[1], -4.0);                          // through the feasible interval, not across the limit
   EXPECT_DOUBLE_EQ(e[2], 4.0);
 }
 

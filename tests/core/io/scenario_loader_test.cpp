@@ -85,8 +85,7 @@ std::string replaced(const std::string& text, const std::string& from, const std
 int line_of(const std::string& text, const std::string& needle) {
   const std::size_t pos = text.find(needle);
   EXPECT_NE(pos, std::string::npos) << "'" << needle << "' not in the text";
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
 Scenario load(const std::string& text, const std::vector<std::string>& sets = {}) {
@@ -196,8 +195,7 @@ TEST(ScenarioLoader, ConstraintsAndPaths) {
   EXPECT_DOUBLE_EQ(p.path.center.y(), 2.0);
   EXPECT_DOUBLE_EQ(p.path.speed, Path{}.speed);
 
-  const std::string polyline =
-      "[path]\ntype = \"polyline\"\npoints = [[0, 0], [1, 0]]\nloop = true\nspeed = 0.3\n\n";
+  const std::string polyline = "[path]\ntype = \"polyline\"\npoints = [[0, 0], [1, 0]]\nloop = true\nspeed = 0.3\n\n";
   const Scenario l = load(replaced(kBase, kTarget, polyline));
   EXPECT_EQ(l.path.kind, PathKind::Polyline);
   EXPECT_TRUE(l.path.loop);
@@ -289,9 +287,8 @@ TEST_P(BadScenario, IsRejectedNamingKeyAndLine) {
     if (!c.key.empty()) {
       EXPECT_NE(message.find("'" + c.key + "'"), std::string::npos) << message;
     }
-    const std::string where = c.line_of.empty()
-                                  ? kSource + ": "
-                                  : kSource + ":" + std::to_string(line_of(text, c.line_of)) + ": ";
+    const std::string where =
+        c.line_of.empty() ? kSource + ": " : kSource + ":" + std::to_string(line_of(text, c.line_of)) + ": ";
     EXPECT_EQ(message.rfind(where, 0), 0u) << message << "\n  expected to start with " << where;
     EXPECT_NE(message.find(c.also), std::string::npos) << message << "\n  expected: " << c.also;
   }
@@ -305,98 +302,79 @@ const BadCase kBadCases[] = {
     {"unknown_key", "rho = 5.0", "rho_swich = 4.0", "controller.rho_swich", "rho_swich",
      "unknown key 'controller.rho_swich'; did you mean 'rho_switch'?"},
     {"unknown_table", "[sim]", "[simulation]", "simulation", "[simulation]", "unknown key"},
-    {"platform_not_a_table", "[platform]\nx = 1.0\ny = 2.0\ntheta = 0.5\njoint_offset = 0.1\n",
-     "platform = 3\n", "platform", "platform = 3", "expected a table"},
-    {"string_for_number", "rho = 5.0", "rho = \"five\"", "controller.rho",
-     "rho =", "= \"five\": expected a number"},
-    {"number_for_bool", "platform_assist = false", "platform_assist = 1",
-     "controller.platform_assist", "platform_assist", "expected true or false"},
-    {"number_for_string", "name = \"loader test\"", "name = 5", "name", "name = 5",
-     "expected a string"},
+    {"platform_not_a_table", "[platform]\nx = 1.0\ny = 2.0\ntheta = 0.5\njoint_offset = 0.1\n", "platform = 3\n",
+     "platform", "platform = 3", "expected a table"},
+    {"string_for_number", "rho = 5.0", "rho = \"five\"", "controller.rho", "rho =", "= \"five\": expected a number"},
+    {"number_for_bool", "platform_assist = false", "platform_assist = 1", "controller.platform_assist",
+     "platform_assist", "expected true or false"},
+    {"number_for_string", "name = \"loader test\"", "name = 5", "name", "name = 5", "expected a string"},
     {"nan", "rho = 5.0", "rho = nan", "controller.rho", "rho = nan", "finite"},
     {"inf", "duration = 10.0", "duration = inf", "sim.duration", "duration", "finite"},
     {"dt_zero", "dt = 0.001", "dt = 0.0", "sim.dt", "dt = 0.0", "must be > 0"},
-    {"negative_duration", "duration = 10.0", "duration = -1.0", "sim.duration", "duration",
-     "must be > 0"},
+    {"negative_duration", "duration = 10.0", "duration = -1.0", "sim.duration", "duration", "must be > 0"},
     {"negative_gain", "rho = 5.0", "rho = 5.0\nk_m = -1", "controller.k_m", "k_m", "must be > 0"},
     {"min_above_max", "min = -2.0", "min = 2.5", "joints.1.min", "min = 2.5", "< max = 2"},
-    {"q0_outside_limits", "q0 = 0.5", "q0 = 2.5", "joints.1.q0", "q0 = 2.5",
-     "outside [min, max] = [-2, 2] of joint 2"},
-    {"q_star_outside_limits", "q_star = 0.4", "q_star = -3.0", "joints.1.q_star", "q_star",
-     "outside"},
-    {"prismatic_first_joint", "type = \"revolute\"\nlength = 0.7",
-     "type = \"prismatic\"\nlength = 0.7", "joints.0.type", "type = \"prismatic\"\nlength = 0.7",
-     "must be revolute"},
+    {"q0_outside_limits", "q0 = 0.5", "q0 = 2.5", "joints.1.q0", "q0 = 2.5", "outside [min, max] = [-2, 2] of joint 2"},
+    {"q_star_outside_limits", "q_star = 0.4", "q_star = -3.0", "joints.1.q_star", "q_star", "outside"},
+    {"prismatic_first_joint", "type = \"revolute\"\nlength = 0.7", "type = \"prismatic\"\nlength = 0.7",
+     "joints.0.type", "type = \"prismatic\"\nlength = 0.7", "must be revolute"},
     {"limits_on_joint_1", "length = 0.7", "length = 0.7\nmax = 1.0", "joints.0.max", "max = 1.0",
      "q1 is unconstrained"},
-    {"prismatic_without_limits", "max = 1.2\n", "", "joints.2.max",
-     "[[joints]]\ntype = \"prismatic\"", "needs both min and max"},
+    {"prismatic_without_limits", "max = 1.2\n", "", "joints.2.max", "[[joints]]\ntype = \"prismatic\"",
+     "needs both min and max"},
     {"joint_without_type", "type = \"revolute\"\nlength = 0.5", "length = 0.5", "joints.1.type",
      "[[joints]]\nlength = 0.5", "missing"},
-    {"unknown_joint_type", "type = \"prismatic\"", "type = \"spherical\"", "joints.2.type",
-     "spherical", "\"revolute\" or \"prismatic\""},
-    {"negative_length", "length = 0.5", "length = -0.5", "joints.1.length", "length = -0.5",
-     ">= 0"},
-    {"unknown_joint_key", "length = 0.5", "lenght = 0.5", "joints.1.lenght", "lenght",
-     "did you mean 'length'?"},
+    {"unknown_joint_type", "type = \"prismatic\"", "type = \"spherical\"", "joints.2.type", "spherical",
+     "\"revolute\" or \"prismatic\""},
+    {"negative_length", "length = 0.5", "length = -0.5", "joints.1.length", "length = -0.5", ">= 0"},
+    {"unknown_joint_key", "length = 0.5", "lenght = 0.5", "joints.1.lenght", "lenght", "did you mean 'length'?"},
     {"no_joints", kJoint0 + kJoint1 + kJoint2, "", "joints", "", "missing"},
     {"nine_joints", kJoint2,
-     kJoint2 + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint,
-     "joints", "", "9 joints given, at most 8 are supported"},
-    {"constraints_row_length", kTarget,
-     kConstraintsHead + "A = [[0.0, 1.0]]\nb = [1.0]\n\n" + kTarget, "constraints.A.0",
-     "A =", "expected one per joint (n = 3)"},
-    {"constraints_b_count", kTarget,
-     kConstraintsHead + "A = [[0.0, 1.0, 0.0]]\nb = [1.0, 2.0]\n\n" + kTarget, "constraints.b",
-     "b =", "one per row of A"},
-    {"constraints_first_column", kTarget,
-     kConstraintsHead + "A = [[1.0, 1.0, 0.0]]\nb = [1.0]\n\n" + kTarget, "constraints.A.0.0",
-     "A =", "q1 is unconstrained"},
-    {"constraints_zero_row", kTarget,
-     kConstraintsHead + "A = [[0.0, 0.0, 0.0]]\nb = [1.0]\n\n" + kTarget, "constraints.A.0",
-     "A =", "non-zero norm"},
-    {"target_and_path", kTarget, kTarget + kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\n\n",
-     "path", "[path]", "not both"},
-    {"circle_radius_zero", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 0.0\n\n",
-     "path.radius", "radius", "must be > 0"},
-    {"circle_without_center", kTarget, kCircleHead + "radius = 1.0\n\n", "path.center", "[path]",
-     "missing"},
-    {"polyline_one_point", kTarget, "[path]\ntype = \"polyline\"\npoints = [[0.0, 0.0]]\n\n",
-     "path.points", "points", "at least 2 points"},
-    {"unknown_path_type", kTarget, "[path]\ntype = \"spiral\"\n\n", "path.type", "spiral",
-     "unknown path type"},
-    {"key_of_other_path_type", kTarget,
-     "[path]\ntype = \"polyline\"\npoints = [[0, 0], [1, 0]]\nradius = 1.0\n\n", "path.radius",
-     "radius", "for a polyline path"},
-    {"joint_rates_count", "rho = 5.0", "rho = 5.0\nu_q_max = [1.0, 2.0]", "controller.u_q_max",
-     "u_q_max = [1.0", "n = 3"},
-    {"prop_unknown_shape", kTarget, kTarget + "[[props]]\nshape = \"cone\"\nx = 1.0\ny = 1.0\n\n",
-     "props.0.shape", "cone", "\"box\" or \"disc\""},
-    {"prop_without_position", kTarget, kTarget + "[[props]]\nshape = \"disc\"\nradius = 0.2\n\n",
-     "props.0.x", "[[props]]", "missing"},
-    {"prop_negative_size", kTarget, kTarget + "[[props]]\nsize = [0.2, -0.1]\nx = 1.0\ny = 1.0\n\n",
-     "props.0.size", "size =", "must be > 0"},
-    {"prop_unknown_key", kTarget, kTarget + "[[props]]\nx = 1.0\ny = 1.0\nmass = 3.0\n\n",
-     "props.0.mass", "mass", "unknown key"},
-    {"wall_degenerate_segment", kTarget,
-     kTarget + "[[walls]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\n\n", "walls.0.to", "to =",
-     "distinct"},
-    {"path_faster_than_ee", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\nspeed = 5.0\n\n",
-     "path.speed", "speed = 5.0", "must be < controller.v_e_max"},
-    {"circle_tiny_radius", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1e-9\n\n",
-     "path.radius", "radius", "must be >= 0.001 m"},
-    {"polyline_identical_points", kTarget,
-     "[path]\ntype = \"polyline\"\npoints = [[1, 1], [1, 1], [1, 1]]\n\n", "path.points", "points",
-     "all the same"},
+     kJoint2 + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint, "joints", "",
+     "9 joints given, at most 8 are supported"},
+    {"constraints_row_length", kTarget, kConstraintsHead + "A = [[0.0, 1.0]]\nb = [1.0]\n\n" + kTarget,
+     "constraints.A.0", "A =", "expected one per joint (n = 3)"},
+    {"constraints_b_count", kTarget, kConstraintsHead + "A = [[0.0, 1.0, 0.0]]\nb = [1.0, 2.0]\n\n" + kTarget,
+     "constraints.b", "b =", "one per row of A"},
+    {"constraints_first_column", kTarget, kConstraintsHead + "A = [[1.0, 1.0, 0.0]]\nb = [1.0]\n\n" + kTarget,
+     "constraints.A.0.0", "A =", "q1 is unconstrained"},
+    {"constraints_zero_row", kTarget, kConstraintsHead + "A = [[0.0, 0.0, 0.0]]\nb = [1.0]\n\n" + kTarget,
+     "constraints.A.0", "A =", "non-zero norm"},
+    {"target_and_path", kTarget, kTarget + kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\n\n", "path", "[path]",
+     "not both"},
+    {"circle_radius_zero", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 0.0\n\n", "path.radius", "radius",
+     "must be > 0"},
+    {"circle_without_center", kTarget, kCircleHead + "radius = 1.0\n\n", "path.center", "[path]", "missing"},
+    {"polyline_one_point", kTarget, "[path]\ntype = \"polyline\"\npoints = [[0.0, 0.0]]\n\n", "path.points", "points",
+     "at least 2 points"},
+    {"unknown_path_type", kTarget, "[path]\ntype = \"spiral\"\n\n", "path.type", "spiral", "unknown path type"},
+    {"key_of_other_path_type", kTarget, "[path]\ntype = \"polyline\"\npoints = [[0, 0], [1, 0]]\nradius = 1.0\n\n",
+     "path.radius", "radius", "for a polyline path"},
+    {"joint_rates_count", "rho = 5.0", "rho = 5.0\nu_q_max = [1.0, 2.0]", "controller.u_q_max", "u_q_max = [1.0",
+     "n = 3"},
+    {"prop_unknown_shape", kTarget, kTarget + "[[props]]\nshape = \"cone\"\nx = 1.0\ny = 1.0\n\n", "props.0.shape",
+     "cone", "\"box\" or \"disc\""},
+    {"prop_without_position", kTarget, kTarget + "[[props]]\nshape = \"disc\"\nradius = 0.2\n\n", "props.0.x",
+     "[[props]]", "missing"},
+    {"prop_negative_size", kTarget, kTarget + "[[props]]\nsize = [0.2, -0.1]\nx = 1.0\ny = 1.0\n\n", "props.0.size",
+     "size =", "must be > 0"},
+    {"prop_unknown_key", kTarget, kTarget + "[[props]]\nx = 1.0\ny = 1.0\nmass = 3.0\n\n", "props.0.mass", "mass",
+     "unknown key"},
+    {"wall_degenerate_segment", kTarget, kTarget + "[[walls]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\n\n", "walls.0.to",
+     "to =", "distinct"},
+    {"path_faster_than_ee", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1.0\nspeed = 5.0\n\n", "path.speed",
+     "speed = 5.0", "must be < controller.v_e_max"},
+    {"circle_tiny_radius", kTarget, kCircleHead + "center = [0.0, 0.0]\nradius = 1e-9\n\n", "path.radius", "radius",
+     "must be >= 0.001 m"},
+    {"polyline_identical_points", kTarget, "[path]\ntype = \"polyline\"\npoints = [[1, 1], [1, 1], [1, 1]]\n\n",
+     "path.points", "points", "all the same"},
     {"run_too_long", "duration = 10.0", "duration = 1e300", "sim.duration", "[sim]", "at most"},
-    {"body_zero_width", "joint_offset = 0.1", "joint_offset = 0.1\nwidth = 0.0", "platform.width",
-     "width = 0.0", "must be > 0"},
+    {"body_zero_width", "joint_offset = 0.1", "joint_offset = 0.1\nwidth = 0.0", "platform.width", "width = 0.0",
+     "must be > 0"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Malformed, BadScenario, testing::ValuesIn(kBadCases),
-                         [](const testing::TestParamInfo<BadCase>& info) {
-                           return info.param.name;
-                         });
+                         [](const testing::TestParamInfo<BadCase>& info) { return info.param.name; });
 
 // ---- Overrides ----
 
@@ -426,15 +404,12 @@ TEST(ScenarioOverrides, ChangeValues) {
 
 TEST(ScenarioOverrides, CreateMissingTables) {
   const std::string no_target = replaced(kBase, kTarget, "");
-  const Scenario s =
-      load(no_target, {"path.type=\"circle\"", "path.center=[1, 2]", "path.radius=0.5"});
+  const Scenario s = load(no_target, {"path.type=\"circle\"", "path.center=[1, 2]", "path.radius=0.5"});
   EXPECT_EQ(s.path.kind, PathKind::Circle);
   EXPECT_DOUBLE_EQ(s.path.center.x(), 1.0);
   EXPECT_DOUBLE_EQ(s.path.radius, 0.5);
   // A bare word is taken as a string.
-  EXPECT_EQ(
-      load(no_target, {"path.type=circle", "path.center=[1, 2]", "path.radius=0.5"}).path.kind,
-      PathKind::Circle);
+  EXPECT_EQ(load(no_target, {"path.type=circle", "path.center=[1, 2]", "path.radius=0.5"}).path.kind, PathKind::Circle);
 }
 
 TEST(ScenarioOverrides, ErrorsNameTheArgument) {

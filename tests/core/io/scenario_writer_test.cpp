@@ -32,11 +32,10 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.initial.q, b.initial.q);
   const ControllerParams &p = a.controller, &q = b.controller;
   for (auto f : {&ControllerParams::rho, &ControllerParams::rho_switch, &ControllerParams::eps_e,
-                 &ControllerParams::eps_e_switch, &ControllerParams::delta_m_switch,
-                 &ControllerParams::eps_m, &ControllerParams::eps_m_switch, &ControllerParams::delta_p,
-                 &ControllerParams::dtau_t, &ControllerParams::k_e, &ControllerParams::v_e_max,
-                 &ControllerParams::k_m, &ControllerParams::w_p, &ControllerParams::k_assist,
-                 &ControllerParams::u_v_max, &ControllerParams::u_w_max}) {
+                 &ControllerParams::eps_e_switch, &ControllerParams::delta_m_switch, &ControllerParams::eps_m,
+                 &ControllerParams::eps_m_switch, &ControllerParams::delta_p, &ControllerParams::dtau_t,
+                 &ControllerParams::k_e, &ControllerParams::v_e_max, &ControllerParams::k_m, &ControllerParams::w_p,
+                 &ControllerParams::k_assist, &ControllerParams::u_v_max, &ControllerParams::u_w_max}) {
     EXPECT_EQ(p.*f, q.*f);
   }
   EXPECT_EQ(p.platform_assist, q.platform_assist);
@@ -95,8 +94,9 @@ TEST_P(RoundTrip, ShippedScenarioReadsBackExactly) {
   expect_same(a, b);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip, ::testing::Values("paper_3r", "prismatic_4", "props_walls",
-                                                               "pr_arm", "dual_arm", "linear_limits"));
+INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip,
+                         ::testing::Values("paper_3r", "prismatic_4", "props_walls", "pr_arm", "dual_arm",
+                                           "linear_limits"));
 
 // A tree made with --set (the right arm moved onto the left shoulder's
 // link, the op point on one hand) is written with its parents and tips and

@@ -71,8 +71,7 @@ TEST(TomlTextCheck, NonAsciiInKeysAndAfterLineEndingBackslashesIsRefused) {
   ASSERT_TRUE(cont.has_value());
   EXPECT_EQ(cont->line, 2);
   EXPECT_NE(cont->rule.find("line-ending backslash"), std::string::npos);
-  EXPECT_NE(find_unsafe_char("name = \"a\\é\"\n")->rule.find("after a backslash"),
-            std::string::npos);
+  EXPECT_NE(find_unsafe_char("name = \"a\\é\"\n")->rule.find("after a backslash"), std::string::npos);
 }
 
 // Inside a bare token the parser reads on through quotes to the next space,
@@ -107,18 +106,22 @@ TEST(TomlTextCheck, LoaderAndSetRefuseUnsafeTextWithAClearMessage) {
   const long lines = std::count(paper.begin(), paper.end(), '\n');
   EXPECT_NE(m.find("s.toml:" + std::to_string(lines + 3) + ":"), std::string::npos) << m;
 
-  const std::string s = load_error(paper_text(), {{"name", "\xC3\x9C" "ber"}});
+  const std::string s = load_error(paper_text(), {{"name",
+                                                   "\xC3\x9C"
+                                                   "ber"}});
   EXPECT_NE(s.find("--set name="), std::string::npos) << s;
   EXPECT_NE(s.find("character U+00DC"), std::string::npos) << s;
   EXPECT_NE(s.find("needs quotes"), std::string::npos) << s;
-  EXPECT_EQ(load_error(paper_text(), {{"name", "\"\xC3\x9C" "ber\""}}), "");
+  EXPECT_EQ(load_error(paper_text(), {{"name",
+                                       "\"\xC3\x9C"
+                                       "ber\""}}),
+            "");
 }
 
 // Every input a fuzz target found is kept in fuzz_regressions/ and must end
 // as an InputError (or load), never crash or throw anything else.
 TEST(FuzzRegressions, EveryFoundInputEndsInACleanInputError) {
-  const std::filesystem::path dir =
-      std::filesystem::path(MMSIM_TEST_SOURCE_DIR) / "core" / "io" / "fuzz_regressions";
+  const std::filesystem::path dir = std::filesystem::path(MMSIM_TEST_SOURCE_DIR) / "core" / "io" / "fuzz_regressions";
   int inputs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     std::ifstream in(entry.path(), std::ios::binary);
@@ -137,8 +140,7 @@ TEST(FuzzRegressions, EveryFoundInputEndsInACleanInputError) {
       }
       ADD_FAILURE() << name << " loaded; the regressions are all bad input";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(name.rfind("set_", 0) == 0 ? "--set" : name),
-                std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(name.rfind("set_", 0) == 0 ? "--set" : name), std::string::npos)
           << name << ": " << e.what();
     }
   }

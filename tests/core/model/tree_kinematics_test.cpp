@@ -19,7 +19,7 @@ constexpr JointType P = JointType::Prismatic;
 struct TreeSpec {
   std::string name;
   std::vector<JointType> types;
-  std::vector<int> parents;  // 0-based, -1 for the root
+  std::vector<int> parents;   // 0-based, -1 for the root
   std::uint32_t ee_tips = 0;  // 0: every tip
 };
 
@@ -195,20 +195,19 @@ TEST_P(TreeTest, ReachBoundsColumnsAndF) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Trees, TreeTest,
-    ::testing::Values(
-        // Fig. 2: a torso and two 2-joint arms, the op point between the hands.
-        TreeSpec{"dual_arm", {R, R, R, R, R}, {-1, 0, 1, 0, 3}, 0},
-        // The same with prismatic forearms and a third, idle branch left out of the op point.
-        TreeSpec{"dual_prismatic", {R, R, P, R, P, R}, {-1, 0, 1, 0, 3, 0}, (1u << 2) | (1u << 4)},
-        // Three branches from joint 2, one of them a single link.
-        TreeSpec{"three_branches", {R, R, R, R, P, R, R}, {-1, 0, 1, 1, 3, 1, 5}, 0},
-        // One tip of a tree: only its path moves p_e.
-        TreeSpec{"one_tip", {R, R, R, R}, {-1, 0, 1, 0}, 1u << 2},
-        // A chain written as a tree.
-        TreeSpec{"chain", {R, P, R}, {-1, 0, 1}, 1u << 2}),
-    [](const ::testing::TestParamInfo<TreeSpec>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Trees, TreeTest,
+                         ::testing::Values(
+                             // Fig. 2: a torso and two 2-joint arms, the op point between the hands.
+                             TreeSpec{"dual_arm", {R, R, R, R, R}, {-1, 0, 1, 0, 3}, 0},
+                             // The same with prismatic forearms and a third, idle branch left out of the op point.
+                             TreeSpec{"dual_prismatic", {R, R, P, R, P, R}, {-1, 0, 1, 0, 3, 0}, (1u << 2) | (1u << 4)},
+                             // Three branches from joint 2, one of them a single link.
+                             TreeSpec{"three_branches", {R, R, R, R, P, R, R}, {-1, 0, 1, 1, 3, 1, 5}, 0},
+                             // One tip of a tree: only its path moves p_e.
+                             TreeSpec{"one_tip", {R, R, R, R}, {-1, 0, 1, 0}, 1u << 2},
+                             // A chain written as a tree.
+                             TreeSpec{"chain", {R, P, R}, {-1, 0, 1}, 1u << 2}),
+                         [](const ::testing::TestParamInfo<TreeSpec>& info) { return info.param.name; });
 
 // A single op tip: joints off its path do not move p_e, and p_e is the
 // chain's along that path.

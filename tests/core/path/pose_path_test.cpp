@@ -32,8 +32,7 @@ TEST(PosePath, DerivativesMatchCentralDifferences) {
   const PosePath p = make_path();
   const double h = 1e-6;
   for (double s = 0.05; s < p.total_length(); s += 0.173) {
-    const PoseSample a = sample_pose_path(p, s - h), b = sample_pose_path(p, s + h),
-                     m = sample_pose_path(p, s);
+    const PoseSample a = sample_pose_path(p, s - h), b = sample_pose_path(p, s + h), m = sample_pose_path(p, s);
     if (std::abs(s - p.cumulative[1]) < 2 * h || std::abs(s - p.cumulative[2]) < 2 * h) continue;
     EXPECT_NEAR(m.dp_ds.x(), (b.pose.p.x() - a.pose.p.x()) / (2 * h), 1e-6) << "s = " << s;
     EXPECT_NEAR(m.dp_ds.y(), (b.pose.p.y() - a.pose.p.y()) / (2 * h), 1e-6) << "s = " << s;

@@ -16,8 +16,8 @@ namespace {
 
 struct StudyResult {
   int converged = 0;
-  int rho_violations = 0;   // runs in which (10) failed
-  long transitions = 0;     // t intervals over all runs
+  int rho_violations = 0;       // runs in which (10) failed
+  long transitions = 0;         // t intervals over all runs
   double time_to_target = 0.0;  // summed over converged runs [s]
   int with_violations = 0;
   double worst_jpinv = 0.0;
@@ -48,8 +48,8 @@ StudyResult run_study(const Scenario& base, int samples, std::uint64_t seed) {
       res.time_to_target += sim.time();
       res.slowest = std::max(res.slowest, sim.time());
     } else if (res.first_failure.empty()) {
-      res.first_failure = "sample " + std::to_string(i) + " did not converge (error " +
-                          std::to_string(sim.tracking_error()) + " m)";
+      res.first_failure =
+          "sample " + std::to_string(i) + " did not converge (error " + std::to_string(sim.tracking_error()) + " m)";
     }
     if (check.max_jpinv_guarded > sc.controller.rho) ++res.rho_violations;
     if (!check.violations().empty()) {
@@ -68,8 +68,8 @@ void expect_all_good(const StudyResult& r, int samples) {
   EXPECT_EQ(r.with_violations, 0) << r.first_failure;
   ::testing::Test::RecordProperty("slowest_s", std::to_string(r.slowest));
   ::testing::Test::RecordProperty("worst_jpinv", std::to_string(r.worst_jpinv));
-  std::cout << "  converged " << r.converged << "/" << samples << ", slowest " << r.slowest
-            << " s, max ||J^+|| in e " << r.worst_jpinv << ", min d(q, F^c) " << r.worst_d << ", max control rate " << r.worst_jump_rate
+  std::cout << "  converged " << r.converged << "/" << samples << ", slowest " << r.slowest << " s, max ||J^+|| in e "
+            << r.worst_jpinv << ", min d(q, F^c) " << r.worst_d << ", max control rate " << r.worst_jump_rate
             << " /s\n";
 }
 
@@ -112,8 +112,8 @@ TEST(EGuard, KeepsTenAtHighSpeedBoundsWithAndWithoutPrediction) {
   const StudyResult on = run_study(base, n, 4);
   base.controller.predictive_switch = false;
   const StudyResult off = run_study(base, n, 4);
-  std::cout << "  max ||J^+|| in e and the first half of e -> t: " << off.worst_jpinv
-            << " without prediction, " << on.worst_jpinv << " with it (rho = " << base.controller.rho << ")\n";
+  std::cout << "  max ||J^+|| in e and the first half of e -> t: " << off.worst_jpinv << " without prediction, "
+            << on.worst_jpinv << " with it (rho = " << base.controller.rho << ")\n";
   EXPECT_EQ(on.rho_violations, 0) << on.first_failure;
   EXPECT_EQ(on.with_violations, 0) << on.first_failure;
   EXPECT_EQ(off.rho_violations, 0) << off.first_failure;
@@ -137,8 +137,8 @@ TEST(PlatformAssist, NeedsFewerSwitchesAndLessTime) {
     EXPECT_EQ(on.with_violations, 0) << on.first_failure;
     const double sw_off = off.transitions / static_cast<double>(n), sw_on = on.transitions / static_cast<double>(n);
     const double t_off = off.time_to_target / off.converged, t_on = on.time_to_target / on.converged;
-    std::cout << "  " << name << ": transitions per run " << sw_off << " -> " << sw_on
-              << ", mean time to target " << t_off << " s -> " << t_on << " s\n";
+    std::cout << "  " << name << ": transitions per run " << sw_off << " -> " << sw_on << ", mean time to target "
+              << t_off << " s -> " << t_on << " s\n";
     EXPECT_LT(sw_on, 0.8 * sw_off);
     EXPECT_LT(t_on, t_off);
   }

@@ -21,8 +21,8 @@ namespace {
 // cannot reach without the platform: e reaches a limit quickly, m brings the
 // arm back, and the cycle repeats (37 e, m and p intervals in 60 s).
 std::vector<Override> chattering_sets() {
-  return {{"joints.1.min", "1.2"}, {"joints.1.max", "1.8"}, {"target.x", "-4"},
-          {"target.y", "3"},       {"sim.duration", "60"}};
+  return {
+      {"joints.1.min", "1.2"}, {"joints.1.max", "1.8"}, {"target.x", "-4"}, {"target.y", "3"}, {"sim.duration", "60"}};
 }
 
 // e, m and p intervals, as the run monitor counts them (its own code).

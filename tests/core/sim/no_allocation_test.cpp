@@ -33,8 +33,7 @@
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define MM_SANITIZER 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
 #define MM_SANITIZER 1
 #endif
 #endif
@@ -97,9 +96,7 @@ void* counted_new_aligned(std::size_t size, std::align_val_t align) {
 void* operator new(std::size_t size) { return counted_new(size); }
 void* operator new[](std::size_t size) { return counted_new(size); }
 void* operator new(std::size_t size, std::align_val_t al) { return counted_new_aligned(size, al); }
-void* operator new[](std::size_t size, std::align_val_t al) {
-  return counted_new_aligned(size, al);
-}
+void* operator new[](std::size_t size, std::align_val_t al) { return counted_new_aligned(size, al); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
   try {
     return counted_new(size);
@@ -215,8 +212,7 @@ class AllocationCounter {
   static std::string demangle_line(const char* line) {
     const std::string s = line;
     const std::size_t open = s.find('('), plus = s.find('+', open), close = s.find(')', open);
-    if (open == std::string::npos || plus == std::string::npos || close == std::string::npos ||
-        plus == open + 1) {
+    if (open == std::string::npos || plus == std::string::npos || close == std::string::npos || plus == open + 1) {
       return s;
     }
     const std::string mangled = s.substr(open + 1, plus - open - 1);
@@ -300,8 +296,7 @@ TEST(NoAllocation, CounterSeesEigenHeap) {
 // Steps the scenario `steps` times with counting on, after one warm-up
 // step, and checks that no allocation happened and that every mode in
 // `required_modes` ran.
-void expect_steps_do_not_allocate(const std::string& scenario_name, long steps,
-                                  const std::string& required_modes) {
+void expect_steps_do_not_allocate(const std::string& scenario_name, long steps, const std::string& required_modes) {
   // Stepped as every front end steps it: the N = 1 run (sim/run.hpp).
   mm::Run run(load_scenario_arg(scenario_name));
   const Simulation& sim = run.robot(0);
@@ -324,19 +319,18 @@ void expect_steps_do_not_allocate(const std::string& scenario_name, long steps,
   std::string visited;
   for (Mode m : {Mode::E, Mode::M, Mode::P, Mode::T}) {
     const std::size_t i = static_cast<std::size_t>(m);
-    visited += std::string(1, mode_char(m)) + ": " + std::to_string(steps_in_mode[i]) +
-               " steps, entered " + std::to_string(intervals[i]) + " times; ";
+    visited += std::string(1, mode_char(m)) + ": " + std::to_string(steps_in_mode[i]) + " steps, entered " +
+               std::to_string(intervals[i]) + " times; ";
   }
   for (Mode m : {Mode::E, Mode::M, Mode::P, Mode::T}) {
     if (required_modes.find(mode_char(m)) == std::string::npos) continue;
     EXPECT_GT(steps_in_mode[static_cast<std::size_t>(m)], 0)
         << scenario_name << ": mode " << mode_char(m) << " never ran (" << visited << ")";
   }
-  EXPECT_EQ(counter.total(), 0)
-      << scenario_name << ": " << counter.new_calls() << " operator new and "
-      << counter.malloc_calls() << " malloc calls (operator new included) in " << steps
-      << " steps. First allocation:\n"
-      << counter.first_backtrace();
+  EXPECT_EQ(counter.total(), 0) << scenario_name << ": " << counter.new_calls() << " operator new and "
+                                << counter.malloc_calls() << " malloc calls (operator new included) in " << steps
+                                << " steps. First allocation:\n"
+                                << counter.first_backtrace();
   std::cout << scenario_name << ": " << visited << "\n";
 }
 

@@ -23,10 +23,10 @@ struct SwitchOutOfE {
 };
 
 struct CheckedRun {
-  bool converged = false;      // ends in e within tolerance
+  bool converged = false;  // ends in e within tolerance
   std::vector<SwitchOutOfE> switches;
-  double max_hand_offset = 0;  // max | p_e - (hand_a + hand_b) / 2 | [m] (dual arm)
-  double min_arm_margin = 1e9; // min over arm joints of pi/2 - |q_i| [rad] (dual arm)
+  double max_hand_offset = 0;   // max | p_e - (hand_a + hand_b) / 2 | [m] (dual arm)
+  double min_arm_margin = 1e9;  // min over arm joints of pi/2 - |q_i| [rad] (dual arm)
 };
 
 // Hand (tip) of joint `tip` from the state alone: the angles summed along

@@ -47,8 +47,8 @@ TEST(Lemniscate, IsParametrisedByArcLength) {
   const int n = 400000;
   for (int i = 0; i < n; ++i) {
     const double t0 = 2 * std::numbers::pi * i / n, t1 = 2 * std::numbers::pi * (i + 1) / n;
-    chords += std::hypot(a * (std::sin(t1) - std::sin(t0)),
-                         a * (std::sin(t1) * std::cos(t1) - std::sin(t0) * std::cos(t0)));
+    chords +=
+        std::hypot(a * (std::sin(t1) - std::sin(t0)), a * (std::sin(t1) * std::cos(t1) - std::sin(t0) * std::cos(t0)));
   }
   const Path p = figure8(a, 0.0, 0.0);
   EXPECT_NEAR(p.total_length(), chords, 1e-9);
@@ -100,7 +100,8 @@ TEST(OpenPath, ComesToRestAtItsEnd) {
   EXPECT_DOUBLE_EQ(circle.open_length(), total);
   EXPECT_DOUBLE_EQ(circle.stop_length(), 0.1);
   EXPECT_DOUBLE_EQ(circle.end_s(), total + 0.1);
-  const Vec2 end = circle.center + 0.5 * Vec2(std::cos(0.4 + 3 * std::numbers::pi), std::sin(0.4 + 3 * std::numbers::pi));
+  const Vec2 end =
+      circle.center + 0.5 * Vec2(std::cos(0.4 + 3 * std::numbers::pi), std::sin(0.4 + 3 * std::numbers::pi));
   const double h = 1e-6;
   double last_speed = 1.0;
   for (double s = total - 0.2; s < total + 0.1; s += 1e-3) {
@@ -129,9 +130,9 @@ struct PathRun {
   testing::GuaranteeChecker check;
   RobotSummary summary;
   double s_end = 0.0;
-  long frozen_steps = 0;         // steps that started in m, p or a frozen half of t
-  long moved_when_frozen = 0;    // of those, steps over which s changed
-  double worst_error_late = 0.0; // tracking error after reaching the path, recomputed
+  long frozen_steps = 0;          // steps that started in m, p or a frozen half of t
+  long moved_when_frozen = 0;     // of those, steps over which s changed
+  double worst_error_late = 0.0;  // tracking error after reaching the path, recomputed
   explicit PathRun(const Scenario& sc) : check(sc) {}
 };
 
@@ -149,8 +150,9 @@ PathRun run_path(const Scenario& sc) {
   for (long k = 0; k < steps; ++k) {
     const ModeState before = sim.mode();
     const double tau = sim.time() - t_enter;  // time into t at the step's start
-    const bool frozen = before.mode == Mode::M || before.mode == Mode::P ||
-                        (before.mode == Mode::T && (t_from != Mode::E || tau >= sc.controller.dtau_t + 0.5 * sc.sim.dt));
+    const bool frozen =
+        before.mode == Mode::M || before.mode == Mode::P ||
+        (before.mode == Mode::T && (t_from != Mode::E || tau >= sc.controller.dtau_t + 0.5 * sc.sim.dt));
     const double s0 = sim.path_s();
     sim.step();
     out.check.observe(sim);
@@ -193,13 +195,9 @@ void expect_path_run(const char* name, bool expect_switching) {
   EXPECT_NEAR(r.summary.track_max_e, r.worst_error_late, 1e-9) << name;
 }
 
-TEST(PathScenarios, CircleKeepsEveryGuaranteeFreezesSOutsideEAndConverges) {
-  expect_path_run("path_circle", true);
-}
+TEST(PathScenarios, CircleKeepsEveryGuaranteeFreezesSOutsideEAndConverges) { expect_path_run("path_circle", true); }
 
-TEST(PathScenarios, Figure8KeepsEveryGuaranteeFreezesSOutsideEAndConverges) {
-  expect_path_run("path_figure8", false);
-}
+TEST(PathScenarios, Figure8KeepsEveryGuaranteeFreezesSOutsideEAndConverges) { expect_path_run("path_figure8", false); }
 
 // The new path keys are checked like the others: the key named, the rule said.
 // A polyline's tangent eases through each corner: sampled every 0.1 mm of
@@ -264,8 +262,8 @@ TEST(PathScenarios, EEKeepsPaceWithTheReferenceAsETRampsDown) {
     const Vec2 ref0 = sample_path(sim.scenario().path, sim.path_s()).p;
     const double err0 = sim.tracking_error();
     sim.step();
-    const bool ramp_down = before.mode == Mode::T && before.from == Mode::E &&
-                           before.t_step < sim.controller().half_steps() - 1;
+    const bool ramp_down =
+        before.mode == Mode::T && before.from == Mode::E && before.t_step < sim.controller().half_steps() - 1;
     if (!ramp_down || err0 > 2 * sc.sim.tolerance) continue;
     const Vec2 v_ee = (sim.kinematics().p_e - ee0) / dt;
     const Vec2 v_ref = (sample_path(sim.scenario().path, sim.path_s()).p - ref0) / dt;

@@ -30,7 +30,8 @@ TEST(RobotMonitor, ThePaperRunKeepsEveryGuarantee) {
   const RobotSummary s = run(sim, 20000);
   EXPECT_TRUE(s.guarantees_kept());
   EXPECT_TRUE(s.ok());
-  EXPECT_NE(robot_summary_json(s).find("\"ok\": true, \"guarantees_kept\": true, \"violations\": []"), std::string::npos);
+  EXPECT_NE(robot_summary_json(s).find("\"ok\": true, \"guarantees_kept\": true, \"violations\": []"),
+            std::string::npos);
 }
 
 // rho below ||J^+(q0)|| = 1.69: (10) is broken from the first state in e.

@@ -1,9 +1,8 @@
 // A single-robot scenario as the N = 1 run: the same steps as its
-// Simulation alone, and the loader's kinds. Then whole cooperative runs of the shipped scenarios, checked from outside at
-// every step: each robot by the single-robot guarantee checker ((10), (11),
-// the EE hold in m and p, the mode sequences, bounds and continuity), the
-// grasp distances, and the cooperative Remark 3 rule with its own account
-// of where each robot's transitions stand.
+// Simulation alone, and the loader's kinds. Then whole cooperative runs of the shipped scenarios, checked from outside
+// at every step: each robot by the single-robot guarantee checker ((10), (11), the EE hold in m and p, the mode
+// sequences, bounds and continuity), the grasp distances, and the cooperative Remark 3 rule with its own account of
+// where each robot's transitions stand.
 #include "core/sim/run.hpp"
 
 #include <gtest/gtest.h>
@@ -60,8 +59,7 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
   mm::Run sim(scenario);
   const int n = sim.num_robots();
   std::vector<std::unique_ptr<testing::GuaranteeChecker>> checkers;
-  for (const Scenario& r : scenario.robots)
-    checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r));
+  for (const Scenario& r : scenario.robots) checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r));
   std::vector<double> d0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) d0.push_back(ee_distance(sim, i, j));
@@ -78,8 +76,7 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
         out.max_stretch = std::max(out.max_stretch, std::abs(ee_distance(sim, i, j) - d0[pair++]));
-    for (int i = 1; i < n; ++i)
-      EXPECT_EQ(sim.robot(i).path_s(), sim.robot(0).path_s()) << "one path parameter";
+    for (int i = 1; i < n; ++i) EXPECT_EQ(sim.robot(i).path_s(), sim.robot(0).path_s()) << "one path parameter";
     if (k == steps) break;
 
     bool all_allow = true;
@@ -101,8 +98,7 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
       ++out.steps_held;
       for (int i = 0; i < n; ++i) {
         out.max_hold_drift =
-            std::max(out.max_hold_drift,
-                     (sim.robot(i).kinematics().p_e - held_at[static_cast<std::size_t>(i)]).norm());
+            std::max(out.max_hold_drift, (sim.robot(i).kinematics().p_e - held_at[static_cast<std::size_t>(i)]).norm());
       }
     } else if (sim.path_s() > s_before) {
       ++out.steps_advanced;
@@ -118,9 +114,8 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
   for (int i = 0; i < n; ++i) {
     const Simulation& r = sim.robot(i);
     EXPECT_EQ(r.mode().mode, Mode::E) << "robot " << i;
-    EXPECT_LE(
-        (r.kinematics().p_e - object_point(end, scenario.transport->grasps[static_cast<std::size_t>(i)])).norm(),
-        scenario.sim.tolerance)
+    EXPECT_LE((r.kinematics().p_e - object_point(end, scenario.transport->grasps[static_cast<std::size_t>(i)])).norm(),
+              scenario.sim.tolerance)
         << "robot " << i << " is not on its grasp point at the end of the path";
   }
   return out;
@@ -145,9 +140,9 @@ INSTANTIATE_TEST_SUITE_P(Assets, ShippedCoopScenario, ::testing::Values("coop_ba
 // With a faster path and a smaller rho', the robots leave e more often;
 // the guarantees and the grasp hold all the same.
 TEST(TransportRun, FasterPathAndEarlierSwitchesKeepTheGrasp) {
-  const RunSpec scenario = load("coop_bar", {parse_override("object_path.speed=0.2"),
-                                                  parse_override("robots.0.controller.rho_switch=3.0"),
-                                                  parse_override("robots.1.controller.rho_switch=3.0")});
+  const RunSpec scenario =
+      load("coop_bar", {parse_override("object_path.speed=0.2"), parse_override("robots.0.controller.rho_switch=3.0"),
+                        parse_override("robots.1.controller.rho_switch=3.0")});
   const RunResult r = run_checked(scenario, scenario.sim.duration);
   EXPECT_LE(r.max_stretch, 1e-3);
   EXPECT_EQ(r.robots_leaving_e, 2);

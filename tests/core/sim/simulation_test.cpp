@@ -24,8 +24,7 @@ struct Interval {
 
 // Runs the scenario to its duration under the guarantee checker and
 // returns the mode intervals.
-std::vector<Interval> run_checked(const Scenario& sc, testing::GuaranteeChecker& check,
-                                  Simulation& sim) {
+std::vector<Interval> run_checked(const Scenario& sc, testing::GuaranteeChecker& check, Simulation& sim) {
   std::vector<Interval> iv;
   auto record = [&] {
     check.observe(sim);

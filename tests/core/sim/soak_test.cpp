@@ -70,7 +70,7 @@ TEST(Soak, TenMillionStepsWithAMovingTargetKeepEveryGuaranteeAndFlatMemory) {
 
   Vec2 target = sc.path.target, goal = target;
   long goals = 0, missed = 0;
-  long arrived_at = -1;  // step at which the target reached the goal
+  long arrived_at = -1;       // step at which the target reached the goal
   double longest_wait = 0.0;  // [s] from arrival to convergence
   const auto new_goal = [&] {
     ++goals;
@@ -97,8 +97,7 @@ TEST(Soak, TenMillionStepsWithAMovingTargetKeepEveryGuaranteeAndFlatMemory) {
     check.observe(sim);
     if (!sim.finite()) FAIL() << "non-finite state at step " << k;
     if (arrived_at >= 0) {
-      const bool converged =
-          sim.mode().mode == Mode::E && sim.tracking_error() <= sc.sim.tolerance;
+      const bool converged = sim.mode().mode == Mode::E && sim.tracking_error() <= sc.sim.tolerance;
       if (converged) longest_wait = std::max(longest_wait, (k - arrived_at) * dt);
       if (converged || k - arrived_at >= reach_steps) {
         missed += converged ? 0 : 1;
@@ -114,8 +113,7 @@ TEST(Soak, TenMillionStepsWithAMovingTargetKeepEveryGuaranteeAndFlatMemory) {
     }
   }
 
-  EXPECT_TRUE(check.violations().empty())
-      << "first at step " << first_violation_step << ": " << check.report();
+  EXPECT_TRUE(check.violations().empty()) << "first at step " << first_violation_step << ": " << check.report();
   EXPECT_GE(check.min_d_feas, sc.controller.eps_e);
   EXPECT_LE(check.max_jpinv_guarded, sc.controller.rho);
 
@@ -127,14 +125,14 @@ TEST(Soak, TenMillionStepsWithAMovingTargetKeepEveryGuaranteeAndFlatMemory) {
     peak.resident = std::max(peak.resident, rss[i].resident);
     peak.anonymous = std::max(peak.anonymous, rss[i].anonymous);
   }
-  std::printf("soak: RSS %ld KiB after the warm-up, %ld KiB at most later (%+ld KiB; "
-              "not file-backed: %+ld KiB); "
-              "%ld goals, %ld missed, at most %.1f s from arrival to convergence; "
-              "min d(q, F^c) %.4f, max ||J^+|| in e %.4f\n",
-              baseline.resident / 1024, peak.resident / 1024,
-              (peak.resident - baseline.resident) / 1024,
-              (peak.anonymous - baseline.anonymous) / 1024, goals, missed, longest_wait,
-              check.min_d_feas, check.max_jpinv_guarded);
+  std::printf(
+      "soak: RSS %ld KiB after the warm-up, %ld KiB at most later (%+ld KiB; "
+      "not file-backed: %+ld KiB); "
+      "%ld goals, %ld missed, at most %.1f s from arrival to convergence; "
+      "min d(q, F^c) %.4f, max ||J^+|| in e %.4f\n",
+      baseline.resident / 1024, peak.resident / 1024, (peak.resident - baseline.resident) / 1024,
+      (peak.anonymous - baseline.anonymous) / 1024, goals, missed, longest_wait, check.min_d_feas,
+      check.max_jpinv_guarded);
   EXPECT_LE(peak.resident - baseline.resident, kMaxGrowthBytes);
   EXPECT_LE(peak.anonymous - baseline.anonymous, kMaxGrowthBytes);
   // The chase is real: every goal was reached, and there were many.

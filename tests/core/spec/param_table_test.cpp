@@ -56,7 +56,8 @@ TEST(ParamTable, EveryNumberRowIsReadByTheLoaderAndWrittenBySave) {
     // No other row moved.
     for (const ParamInfo& q : param_table()) {
       if (&q != &p && q.type == ParamType::Number) {
-        EXPECT_DOUBLE_EQ(q.value(s.controller, s.sim), q.value(base.controller, base.sim)) << p.key() << " moved " << q.key();
+        EXPECT_DOUBLE_EQ(q.value(s.controller, s.sim), q.value(base.controller, base.sim))
+            << p.key() << " moved " << q.key();
       }
     }
     const Scenario again = load_scenario_text(scenario_to_toml(s), "<saved>", {}, DryRun::Skip);

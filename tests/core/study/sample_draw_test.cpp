@@ -141,10 +141,9 @@ TEST(Vary, ParsesAndRefuses) {
   EXPECT_EQ(r.key, "controller.rho_switch");
   EXPECT_EQ(r.lo, 3.0);
   EXPECT_EQ(r.hi, 4.5);
-  for (const char* bad :
-       {"controller.rho_switch", "controller.rho_switch=3", "=1:2", "controller.rho_switch=a:2",
-        "controller.rho_switch=4:3", "controller.rho_switch=1:inf", "joints.1.q0=0:1",
-        "platform.theta=0:1", "target.x=0:1"}) {
+  for (const char* bad : {"controller.rho_switch", "controller.rho_switch=3", "=1:2", "controller.rho_switch=a:2",
+                          "controller.rho_switch=4:3", "controller.rho_switch=1:inf", "joints.1.q0=0:1",
+                          "platform.theta=0:1", "target.x=0:1"}) {
     EXPECT_THROW(parse_vary(bad), InputError) << bad;
   }
   try {
@@ -156,8 +155,7 @@ TEST(Vary, ParsesAndRefuses) {
 }
 
 TEST(Vary, DrawsInRangeFromItsOwnStream) {
-  const std::vector<VaryRange> ranges = {parse_vary("controller.k_e=0.5:2"),
-                                         parse_vary("controller.rho=6:6")};
+  const std::vector<VaryRange> ranges = {parse_vary("controller.k_e=0.5:2"), parse_vary("controller.rho=6:6")};
   double lo = 1e9, hi = -1e9;
   for (std::uint64_t i = 0; i < 1000; ++i) {
     const std::vector<double> v = draw_vary(ranges, 9, i);
@@ -180,11 +178,9 @@ TEST(Vary, OverridesReadBackExactly) {
   for (const double v : {0.1, 1.0 / 3.0, 3.0, -2.5e-7, 123456789.123}) {
     const std::string text = exact_number(v);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
-    EXPECT_NE(text.find_first_of(".eE"), std::string::npos)
-        << text << " would read as a TOML integer";
+    EXPECT_NE(text.find_first_of(".eE"), std::string::npos) << text << " would read as a TOML integer";
   }
-  const Scenario s = load_scenario_arg(
-      "paper_3r", vary_overrides({parse_vary("controller.k_e=0:1")}, {1.0 / 3.0}));
+  const Scenario s = load_scenario_arg("paper_3r", vary_overrides({parse_vary("controller.k_e=0:1")}, {1.0 / 3.0}));
   EXPECT_EQ(s.controller.k_e, 1.0 / 3.0);
 }
 

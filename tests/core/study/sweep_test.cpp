@@ -67,8 +67,7 @@ TEST(Sweep, BrokenDrawsAreRejectedRowsNamingTheRule) {
       EXPECT_NE(s.reason.find("rho' < rho"), std::string::npos) << s.reason;
       const SampleResult r = run_sample(s, spec.duration);
       const std::string row = csv_row(r, 1, base.robot.n);
-      const RowDigest d =
-          digest_row(split_csv(csv_header({"controller.rho_switch"}, 3)), split_csv(row));
+      const RowDigest d = digest_row(split_csv(csv_header({"controller.rho_switch"}, 3)), split_csv(row));
       EXPECT_EQ(d.status, "rejected");
       EXPECT_EQ(d.reason, s.reason);
     } else if (rho_switch < 3.9) {  // well inside the other rules
@@ -118,8 +117,7 @@ TEST(Sweep, IdentityNamesWhatMakesTheSamples) {
   const Scenario base = load_sweep_base(spec);
   const std::string id = sweep_identity(spec, base);
   EXPECT_EQ(id.rfind("# mmsim-headless sweep: ", 0), 0u);
-  for (const char* part :
-       {"samples=10", "seed=11", "duration=4.0", "--vary controller.k_e=0.5:2"}) {
+  for (const char* part : {"samples=10", "seed=11", "duration=4.0", "--vary controller.k_e=0.5:2"}) {
     EXPECT_NE(id.find(part), std::string::npos) << part << " in " << id;
   }
   SweepSpec other = spec;
@@ -133,8 +131,7 @@ TEST(Sweep, IdentityNamesWhatMakesTheSamples) {
 }
 
 TEST(SweepCsv, SplitsQuotedFields) {
-  EXPECT_EQ(split_csv("1,ok,,\"a, \"\"b\"\"\""),
-            (std::vector<std::string>{"1", "ok", "", "a, \"b\""}));
+  EXPECT_EQ(split_csv("1,ok,,\"a, \"\"b\"\"\""), (std::vector<std::string>{"1", "ok", "", "a, \"b\""}));
   SampleResult r;
   r.index = 4;
   r.rejected = true;
@@ -176,11 +173,10 @@ TEST(SweepSummary, CountsAndNamesTheWorst) {
   row(2, "ok", false, 0, 2.0);
   row(4, "rejected", false, 0, 0)->reason = "key 'controller.rho_switch': rho' < rho";
   const std::string text = sweep_summary_text(rows);
-  for (const char* part :
-       {"5 samples, 4 run, 1 rejected", "converged        2 of 4 (50%)", "p50 12 s", "max 30 s",
-        "(10) ||J^+|| > rho: 1", "not converged    2 (error 2 m), 0 (error 0.5 m)",
-        "slowest          1 (30 s), 3 (12 s)", "violating        0 ((10))",
-        "rejected         4 (key 'controller.rho_switch'"}) {
+  for (const char* part : {"5 samples, 4 run, 1 rejected", "converged        2 of 4 (50%)", "p50 12 s", "max 30 s",
+                           "(10) ||J^+|| > rho: 1", "not converged    2 (error 2 m), 0 (error 0.5 m)",
+                           "slowest          1 (30 s), 3 (12 s)", "violating        0 ((10))",
+                           "rejected         4 (key 'controller.rho_switch'"}) {
     EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in:\n" << text;
   }
 }

@@ -17,8 +17,18 @@ std::vector<double> samples() {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> mant(-10.0, 10.0);
   std::uniform_int_distribution<int> exp(-30, 30);
-  std::vector<double> v = {0.0, -0.0, 1.0, 3.0, -2.0, 0.1, 2.0944, 1e-7, 1e21, 123456789012.0,
-                           std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+  std::vector<double> v = {0.0,
+                           -0.0,
+                           1.0,
+                           3.0,
+                           -2.0,
+                           0.1,
+                           2.0944,
+                           1e-7,
+                           1e21,
+                           123456789012.0,
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
                            -std::numeric_limits<double>::denorm_min()};
   for (int i = 0; i < 2000; ++i) v.push_back(std::ldexp(mant(rng), exp(rng)));
   return v;

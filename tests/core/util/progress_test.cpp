@@ -27,8 +27,7 @@ size_t count(const std::string& s, const std::string& what) {
 
 TEST(Progress, TextHasCountRateAndEta) {
   // 250 of 1000 in 10 s: 25 per second, 750 left take 30 s.
-  EXPECT_EQ(progress_text("sweep", 250, 1000, 10.0, 8),
-            "sweep [##......]  250/1000   25%  25.0/s  ETA 0:30");
+  EXPECT_EQ(progress_text("sweep", 250, 1000, 10.0, 8), "sweep [##......]  250/1000   25%  25.0/s  ETA 0:30");
   EXPECT_EQ(progress_text("render", 0, 10, 0.0, 0), "render  0/10    0%  0.0/s  ETA ?");
   EXPECT_EQ(clock_text(3725), "1:02:05");
   EXPECT_EQ(clock_text(59.6), "1:00");
