@@ -179,7 +179,9 @@ int render_command(const std::vector<std::string>& argv) {
   if (!opt.video_path.empty()) {
     video = std::make_unique<offscreen::VideoPipe>(ffmpeg, opt.video_path, opt.width, opt.height, opt.fps);
   }
-  if (!opt.exact_steps) {
+  // The default 30 fps never divides dt = 1 ms: frames.json records the step
+  // each frame shows, so the note is for an --fps the user chose.
+  if (!opt.exact_steps && a.has("fps")) {
     std::cerr << "mmsim-headless: note: 1/fps is not a multiple of sim.dt = " << spec.sim.dt
               << " s; each frame shows the nearest step (at most dt/2 away)\n";
   }

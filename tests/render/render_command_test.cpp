@@ -311,6 +311,18 @@ TEST_F(RenderCommandTest, PlotIsAChartPng) {
   EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"f", "plot.png"}));
 }
 
+// The default 30 fps does not divide dt = 1 ms, and frames.json says which
+// step each frame shows: no note then; an --fps the user chose gets one.
+TEST_F(RenderCommandTest, TheDtNoteIsForAChosenFpsOnly) {
+  const RunResult quiet = render({"--frames", (tmp_ / "a").string(), "--size", "160x100", "--duration", "0.2"});
+  EXPECT_RUN(quiet, 0);
+  EXPECT_EQ(quiet.err.find("not a multiple of sim.dt"), std::string::npos) << quiet.err;
+  const RunResult noted =
+      render({"--frames", (tmp_ / "b").string(), "--size", "160x100", "--duration", "0.2", "--fps", "30"});
+  EXPECT_RUN(noted, 0);
+  EXPECT_NE(noted.err.find("1/fps is not a multiple of sim.dt"), std::string::npos) << noted.err;
+}
+
 // ---- Bad input: exit 2, a message naming the option or path, no output ----
 
 TEST_F(RenderCommandTest, ZeroFpsIsRefused) {
