@@ -12,8 +12,12 @@ void run_controls(bool paused, double& speed, PanelRequests& r) {
   if (ImGui::Button("Reset")) r.reset = true;
   ImGui::SameLine();
   float value = static_cast<float>(speed);
-  ImGui::SetNextItemWidth(120);
-  if (ImGui::SliderFloat("speed", &value, 0.1f, 10.0f, "x%.1f", ImGuiSliderFlags_Logarithmic)) speed = value;
+  // The number beside the slider, not on it: x1.0 sits mid-track, where the
+  // handle would cover it.
+  ImGui::SetNextItemWidth(100);
+  if (ImGui::SliderFloat("##speed", &value, 0.1f, 10.0f, "", ImGuiSliderFlags_Logarithmic)) speed = value;
+  ImGui::SameLine();
+  ImGui::Text("x%.1f speed", speed);
 }
 
 }  // namespace mm::ui
