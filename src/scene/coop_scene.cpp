@@ -17,7 +17,9 @@ namespace mm::scene {
 
 namespace {
 
-const Color kObjectFill = srgb(0x8B5A2B, 0.85f);
+// Opaque: a polygon is filled by overlapping strokes, whose overlaps would
+// show as streaks if they were translucent.
+const Color kObjectFill = srgb(0x8B5A2B);
 const Color kObjectEdge = srgb(0x5A3A1B);
 const Color kObjectRef = srgb(0xD62728, 0.55f);
 constexpr float kEdgeWidth = 0.025f;  // polygon outline [m]

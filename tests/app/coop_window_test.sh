@@ -50,8 +50,8 @@ count() {
 }
 scene=880x720+0+0    # left of the 400-point panel
 overlay=300x220+0+0  # the text overlay and the mode legend, top left
-# The object's fill (scene/coop_scene.cpp: 8B5A2B at 85 % over the light
-# background); nothing else in the picture is brown. The bar covers about
+# The object's fill (scene/coop_scene.cpp: 8B5A2B, opaque); nothing else
+# in the picture is brown. The bar covers about
 # 1000 px at this zoom.
 object=$(count "$scene" '#8B5A2B' 10)
 # Mode e's colour (palette::mode_e), which the overlay also uses for its text

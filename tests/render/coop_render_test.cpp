@@ -90,14 +90,43 @@ TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
     // still within a few cm of it at t = 1 s (the path starts at rest).
     const int px = static_cast<int>(std::lround(0.5 * 640 + (0.0 - cx) * ppm));
     const int py = static_cast<int>(std::lround(0.5 * 360 - (0.0 - cy) * ppm));
-    // The object's fill, 0x8B5A2B at 85 % over the light background.
-    EXPECT_GT(count_near(img, px, py, 3, 0x93, 0x67, 0x3C), 5)
+    // The object's fill, 0x8B5A2B.
+    EXPECT_GT(count_near(img, px, py, 3, 0x8B, 0x5A, 0x2B), 5)
         << name << " has no object at (" << px << ", " << py << ")";
   }
   // Links in e are the e colour 0x0072B2 (both robots start in e).
   const mm::test::Image first = mm::test::read_png((dir / "frame_000000.png").string());
   EXPECT_GT(count_clear(first, 0x00, 0x72, 0xB2), 300);
   EXPECT_EQ(count_clear(first, 0xE6, 0x9F, 0x00), 0) << "a link in the m colour at t = 0";
+}
+
+// A polygon object is filled in one colour: no overlapping translucent
+// strokes that show as streaks. coop_triangle's centroid is the origin
+// of its frame, on the path's first pose (0, 0) at t = 0; a 15 x 15 px
+// square there lies well inside the triangle, away from its edges and
+// the robots' links.
+TEST_F(CoopRender, APolygonObjectIsFilledEvenly) {
+  const fs::path dir = tmp_ / "frames";
+  const auto r = run_binary(kBin, {"render", "coop_triangle", "--frames", dir.string(), "--duration", "0.1", "--fps", "10",
+                                   "--size", "1280x720"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string manifest = read_text(dir / "frames.json");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      manifest, m,
+      std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
+  const double cx = std::stod(m[1]), cy = std::stod(m[2]), ppm = std::stod(m[3]);
+  const mm::test::Image img = mm::test::read_png((dir / "frame_000000.png").string());
+  ASSERT_TRUE(img.error.empty()) << img.error;
+  const int px = static_cast<int>(std::lround(0.5 * 1280 - cx * ppm));
+  const int py = static_cast<int>(std::lround(0.5 * 720 + cy * ppm));
+  int worst = 0;
+  for (int j = py - 7; j <= py + 7; ++j)
+    for (int i = px - 7; i <= px + 7; ++i) {
+      const std::uint8_t* p = img.at(i, j);
+      worst = std::max({worst, std::abs(p[0] - 0x8B), std::abs(p[1] - 0x5A), std::abs(p[2] - 0x2B)});
+    }
+  EXPECT_LE(worst, 2) << "the fill at (" << px << ", " << py << ") is not 0x8B5A2B throughout";
 }
 
 TEST_F(CoopRender, ARobotInMIsDrawnInTheMColour) {
