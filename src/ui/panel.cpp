@@ -299,7 +299,8 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
 }
 
 void reference_section(const Run& run, const Simulation& sim, PanelModel& m, PanelRequests& r) {
-  if (!section("Reference", m)) return;
+  // Offline, a transport's reference is said by the Object section.
+  if (!section("Reference", m, run.transport() == nullptr)) return;
   const Path& path = sim.scenario().path;
   if (run.transport()) {
     ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
@@ -350,7 +351,7 @@ void robots_section(const Run& run, PanelModel& m) {
                        k.d_feas);
     ImGui::PopID();
   }
-  ImGui::TextDisabled("the sections below are robot %d's", m.robot);
+  if (m.interactive) ImGui::TextDisabled("the sections below are robot %d's", m.robot);
 }
 
 void transport_section(const Run& run, const PanelModel& m) {
@@ -365,7 +366,8 @@ void transport_section(const Run& run, const PanelModel& m) {
     ImGui::TextUnformatted(path_state_name(state));
   }
   ImGui::Text("rate %.3f of %.3g m/s", run.path_rate(), run.spec().transport->object_path.speed);
-  ImGui::TextWrapped("s advances only while every robot is in e or in the first half of e -> t.");
+  // Offline (a frame cannot scroll) the rule is left to the README.
+  if (m.interactive) ImGui::TextWrapped("s advances only while every robot is in e or in the first half of e -> t.");
   const Pose2 ref = run.reference_pose(), fit = run.fitted_pose();
   ImGui::Text("object off its reference %.4f m", (fit.p - ref.p).norm());
 }
@@ -458,11 +460,15 @@ void plots_section(const Simulation& sim, PanelModel& m) {
     ImGui::SetNextItemWidth(160);
     ImGui::SliderFloat("window [s]", &m.plot_window_s, 2.0f, 60.0f, "%.0f");
   }
+  // Offline a frame cannot scroll: the plots of the switching quantities
+  // are shorter, and the controls' plots are left out, so that every
+  // section fits a 720-pixel frame.
+  const float h = m.interactive ? 70.0f : 44.0f;
   mode_plot(m);
   const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
-  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}});
+  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}}, h);
   const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
-  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}});
+  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}}, h);
   const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
               dp = static_cast<float>(p.delta_p);
   plot("align [m]: eps_m, eps_m' (dashed), delta_p (grey)", m, kAlign, -2.0f, 2.0f,
@@ -471,7 +477,9 @@ void plots_section(const Simulation& sim, PanelModel& m) {
         {em_s, kBoundCol, true},
         {-em_s, kBoundCol, true},
         {dp, kZeroCol, true},
-        {-dp, kZeroCol, true}});
+        {-dp, kZeroCol, true}},
+       h);
+  if (!m.interactive) return;
   const float uv = static_cast<float>(p.u_v_max), uw = static_cast<float>(p.u_w_max);
   plot("u_v [m/s]: +-U_v", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
   plot("u_w [rad/s]: +-U_w", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);

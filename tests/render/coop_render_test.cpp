@@ -165,6 +165,39 @@ TEST_F(CoopRender, PlotHasABlockPerRobot) {
   EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0xD6, 0x27, 0x28), 6 * 500);
 }
 
+// The section headers of --panel (Dear ImGui's light style: 0xBAD4F3 over
+// the window) crossed by a vertical line through the panel, right of every
+// header's text: one run of rows each. A header cut off by the frame's
+// bottom edge counts only if at least 10 rows of it show.
+int header_bands(const mm::test::Image& img, int x) {
+  int bands = 0, run = 0;
+  for (int y = 0; y <= img.height; ++y) {
+    const std::uint8_t* p = y < img.height ? img.at(x, y) : nullptr;
+    const bool header = p && std::abs(p[0] - 0xBA) <= 3 && std::abs(p[1] - 0xD4) <= 3 && std::abs(p[2] - 0xF3) <= 3;
+    if (header) {
+      ++run;
+    } else {
+      bands += run >= 10 ? 1 : 0;
+      run = 0;
+    }
+  }
+  return bands;
+}
+
+// At the default 1280x720 every section of the panel shows, the last
+// (Scenario and recording) too: 7 for one robot, 9 with Robots and Object.
+TEST_F(CoopRender, EveryPanelSectionFitsA720PixelFrame) {
+  for (const auto& [scenario, sections] : {std::pair{"paper_3r", 7}, std::pair{"coop_bar", 9}}) {
+    const fs::path dir = tmp_ / scenario;
+    const auto r = run_binary(kBin, {"render", scenario, "--frames", dir.string(), "--duration", "8", "--fps", "1",
+                                     "--panel"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
+    ASSERT_TRUE(img.error.empty()) << img.error;
+    EXPECT_EQ(header_bands(img, 1260), sections) << scenario;
+  }
+}
+
 // --panel on a cooperative run: the same panel, with a row per robot under
 // Robots. At t = 8 s robot 0 is in m and robot 1 in e: both badges show,
 // in the mode table's colours, in the panel's part of the frame.
