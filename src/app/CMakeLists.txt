@@ -8,6 +8,7 @@ add_executable(mmsim
   app_state.cpp
   bindings.cpp
   capture.cpp
+  edit_history.cpp
   help_overlay.cpp
   imgui_layer.cpp
   ini_path.cpp

@@ -76,6 +76,7 @@ void AppState::replace(const RunSpec& spec) {
   world_ = std::make_unique<RunWorld>(spec);
   panel.plots.clear();
   panel.robot = 0;
+  edits.clear();
   reset();
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/edit_history.hpp"
 #include "core/sim/run.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
@@ -37,6 +38,7 @@ class AppState {
   bool single_robot() const { return run_->transport() == nullptr; }
 
   ui::PanelModel panel;
+  EditHistory edits;           // applied parameter edits, for undo and redo
   scene::Camera camera;
   bool follow = false;      // the camera tracks p_m (one robot) or the object
   bool view_moved = false;  // panned or zoomed by the user: a resize keeps the camera

@@ -19,6 +19,8 @@ const KeyBinding kKeys[] = {
     {KeyAction::Help, "F1", "show / hide the list of keys and mouse actions", {SDLK_F1}},
     {KeyAction::Screenshot, "F12", "screenshot (mmsim-screenshot-N.png)", {SDLK_F12}},
     {KeyAction::Quit, "Esc / Q", "quit", {SDLK_ESCAPE, SDLK_q}},
+    {KeyAction::Undo, "Ctrl+Z", "undo the last applied parameter edit", {SDLK_z}, kCtrl},
+    {KeyAction::Redo, "Ctrl+Shift+Z", "redo an undone edit", {SDLK_z}, kCtrl | kShift},
 };
 
 const MouseBinding kMouse[] = {
@@ -37,9 +39,12 @@ const MouseBinding kMouse[] = {
 std::span<const KeyBinding> key_bindings() { return kKeys; }
 std::span<const MouseBinding> mouse_bindings() { return kMouse; }
 
-KeyAction action_for_key(int sdl_keycode) {
+KeyAction action_for_key(int sdl_keycode, unsigned mods) {
   if (sdl_keycode == 0) return KeyAction::None;
   for (const KeyBinding& b : kKeys) {
+    const bool ctrl = (b.mods & kCtrl) != 0;
+    if (ctrl != ((mods & kCtrl) != 0)) continue;
+    if (ctrl && (b.mods & kShift) != (mods & kShift)) continue;
     for (const int code : b.codes) {
       if (code == sdl_keycode) return b.action;
     }

@@ -21,6 +21,8 @@ enum class KeyAction {
   Help,
   Screenshot,
   Quit,
+  Undo,
+  Redo,
 };
 
 struct KeyBinding {
@@ -28,7 +30,11 @@ struct KeyBinding {
   const char* keys;  // as shown to the user: "Space", "Esc / Q"
   const char* what;  // what it does, a few words
   int codes[3];      // SDL_Keycode values; 0 ends the list
+  unsigned mods = 0; // kCtrl and kShift that must be held (Ctrl+Z)
 };
+
+// Modifier bits for KeyBinding::mods and action_for_key.
+inline constexpr unsigned kCtrl = 1, kShift = 2;
 
 // Which window a mouse action belongs to.
 enum class Scope { Both, OneRobot, Coop };
@@ -44,7 +50,10 @@ std::span<const KeyBinding> key_bindings();
 // The mouse actions; Scope says where each applies.
 std::span<const MouseBinding> mouse_bindings();
 
-// The action of an SDL key code (SDL_Keycode), None for an unbound key.
-KeyAction action_for_key(int sdl_keycode);
+// The action of an SDL key code (SDL_Keycode) with the modifiers held
+// (kCtrl, kShift), None for an unbound key. A binding without Ctrl takes
+// its key only while Ctrl is up, whatever Shift does (+ is Shift+= on
+// some layouts); one with Ctrl needs exactly its modifiers.
+KeyAction action_for_key(int sdl_keycode, unsigned mods = 0);
 
 }  // namespace mm::app

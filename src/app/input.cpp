@@ -122,7 +122,9 @@ void Input::release(AppState& app) {
 
 void Input::key(const SDL_Event& event, const View& view, AppState& app) {
   const bool repeat = event.key.repeat != 0;
-  switch (action_for_key(event.key.keysym.sym)) {
+  const unsigned mods = ((event.key.keysym.mod & KMOD_CTRL) ? kCtrl : 0u) |
+                        ((event.key.keysym.mod & KMOD_SHIFT) ? kShift : 0u);
+  switch (action_for_key(event.key.keysym.sym, mods)) {
     case KeyAction::RunPause:
       if (!repeat) app.panel.paused = !app.panel.paused;
       break;
@@ -158,6 +160,12 @@ void Input::key(const SDL_Event& event, const View& view, AppState& app) {
       break;
     case KeyAction::Quit:
       app.quit = true;
+      break;
+    case KeyAction::Undo:
+      undo_edit(app);
+      break;
+    case KeyAction::Redo:
+      redo_edit(app);
       break;
     case KeyAction::None:
       break;

@@ -81,7 +81,41 @@ void open_scenario(AppState& app) {
   }
 }
 
+ParamSet in_force(const Run& run, int robot) {
+  const Simulation& sim = run.robot(robot);
+  return {robot, sim.controller().params(), sim.scenario().robot};
+}
+
+// Puts a parameter set in force on its robot, as an applied edit does: the
+// limits, then the controller parameters, then the transport's shared rate.
+void put_in_force(AppState& app, const ParamSet& set) {
+  Simulation& sim = app.run().robot(set.robot);
+  if (limits_edited(sim.scenario().robot, set.limits)) sim.set_joint_limits(set.limits);
+  sim.set_controller_params(set.params);
+  app.run().share_path_rate();
+  app.panel.robot = set.robot;
+  app.panel.rejected_key.clear();
+  app.panel.rejected_message.clear();
+  ui::sync_drafts(app.run(), app.panel);
+}
+
+void undo_or_redo(AppState& app, bool undo) {
+  const auto now = [&](int robot) { return in_force(app.run(), robot); };
+  const std::optional<ParamSet> set = undo ? app.edits.undo(now) : app.edits.redo(now);
+  if (!set) {
+    app.panel.status = undo ? "nothing to undo" : "nothing to redo";
+    return;
+  }
+  put_in_force(app, *set);
+  char text[96];
+  std::snprintf(text, sizeof text, "%s at t = %.3f s", undo ? "undone" : "redone", app.run().time());
+  app.panel.status = text;
+}
+
 }  // namespace
+
+void undo_edit(AppState& app) { undo_or_redo(app, true); }
+void redo_edit(AppState& app) { undo_or_redo(app, false); }
 
 void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder, OverwriteDialog& overwrite) {
   ui::PanelModel& m = app.panel;
@@ -98,6 +132,7 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     // The edits are the chosen robot's; in a transport the shared path
     // rate is capped again after them (sim/run.hpp).
     Simulation& sim = app.run().robot(m.robot);
+    app.edits.applied(in_force(app.run(), m.robot));
     const bool limits = limits_edited(sim.scenario().robot, m.draft_robot);
     if (limits) sim.set_joint_limits(m.draft_robot);
     sim.set_controller_params(m.draft);
@@ -115,6 +150,16 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     }
   }
   if (r.apply_target) app.set_target(m.draft_target);
+  if (r.undo) undo_edit(app);
+  if (r.redo) redo_edit(app);
+  if (r.reset_to_file) {
+    // The chosen robot's parameters as its file gave them: one more edit,
+    // so undo takes it back.
+    const Scenario& file = app.run().spec().robots[static_cast<std::size_t>(m.robot)];
+    app.edits.applied(in_force(app.run(), m.robot));
+    put_in_force(app, {m.robot, file.controller, file.robot});
+    m.status = "parameters as in the file";
+  }
   if (r.save_scenario) save_scenario(app, overwrite);
   if (r.open_scenario) open_scenario(app);
   if (r.start_recording) {

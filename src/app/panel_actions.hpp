@@ -13,6 +13,11 @@
 namespace mm::app {
 
 // Save asks through overwrite ("Overwrite FILE?") before it replaces a file.
+// Ctrl+Z and Ctrl+Shift+Z: the last applied parameter edit undone, or
+// an undone one applied again (app/edit_history.hpp).
+void undo_edit(AppState& app);
+void redo_edit(AppState& app);
+
 void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& recorder, OverwriteDialog& overwrite);
 
 // A file dropped on the window: a .toml file is opened as the panel's Open

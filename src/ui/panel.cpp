@@ -374,6 +374,14 @@ void transport_section(const Run& run, const PanelModel& m) {
 
 void switching_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Switching", m, false)) return;
+  if (m.interactive) {
+    // The edits applied so far (Ctrl+Z, Ctrl+Shift+Z), and the file's values.
+    if (ImGui::SmallButton("Undo")) r.undo = true;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Redo")) r.redo = true;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Reset to file")) r.reset_to_file = true;
+  }
   ParamGroup group = ParamGroup::Switching;
   for (const ParamInfo& row : param_table()) {
     if (row.group == ParamGroup::Sim) continue;  // fixed for a run: shown in "Simulation"

@@ -57,6 +57,9 @@ struct PanelRequests {
   bool save_scenario = false;
   bool start_recording = false;
   bool stop_recording = false;
+  bool undo = false;           // the last applied edit
+  bool redo = false;
+  bool reset_to_file = false;  // the chosen robot's parameters as loaded
 };
 
 // Copies the chosen robot's current parameters into the drafts.

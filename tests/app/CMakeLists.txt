@@ -8,7 +8,7 @@ endif()
 
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
         ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/src/app/bindings.cpp
-        ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp)
+        ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp ${CMAKE_SOURCE_DIR}/src/app/edit_history.cpp)
 target_link_libraries(app_logic_test PRIVATE mm_cli)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
 # The key codes of the bindings table (SDL_keycode.h); nothing of SDL runs.
@@ -33,6 +33,8 @@ add_test(NAME app.coop_window
          COMMAND ${MM_APP_TESTS}/coop_window_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
 add_test(NAME app.coop_keys COMMAND ${MM_APP_TESTS}/coop_keys_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.coop_window app.coop_keys PROPERTIES TIMEOUT 90)
+add_test(NAME app.undo COMMAND ${MM_APP_TESTS}/undo_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.undo PROPERTIES TIMEOUT 240)
 add_test(NAME app.coop_edit COMMAND ${MM_APP_TESTS}/coop_edit_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.coop_edit PROPERTIES TIMEOUT 240)
 add_test(NAME app.coop_options COMMAND ${MM_APP_TESTS}/coop_options_test.sh $<TARGET_FILE:mmsim>)

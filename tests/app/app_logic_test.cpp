@@ -13,6 +13,7 @@
 
 #include "app/app_args.hpp"
 #include "app/bindings.hpp"
+#include "app/edit_history.hpp"
 #include "app/scenario_file.hpp"
 #include "app/sim_clock.hpp"
 #include "core/io/scenario_loader.hpp"
@@ -243,16 +244,16 @@ TEST(Bindings, KeysDispatchToTheirActions) {
 
 TEST(Bindings, EachActionHasOneRowAndNoKeyTwoActions) {
   std::set<KeyAction> actions;
-  std::set<int> codes;
+  std::set<std::pair<int, unsigned>> codes;  // a key with its modifiers
   for (const KeyBinding& b : key_bindings()) {
     EXPECT_TRUE(actions.insert(b.action).second) << b.keys << ": a second row for one action";
     EXPECT_NE(b.codes[0], 0) << b.keys << ": no key";
     for (const int code : b.codes) {
       if (code == 0) continue;
-      EXPECT_TRUE(codes.insert(code).second) << b.keys << ": key " << code << " is bound twice";
+      EXPECT_TRUE(codes.insert({code, b.mods}).second) << b.keys << ": key " << code << " is bound twice";
     }
   }
-  EXPECT_EQ(actions.size(), 11u);  // every KeyAction but None
+  EXPECT_EQ(actions.size(), 13u);  // every KeyAction but None
 }
 
 TEST(Bindings, TheUsageListsEveryKeyAndMouseAction) {
@@ -265,6 +266,52 @@ TEST(Bindings, TheUsageListsEveryKeyAndMouseAction) {
     if (b.scope == Scope::Coop) continue;
     EXPECT_NE(usage.find(b.input), std::string::npos) << b.input;
   }
+}
+
+// Undo puts back the set in force before the edit; redo the one after;
+// a new edit drops what could be redone.
+TEST(EditHistory, UndoAndRedoWalkTheAppliedSets) {
+  std::vector<ParamSet> in_force(2);
+  for (int i = 0; i < 2; ++i) in_force[static_cast<std::size_t>(i)].robot = i;
+  const auto now = [&](int robot) { return in_force[static_cast<std::size_t>(robot)]; };
+  EditHistory h;
+  EXPECT_FALSE(h.undo(now).has_value());
+  // Two edits of robot 1's rho': 4 -> 3.5 -> 3.
+  in_force[1].params.rho_switch = 4.0;
+  h.applied(now(1));
+  in_force[1].params.rho_switch = 3.5;
+  h.applied(now(1));
+  in_force[1].params.rho_switch = 3.0;
+  std::optional<ParamSet> back = h.undo(now);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->robot, 1);
+  EXPECT_EQ(back->params.rho_switch, 3.5);
+  in_force[1] = *back;
+  back = h.undo(now);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->params.rho_switch, 4.0);
+  in_force[1] = *back;
+  EXPECT_FALSE(h.can_undo());
+  std::optional<ParamSet> again = h.redo(now);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->params.rho_switch, 3.5);
+  in_force[1] = *again;
+  // A new edit: the 3.0 that was undone cannot come back.
+  h.applied(now(1));
+  EXPECT_FALSE(h.can_redo());
+  EXPECT_FALSE(h.redo(now).has_value());
+  h.clear();
+  EXPECT_FALSE(h.can_undo());
+}
+
+TEST(Bindings, CtrlZUndoesAndCtrlShiftZRedoes) {
+  EXPECT_EQ(action_for_key(SDLK_z, kCtrl), KeyAction::Undo);
+  EXPECT_EQ(action_for_key(SDLK_z, kCtrl | kShift), KeyAction::Redo);
+  EXPECT_EQ(action_for_key(SDLK_z), KeyAction::None);
+  // Ctrl takes a plain key away from its binding; Shift does not (+ is
+  // Shift+= on a US layout).
+  EXPECT_EQ(action_for_key(SDLK_r, kCtrl), KeyAction::None);
+  EXPECT_EQ(action_for_key(SDLK_EQUALS, kShift), KeyAction::Faster);
 }
 
 }  // namespace
