@@ -1,4 +1,4 @@
-// GLSL sources of shaders/, embedded at build time (cmake/render.cmake).
+// GLSL sources of shaders/, embedded at build time (src/render/CMakeLists.txt).
 #pragma once
 
 namespace mm {
