@@ -34,7 +34,9 @@ bool same_columns(const RunSpec& a, const RunSpec& b) {
 std::string columns_text(const RunSpec& s) {
   std::string text = std::to_string(s.num_robots()) + (s.num_robots() == 1 ? " robot" : " robots") + " with ";
   for (int i = 0; i < s.num_robots(); ++i) {
-    text += (i ? "/" : "") + std::to_string(s.robots[static_cast<std::size_t>(i)].robot.n);
+    // Appended: GCC 12 warns falsely about "literal" + std::string.
+    if (i) text += '/';
+    text += std::to_string(s.robots[static_cast<std::size_t>(i)].robot.n);
   }
   return text + " joints";
 }
@@ -86,13 +88,22 @@ ParamSet in_force(const Run& run, int robot) {
   return {robot, sim.controller().params(), sim.scenario().robot};
 }
 
-// Puts a parameter set in force on its robot, as an applied edit does: the
-// limits, then the controller parameters, then the transport's shared rate.
-void put_in_force(AppState& app, const ParamSet& set) {
+// Puts a parameter set in force on its robot: the limits, then the
+// controller parameters, then the transport's shared rate (sim/run.hpp).
+// Returns whether the limits changed.
+bool apply_set(AppState& app, const ParamSet& set) {
   Simulation& sim = app.run().robot(set.robot);
-  if (limits_edited(sim.scenario().robot, set.limits)) sim.set_joint_limits(set.limits);
+  const bool limits = limits_edited(sim.scenario().robot, set.limits);
+  if (limits) sim.set_joint_limits(set.limits);
   sim.set_controller_params(set.params);
   app.run().share_path_rate();
+  return limits;
+}
+
+// The same for a set the panel's drafts do not hold yet (undo, redo, reset
+// to file): the panel shows that robot and its values afterwards.
+void put_in_force(AppState& app, const ParamSet& set) {
+  apply_set(app, set);
   app.panel.robot = set.robot;
   app.panel.rejected_key.clear();
   app.panel.rejected_message.clear();
@@ -129,14 +140,10 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     m.status = "reset to t = 0";
   }
   if (r.apply_params) {
-    // The edits are the chosen robot's; in a transport the shared path
-    // rate is capped again after them (sim/run.hpp).
-    Simulation& sim = app.run().robot(m.robot);
+    // The edits are the chosen robot's.
+    const Simulation& sim = app.run().robot(m.robot);
     app.edits.applied(in_force(app.run(), m.robot));
-    const bool limits = limits_edited(sim.scenario().robot, m.draft_robot);
-    if (limits) sim.set_joint_limits(m.draft_robot);
-    sim.set_controller_params(m.draft);
-    app.run().share_path_rate();
+    const bool limits = apply_set(app, {m.robot, m.draft, m.draft_robot});
     char text[96];
     if (app.run().num_robots() > 1) {
       std::snprintf(text, sizeof text, "applied to robot %d at t = %.3f s", m.robot, sim.time());

@@ -27,21 +27,15 @@ field=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller\.eps_e_switch ' 3
 case "$robot$field" in *"not found"*) fail "$robot / $field" ;; esac
 wid=$(find_window) || true
 [ -n "$wid" ] || fail "no mmsim window appeared"
-centre() { echo "$1" | awk '{printf "%d %d\n", ($5 + $7) / 2, ($6 + $8) / 2}'; }
-read -r rx ry < <(centre "$robot")
-read -r fx fy < <(centre "$field")
+read -r rx ry < <(item_centre "$robot")
+read -r fx fy < <(item_centre "$field")
 echo "$TEST_NAME: robot 1's button at ($rx, $ry), eps_e' field at ($fx, $fy)"
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 act "input motion $rx $ry" xdotool mousemove --window "$wid" "$rx" "$ry"
 act 'input button 1 up' xdotool click 1
 act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
-act 'input button 1 up' xdotool click 1
-act 'input key ctrl\+A' xdotool key ctrl+a
-for c in 0 . 4; do
-  act "input text [$c]" xdotool type "$c"
-done
-act 'status applied to robot 1 at t = 0\.000 s' xdotool key Return
+enter_text 0.4 'status applied to robot 1 at t = 0\.000 s'
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
 act 'input key Space' xdotool key space
 

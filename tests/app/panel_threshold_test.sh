@@ -27,24 +27,14 @@ item=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller.rho_switch ' 20) |
 case "$item" in *"not found"*) fail "$item" ;; esac
 wid=$(find_window) || true
 [ -n "$wid" ] || fail "no mmsim window appeared"
-read -r fx fy < <(echo "$item" | awk '{printf "%d %d\n", ($5 + $7) / 2, ($6 + $8) / 2}')
+read -r fx fy < <(item_centre "$item")
 echo "$TEST_NAME: rho' field at ($fx, $fy)"
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 # Each input waits for the window's acknowledgement (--echo-input, act in xvfb_lib.sh).
 act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
-act 'input button 1 up' xdotool click 1
-act 'input key ctrl\+A' xdotool key ctrl+a
-for c in 1 0; do
-  act "input text [$c]" xdotool type "$c"
-done
-act "status controller\.rho_switch = 10 not applied: 0 < rho' < rho .*" xdotool key Return
-act 'input button 1 up' xdotool click 1
-act 'input key ctrl\+A' xdotool key ctrl+a
-for c in 3 . 0; do
-  act "input text [$c]" xdotool type "$c"
-done
-act 'input key Return' xdotool key Return
+enter_text 10 "status controller\.rho_switch = 10 not applied: 0 < rho' < rho .*"
+enter_text 3.0 'input key Return'
 # Off the panel before running, so Space goes to the scene's keys.
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
 act 'input key Space' xdotool key space

@@ -22,16 +22,11 @@ item=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller.rho_switch ' 20) |
 case "$item" in *"not found"*) fail "$item" ;; esac
 wid=$(find_window) || true
 [ -n "$wid" ] || fail "no mmsim window appeared"
-read -r fx fy < <(echo "$item" | awk '{printf "%d %d\n", ($5 + $7) / 2, ($6 + $8) / 2}')
+read -r fx fy < <(item_centre "$item")
 
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
-act 'input button 1 up' xdotool click 1
-act 'input key ctrl\+A' xdotool key ctrl+a
-for c in 3 . 0; do
-  act "input text [$c]" xdotool type "$c"
-done
-act 'status applied at t = 0\.000 s' xdotool key Return
+enter_text 3.0 'status applied at t = 0\.000 s'
 # Off the panel, so the keys go to the window.
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
 act 'status undone at t = 0\.000 s' xdotool key ctrl+z

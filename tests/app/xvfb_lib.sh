@@ -83,6 +83,23 @@ act_all() {
   fail "mmsim acknowledged $seen of $count inputs of '$*' within $INPUT_TIMEOUT s (lines '$regex')"
 }
 
+# item_centre LINE: "X Y", the centre of the rectangle in a line
+# "mmsim: item KEY at X0 Y0 X1 Y1" (--print-item).
+item_centre() { echo "$1" | awk '{printf "%d %d\n", ($5 + $7) / 2, ($6 + $8) / 2}'; }
+
+# enter_text TEXT ACK: with the pointer on a panel field, clicks into it,
+# selects its text (Ctrl+A), types TEXT a character at a time and presses
+# Return, which must bring a line matching ACK (act).
+enter_text() {
+  local text=$1 ack=$2 i
+  act 'input button 1 up' xdotool click 1
+  act 'input key ctrl\+A' xdotool key ctrl+a
+  for ((i = 0; i < ${#text}; i++)); do
+    act "input text [${text:i:1}]" xdotool type "${text:i:1}"
+  done
+  act "$ack" xdotool key Return
+}
+
 # The X window id of mmsim's window (waits up to 20 s).
 find_window() {
   timeout 20 xdotool search --sync --onlyvisible --name '^mmsim' 2>/dev/null | head -1
