@@ -12,7 +12,7 @@ void BM_Sweep(benchmark::State& state) {
   mm::study::SweepSpec spec;
   spec.samples = 16;
   spec.duration = 10.0;
-  const mm::Scenario base = mm::study::load_sweep_base(spec);
+  const mm::RunSpec base = mm::study::load_sweep_base(spec);
   long converged = 0;
   mm::study::RunnerHooks hooks;
   hooks.on_result = [&](const mm::study::SampleResult& r) { converged += r.summary.converged; };

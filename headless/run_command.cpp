@@ -30,7 +30,7 @@ int run_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, options, {});
   // --sample I: sample I of the sweep with the same arguments.
   const std::optional<SampleReplay> replay = sample_replay(a);
-  const RunSpec spec = replay ? single_robot_run(replay->scenario) : load_run_arg(a.scenario, a.sets);
+  const RunSpec spec = replay ? replay->run : load_run_arg(a.scenario, a.sets);
   for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
   const double duration = a.get_positive("duration", spec.sim.duration);
   if (duration / spec.sim.dt > 1e10) {
@@ -88,9 +88,7 @@ int run_command(const std::vector<std::string>& argv) {
   }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (format == "csv") {
-    RobotSummary row = summary.robots.front();
-    row.wall_s = summary.wall_s;
-    std::cout << sample_csv(*replay, row);
+    std::cout << sample_csv(*replay, summary);
   } else if (format == "json") {
     std::cout << summary_json(summary) << "\n";
   } else {

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "core/util/input_error.hpp"
-#include "core/sim/interval_budget.hpp"
 #include "core/study/sweep_csv.hpp"
 
 namespace mm::cli {
@@ -28,36 +27,33 @@ std::optional<SampleReplay> sample_replay(const Args& a) {
                                      std::to_string(samples) + " has indices 0 to " + std::to_string(samples - 1));
   }
   r.spec = sweep_spec_from(a, samples);
-  const Scenario base = study::load_sweep_base(r.spec);
+  const RunSpec base = study::load_sweep_base(r.spec);
   r.setup = study::build_sample(r.spec, base, static_cast<long>(index));
-  if (!r.setup.scenario) {
+  // The sweep also rejects a sample whose own run chatters
+  // (core/study/sample_run.cpp): the same run finds it here, at the cost of
+  // running the sample twice.
+  if (r.setup.run) {
+    const study::SampleResult swept = study::run_sample(r.setup, r.spec.duration);
+    if (swept.rejected) r.setup.reason = swept.reason;
+    if (swept.rejected) r.setup.run.reset();
+  }
+  if (!r.setup.run) {
     throw InputError("--sample", "sample " + std::to_string(index) + " is rejected by the sweep: " + r.setup.reason);
   }
-  r.scenario = *r.setup.scenario;
-  // The sweep rejects a sample whose own run chatters (study/sample_run.cpp).
-  Scenario as_swept = r.scenario;
-  if (r.spec.duration) as_swept.sim.duration = *r.spec.duration;
-  const IntervalCount count = count_mode_intervals(as_swept);
-  if (!as_swept.world.push.enabled && count.over()) {
-    throw InputError("--sample",
-                     "sample " + std::to_string(index) + " is rejected by the sweep: " + chatter_message(count));
-  }
+  r.run = *r.setup.run;
   return r;
 }
 
-std::string sample_csv(const SampleReplay& r, const RobotSummary& summary) {
+std::string sample_csv(const SampleReplay& r, const RunSummary& summary) {
   study::SampleResult res;
   res.index = r.setup.index;
   res.vary_values = r.setup.vary_values;
-  res.n = r.scenario.robot.n;
-  res.q0 = r.scenario.initial.q;
-  res.theta0 = r.scenario.initial.theta;
-  res.target = r.scenario.path.target;
+  res.robots = study::robot_draws(r.run);
   res.summary = summary;
-  study::flag_violations(r.scenario, res);
   std::vector<std::string> keys;
   for (const study::VaryRange& v : r.spec.varies) keys.push_back(v.key);
-  return study::csv_header(keys, res.n) + "\n" + study::csv_row(res, static_cast<int>(keys.size()), res.n) + "\n";
+  const study::CsvLayout layout = study::csv_layout(keys, r.run);
+  return study::csv_header(layout) + "\n" + study::csv_row(res, layout) + "\n";
 }
 
 std::string sample_text(const SampleReplay& r) {
@@ -67,10 +63,19 @@ std::string sample_text(const SampleReplay& r) {
   for (size_t i = 0; i < r.spec.varies.size(); ++i) {
     o << "  " << r.spec.varies[i].key << " = " << r.setup.vary_values[i] << "\n";
   }
-  o << "  q0 =";
-  for (int i = 0; i < r.scenario.robot.n; ++i) o << " " << r.scenario.initial.q[i];
-  o << ", theta0 = " << r.scenario.initial.theta << ", target = (" << r.scenario.path.target.x() << ", "
-    << r.scenario.path.target.y() << ")\n";
+  for (std::size_t k = 0; k < r.run.robots.size(); ++k) {
+    const Scenario& s = r.run.robots[k];
+    o << "  ";
+    if (r.run.cooperative()) o << "robot " << k << ": ";
+    o << "q0 =";
+    for (int i = 0; i < s.robot.n; ++i) o << " " << s.initial.q[i];
+    o << ", theta0 = " << s.initial.theta;
+    if (r.run.cooperative()) {
+      o << ", platform = (" << s.initial.x << ", " << s.initial.y << ")\n";
+    } else {
+      o << ", target = (" << s.path.target.x() << ", " << s.path.target.y() << ")\n";
+    }
+  }
   return o.str();
 }
 

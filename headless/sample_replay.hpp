@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/cli_args.hpp"
-#include "core/sim/robot_monitor.hpp"
+#include "core/sim/run_monitor.hpp"
 #include "core/study/sample_run.hpp"
 #include "sweep_args.hpp"
 
@@ -16,7 +16,7 @@ namespace mm::cli {
 struct SampleReplay {
   study::SweepSpec spec;
   study::SampleSetup setup;
-  Scenario scenario;
+  RunSpec run;  // the sample's run: *setup.run
 };
 
 // Empty without --sample; InputError if the sweep options come without it,
@@ -24,8 +24,9 @@ struct SampleReplay {
 std::optional<SampleReplay> sample_replay(const Args& a);
 
 // The sweep's column header and this run's row, each ending in '\n'.
-std::string sample_csv(const SampleReplay& r, const RobotSummary& summary);
-// "sample  I (seed S): q0 ..., theta0 ..., target ..." lines for the text summary.
+std::string sample_csv(const SampleReplay& r, const RunSummary& summary);
+// "sample  I (seed S)", the --vary values and each robot's drawn start,
+// for the text summary.
 std::string sample_text(const SampleReplay& r);
 
 }  // namespace mm::cli

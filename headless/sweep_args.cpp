@@ -48,7 +48,7 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples) {
   return spec;
 }
 
-void check_step_count(const study::SweepSpec& spec, const Scenario& base) {
+void check_step_count(const study::SweepSpec& spec, const RunSpec& base) {
   // The smallest dt and the longest duration any sample can draw.
   double dt = base.sim.dt, duration = spec.duration.value_or(base.sim.duration);
   for (const study::VaryRange& r : spec.varies) {

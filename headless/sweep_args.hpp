@@ -22,6 +22,6 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples);
 std::uint64_t get_index(const Args& a, const std::string& name, std::uint64_t fallback);
 
 // Refuses a --duration whose step count passes 1e10 (as run does).
-void check_step_count(const study::SweepSpec& spec, const Scenario& base);
+void check_step_count(const study::SweepSpec& spec, const RunSpec& base);
 
 }  // namespace mm::cli

@@ -62,14 +62,15 @@ int sweep_command(const std::vector<std::string>& argv) {
   const Shard shard = parse_shard(a);
 
   const study::SweepSpec spec = sweep_spec_from(a, samples);
-  const Scenario base = study::load_sweep_base(spec);
-  show_warnings(base.warnings, a.has("strict"), "mmsim-headless");
+  const RunSpec base = study::load_sweep_base(spec);
+  for (const Scenario& robot : base.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
   check_step_count(spec, base);
   const study::IndexRange range = study::shard_range(samples, shard.index, shard.count);
 
   std::vector<std::string> vary_keys;
   for (const study::VaryRange& v : spec.varies) vary_keys.push_back(v.key);
-  const std::string columns = study::csv_header(vary_keys, base.robot.n);
+  const study::CsvLayout layout = study::csv_layout(vary_keys, base);
+  const std::string columns = study::csv_header(layout);
   const std::string header = study::sweep_identity(spec, base) + "\n" +
                              study::shard_line(shard.index, shard.count, range.first, range.last) + "\n" + columns +
                              "\n";
@@ -96,7 +97,7 @@ int sweep_command(const std::vector<std::string>& argv) {
   Progress progress = Progress::for_stderr("sweep", total);
   study::RunnerHooks hooks;
   hooks.on_result = [&](const study::SampleResult& r) {
-    const std::string row = study::csv_row(r, static_cast<int>(spec.varies.size()), base.robot.n);
+    const std::string row = study::csv_row(r, layout);
     out.append(row);
     digests.push_back(study::digest_row(column_names, study::split_csv(row)));
     progress.update(++done);

@@ -233,6 +233,54 @@ TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
   }
 }
 
+// A transport's sweep draws each robot's joints and heading and places its
+// platform so that the EE starts on its grasp point; run --sample I gives
+// row I again, and its trace starts from the drawn values.
+TEST_F(SweepCommandTest, ACooperativeSweepRowIsReplayedByRunSample) {
+  const std::vector<std::string> args = {"coop_bar",   "--samples", "5",
+                                         "--duration", "3",         "--seed",
+                                         "4",          "--vary",    "robots.1.controller.rho_switch=3.5:4.2"};
+  ASSERT_EQ(sweep(args, "c.csv").exit_code, 0);
+  const std::vector<std::string> rows = without_wall(read_file(path("c.csv")));
+  ASSERT_EQ(rows.size(), 8u);
+  const auto names = study::split_csv(rows[2]);
+  for (const char* column : {"r0.q0_1", "r1.theta0", "r1.x0", "converged", "r0.intervals_m", "r1.viol_rho",
+                             "viol_eps_e", "path_s", "max_grasp_stretch", "max_object_error"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), column), names.end()) << column << " in " << rows[2];
+  }
+  const auto col = [](const std::vector<std::string>& n, const std::vector<std::string>& f, const std::string& name) {
+    const auto at = std::find(n.begin(), n.end(), name);
+    EXPECT_NE(at, n.end()) << name;
+    return at == n.end() ? NAN : std::stod(f[static_cast<std::size_t>(at - n.begin())]);
+  };
+  for (const int i : {0, 4}) {
+    const std::string trace = path("ctrace" + std::to_string(i) + ".csv");
+    const RunResult r = run_binary(
+        kBin, cat(cat({"run"}, args), {"--sample", std::to_string(i), "--trace", trace, "--summary", "csv"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::vector<std::string> replay = without_wall(r.out);
+    ASSERT_EQ(replay.size(), 2u) << r.out;
+    EXPECT_EQ(replay[0], rows[2]);
+    EXPECT_EQ(replay[1], rows[3 + i]);
+    const auto fields = study::split_csv(rows[3 + i]);
+    std::istringstream lines(read_file(trace));
+    std::string header, first;
+    std::getline(lines, header);
+    std::getline(lines, first);
+    const auto tn = study::split_csv(header), tf = study::split_csv(first);
+    for (const std::string robot : {"r0.", "r1."}) {
+      EXPECT_NEAR(col(tn, tf, robot + "q3"), col(names, fields, robot + "q0_3"), 1e-8) << robot;
+      EXPECT_NEAR(col(tn, tf, robot + "theta"), col(names, fields, robot + "theta0"), 1e-8) << robot;
+      EXPECT_NEAR(col(tn, tf, robot + "x"), col(names, fields, robot + "x0"), 1e-8) << robot;
+      // The EE starts on its reference, the grasp point.
+      EXPECT_NEAR(col(tn, tf, robot + "ee_x"), col(tn, tf, robot + "ref_x"), 1e-8) << robot;
+      EXPECT_NEAR(col(tn, tf, robot + "ee_y"), col(tn, tf, robot + "ref_y"), 1e-8) << robot;
+    }
+  }
+  // The drawn starts differ between samples.
+  EXPECT_NE(study::split_csv(rows[3])[2], study::split_csv(rows[4])[2]);
+}
+
 TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
   // 400 samples take about a second: enough that a loaded machine cannot
   // finish the sweep between seeing 3 rows and the kill.
@@ -343,8 +391,10 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"run", "--summary", "csv"}, "csv, with --sample"},
       {{"sweep-merge", out}, "usage"},
       {{"sweep", "--samples", "99999999999999999999", "--out", out}, "fits in 64 bits"},
-      {{"sweep", "coop_bar", "--samples", "3", "--out", out},
-       "sweep and run --sample take single-robot scenarios only"},
+      {{"sweep", "coop_bar", "--samples", "3", "--set", "robots.1.platform.x=1", "--out", out},
+       "in a transport, each robot's joints, heading and platform"},
+      {{"sweep", "coop_bar", "--samples", "3", "--vary", "robots.0.joints.2.q0=0:1", "--out", out},
+       "draws the initial joints"},
       {{"sweep", "obstacle_push", "--samples", "3", "--out", out}, "[push]: a sweep draws"},
       {{"sweep", "--samples", "3", "--duration", "60", "--vary", "sim.dt=1e-9:1e-3", "--out", out},
        "more than 1e10 steps (duration 60.0 s at sim.dt 1e-09 s)"},

@@ -235,9 +235,9 @@ void check_coop_interval_budget(const RunSpec& c, const std::vector<Override>& o
 }  // namespace
 
 RunSpec coop_io::load_coop_document(const toml::table& doc, const std::string& source,
-                                    const std::vector<Override>& overrides) {
+                                    const std::vector<Override>& overrides, DryRun dry_run) {
   RunSpec c = build_coop(doc, source, overrides);
-  check_coop_interval_budget(c, overrides);
+  if (dry_run == DryRun::Check) check_coop_interval_budget(c, overrides);
   return c;
 }
 

@@ -11,9 +11,7 @@ RunSpec load_run_text(std::string_view text, const std::string& source, const st
                       DryRun dry_run) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  // The chattering rule's dry run of a transport cannot be skipped: its
-  // robots share one rate, so no robot's run stands alone (coop_loader.cpp).
-  if (doc.contains("robots")) return coop_io::load_coop_document(doc, source, overrides);
+  if (doc.contains("robots")) return coop_io::load_coop_document(doc, source, overrides, dry_run);
   return single_robot_run(scenario_io::load_scenario_document(doc, source, overrides, dry_run));
 }
 

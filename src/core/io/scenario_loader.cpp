@@ -114,8 +114,8 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
   // A cooperative file (core/io/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
     root.fail_key("robots",
-                  "a cooperative scenario ([[robots]]) has several robots: mmsim, mmsim-headless run "
-                  "and render take it; sweep and run --sample take single-robot scenarios only");
+                  "a cooperative scenario ([[robots]]) has several robots, and this reads one robot's "
+                  "scenario; load it as a run (core/io/run_loader.hpp), as mmsim and mmsim-headless do");
   }
   root.check_keys(kTopLevelKeys);
   Scenario s;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/model/kinematics.hpp"
+
 namespace mm::study {
 
 std::mt19937_64 sample_generator(std::uint64_t seed, std::uint64_t index, int stream) {
@@ -16,9 +18,11 @@ std::mt19937_64 sample_generator(std::uint64_t seed, std::uint64_t index, int st
 
 double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
-  std::mt19937_64 rng = sample_generator(seed, index, 0);
-  const Robot& r = s.robot;
+namespace {
+
+// q uniform in {q in F : d(q, F^c) >= margin} by rejection (sample_draw.hpp);
+// false when kMaxDraws draws found none (q then holds the last draw).
+bool draw_joints(std::mt19937_64& rng, const Robot& r, double margin, VecQ& q) {
   constexpr int kMaxDraws = 10000;
   bool found = false;
   for (int attempt = 0; attempt < kMaxDraws && !found; ++attempt) {
@@ -26,27 +30,56 @@ bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const Sa
       const Joint& j = r.joints[i];
       double lo = -std::numbers::pi, hi = std::numbers::pi;  // no limit: every angle once
       if (j.has_min() && j.has_max()) {
-        lo = j.min + spec.margin;
-        hi = j.max - spec.margin;
-      } else if (j.has_min()) {    // one limit (revolute; load_sweep_base refuses prismatic):
-        lo = j.min + spec.margin;  // one turn of angles beyond it
+        lo = j.min + margin;
+        hi = j.max - margin;
+      } else if (j.has_min()) {  // one limit (revolute; load_sweep_base refuses prismatic):
+        lo = j.min + margin;     // one turn of angles beyond it
         hi = lo + 2 * std::numbers::pi;
       } else if (j.has_max()) {
-        hi = j.max - spec.margin;
+        hi = j.max - margin;
         lo = hi - 2 * std::numbers::pi;
       }
-      s.initial.q[i] = lo + (hi - lo) * unit_uniform(rng);
+      q[i] = lo + (hi - lo) * unit_uniform(rng);
     }
     // Within the shrunk box the box part of d(q, F^c) is >= margin, so
     // only the rows of A can reject a draw.
-    found = feasible_distance(r, s.initial.q.head(r.n)) >= spec.margin;
+    found = feasible_distance(r, q.head(r.n)) >= margin;
   }
+  return found;
+}
+
+}  // namespace
+
+bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
+  std::mt19937_64 rng = sample_generator(seed, index, 0);
+  const bool found = draw_joints(rng, s.robot, spec.margin, s.initial.q);
   s.initial.theta = std::numbers::pi * (2 * unit_uniform(rng) - 1);
   const double rad = spec.target_radius * std::sqrt(unit_uniform(rng));
   const double ang = 2 * std::numbers::pi * unit_uniform(rng);
   s.path = Path{};
   s.path.kind = PathKind::SetPoint;
   s.path.target = Vec2(s.initial.x, s.initial.y) + rad * Vec2(std::cos(ang), std::sin(ang));
+  return found;
+}
+
+bool draw_grasping_starts(RunSpec& run, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
+  std::mt19937_64 rng = sample_generator(seed, index, 0);
+  const Pose2& start = run.transport->object_path.poses.front();
+  bool found = true;
+  for (std::size_t i = 0; i < run.robots.size(); ++i) {
+    Scenario& s = run.robots[i];
+    found = draw_joints(rng, s.robot, spec.margin, s.initial.q) && found;
+    s.initial.theta = std::numbers::pi * (2 * unit_uniform(rng) - 1);
+    // The EE in the world is p_m + R(theta) f(q), with f(q) the EE in the
+    // platform frame: with the platform at the origin it is R(theta) f(q).
+    s.initial.x = 0.0;
+    s.initial.y = 0.0;
+    Kinematics k;
+    compute_kinematics(s.robot, s.initial, k);
+    const Vec2 platform = object_point(start, run.transport->grasps[i]) - k.p_e;
+    s.initial.x = platform.x();
+    s.initial.y = platform.y();
+  }
   return found;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 
+#include "core/spec/run_spec.hpp"
 #include "core/spec/scenario.hpp"
 
 namespace mm::study {
@@ -33,5 +34,12 @@ double unit_uniform(std::mt19937_64& rng);
 // uniform in the disc. Returns false when 10000 draws found no such q (the
 // margin leaves no room); s.initial then holds the last draw.
 bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec = {});
+
+// A transport's sample: for each robot in turn, q and the heading drawn as
+// above, then the platform placed so that the EE starts on its grasp point
+// on the object path's first pose (the loader's start rule, exactly). The
+// reference stays the object path; spec.target_radius is not used. False
+// when some robot's q had no room (as draw_initial).
+bool draw_grasping_starts(RunSpec& run, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec = {});
 
 }  // namespace mm::study

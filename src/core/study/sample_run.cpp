@@ -8,51 +8,71 @@
 
 namespace mm::study {
 
-void flag_violations(const Scenario&, SampleResult& r) {
-  const auto broken = [&](Guarantee g) { return r.summary.broken[static_cast<int>(g)].steps > 0; };
-  r.viol_rho = broken(Guarantee::Rho);
-  r.viol_eps_e = broken(Guarantee::EpsE);
-  r.viol_ee_hold = broken(Guarantee::EeHold);
+std::vector<RobotDraw> robot_draws(const RunSpec& run) {
+  std::vector<RobotDraw> draws;
+  for (const Scenario& s : run.robots) {
+    RobotDraw d;
+    d.n = s.robot.n;
+    d.q0 = s.initial.q;
+    d.theta0 = s.initial.theta;
+    d.platform = Vec2(s.initial.x, s.initial.y);
+    d.target = s.path.target;
+    draws.push_back(d);
+  }
+  return draws;
+}
+
+bool broke(const RobotSummary& s, Guarantee g) { return s.broken[static_cast<int>(g)].steps > 0; }
+
+bool broke(const RunSummary& s, Guarantee g) {
+  for (const RobotSummary& r : s.robots) {
+    if (broke(r, g)) return true;
+  }
+  return false;
 }
 
 SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration) {
   SampleResult r;
   r.index = setup.index;
   r.vary_values = setup.vary_values;
-  if (!setup.scenario) {
+  if (!setup.run) {
     r.rejected = true;
     r.reason = setup.reason;
     return r;
   }
-  const Scenario& s = *setup.scenario;
-  r.n = s.robot.n;
-  r.q0 = s.initial.q;
-  r.theta0 = s.initial.theta;
-  r.target = s.path.target;
+  const RunSpec& spec = *setup.run;
+  r.robots = robot_draws(spec);
 
   const auto wall0 = std::chrono::steady_clock::now();
-  Simulation sim(s);
-  RobotMonitor monitor;
-  monitor.observe(sim);
-  const double run_s = duration.value_or(s.sim.duration);
-  const long steps = std::lround(run_s / s.sim.dt);
-  // The chattering rule (sim/interval_budget.hpp) on the sample's own run:
-  // the loader's dry run would have refused it, so the sweep rejects it.
-  IntervalCounter chatter(sim.mode().mode, run_s, s.sim.dt);
+  Run run(spec);
+  RunMonitor monitor(run);
+  monitor.observe(run);
+  const double run_s = duration.value_or(spec.sim.duration);
+  const long steps = std::lround(run_s / spec.sim.dt);
+  // The chattering rule (sim/interval_budget.hpp) on each robot of the
+  // sample's own run: the loader's dry run would have refused it, so the
+  // sweep rejects it.
+  std::vector<IntervalCounter> chatter;
+  for (int i = 0; i < run.num_robots(); ++i) chatter.emplace_back(run.robot(i).mode().mode, run_s, spec.sim.dt);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a
   // fraction of the cost of a check per step.
   for (long k = 1; k <= steps && r.finite; ++k) {
-    sim.step();
-    monitor.observe(sim);
-    chatter.observe(k, sim.mode().mode);
-    if ((k & 255) == 0 || k == steps) r.finite = sim.finite();
+    run.step();
+    monitor.observe(run);
+    for (int i = 0; i < run.num_robots(); ++i)
+      chatter[static_cast<std::size_t>(i)].observe(k, run.robot(i).mode().mode);
+    if ((k & 255) == 0 || k == steps) r.finite = run.finite();
   }
   r.summary = monitor.summary();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  flag_violations(s, r);
-  if (s.world.push.enabled || !chatter.count().over()) return r;
-  r.rejected = true;
-  r.reason = chatter_message(chatter.count());
+  if (!spec.cooperative() && spec.robots.front().world.push.enabled) return r;
+  for (std::size_t i = 0; i < chatter.size(); ++i) {
+    if (!chatter[i].count().over()) continue;
+    r.rejected = true;
+    r.reason = (spec.cooperative() ? "robots." + std::to_string(i) + ": " : std::string()) +
+               chatter_message(chatter[i].count());
+    return r;
+  }
   return r;
 }
 

@@ -22,9 +22,15 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// One robot alone: its results. Every robot of a transport: the same, but
+// for converged, t_converged, final_error and steps, which are the run's.
 constexpr const char* kResultColumns[] = {
     "converged",   "t_converged", "final_error",     "intervals_e", "intervals_m", "intervals_p",  "intervals_t",
     "max_jpinv_e", "min_d_feas",  "max_ee_drift_mp", "viol_rho",    "viol_eps_e",  "viol_ee_hold", "steps"};
+constexpr const char* kRobotColumns[] = {"intervals_e", "intervals_m", "intervals_p",     "intervals_t",
+                                         "max_jpinv_e", "min_d_feas",  "max_ee_drift_mp", "viol_rho",
+                                         "viol_eps_e",  "viol_ee_hold"};
+constexpr Guarantee kFlagged[] = {Guarantee::Rho, Guarantee::EpsE, Guarantee::EeHold};
 
 // Appends ",field" (in place: GCC 12 warns falsely on "," + std::string).
 void add(std::string& row, const std::string& field) {
@@ -32,43 +38,102 @@ void add(std::string& row, const std::string& field) {
   row += field;
 }
 
+std::string bit(bool v) { return v ? "1" : "0"; }
+
+// The column prefix of robot i in a transport, as in the trace: "r0.".
+std::string robot_prefix(std::size_t i) {
+  std::string p = "r";
+  return p.append(std::to_string(i)).append(1, '.');
+}
+
+// intervals_e .. viol_ee_hold of one robot.
+void add_robot_results(std::string& row, const RobotSummary& s) {
+  for (const int count : s.intervals) add(row, std::to_string(count));
+  add(row, num10(s.max_jpinv_e));
+  add(row, num10(s.min_d_feas));
+  add(row, num10(s.max_ee_drift_mp));
+  for (const Guarantee g : kFlagged) add(row, bit(broke(s, g)));
+}
+
+std::size_t column_count(const CsvLayout& layout) { return split_csv(csv_header(layout)).size(); }
+
 }  // namespace
 
-std::string csv_header(const std::vector<std::string>& vary_keys, int n) {
+CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base) {
+  CsvLayout layout;
+  layout.vary_keys = vary_keys;
+  for (const Scenario& s : base.robots) layout.joints.push_back(s.robot.n);
+  layout.transport = base.cooperative();
+  return layout;
+}
+
+std::string csv_header(const CsvLayout& layout) {
   std::string h = "index,status";
-  for (const std::string& k : vary_keys) add(h, k);
-  for (int i = 1; i <= n; ++i) add(h, "q0_" + std::to_string(i));
-  for (const char* c : {"theta0", "target_x", "target_y"}) add(h, c);
-  for (const char* c : kResultColumns) add(h, c);
+  for (const std::string& k : layout.vary_keys) add(h, k);
+  if (!layout.transport) {
+    for (int i = 1; i <= layout.joints.front(); ++i) add(h, "q0_" + std::to_string(i));
+    for (const char* c : {"theta0", "target_x", "target_y"}) add(h, c);
+    for (const char* c : kResultColumns) add(h, c);
+  } else {
+    for (std::size_t r = 0; r < layout.joints.size(); ++r) {
+      const std::string p = robot_prefix(r);
+      for (int i = 1; i <= layout.joints[r]; ++i) add(h, p + "q0_" + std::to_string(i));
+      for (const char* c : {"theta0", "x0", "y0"}) add(h, p + c);
+    }
+    for (const char* c : {"converged", "t_converged", "final_error"}) add(h, c);
+    for (std::size_t r = 0; r < layout.joints.size(); ++r) {
+      for (const char* c : kRobotColumns) add(h, robot_prefix(r) + c);
+    }
+    for (const char* c :
+         {"viol_rho", "viol_eps_e", "viol_ee_hold", "path_s", "max_grasp_stretch", "max_object_error", "steps"})
+      add(h, c);
+  }
   add(h, "wall_s");
   add(h, "reason");
   return h;
 }
 
-std::string csv_row(const SampleResult& r, int n_vary, int n) {
+std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
   std::string row = std::to_string(r.index);
   add(row, r.rejected ? "rejected" : r.finite ? "ok" : "nonfinite");
-  for (int i = 0; i < n_vary; ++i) add(row, exact_number(r.vary_values[i]));
+  for (std::size_t i = 0; i < layout.vary_keys.size(); ++i) add(row, exact_number(r.vary_values[i]));
   if (r.rejected) {
     // Nothing was run: the drawn state and the results stay empty.
-    row.append(static_cast<size_t>(n + 3) + std::size(kResultColumns) + 1, ',');
+    row.append(column_count(layout) - 3 - layout.vary_keys.size(), ',');
     add(row, quoted(r.reason));
     return row;
   }
-  for (int i = 0; i < n; ++i) add(row, exact_number(r.q0[i]));
-  add(row, exact_number(r.theta0));
-  add(row, exact_number(r.target.x()));
-  add(row, exact_number(r.target.y()));
-  const RobotSummary& s = r.summary;
-  add(row, s.converged ? "1" : "0");
-  add(row, num10(s.t_converged));
-  add(row, num10(s.final_error));
-  for (const int count : s.intervals) add(row, std::to_string(count));
-  add(row, num10(s.max_jpinv_e));
-  add(row, num10(s.min_d_feas));
-  add(row, num10(s.max_ee_drift_mp));
-  for (const bool v : {r.viol_rho, r.viol_eps_e, r.viol_ee_hold}) add(row, v ? "1" : "0");
-  add(row, std::to_string(s.steps));
+  const RunSummary& s = r.summary;
+  if (!layout.transport) {
+    const RobotDraw& d = r.robots.front();
+    const RobotSummary& o = s.robots.front();
+    for (int i = 0; i < d.n; ++i) add(row, exact_number(d.q0[i]));
+    add(row, exact_number(d.theta0));
+    add(row, exact_number(d.target.x()));
+    add(row, exact_number(d.target.y()));
+    add(row, bit(o.converged));
+    add(row, num10(o.t_converged));
+    add(row, num10(o.final_error));
+    add_robot_results(row, o);
+    add(row, std::to_string(o.steps));
+  } else {
+    for (const RobotDraw& d : r.robots) {
+      for (int i = 0; i < d.n; ++i) add(row, exact_number(d.q0[i]));
+      add(row, exact_number(d.theta0));
+      add(row, exact_number(d.platform.x()));
+      add(row, exact_number(d.platform.y()));
+    }
+    add(row, bit(s.converged));
+    add(row, num10(s.t_converged));
+    add(row, num10(s.final_error));
+    for (const RobotSummary& o : s.robots) add_robot_results(row, o);
+    for (const Guarantee g : kFlagged) add(row, bit(broke(s, g)));
+    const TransportSummary& t = *s.transport;
+    add(row, num10(t.path_s));
+    add(row, num10(t.max_grasp_stretch));
+    add(row, num10(t.max_object_error));
+    add(row, std::to_string(s.steps));
+  }
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.6f", s.wall_s);
   add(row, wall);

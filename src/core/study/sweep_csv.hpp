@@ -11,11 +11,24 @@
 
 namespace mm::study {
 
-// vary_keys: the --vary keys in order; n: the robot's joints.
-std::string csv_header(const std::vector<std::string>& vary_keys, int n);
+// The columns of a sweep's results: the --vary keys in order, and each
+// robot's joints. One robot: drawn q0, heading and target, then its
+// results. A transport: each robot's drawn q0, heading and platform
+// position (r0.q0_1, ...), the run's convergence, each robot's intervals,
+// worst values and flags (r0.intervals_e, ...), the flags for any robot,
+// and the object's path_s, grasp stretch and error (README, "mmsim-headless
+// sweep").
+struct CsvLayout {
+  std::vector<std::string> vary_keys;
+  std::vector<int> joints;  // per robot
+  bool transport = false;
+};
+CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base);
+
+std::string csv_header(const CsvLayout& layout);
 // One line without its '\n'. Drawn values read back exactly; results have
 // 10 significant digits; the reason is quoted.
-std::string csv_row(const SampleResult& r, int n_vary, int n);
+std::string csv_row(const SampleResult& r, const CsvLayout& layout);
 
 // Splits one line into its fields (a field in double quotes may hold commas
 // and "" for a quote).

@@ -11,7 +11,7 @@
 
 namespace mm::study {
 
-void run_range(const SweepSpec& spec, const Scenario& base, IndexRange range, int threads, const RunnerHooks& hooks) {
+void run_range(const SweepSpec& spec, const RunSpec& base, IndexRange range, int threads, const RunnerHooks& hooks) {
   std::atomic<long> next{range.first};
   std::atomic<bool> stop{false};
   std::mutex mutex;

@@ -20,6 +20,6 @@ struct RunnerHooks {
 };
 
 // Runs [range.first, range.last) with `threads` >= 1 workers.
-void run_range(const SweepSpec& spec, const Scenario& base, IndexRange range, int threads, const RunnerHooks& hooks);
+void run_range(const SweepSpec& spec, const RunSpec& base, IndexRange range, int threads, const RunnerHooks& hooks);
 
 }  // namespace mm::study

@@ -5,6 +5,7 @@
 
 #include "core/control/conditions.hpp"
 #include "core/util/input_error.hpp"
+#include "core/io/run_loader.hpp"
 #include "core/io/scenario_writer.hpp"
 
 namespace mm::study {
@@ -29,40 +30,45 @@ std::uint64_t fnv1a(const std::string& text) {
 
 }  // namespace
 
-Scenario load_sweep_base(const SweepSpec& spec) {
+RunSpec load_sweep_base(const SweepSpec& spec) {
   for (const Override& o : spec.sets) {
     if (is_drawn_key(o.key)) {
       throw InputError(o.key, "--set " + o.key + "=" + o.value +
-                                  ": the sweep draws the initial joints, heading and target "
-                                  "itself, so this key would be ignored");
+                                  ": the sweep draws the initial joints, heading and target (in a transport, "
+                                  "each robot's joints, heading and platform) itself, so this key would be ignored");
     }
   }
-  Scenario base = load_scenario_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
-  if (base.world.push.enabled) {
+  RunSpec base = load_run_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
+  if (!base.cooperative() && base.robots.front().world.push.enabled) {
     throw InputError("push", base.source +
                                  ": [push]: a sweep draws each sample's target and runs without the "
                                  "Box2D world, while [push] moves the target from the world; sweep a scenario "
                                  "without [push]");
   }
-  for (int i = 0; i < base.robot.n; ++i) {
-    const Joint& j = base.robot.joints[i];
-    if (j.type == JointType::Prismatic && j.has_min() != j.has_max()) {
-      throw InputError("joints." + std::to_string(i),
-                       "joint " + std::to_string(i + 1) + " (joints." + std::to_string(i) +
-                           "): a sweep draws a prismatic joint between its limits, so it needs both min and "
-                           "max");
-    }
-    if (j.has_min() && j.has_max() && !(j.max - j.min > 2 * spec.draw.margin)) {
-      throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": joint " + std::to_string(i + 1) +
-                                       " (joints." + std::to_string(i) + ") spans only " + exact_number(j.max - j.min) +
-                                       "; the margin must be less than half its range");
+  for (std::size_t r = 0; r < base.robots.size(); ++r) {
+    const Robot& robot = base.robots[r].robot;
+    // A transport's keys are robots.R.KEY (core/io/coop_loader.hpp).
+    const std::string prefix = base.cooperative() ? "robots." + std::to_string(r) + "." : "";
+    const std::string of_robot = base.cooperative() ? " of robot " + std::to_string(r) : "";
+    for (int i = 0; i < robot.n; ++i) {
+      const Joint& j = robot.joints[i];
+      const std::string name =
+          "joint " + std::to_string(i + 1) + of_robot + " (" + prefix + "joints." + std::to_string(i) + ")";
+      if (j.type == JointType::Prismatic && j.has_min() != j.has_max()) {
+        throw InputError(prefix + "joints." + std::to_string(i),
+                         name + ": a sweep draws a prismatic joint between its limits, so it needs both min and max");
+      }
+      if (j.has_min() && j.has_max() && !(j.max - j.min > 2 * spec.draw.margin)) {
+        throw InputError("--margin", "--margin " + exact_number(spec.draw.margin) + ": " + name + " spans only " +
+                                         exact_number(j.max - j.min) + "; the margin must be less than half its range");
+      }
     }
   }
   if (!spec.varies.empty()) {
     std::vector<double> mid;
     for (const VaryRange& r : spec.varies) mid.push_back(0.5 * (r.lo + r.hi));
     try {
-      (void)load_scenario_arg(spec.scenario_arg, with_vary(spec, mid), DryRun::Skip);
+      (void)load_run_arg(spec.scenario_arg, with_vary(spec, mid), DryRun::Skip);
     } catch (const InputError& e) {
       std::string ranges;
       for (const VaryRange& r : spec.varies) ranges += " --vary " + r.text;
@@ -72,14 +78,14 @@ Scenario load_sweep_base(const SweepSpec& spec) {
   return base;
 }
 
-SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index) {
+SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index) {
   SampleSetup out;
   out.index = index;
   out.vary_values = draw_vary(spec.varies, spec.seed, static_cast<std::uint64_t>(index));
-  Scenario s = base;
+  RunSpec run = base;
   if (!spec.varies.empty()) {
     try {
-      s = load_scenario_arg(spec.scenario_arg, with_vary(spec, out.vary_values), DryRun::Skip);
+      run = load_run_arg(spec.scenario_arg, with_vary(spec, out.vary_values), DryRun::Skip);
     } catch (const InputError& e) {
       // The loader names the override "--set"; here it came from --vary.
       out.reason = e.what();
@@ -90,24 +96,32 @@ SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index
       return out;
     }
   }
-  if (!draw_initial(s, spec.seed, static_cast<std::uint64_t>(index), spec.draw)) {
+  const std::uint64_t i = static_cast<std::uint64_t>(index);
+  const bool drawn = run.cooperative() ? draw_grasping_starts(run, spec.seed, i, spec.draw)
+                                       : draw_initial(run.robots.front(), spec.seed, i, spec.draw);
+  if (!drawn) {
     out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;
   }
   // q0 is new: the conditions that involve it are checked again.
-  for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, s.sim.dt, s.sim.duration)) {
-    if (c.ok || c.severity != Severity::Error) continue;
-    out.reason = "key '" + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
-    return out;
+  for (std::size_t r = 0; r < run.robots.size(); ++r) {
+    const Scenario& s = run.robots[r];
+    const std::string prefix = run.cooperative() ? "robots." + std::to_string(r) + "." : "";
+    for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, run.sim.dt, run.sim.duration)) {
+      if (c.ok || c.severity != Severity::Error) continue;
+      out.reason = "key '" + prefix + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
+      return out;
+    }
   }
-  s.path.prepare();
-  out.scenario = std::move(s);
+  if (!run.cooperative()) run.robots.front().path.prepare();
+  out.run = std::move(run);
   return out;
 }
 
-std::string sweep_identity(const SweepSpec& spec, const Scenario& base) {
+std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(scenario_to_toml(base))));
+  const std::string text = base.cooperative() ? run_to_toml(base) : scenario_to_toml(base.robots.front());
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   // The hash, not the path: shards on other machines may keep the file elsewhere.
   std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
                    " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/spec/scenario.hpp"
 #include "core/io/scenario_loader.hpp"
+#include "core/spec/run_spec.hpp"
 #include "core/study/sample_draw.hpp"
 #include "core/study/vary.hpp"
 
@@ -25,29 +25,30 @@ struct SweepSpec {
   SampleSpec draw;
 };
 
-// The scenario with the --set overrides (InputError if they break a rule),
-// and a check that neither --set nor --vary touches what the sweep draws and
-// that every --vary range gives a valid scenario at its midpoint (so a
-// misspelt key fails at once, not as a rejected row per sample).
-Scenario load_sweep_base(const SweepSpec& spec);
+// The run with the --set overrides (InputError if they break a rule), and a
+// check that neither --set nor --vary touches what the sweep draws and that
+// every --vary range gives a valid run at its midpoint (so a misspelt key
+// fails at once, not as a rejected row per sample). Any scenario file: one
+// robot, or a transport (each robot's start drawn, sample_draw.hpp).
+RunSpec load_sweep_base(const SweepSpec& spec);
 
 // One sample, ready to run, or the reason it was rejected.
 struct SampleSetup {
   long index = 0;
-  std::vector<double> vary_values;   // one per --vary range
-  std::optional<Scenario> scenario;  // empty: rejected
-  std::string reason;                // why it was rejected
+  std::vector<double> vary_values;  // one per --vary range
+  std::optional<RunSpec> run;       // empty: rejected
+  std::string reason;               // why it was rejected
 };
 
 // base: load_sweep_base(spec). Never throws InputError: a drawn value that
 // breaks a rule gives a rejected sample.
-SampleSetup build_sample(const SweepSpec& spec, const Scenario& base, long index);
+SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index);
 
 // The first line of every results file: the sweep's identity (scenario name
 // and a hash of its content with the --set overrides, samples, seed,
 // duration, distribution, --vary and --set), so that shards and resumed
 // files can be checked to belong to the same sweep.
-std::string sweep_identity(const SweepSpec& spec, const Scenario& base);
+std::string sweep_identity(const SweepSpec& spec, const RunSpec& base);
 
 // Shard `shard` of `count` holds the indices [first, last): contiguous
 // blocks, together exactly 0 .. samples - 1.

@@ -38,12 +38,23 @@ VaryRange parse_vary(std::string_view arg) {
   }
   if (r.lo > r.hi) fail("LO must be <= HI");
   if (is_drawn_key(r.key)) {
-    fail("the sweep draws the initial joints, heading and target itself; vary another key");
+    fail(
+        "the sweep draws the initial joints, heading and target (in a transport, each robot's joints, heading and "
+        "platform) itself; vary another key");
   }
   return r;
 }
 
 bool is_drawn_key(std::string_view key) {
+  // A transport's robot I: robots.I.joints.J.q0 and robots.I.platform.*
+  // (the platform is placed so that the EE starts on its grasp point).
+  if (key.substr(0, 7) == "robots.") {
+    const std::size_t dot = key.find('.', 7);
+    if (dot == std::string_view::npos) return false;
+    const std::string_view own = key.substr(dot + 1);
+    return own == "platform" || own.substr(0, 9) == "platform." ||
+           (own.substr(0, 7) == "joints." && own.size() >= 3 && own.substr(own.size() - 3) == ".q0");
+  }
   const auto starts = [&](std::string_view p) { return key.substr(0, p.size()) == p; };
   const auto ends = [&](std::string_view s) {
     return key.size() >= s.size() && key.substr(key.size() - s.size()) == s;

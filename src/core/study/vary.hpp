@@ -20,8 +20,9 @@ struct VaryRange {
 // Parses "KEY=LO:HI" (finite LO <= HI); throws InputError naming --vary and the rule.
 VaryRange parse_vary(std::string_view arg);
 
-// The keys a sweep draws itself (initial joints, heading, the target):
-// --vary or --set on them would be overwritten, so they are refused.
+// The keys a sweep draws itself (initial joints, heading, the target; in a
+// transport each robot's joints and platform): --vary or --set on them
+// would be overwritten, so they are refused.
 bool is_drawn_key(std::string_view key);
 
 // Sample `index`'s values, one per range in order, from stream 1 of its generator.

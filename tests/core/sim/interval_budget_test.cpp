@@ -85,7 +85,7 @@ TEST(IntervalBudget, TheMessagesHintWorks) {
 
 TEST(IntervalBudget, ASweepRejectsAChatteringSampleFromItsOwnRun) {
   study::SampleSetup setup;
-  setup.scenario = load_scenario_arg("paper_3r", chattering_sets(), DryRun::Skip);
+  setup.run = single_robot_run(load_scenario_arg("paper_3r", chattering_sets(), DryRun::Skip));
   const study::SampleResult r = study::run_sample(setup, std::nullopt);
   EXPECT_TRUE(r.rejected);
   EXPECT_NE(r.reason.find("the run chatters: "), std::string::npos) << r.reason;

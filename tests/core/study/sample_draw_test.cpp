@@ -11,7 +11,10 @@
 #include <numbers>
 
 #include "core/util/input_error.hpp"
+#include "core/io/run_loader.hpp"
 #include "core/io/scenario_loader.hpp"
+#include "core/io/scenario_writer.hpp"
+#include "core/model/kinematics.hpp"
 #include "core/study/vary.hpp"
 
 namespace mm::study {
@@ -34,6 +37,49 @@ TEST(SampleDraw, SampleDependsOnlyOnSeedAndIndex) {
   EXPECT_EQ(a.path.target, b.path.target);
   EXPECT_NE(drawn(base, 7, 43).initial.q, a.initial.q);
   EXPECT_NE(drawn(base, 8, 42).initial.q, a.initial.q);
+}
+
+// A transport's sample: each robot's q inside F with the margin, and its
+// platform where the EE sits on the grasp point. The loader's own start rule
+// (core/io/coop_loader.cpp, check_start) then accepts the drawn run as a
+// file, and reads back the same start.
+TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
+  const RunSpec base = load_run_arg("coop_triangle", {}, DryRun::Skip);
+  ASSERT_TRUE(base.cooperative());
+  const SampleSpec spec;
+  for (std::uint64_t i = 0; i < 50; ++i) {
+    RunSpec run = base;
+    ASSERT_TRUE(draw_grasping_starts(run, 3, i, spec));
+    const Pose2& start = run.transport->object_path.poses.front();
+    for (std::size_t r = 0; r < run.robots.size(); ++r) {
+      const Scenario& s = run.robots[r];
+      EXPECT_GE(feasible_distance(s.robot, s.initial.q), spec.margin - 1e-12);
+      EXPECT_LT(std::abs(s.initial.theta), std::numbers::pi + 1e-15);
+      Kinematics k;
+      compute_kinematics(s.robot, s.initial, k);
+      EXPECT_LT((k.p_e - object_point(start, run.transport->grasps[r])).norm(), 1e-12) << i << " robot " << r;
+      if (i == 0) EXPECT_NE(s.initial.q, base.robots[r].initial.q);
+    }
+    const RunSpec again = load_run_text(run_to_toml(run), "drawn", {}, DryRun::Skip);
+    for (std::size_t r = 0; r < run.robots.size(); ++r) {
+      EXPECT_NEAR(again.robots[r].initial.x, run.robots[r].initial.x, 1e-9);
+      EXPECT_NEAR(again.robots[r].initial.q[0], run.robots[r].initial.q[0], 1e-12);
+    }
+  }
+  // Robots are drawn from one stream in order: robot 1 differs from robot 0.
+  RunSpec run = base;
+  draw_grasping_starts(run, 3, 0, spec);
+  EXPECT_NE(run.robots[0].initial.q.head(3), run.robots[1].initial.q.head(3));
+}
+
+TEST(SampleDraw, ATransportsDrawnKeysAreRefused) {
+  EXPECT_TRUE(is_drawn_key("robots.0.platform.x"));
+  EXPECT_TRUE(is_drawn_key("robots.12.platform.theta"));
+  EXPECT_TRUE(is_drawn_key("robots.1.joints.2.q0"));
+  EXPECT_FALSE(is_drawn_key("robots.1.joints.2.min"));
+  EXPECT_FALSE(is_drawn_key("robots.1.controller.rho_switch"));
+  EXPECT_FALSE(is_drawn_key("robots.1.grasp"));
+  EXPECT_FALSE(is_drawn_key("object_path.speed"));
 }
 
 TEST(SampleDraw, StaysInsideTheDocumentedRanges) {

@@ -14,9 +14,16 @@
 namespace mm::study {
 namespace {
 
+std::vector<std::string> vary_keys(const SweepSpec& spec) {
+  std::vector<std::string> keys;
+  for (const VaryRange& v : spec.varies) keys.push_back(v.key);
+  return keys;
+}
+
 // Every row of the spec, wall time blanked, by index.
 std::map<long, std::string> rows_of(const SweepSpec& spec, int threads) {
-  const Scenario base = load_sweep_base(spec);
+  const RunSpec base = load_sweep_base(spec);
+  const CsvLayout layout = csv_layout(vary_keys(spec), base);
   std::map<long, std::string> rows;
   long last = -1;
   RunnerHooks hooks;
@@ -25,7 +32,7 @@ std::map<long, std::string> rows_of(const SweepSpec& spec, int threads) {
     last = r.index;
     SampleResult copy = r;
     copy.summary.wall_s = 0;
-    rows[r.index] = csv_row(copy, static_cast<int>(spec.varies.size()), base.robot.n);
+    rows[r.index] = csv_row(copy, layout);
   };
   run_range(spec, base, {0, spec.samples}, threads, hooks);
   return rows;
@@ -54,7 +61,7 @@ TEST(Sweep, BrokenDrawsAreRejectedRowsNamingTheRule) {
   spec.duration = 0.5;
   // rho' must stay below rho = 5: the top fifth of the range breaks it.
   spec.varies = {parse_vary("controller.rho_switch=3:6")};
-  const Scenario base = load_sweep_base(spec);
+  const RunSpec base = load_sweep_base(spec);
   int rejected = 0;
   for (long i = 0; i < spec.samples; ++i) {
     const SampleSetup s = build_sample(spec, base, i);
@@ -62,17 +69,17 @@ TEST(Sweep, BrokenDrawsAreRejectedRowsNamingTheRule) {
     const double rho_switch = s.vary_values[0];
     if (rho_switch >= 5.0) {
       ++rejected;
-      EXPECT_FALSE(s.scenario) << rho_switch;
+      EXPECT_FALSE(s.run) << rho_switch;
       EXPECT_NE(s.reason.find("--vary controller.rho_switch="), std::string::npos) << s.reason;
       EXPECT_NE(s.reason.find("rho' < rho"), std::string::npos) << s.reason;
       const SampleResult r = run_sample(s, spec.duration);
-      const std::string row = csv_row(r, 1, base.robot.n);
-      const RowDigest d = digest_row(split_csv(csv_header({"controller.rho_switch"}, 3)), split_csv(row));
+      const CsvLayout layout = csv_layout({"controller.rho_switch"}, base);
+      const RowDigest d = digest_row(split_csv(csv_header(layout)), split_csv(csv_row(r, layout)));
       EXPECT_EQ(d.status, "rejected");
       EXPECT_EQ(d.reason, s.reason);
     } else if (rho_switch < 3.9) {  // well inside the other rules
-      ASSERT_TRUE(s.scenario) << s.reason;
-      EXPECT_EQ(s.scenario->controller.rho_switch, rho_switch);
+      ASSERT_TRUE(s.run) << s.reason;
+      EXPECT_EQ(s.run->robots.front().controller.rho_switch, rho_switch);
     }
   }
   EXPECT_GT(rejected, 2);
@@ -114,7 +121,7 @@ TEST(Sweep, ShardsPartitionTheIndices) {
 
 TEST(Sweep, IdentityNamesWhatMakesTheSamples) {
   const SweepSpec spec = short_spec();
-  const Scenario base = load_sweep_base(spec);
+  const RunSpec base = load_sweep_base(spec);
   const std::string id = sweep_identity(spec, base);
   EXPECT_EQ(id.rfind("# mmsim-headless sweep: ", 0), 0u);
   for (const char* part : {"samples=10", "seed=11", "duration=4.0", "--vary controller.k_e=0.5:2"}) {
@@ -125,7 +132,7 @@ TEST(Sweep, IdentityNamesWhatMakesTheSamples) {
   EXPECT_NE(sweep_identity(other, base), id);
   other = spec;
   other.sets = {{"controller.k_m", "2.0"}};
-  const Scenario changed = load_sweep_base(other);
+  const RunSpec changed = load_sweep_base(other);
   SweepSpec same_args = spec;  // the content changed: the hash differs
   EXPECT_NE(sweep_identity(same_args, changed), id);
 }
@@ -137,8 +144,9 @@ TEST(SweepCsv, SplitsQuotedFields) {
   r.rejected = true;
   r.reason = "key 'x': a, \"b\"\nc";
   r.vary_values = {2.5};
-  const std::vector<std::string> header = split_csv(csv_header({"controller.k_e"}, 3));
-  const std::vector<std::string> fields = split_csv(csv_row(r, 1, 3));
+  const CsvLayout layout{{"controller.k_e"}, {3}, false};
+  const std::vector<std::string> header = split_csv(csv_header(layout));
+  const std::vector<std::string> fields = split_csv(csv_row(r, layout));
   ASSERT_EQ(fields.size(), header.size());
   EXPECT_EQ(fields[2], "2.5");
   EXPECT_EQ(fields.back(), "key 'x': a, \"b\" c");
