@@ -1,44 +1,43 @@
 #include "app/item_probe.hpp"
 
-#include <imgui.h>
-#include <imgui_internal.h>
-
 #include <cstdio>
-
-#include "app/panel_dock.hpp"
 
 namespace mm::app {
 
-void ItemProbe::before_panel() {
-  if (done_) return;
-  ImGuiWindow* w = ImGui::FindWindowByName(kPanelWindowName);
-  if (w == nullptr) return;  // the panel's first frame has not happened yet
-  id_ = ImHashStr("##v", 0, ImHashStr(keys_[next_].c_str(), 0, w->ID));
-  ImGui::SetFocusID(id_, w);
-  armed_ = true;
+namespace {
+
+// A key the panel has not drawn after this many frames is said not found
+// (a collapsed section, a misspelt key); it is printed should it appear later.
+constexpr int kFramesToFind = 5;
+
+}  // namespace
+
+ItemProbe::ItemProbe(std::vector<std::string> keys) {
+  for (std::string& k : keys) keys_.push_back({std::move(k)});
+}
+
+ui::ItemRects* ItemProbe::rects() {
+  if (keys_.empty()) return nullptr;
+  rects_.clear();
+  return &rects_;
 }
 
 void ItemProbe::after_panel() {
-  if (done_ || !armed_) return;
-  ImGuiContext& g = *ImGui::GetCurrentContext();
-  ImGuiWindow* w = ImGui::FindWindowByName(kPanelWindowName);
-  const char* key = keys_[next_].c_str();
-  bool finished = false;
-  if (w != nullptr && g.NavId == id_ && g.NavIdIsAlive) {
-    const ImRect r = ImGui::WindowRectRelToAbs(w, w->NavRectRel[0]);
-    std::printf("mmsim: item %s at %.1f %.1f %.1f %.1f\n", key, r.Min.x, r.Min.y, r.Max.x, r.Max.y);
-    std::fflush(stdout);
-    finished = true;
-  } else if (++tries_ >= 5) {
-    std::printf("mmsim: item %s not found in the panel\n", key);
-    std::fflush(stdout);
-    finished = true;
+  if (keys_.empty()) return;
+  ++frames_;
+  for (Key& k : keys_) {
+    const auto at = rects_.find(k.name);
+    if (at != rects_.end() && !(k.printed && k.last == at->second)) {
+      const ui::ItemRect& r = at->second;
+      std::printf("mmsim: item %s at %.1f %.1f %.1f %.1f\n", k.name.c_str(), r.x0, r.y0, r.x1, r.y1);
+      k.printed = true;
+      k.last = r;
+    } else if (at == rects_.end() && !k.printed && frames_ >= kFramesToFind) {
+      std::printf("mmsim: item %s not found in the panel\n", k.name.c_str());
+      k.printed = true;
+    }
   }
-  if (!finished) return;
-  armed_ = false;
-  tries_ = 0;
-  done_ = ++next_ >= keys_.size();
-  if (done_) ImGui::FocusWindow(nullptr);  // no keyboard focus left behind
+  std::fflush(stdout);
 }
 
 }  // namespace mm::app

@@ -1,36 +1,40 @@
-// Where the panel draws some of its parameter fields, for end-to-end tests
-// that click on them (each --print-item KEY prints "mmsim: item KEY at X0 Y0
-// X1 Y1" in window points once the panel is up; one key per frame, in the
-// order given). The panel gives each field the
-// ImGui ID of "##v" under PushID(KEY) (ui/panel.cpp); the probe points
-// ImGui's navigation at that ID for one frame, reads back the rectangle
-// ImGui records for the navigated item, then clears the navigation.
-// Nothing is clicked or edited.
+// Where the panel draws some of its fields, for end-to-end tests that click
+// on them: each --print-item KEY prints "mmsim: item KEY at X0 Y0 X1 Y1" in
+// window points once the panel has drawn it, and again whenever it moves
+// (a rejected edit's rule, shown under its field, moves the fields below),
+// so the last such line is where the field is now. Keys go in the order
+// given. The panel notes each editor's rectangle under its key
+// (ui::PanelModel::item_rects, ui/panel.cpp); nothing is clicked, focused
+// or edited.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "ui/panel.hpp"
+
 namespace mm::app {
 
 class ItemProbe {
  public:
-  explicit ItemProbe(std::vector<std::string> keys) : keys_(std::move(keys)), done_(keys_.empty()) {}
-  // Call after NewFrame, before the panel is drawn.
-  void before_panel();
-  // Call after the panel is drawn; prints the current key once found, or
-  // gives up on it after a few frames with a line saying so, then goes on
-  // to the next.
+  explicit ItemProbe(std::vector<std::string> keys);
+  // For PanelModel::item_rects before the panel is drawn; null without keys.
+  ui::ItemRects* rects();
+  // After the panel is drawn: prints each key that is new or has moved, and
+  // once "mmsim: item KEY not found in the panel" for a key not drawn in
+  // its first few frames.
   void after_panel();
-  bool done() const { return done_; }
 
  private:
-  std::vector<std::string> keys_;
-  std::size_t next_ = 0;  // the key being probed
-  bool armed_ = false, done_ = false;
-  int tries_ = 0;
-  unsigned id_ = 0;
+  struct Key {
+    std::string name;
+    bool printed = false;  // found, or said not found
+    ui::ItemRect last;     // as last printed
+  };
+  std::vector<Key> keys_;
+  ui::ItemRects rects_;
+  int frames_ = 0;
 };
 
 }  // namespace mm::app

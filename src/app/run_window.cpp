@@ -147,10 +147,11 @@ int run_window(const AppArgs& args) {
       const ImGuiIO& io = ImGui::GetIO();
       dock.update(io.DisplaySize.x, io.DisplaySize.y);
       ui::validate_drafts(app.run(), app.panel);
-      if (!args.print_item.empty()) probe.before_panel();
+      app.panel.item_rects = probe.rects();
       const ui::PanelRequests requests =
           ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)), io.DisplaySize.y);
-      if (!args.print_item.empty()) probe.after_panel();
+      app.panel.item_rects = nullptr;
+      probe.after_panel();
       apply_requests(requests, app, recorder, overwrite);
     }
     draw_overwrite_dialog(app, overwrite);

@@ -51,16 +51,24 @@ void rejection(const PanelModel& m, const char* key) {
 
 // An input for one parameter, labelled "symbol  key", with a tooltip when
 // given. Returns true on edit.
-bool param(const char* symbol, const char* key, double* v, bool interactive, const char* fmt = "%.4g",
+// Notes where the item just drawn is, under `key`, if the model asks.
+void note_item(const PanelModel& m, const char* key) {
+  if (m.item_rects == nullptr) return;
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  (*m.item_rects)[key] = ui::ItemRect{a.x, a.y, b.x, b.y};
+}
+
+bool param(const PanelModel& m, const char* symbol, const char* key, double* v, const char* fmt = "%.4g",
            const char* tooltip = nullptr) {
   ImGui::PushID(key);
   ImGui::SetNextItemWidth(90);
   bool changed = false;
-  if (interactive) {
+  if (m.interactive) {
     changed = ImGui::InputDouble("##v", v, 0.0, 0.0, fmt, ImGuiInputTextFlags_EnterReturnsTrue);
   } else {
     ImGui::Text(fmt, *v);
   }
+  note_item(m, key);
   if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
   ImGui::SameLine();
   ImGui::Text("%-8s %s", symbol, key);
@@ -82,7 +90,7 @@ void commit(const Run& run, PanelModel& m, PanelRequests& r, const std::string& 
 // One number field of the drafts: edited, validated, applied or reverted.
 void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::string& label, const std::string& key,
                   double* v, const std::string& tooltip) {
-  if (param(label.c_str(), key.c_str(), v, m.interactive, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
+  if (param(m, label.c_str(), key.c_str(), v, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
     commit(run, m, r, key, number_text(*v));
   }
   rejection(m, key.c_str());
@@ -305,8 +313,8 @@ void reference_section(const Run& run, const Simulation& sim, PanelModel& m, Pan
   if (run.transport()) {
     ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
   } else if (path.kind == PathKind::SetPoint) {
-    bool changed = param("x", "target.x", &m.draft_target.x(), m.interactive);
-    changed |= param("y", "target.y", &m.draft_target.y(), m.interactive);
+    bool changed = param(m, "x", "target.x", &m.draft_target.x());
+    changed |= param(m, "y", "target.y", &m.draft_target.y());
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
   } else {
     ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(), path.speed,
@@ -329,7 +337,9 @@ void robots_section(const Run& run, PanelModel& m) {
     const std::string key = "robots." + std::to_string(i);
     ImGui::PushID(key.c_str());
     if (m.interactive) {
-      if (ImGui::RadioButton("##v", m.robot == i) && m.robot != i) {
+      const bool chosen = ImGui::RadioButton("##v", m.robot == i);
+      note_item(m, key.c_str());
+      if (chosen && m.robot != i) {
         m.robot = i;
         m.rejected_key.clear();
         m.rejected_message.clear();
@@ -400,7 +410,7 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
   const State& s = sim.state();
   for (int i = 0; i < robot.n; ++i) {
     // No PushID: the fields' keys are unique, and --print-item finds them
-    // by key alone (src/app/item_probe.cpp).
+    // by key alone (ui::PanelModel::item_rects).
     Joint& j = m.draft_robot.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     ImGui::Text("q%d %s  q = %+.4f %s", i + 1, prismatic ? "P" : "R", s.q[i], prismatic ? "m" : "rad");
@@ -410,8 +420,8 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
                  "The configuration m reconfigures the arm to (joints.q_star)" + unit);
     if (j.has_min() && j.has_max()) {
       const double min0 = j.min;
-      const bool edited = param("min", (base + "min").c_str(), &j.min, m.interactive, "%.4g") |
-                          param("max", (base + "max").c_str(), &j.max, m.interactive, "%.4g");
+      const bool edited = param(m, "min", (base + "min").c_str(), &j.min, "%.4g") |
+                          param(m, "max", (base + "max").c_str(), &j.max, "%.4g");
       if (edited) {
         // q* is kept inside narrowed limits (core/control/q_star_fit.hpp).
         const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,15 @@
 #include "ui/plot_buffer.hpp"
 
 namespace mm::ui {
+
+// Where an editor was drawn this frame, in window points.
+struct ItemRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool operator==(const ItemRect&) const = default;
+};
+// Editors by key, as --set names them (the window's --print-item,
+// src/app/item_probe.hpp).
+using ItemRects = std::map<std::string, ItemRect>;
 
 struct PanelModel {
   bool interactive = true;  // false in headless frames: widgets show, nothing edits
@@ -40,6 +50,9 @@ struct PanelModel {
 
   std::vector<PlotBuffer> plots;  // one per robot (record_plots)
   float plot_window_s = 10.0f;
+
+  // When set, every editor drawn notes its rectangle here (test hooks only).
+  ItemRects* item_rects = nullptr;
 
   std::string scenario_path;  // for open / save
   std::string record_dir = "frames";
