@@ -1,6 +1,8 @@
 // mmsim-headless keys [--markdown]: the parameter table
-// (core/spec/param_table.hpp) as text, or as the Markdown of
-// docs/parameters.md, which a test keeps in step with the table.
+// (core/spec/param_table.hpp) as text, or the whole key reference of a
+// scenario file as the Markdown of docs/scenario-format.md (with the
+// loader's key table, core/io/scenario_keys.hpp), which a test keeps in
+// step with the tables.
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -8,6 +10,7 @@
 #include "cli/cli_args.hpp"
 #include "commands.hpp"
 #include "core/spec/param_table.hpp"
+#include "core/io/scenario_keys.hpp"
 #include "core/io/scenario_loader.hpp"
 #include "core/util/input_error.hpp"
 #include "core/io/toml_reader.hpp"
@@ -40,29 +43,65 @@ std::string cell(std::string_view text) {
   return out;
 }
 
-std::string markdown(const Scenario& s) {
-  std::ostringstream o;
-  o << "# Controller and simulation keys\n\n"
-    << "Written by `mmsim-headless keys --markdown` from the parameter table\n"
-    << "(`src/core/spec/param_table.cpp`); a test fails when this file is\n"
-    << "stale. Defaults are those of the built-in `paper_3r`. Every key can be\n"
-    << "set in a scenario file, with `--set KEY=VALUE`, varied by a sweep's\n"
-    << "`--vary KEY=LO:HI` (numbers), and, except `[sim]`, edited live in the\n"
-    << "window's panel, where the tooltip shows the meaning below.\n"
-    << "The load-time rules between keys (`rho' < rho` and the others) are in\n"
-    << "[controller.md](controller.md#load-time-conditions).\n";
+// One section of the loader's key table (core/io/scenario_keys.hpp).
+void section_markdown(std::ostringstream& o, const scenario_io::KeySection& section) {
+  o << "\n## " << section.heading << "\n\n"
+    << section.intro << "\n\n"
+    << "| key | value | default | meaning |\n"
+    << "| --- | --- | --- | --- |\n";
+  for (const scenario_io::ScenarioKey& k : section.keys) {
+    o << "| `" << k.name << "` | " << cell(k.value) << " | " << cell(k.fallback) << " | " << cell(k.meaning) << " |\n";
+  }
+}
+
+// The rows of the parameter table in one section ("controller" or "sim"),
+// a table per group.
+void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view section) {
   ParamGroup group = ParamGroup::Sim;
   bool first = true;
   for (const ParamInfo& p : param_table()) {
+    if (p.section != section) continue;
     if (first || p.group != group) {
       group = p.group;
       first = false;
-      o << "\n## " << group_name(group) << "\n\n"
+      o << "\n### " << group_name(group) << "\n\n"
         << "| key | symbol | unit | default | rule | meaning |\n"
         << "| --- | --- | --- | --- | --- | --- |\n";
     }
     o << "| `" << p.key() << "` | " << p.symbol << " | " << (p.unit.empty() ? "–" : std::string(p.unit)) << " | "
       << default_text(p, s) << " | " << rule_text(p) << " | " << cell(p.meaning) << " |\n";
+  }
+}
+
+// docs/scenario-format.md: every key of a scenario file, the structural
+// tables in the loader's order with [controller] and [sim] after [path].
+std::string markdown(const Scenario& s) {
+  std::ostringstream o;
+  o << "# Scenario file keys\n\n"
+    << "Every key a scenario file takes. Written by `mmsim-headless keys --markdown`\n"
+    << "from the tables the loader itself checks keys against: the parameter table\n"
+    << "(`src/core/spec/param_table.cpp`) for `[controller]` and `[sim]`, and\n"
+    << "`src/core/io/scenario_keys.cpp` for the rest. A test fails when this file is\n"
+    << "stale; do not edit it by hand. Any other key is refused, with the closest\n"
+    << "valid key suggested. Every key can also be given with `--set KEY=VALUE`\n"
+    << "(array elements count from 0: `joints.1.min`), and numbers can be varied by\n"
+    << "a sweep's `--vary KEY=LO:HI`. An annotated example, and how paths, trees\n"
+    << "and the rules between keys work: [scenarios.md](scenarios.md).\n";
+  for (const scenario_io::KeySection& section : scenario_io::scenario_key_sections()) {
+    section_markdown(o, section);
+    if (section.id == "path.polyline") {
+      o << "\n## [controller]\n\n"
+        << "The controller's parameters, from the parameter table; in a cooperative file\n"
+        << "each robot's, under `robots.I.controller`. Defaults are those of the built-in\n"
+        << "`paper_3r`. Each is edited live in the window's panel, where the tooltip\n"
+        << "shows the meaning below. The load-time rules between keys (`rho' < rho`\n"
+        << "and the others) are in [controller.md](controller.md#load-time-conditions).\n";
+      params_markdown(o, s, "controller");
+      o << "\n## [sim]\n\n"
+        << "The run: its step, its length and when it counts as converged; shared by every\n"
+        << "robot of a cooperative file.\n";
+      params_markdown(o, s, "sim");
+    }
   }
   return o.str();
 }

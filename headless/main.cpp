@@ -50,7 +50,7 @@ const Command kCommands[] = {
      mm::cli::sweep_command},
     {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
     {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",
-     "--markdown: as docs/parameters.md\n", mm::cli::keys_command},
+     "--markdown: every key of a scenario file, as docs/scenario-format.md\n", mm::cli::keys_command},
 };
 
 // text with every line after the first indented by indent spaces.

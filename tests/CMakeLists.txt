@@ -24,6 +24,7 @@ mm_test(kinematics_test core/model/kinematics_test.cpp)
 mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
 mm_test(scenario_loader_test core/io/scenario_loader_test.cpp)
 mm_test(scenario_arg_test core/io/scenario_arg_test.cpp)
+mm_test(scenario_keys_test core/io/scenario_keys_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)

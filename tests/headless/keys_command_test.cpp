@@ -1,12 +1,14 @@
-// mmsim-headless keys: the key reference in docs/parameters.md is the
-// command's output, so a change to the parameter table that is not written
-// into the docs fails here; and every key it lists is one --set accepts.
+// mmsim-headless keys: the key reference in docs/scenario-format.md is the
+// command's output, so a change to the parameter table or to the loader's
+// key table (core/io/scenario_keys.hpp) that is not written into the docs
+// fails here; and every key it lists is one --set accepts.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/spec/param_table.hpp"
 #include "support/read_file.hpp"
 #include "support/run_binary.hpp"
@@ -23,9 +25,10 @@ const std::string kBin = MMSIM_HEADLESS_BIN;
 TEST(KeysCommand, TheCheckedInReferenceIsCurrent) {
   const RunResult r = run_binary(kBin, {"keys", "--markdown"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string path = std::string(MMSIM_SOURCE_DIR) + "/docs/parameters.md";
-  EXPECT_EQ(r.out, read_file(path)) << "docs/parameters.md is stale: run\n  build/mmsim-headless keys --markdown > "
-                                       "docs/parameters.md";
+  const std::string path = std::string(MMSIM_SOURCE_DIR) + "/docs/scenario-format.md";
+  EXPECT_EQ(r.out, read_file(path))
+      << "docs/scenario-format.md is stale: run\n  build/mmsim-headless keys --markdown > "
+         "docs/scenario-format.md";
 }
 
 TEST(KeysCommand, ListsEveryRowOnceAndEachIsASettableKey) {
@@ -40,6 +43,25 @@ TEST(KeysCommand, ListsEveryRowOnceAndEachIsASettableKey) {
     const RunResult set = run_binary(kBin, {"run", "--duration", "0.01", "--set", p.key() + "=" + value});
     // Accepted, or refused by a rule between keys: never as an unknown key.
     EXPECT_EQ(set.err.find("unknown key"), std::string::npos) << p.key() << ": " << set.err;
+  }
+}
+
+// Every key of the loader's table has its row in the reference, under its
+// section's heading, and every parameter-table row too.
+TEST(KeysCommand, TheReferenceListsEveryKeyOfEverySection) {
+  const RunResult r = run_binary(kBin, {"keys", "--markdown"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const scenario_io::KeySection& s : scenario_io::scenario_key_sections()) {
+    const std::size_t at = r.out.find("\n## " + std::string(s.heading) + "\n");
+    ASSERT_NE(at, std::string::npos) << s.heading;
+    const std::size_t end = r.out.find("\n## ", at + 1);
+    const std::string section = r.out.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    for (const scenario_io::ScenarioKey& k : s.keys) {
+      EXPECT_NE(section.find("| `" + std::string(k.name) + "` |"), std::string::npos) << s.id << "." << k.name;
+    }
+  }
+  for (const ParamInfo& p : param_table()) {
+    EXPECT_NE(r.out.find("| `" + p.key() + "` |"), std::string::npos) << p.key();
   }
 }
 

@@ -18,6 +18,7 @@ add_library(mm_io STATIC
   read_text_file.cpp
   read_world.cpp
   run_loader.cpp
+  scenario_keys.cpp
   scenario_arg.cpp
   scenario_loader.cpp
   scenario_writer.cpp

@@ -13,6 +13,7 @@
 #include "core/io/coop_sections.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/util/input_error.hpp"
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 #include "core/io/toml_overrides.hpp"
 #include "core/io/toml_path.hpp"
@@ -25,10 +26,6 @@ namespace {
 
 using scenario_io::number_text;
 using scenario_io::TableReader;
-
-constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "robots", "object", "object_path", "sim"};
-// A robot entry takes the robot keys of a single scenario and its grasp point.
-constexpr std::array<std::string_view, 5> kRobotKeys = {"platform", "joints", "constraints", "controller", "grasp"};
 
 // Built by appending: GCC 12 warns falsely about "literal" + std::string.
 std::string robot_key(std::size_t i) {
@@ -82,7 +79,8 @@ Scenario read_robot(const toml::table& doc, const TableReader& root, std::size_t
   const toml::table* table = robots.get(i)->as_table();
   if (table == nullptr) scenario_io::fail_at(*robots.get(i), prefix, c.source, "expected a [[robots]] table");
   const TableReader r(*table, prefix, c.source);
-  r.check_keys(kRobotKeys, "a [[robots]] entry");
+  // A robot entry takes the robot keys of a single scenario and its grasp point.
+  r.check_keys(scenario_io::section_keys("robots"), "a [[robots]] entry");
   Scenario s;
   s.source = c.source;
   s.name = c.name;
@@ -168,7 +166,7 @@ void check_start(const toml::table& doc, const RunSpec& c) {
 
 RunSpec build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
   const TableReader root(doc, "", source);
-  root.check_keys(kTopLevelKeys);
+  root.check_keys(scenario_io::section_keys("coop.top"));
   RunSpec c;
   TransportSpec& t = c.transport.emplace();
   c.source = source;

@@ -2,6 +2,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/coop_sections.hpp"
 
 namespace mm::coop_io {
@@ -9,10 +10,6 @@ namespace mm::coop_io {
 using scenario_io::TableReader;
 
 namespace {
-
-constexpr std::array<std::string_view, 4> kBoxKeys = {"shape", "size", "mass", "damping"};
-constexpr std::array<std::string_view, 4> kPolygonKeys = {"shape", "vertices", "mass", "damping"};
-constexpr std::array<std::string_view, 3> kPathKeys = {"type", "poses", "speed"};
 
 // Shoelace area: > 0 for counter-clockwise vertices [m^2].
 double signed_area(const std::vector<Vec2>& v) {
@@ -44,12 +41,12 @@ void read_object(const TableReader& root, ObjectSpec& out) {
   const TableReader o = root.child_or_empty("object");
   const std::string shape = o.optional_string("shape").value_or("box");
   if (shape == "box") {
-    o.check_keys(kBoxKeys, "a box object");
+    o.check_keys(scenario_io::section_keys("object.box"), "a box object");
     out.shape = ObjectShape::Box;
     if (o.has("size")) out.size = scenario_io::to_vec2(*o.get("size"), o.key_path("size"), o.source());
     if (!(out.size.x() > 0.0 && out.size.y() > 0.0)) o.fail_value("size", "width and height must be > 0");
   } else if (shape == "polygon") {
-    o.check_keys(kPolygonKeys, "a polygon object");
+    o.check_keys(scenario_io::section_keys("object.polygon"), "a polygon object");
     out.shape = ObjectShape::Polygon;
     read_polygon(o, out);
   } else {
@@ -62,7 +59,7 @@ void read_object(const TableReader& root, ObjectSpec& out) {
 void read_object_path(const TableReader& root, PosePath& out) {
   const std::optional<TableReader> p = root.child("object_path");
   if (!p) root.fail_key("object_path", "missing; required: the object's reference poses");
-  p->check_keys(kPathKeys, "an object path");
+  p->check_keys(scenario_io::section_keys("object_path"), "an object path");
   const std::string type = p->optional_string("type").value_or("polyline");
   if (type != "polyline") p->fail_value("type", "expected \"polyline\"");
   const toml::array& poses = p->required_array("poses", "object poses [[x, y, heading], ...]");

@@ -2,13 +2,12 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
-
-constexpr std::array<std::string_view, 2> kConstraintKeys = {"A", "b"};
 
 // Row i of A: n finite numbers, not all zero (a zero row constrains nothing
 // and has no distance to its hyperplane), and 0 for q1, which wraps around.
@@ -39,7 +38,7 @@ void read_constraints(const TableReader& root, Scenario& out) {
   out.robot.b.resize(0);
   const std::optional<TableReader> c = root.child("constraints");
   if (!c) return;
-  c->check_keys(kConstraintKeys);
+  c->check_keys(section_keys("constraints"));
 
   const toml::array& a = c->required_array("A", "rows of A in A q <= b");
   const toml::array& b = c->required_array("b", "right-hand sides of A q <= b");

@@ -5,13 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
-
-constexpr std::array<std::string_view, 1> kEeKeys = {"tips"};
 
 // "joints 3 and 5" / "joints 2, 4 and 6": the tips there are, for messages.
 std::string tip_list(const Robot& robot) {
@@ -36,7 +35,7 @@ int first_child(const Robot& robot, int i) {
 void read_tips(const TableReader& root, Robot& robot) {
   const std::optional<TableReader> ee = root.child("ee");
   if (!ee) return;
-  ee->check_keys(kEeKeys);
+  ee->check_keys(section_keys("ee"));
   const toml::array& tips = ee->required_array("tips", "the joints whose link ends (tips) the EE is the mean of");
   if (tips.empty()) ee->fail_value("tips", "names no tip; list at least one of " + tip_list(robot));
   for (std::size_t t = 0; t < tips.size(); ++t) {

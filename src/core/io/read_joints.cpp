@@ -4,15 +4,13 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
 
-constexpr std::array<std::string_view, 8> kJointKeys = {
-    "type", "length", "min", "max", "q0", "q_star", "u_q_max", "parent",
-};
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const std::string kTypeChoice = "\"revolute\" or \"prismatic\"";
 // Why joint 1 is special: the controller wraps q1, so limits would be meaningless.
@@ -71,7 +69,7 @@ int read_parent(const TableReader& j, int index, int n) {
 }
 
 void read_joint(const TableReader& j, int index, Scenario& out, std::optional<double>& rate) {
-  j.check_keys(kJointKeys);
+  j.check_keys(section_keys("joints"));
   Joint joint;
   joint.type = read_type(j, index);
   joint.length = j.required_number("length", "link length [m], >= 0");

@@ -1,6 +1,7 @@
 #include <array>
 #include <string_view>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
@@ -18,14 +19,11 @@ constexpr PoseKey kPoseKeys[] = {
     {"theta", &State::theta},
 };
 
-constexpr std::array<std::string_view, 9> kPlatformKeys = {
-    "x", "y", "theta", "joint_offset", "length", "width", "wheel_radius", "wheel_width", "link_width"};
-
 }  // namespace
 
 void read_platform(const TableReader& root, Scenario& out) {
   const TableReader platform = root.child_or_empty("platform");
-  platform.check_keys(kPlatformKeys);
+  platform.check_keys(section_keys("platform"));
   for (const PoseKey& k : kPoseKeys) out.initial.*k.field = platform.number(k.name, 0.0);
   // Headings live on the circle; a huge angle would cost sin/cos precision.
   out.initial.theta = wrap_angle(out.initial.theta);

@@ -4,14 +4,13 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/closest_key.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
-
-constexpr std::array<std::string_view, 5> kPushKeys = {"prop", "goal", "tolerance", "press", "target_speed"};
 
 // The index of the prop called name, or a message listing the names.
 int find_prop(const TableReader& t, const std::string& name, const std::vector<PropSpec>& props) {
@@ -33,7 +32,7 @@ void read_push(const TableReader& root, Scenario& out) {
   const std::optional<TableReader> table = root.child("push");
   if (!table) return;
   const TableReader& t = *table;
-  t.check_keys(kPushKeys, "[push]");
+  t.check_keys(section_keys("push"), "[push]");
   PushSpec& p = out.world.push;
   p.enabled = true;
   p.prop = find_prop(t, t.required_string("prop", "the name of the [[props]] entry to push"), out.world.props);

@@ -3,14 +3,13 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/closest_key.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
-
-constexpr std::array<std::string_view, 2> kTargetKeys = {"x", "y"};
 
 // laps > 0: an open path of that many laps, whose reference stops at the
 // end; absent: the path repeats for ever.
@@ -61,15 +60,15 @@ void read_polyline(const TableReader& p, Path& path) {
 struct PathType {
   std::string_view name;
   PathKind kind;
-  std::vector<std::string_view> keys;
+  std::string_view keys;  // its section of core/io/scenario_keys.cpp
   void (*read)(const TableReader&, Path&);
 };
 
 const std::vector<PathType>& path_types() {
   static const std::vector<PathType> types = {
-      {"circle", PathKind::Circle, {"type", "center", "radius", "start_angle", "speed", "laps"}, read_circle},
-      {"lemniscate", PathKind::Lemniscate, {"type", "center", "size", "angle", "speed", "laps"}, read_lemniscate},
-      {"polyline", PathKind::Polyline, {"type", "points", "speed", "loop"}, read_polyline},
+      {"circle", PathKind::Circle, "path.circle", read_circle},
+      {"lemniscate", PathKind::Lemniscate, "path.lemniscate", read_lemniscate},
+      {"polyline", PathKind::Polyline, "path.polyline", read_polyline},
   };
   return types;
 }
@@ -92,7 +91,7 @@ void read_path(const TableReader& p, Path& path) {
   const std::string type = p.required_string("type", choice);
   for (const PathType& t : path_types()) {
     if (t.name != type) continue;
-    p.check_keys(t.keys, "a " + type + " path");
+    p.check_keys(section_keys(t.keys), "a " + type + " path");
     path.kind = t.kind;
     t.read(p, path);
     return;
@@ -105,7 +104,7 @@ void read_path(const TableReader& p, Path& path) {
 }
 
 void read_target(const TableReader& t, Path& path) {
-  t.check_keys(kTargetKeys);
+  t.check_keys(section_keys("target"));
   path.kind = PathKind::SetPoint;
   const double x = t.number("x", 0.0);  // x first: its error comes first
   path.target = Vec2(x, t.number("y", 0.0));

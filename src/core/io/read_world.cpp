@@ -3,15 +3,12 @@
 #include <string_view>
 #include <utility>
 
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 
 namespace mm::scenario_io {
 
 namespace {
-
-constexpr std::array<std::string_view, 10> kPropKeys = {"name", "shape", "size",    "radius",   "x",
-                                                        "y",    "angle", "density", "friction", "damping"};
-constexpr std::array<std::string_view, 7> kWallKeys = {"shape", "from", "to", "x", "y", "size", "angle"};
 
 // Calls read(table, index) for each table of the array at key.
 template <typename Read>
@@ -44,7 +41,7 @@ Vec2 positive_size(const TableReader& t, Vec2 fallback) {
 }
 
 PropSpec read_prop(const TableReader& t) {
-  t.check_keys(kPropKeys, "a prop");
+  t.check_keys(section_keys("props"), "a prop");
   PropSpec p;
   p.name = t.optional_string("name").value_or("");
   const std::string shape = t.optional_string("shape").value_or("box");
@@ -68,7 +65,7 @@ PropSpec read_prop(const TableReader& t) {
 }
 
 WallSpec read_wall(const TableReader& t) {
-  t.check_keys(kWallKeys, "a wall");
+  t.check_keys(section_keys("walls"), "a wall");
   WallSpec w;
   const std::string shape = t.optional_string("shape").value_or("segment");
   if (shape == "segment") {

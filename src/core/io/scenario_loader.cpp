@@ -11,6 +11,7 @@
 
 #include "core/control/conditions.hpp"
 #include "core/util/input_error.hpp"
+#include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
 #include "core/io/toml_overrides.hpp"
 #include "core/io/toml_path.hpp"
@@ -23,10 +24,6 @@ namespace mm {
 namespace {
 
 using scenario_io::TableReader;
-
-// Every top-level key; a new section is one entry here plus its reader.
-constexpr std::array<std::string_view, 12> kTopLevelKeys = {
-    "name", "platform", "joints", "constraints", "target", "path", "controller", "sim", "props", "walls", "ee", "push"};
 
 // Whether a condition's key pattern names an override's key: the same key,
 // or "joints.X" for any "joints.N.X" (a rule on the whole q* or q0).
@@ -117,7 +114,8 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
                   "a cooperative scenario ([[robots]]) has several robots: mmsim, mmsim-headless run "
                   "and render take it; sweep and run --sample take single-robot scenarios only");
   }
-  root.check_keys(kTopLevelKeys);
+  // Every top-level key; a new section is one entry in scenario_keys.cpp plus its reader.
+  root.check_keys(scenario_io::section_keys("top"));
   Scenario s;
   s.source = source;
   s.name = root.optional_string("name").value_or(std::filesystem::path(source).stem().string());
