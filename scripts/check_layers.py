@@ -3,7 +3,7 @@
 
     scripts/check_layers.py [ROOT]
 
-The layers, from the bottom up (README, "Layout"):
+The layers, from the bottom up (docs/architecture.md):
   src/core/util < model < path < control < spec < sim < io < study
   src/world, src/cli                    on the core
   src/scene                             on the core, and world/world_snapshot.hpp (plain data)

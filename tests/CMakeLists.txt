@@ -98,6 +98,18 @@ mm_test(keys_command_test headless/keys_command_test.cpp)
 target_compile_definitions(keys_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(keys_command_test mmsim-headless)
 
+# The docs (tests/docs/check_docs.py): every relative link and image of
+# README.md and docs/ resolves, and every command of their sh blocks exits as
+# documented, run by the built mmsim-headless in a temporary directory.
+find_program(MM_SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
+if(NOT MM_SYSTEM_PYTHON)
+  set(MM_SYSTEM_PYTHON /usr/bin/python3)
+endif()
+add_test(NAME docs.links COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_docs.py links ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.commands COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_docs.py commands
+         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mmsim-headless>)
+set_tests_properties(docs.commands PROPERTIES TIMEOUT 300)
+
 mm_test(help_test headless/help_test.cpp)
 target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(help_test mmsim-headless)
