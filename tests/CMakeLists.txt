@@ -24,6 +24,7 @@ mm_test(kinematics_test core/model/kinematics_test.cpp)
 mm_test(tree_kinematics_test core/model/tree_kinematics_test.cpp)
 mm_test(scenario_loader_test core/io/scenario_loader_test.cpp)
 mm_test(scenario_arg_test core/io/scenario_arg_test.cpp)
+mm_test(scenario_keys_test core/io/scenario_keys_test.cpp)
 
 add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)
@@ -96,6 +97,18 @@ mm_test(number_text_test core/util/number_text_test.cpp)
 mm_test(keys_command_test headless/keys_command_test.cpp)
 target_compile_definitions(keys_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(keys_command_test mmsim-headless)
+
+# The docs (tests/docs/check_docs.py): every relative link and image of
+# README.md and docs/ resolves, and every command of their sh blocks exits as
+# documented, run by the built mmsim-headless in a temporary directory.
+find_program(MM_SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
+if(NOT MM_SYSTEM_PYTHON)
+  set(MM_SYSTEM_PYTHON /usr/bin/python3)
+endif()
+add_test(NAME docs.links COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_docs.py links ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.commands COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_docs.py commands
+         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mmsim-headless>)
+set_tests_properties(docs.commands PROPERTIES TIMEOUT 300)
 
 mm_test(help_test headless/help_test.cpp)
 target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
