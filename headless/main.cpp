@@ -41,7 +41,7 @@ const Command kCommands[] = {
      "Fig. 8-style plot; --video pipes the frames to ffmpeg; --resume keeps the valid\n"
      "frames already in DIR.\n",
      mm::cli::render_command},
-    {"sweep", "run N random samples on K threads, one CSV row each (see README)",
+    {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
      "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
      "[--margin M] [--target-radius R]",

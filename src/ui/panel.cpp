@@ -376,7 +376,7 @@ void transport_section(const Run& run, const PanelModel& m) {
     ImGui::TextUnformatted(path_state_name(state));
   }
   ImGui::Text("rate %.3f of %.3g m/s", run.path_rate(), run.spec().transport->object_path.speed);
-  // Offline (a frame cannot scroll) the rule is left to the README.
+  // Offline (a frame cannot scroll) the rule is left to docs/controller.md.
   if (m.interactive) ImGui::TextWrapped("s advances only while every robot is in e or in the first half of e -> t.");
   const Pose2 ref = run.reference_pose(), fit = run.fitted_pose();
   ImGui::Text("object off its reference %.4f m", (fit.p - ref.p).norm());

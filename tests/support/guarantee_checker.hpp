@@ -21,7 +21,7 @@ struct Violation {
 class GuaranteeChecker {
  public:
   // Documented continuity bound: consecutive controls differ by at most
-  // L dt with L = 3 U_max / dtau^t (README, "Continuity").
+  // L dt with L = 3 U_max / dtau^t (docs/controller.md, "The laws in short").
   explicit GuaranteeChecker(const Scenario& scenario);
 
   // Call on the initial state and after every step.

@@ -1,6 +1,6 @@
 // Whether this test binary runs under a sanitizer, whose runtime makes a
 // step several times slower: the heavy sample studies draw fewer samples
-// there (docs: README, "Tests").
+// there (docs/testing.md).
 #pragma once
 
 namespace mm::testing {

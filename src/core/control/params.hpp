@@ -19,12 +19,12 @@ struct ControllerParams {
   double delta_p = 0.4;          // delta^p [m]: p -> t -> m when |align| >= delta^p (21)
   double dtau_t = 0.05;          // dtau^t [s]: half the duration of t
 
-  // --- Mode laws (documented in README "Controller") ---
+  // --- Mode laws (docs/controller.md, "The laws") ---
   double k_e = 1.0;              // [1/s] e: u_e = sat(v_ff + k_e (p_ref - p_e), v_e_max)
   double v_e_max = 1.0;          // [m/s] EE speed bound of the e law
   double k_m = 1.0;              // [1/s] m: u_q = k_m (q* - q), q1 wrapped
   double w_p = 0.5;              // [rad/s] platform turn rate in p
-  bool platform_assist = false;  // e: move the platform too (README)
+  bool platform_assist = false;  // e: move the platform too (docs/controller.md)
   double k_assist = 0.5;         // [1/s] gain of the platform-assist law
   // Trigger e -> t -> m early when ||J^+|| or d(q, F^c), extrapolated at
   // their measured rates over dtau^t, would break (10) or (11) (docs/controller.md, "Where mmsim departs": predictive

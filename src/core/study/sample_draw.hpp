@@ -12,7 +12,7 @@
 
 namespace mm::study {
 
-// The default distribution (README, "mmsim-headless sweep").
+// The default distribution (docs/headless.md, "What a sample draws").
 struct SampleSpec {
   double margin = 0.2;         // [rad or m] every drawn q has d(q, F^c) >= margin
   double target_radius = 4.0;  // [m] target uniform in the disc of this radius ...

@@ -1,6 +1,6 @@
 // The sweep's results file: two comment lines (the sweep's identity and the
 // shard), a header, then one row per sample in index order. Columns in the
-// README ("mmsim-headless sweep").
+// docs/headless.md ("sweep").
 #pragma once
 
 #include <string>
@@ -16,8 +16,8 @@ namespace mm::study {
 // results. A transport: each robot's drawn q0, heading and platform
 // position (r0.q0_1, ...), the run's convergence, each robot's intervals,
 // worst values and flags (r0.intervals_e, ...), the flags for any robot,
-// and the object's path_s, grasp stretch and error (README, "mmsim-headless
-// sweep").
+// and the object's path_s, grasp stretch and error (docs/headless.md,
+// "Columns").
 struct CsvLayout {
   std::vector<std::string> vary_keys;
   std::vector<int> joints;  // per robot

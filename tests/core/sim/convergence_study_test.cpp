@@ -125,7 +125,7 @@ TEST(EGuard, KeepsTenAtHighSpeedBoundsWithAndWithoutPrediction) {
 }
 
 // platform_assist moves the platform in e as well, so that the arm stays
-// nearer q* and fewer e -> t -> m switches are needed (README, "Controller").
+// nearer q* and fewer e -> t -> m switches are needed (docs/controller.md).
 TEST(PlatformAssist, NeedsFewerSwitchesAndLessTime) {
   for (const char* name : {"paper_3r", "prismatic_4"}) {
     Scenario base = load_scenario_arg(name);
