@@ -63,8 +63,12 @@ san-configure:
 	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
 san-build: san-configure
 	$(SAN_ENV) cmake --build $(SAN_BUILD) -j $(JOBS)
+# The cluster tests (tests/cluster/) are left out: they run the sweep and
+# sweep-merge code that sweep_command_test already runs here (shards, merge,
+# a killed sweep resumed), and add only Slurm's and GNU parallel's own
+# programs, which are not built with the sanitizers.
 test-asan: san-build
-	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^app\.'
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^(app|cluster)\.'
 	# The window tests with every ASan and UBSan check but leaks: SDL dlopens
 	# and, at exit, dlcloses libraries (D-Bus and the GL driver) whose
 	# allocations it never frees, and LSan cannot name an unloaded library.

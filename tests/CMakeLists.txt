@@ -108,6 +108,8 @@ add_dependencies(scenario_arg_cli_test mmsim-headless)
 mm_test(sweep_command_test headless/sweep_command_test.cpp)
 target_compile_definitions(sweep_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(sweep_command_test mmsim-headless)
+# The same sweep sharded as a Slurm array and under GNU parallel.
+add_subdirectory(cluster)
 
 # Every scenario under assets/scenarios runs to convergence and renders: two
 # ctest tests per file, named after it. The binary lists the directory when
