@@ -12,3 +12,5 @@ add_test(NAME cluster.parallel_array
          COMMAND ${MM_CLUSTER_TESTS}/parallel_array_test.sh $<TARGET_FILE:mmsim-headless> ${MM_SWEEP_ARRAY})
 set_tests_properties(cluster.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 set_tests_properties(cluster.parallel_array PROPERTIES TIMEOUT 180)
+# The docs show the script in full; they must show it as it is.
+add_test(NAME cluster.docs_script COMMAND ${MM_CLUSTER_TESTS}/docs_script_test.sh ${CMAKE_SOURCE_DIR})

@@ -141,7 +141,7 @@ wait_job() { # JOB SECONDS
   local deadline=$(($(date +%s) + $2))
   while [ -n "$(squeue -h -j "$1" -o %i 2>/dev/null)" ]; do
     [ "$(date +%s)" -lt "$deadline" ] || fail "job $1 still queued or running after $2 s: $(squeue -h -j "$1")"
-    sleep 0.2
+    sleep 0.5
   done
 }
 # The state of array element JOB_TASK (Slurm keeps finished jobs for MinJobAge, 300 s).

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the cluster tests (sourced): a small sweep run as 4 shards of
 # scripts/sweep-array.sbatch, and the checks on its files. Set NAME first.
 # The sizes: a sample of 100 simulated seconds takes about 0.05 s on one
