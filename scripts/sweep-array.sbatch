@@ -11,7 +11,7 @@
 #   SWEEP_SEED      7
 #   SWEEP_SHARDS    16               must equal the number of array tasks
 #   SWEEP_OUT       results          task I writes SWEEP_OUT-I.csv
-#   SWEEP_ARGS      (none)           more sweep options, e.g. "--vary controller.rho_switch=2:4"
+#   SWEEP_ARGS      (none)           more sweep options, e.g. "--vary controller.rho_switch=3:4.5"
 #   MMSIM_HEADLESS  mmsim-headless   the binary, if it is not on PATH
 # A different shard count needs both SWEEP_SHARDS and --array, e.g.
 #   sbatch --array=0-63 --export=ALL,SWEEP_SHARDS=64 scripts/sweep-array.sbatch
