@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/version.hpp"
 #include "commands.hpp"
 #include "core/util/input_error.hpp"
 #include "core/util/atomic_file.hpp"
@@ -80,7 +81,8 @@ const char* kExitNotes =
 std::string usage() {
   std::string u =
       "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
-      "       mmsim-headless COMMAND --help: the options of COMMAND\n\ncommands:\n";
+      "       mmsim-headless COMMAND --help: the options of COMMAND\n"
+      "       mmsim-headless --version: the version and the git commit built\n\ncommands:\n";
   constexpr std::size_t kColumn = 10;  // where the summaries start
   for (const Command& c : kCommands) {
     const std::string name = c.name;
@@ -111,6 +113,10 @@ int main(int argc, char** argv) {
   if (args.empty() || is_help(args[0]) || (args[0] == "help" && args.size() == 1)) {
     std::cout << usage();
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << mm::cli::version_line("mmsim-headless");
+    return 0;
   }
   // "help COMMAND" is "COMMAND --help".
   if (args[0] == "help") args = {args[1], "--help"};

@@ -4,7 +4,7 @@
 set -eu
 need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev"
 if [ "${1:-build}" = test ]; then
-  need="$need python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev"
+  need="$need git python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev"
 fi
 missing=""
 for p in $need; do

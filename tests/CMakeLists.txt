@@ -141,3 +141,12 @@ mm_test(soak_test core/sim/soak_test.cpp)
 target_link_libraries(soak_test PRIVATE mm_test_support)
 mm_test(toml_text_check_test core/io/toml_text_check_test.cpp)
 target_compile_definitions(toml_text_check_test PRIVATE MMSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+mm_test(version_test headless/version_test.cpp)
+target_compile_definitions(version_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>"
+  MMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MMSIM_VERSION="${PROJECT_VERSION}")
+add_dependencies(version_test mmsim-headless)
+# The build-time commit script on a scratch git repository (cmake/git_commit_script.cmake).
+add_test(NAME git_commit_script
+         COMMAND ${MM_TESTS_DIR}/cmake/git_commit_test.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR}/cmake/git_commit_script.cmake)
+set_tests_properties(git_commit_script PROPERTIES TIMEOUT 60)

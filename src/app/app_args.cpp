@@ -38,6 +38,10 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.help = true;
     return out;
   }
+  if (std::find(argv.begin(), argv.end(), "--version") != argv.end()) {
+    out.version = true;
+    return out;
+  }
   // --print-item may repeat; the shared reader keeps one value per option,
   // so its values are taken out here, in order.
   std::vector<std::string> rest;
@@ -115,6 +119,8 @@ const char* app_usage() {
           "                             repeat it for more fields, printed in the order given\n"
           "  --echo-input               print a line for every key, wheel notch, button and\n"
           "                             mouse motion once its frame is drawn (scripted tests)\n"
+          "  --version                  print the version and the git commit built, and exit\n"
+          "  --help, -h                 print this text and exit\n"
           "\n") +
       bindings_text() +
       "\n"

@@ -3,6 +3,7 @@
 //         [--size WxH] [--screenshot-on-exit FILE.png] [--record DIR]
 //         [--dump-params-on-exit FILE.toml] [--paused] [--strict]
 //         [--print-target-pixel] [--print-item KEY]... [--echo-input]
+//   mmsim --help | --version
 // Bad input throws InputError (exit code 2), like mmsim-headless.
 #pragma once
 
@@ -28,6 +29,7 @@ struct AppArgs {
   bool strict = false;                  // --strict: refuse the scenario's warnings
   bool echo_input = false;              // a stdout line per input taken (tests, app/input_echo.hpp)
   bool help = false;
+  bool version = false;  // --version: print the version and the commit, run nothing
 };
 
 AppArgs parse_app_args(const std::vector<std::string>& argv);

@@ -10,6 +10,7 @@
 #include "app/output_checks.hpp"
 #include "app/run_window.hpp"
 #include "app/window.hpp"
+#include "cli/version.hpp"
 #include "core/util/input_error.hpp"
 #include "core/util/atomic_file.hpp"
 
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
     const mm::app::AppArgs args = mm::app::parse_app_args(std::vector<std::string>(argv + 1, argv + argc));
     if (args.help) {
       std::cout << mm::app::app_usage();
+      return 0;
+    }
+    if (args.version) {
+      std::cout << mm::cli::version_line("mmsim");
       return 0;
     }
     mm::app::check_output_paths(args);

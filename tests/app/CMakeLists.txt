@@ -26,6 +26,9 @@ add_test(NAME app.panel_threshold COMMAND ${MM_APP_TESTS}/panel_threshold_test.s
 # per second (make test-app-slow) the sim gets 0.1 s per frame, 5x slower.
 set_tests_properties(app.drag_target app.panel_threshold PROPERTIES TIMEOUT 300)
 set_tests_properties(app.no_display PROPERTIES TIMEOUT 30)
+add_test(NAME app.version
+         COMMAND ${MM_APP_TESTS}/version_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless> ${PROJECT_VERSION})
+set_tests_properties(app.version PROPERTIES TIMEOUT 30)
 add_test(NAME app.output_paths COMMAND ${MM_APP_TESTS}/output_paths_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.output_paths PROPERTIES TIMEOUT 60)
 add_test(NAME app.record COMMAND ${MM_APP_TESTS}/record_test.sh $<TARGET_FILE:mmsim>)

@@ -123,7 +123,7 @@ TEST(AppArgs, TheUsageNamesEveryOption) {
   const std::string usage = app_usage();
   for (const char* option :
        {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record", "--dump-params-on-exit",
-        "--paused", "--strict", "--print-target-pixel", "--print-item", "--echo-input"}) {
+        "--paused", "--strict", "--print-target-pixel", "--print-item", "--echo-input", "--version", "--help"}) {
     EXPECT_NE(usage.find(option), std::string::npos) << option;
   }
 }
@@ -143,6 +143,13 @@ TEST(AppArgs, RejectsBadValues) {
   EXPECT_THROW(parse_app_args({"--exit-after", "-1"}), InputError);
   EXPECT_THROW(parse_app_args({"--frobnicate"}), InputError);
   EXPECT_TRUE(parse_app_args({"--help"}).help);
+}
+
+TEST(AppArgs, VersionRunsNothingElse) {
+  EXPECT_TRUE(parse_app_args({"--version"}).version);
+  // Nothing else is read: a bad value beside it is not an error.
+  EXPECT_TRUE(parse_app_args({"--size", "1", "--version"}).version);
+  EXPECT_FALSE(parse_app_args({}).version);
 }
 
 namespace fs = std::filesystem;
