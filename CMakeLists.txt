@@ -19,6 +19,7 @@ if(MMSIM_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MMSIM_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/embed_text.cmake)
 
 # Every dependency comes from a Debian package; nothing is downloaded.

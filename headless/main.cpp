@@ -65,7 +65,8 @@ std::string indent_lines(const std::string& text, std::size_t indent) {
 }
 
 const char* kScenarioNotes =
-    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r); a name\n"
+    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r; once\n"
+    "installed, PREFIX/share/mmsim/scenarios, or $MMSIM_SCENARIO_DIR first); a name\n"
     "(no '/', no .toml) is looked up there before the working directory. Without it\n"
     "the built-in paper_3r is used. --set overrides any scenario key,\n"
     "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"

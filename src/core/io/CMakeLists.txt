@@ -27,7 +27,12 @@ add_library(mm_io STATIC
   toml_text_check.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario_text.cpp)
 target_link_libraries(mm_io PUBLIC mm_sim)
-target_compile_definitions(mm_io PRIVATE MMSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Where a bare scenario name is looked up (scenario_arg.cpp): an installed
+# program's data folder, relative to its bin folder; the source tree's
+# assets, for executables inside this build tree only.
+file(RELATIVE_PATH MM_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/mmsim)
+target_compile_definitions(mm_io PRIVATE MMSIM_INSTALL_DATA_FROM_BIN="${MM_DATA_FROM_BIN}"
+                           MMSIM_BUILD_DIR="${PROJECT_BINARY_DIR}" MMSIM_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 if(MMSIM_BUILD_FUZZ)
   # The TOML parser compiled in (header-only: its headers, not Debian's
   # library target, which says otherwise), so that the fuzzers' coverage and

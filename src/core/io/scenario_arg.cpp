@@ -1,5 +1,6 @@
 // Resolution of the CLI scenario argument: a path, a scenario name, or
 // nothing for the built-in default.
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -19,19 +20,33 @@ namespace fs = std::filesystem;
 
 constexpr const char* kDefaultName = "paper_3r";
 
-// Where named scenarios live: the source tree this was built from, then next
-// to an installed or relocated executable.
+// Where named scenarios live (docs/library.md, "How the scenarios are
+// found"), in this order:
+//   - $MMSIM_SCENARIO_DIR, when set and not empty;
+//   - next to the running executable: BIN/../share/mmsim/scenarios of an
+//     installed prefix (wherever it was copied), or assets/scenarios beside
+//     a relocated executable;
+//   - the source tree's assets/scenarios, only for an executable inside the
+//     build tree this library was built in (its programs and tests), so an
+//     installed copy never reads the source tree.
 std::vector<fs::path> scenario_dirs() {
   std::vector<fs::path> dirs;
-#ifdef MMSIM_ASSET_DIR
-  dirs.emplace_back(fs::path(MMSIM_ASSET_DIR) / "scenarios");
-#endif
+  if (const char* env = std::getenv("MMSIM_SCENARIO_DIR"); env != nullptr && *env != '\0') dirs.emplace_back(env);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return dirs;
+  const fs::path bin = exe.parent_path();
+#ifdef MMSIM_INSTALL_DATA_FROM_BIN
+  dirs.push_back((bin / MMSIM_INSTALL_DATA_FROM_BIN / "scenarios").lexically_normal());
+#endif
+  dirs.push_back(bin / "assets" / "scenarios");
+#if defined(MMSIM_BUILD_DIR) && defined(MMSIM_SOURCE_ASSET_DIR)
+  const fs::path build = fs::weakly_canonical(MMSIM_BUILD_DIR, ec);
   if (!ec) {
-    dirs.push_back(exe.parent_path() / ".." / "share" / "mmsim" / "scenarios");
-    dirs.push_back(exe.parent_path() / "assets" / "scenarios");
+    const fs::path rel = fs::weakly_canonical(exe, ec).lexically_relative(build);
+    if (!ec && !rel.empty() && *rel.begin() != "..") dirs.emplace_back(fs::path(MMSIM_SOURCE_ASSET_DIR) / "scenarios");
   }
+#endif
   return dirs;
 }
 

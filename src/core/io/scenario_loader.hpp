@@ -44,8 +44,11 @@ std::string source_with_sets(const std::string& source, const std::vector<Overri
 // The compiled-in text of assets/scenarios/paper_3r.toml.
 std::string_view default_scenario_text();
 // The file a CLI scenario argument names; "" for the built-in default. A
-// bare name (no '/', no ".toml") is looked up in assets/scenarios/ first,
-// then taken as a file in the working directory; anything else is a path.
+// bare name (no '/', no ".toml") is looked up among the scenarios first
+// ($MMSIM_SCENARIO_DIR, then an installed prefix's share/mmsim/scenarios
+// next to the executable, then assets/scenarios of the source tree for
+// executables in its build tree: docs/library.md), then taken as a file in
+// the working directory; anything else is a path.
 // Throws InputError for a directory, or a name that matches nothing.
 std::string resolve_scenario_path(const std::string& arg);
 // Resolves a CLI scenario argument: an existing path, or a name in

@@ -2,6 +2,7 @@
 // file in the working directory, a directory is refused as one, and the
 // loaded scenario's source names the file that was read.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,6 +28,7 @@ class ScenarioArg : public testing::Test {
     fs::current_path(dir_);
   }
   void TearDown() override {
+    ::unsetenv("MMSIM_SCENARIO_DIR");
     fs::current_path(old_cwd_);
     fs::remove_all(dir_);
   }
@@ -100,6 +102,24 @@ TEST_F(ScenarioArg, AnUnknownNameListsTheKnownOnes) {
   const std::string message = error_of([] { resolve_scenario_path("no_such_scenario"); });
   EXPECT_NE(message.find("no such file"), std::string::npos) << message;
   EXPECT_NE(message.find("paper_3r"), std::string::npos) << message;
+}
+
+TEST_F(ScenarioArg, MmsimScenarioDirIsSearchedBeforeTheShippedScenarios) {
+  const std::string text(default_scenario_text());
+  fs::create_directory("mine");
+  write("mine/prismatic_4.toml", text);
+  write("mine/only_mine.toml", text);
+  ::setenv("MMSIM_SCENARIO_DIR", (dir_ / "mine").c_str(), 1);
+  EXPECT_EQ(resolve_scenario_path("prismatic_4"), (dir_ / "mine" / "prismatic_4.toml").string());
+  EXPECT_EQ(load_scenario_arg("only_mine").source, (dir_ / "mine" / "only_mine.toml").string());
+  // A name it does not have is still a shipped scenario.
+  EXPECT_EQ(fs::path(resolve_scenario_path("pr_arm")).parent_path().filename(), "scenarios");
+  const std::string message = error_of([] { resolve_scenario_path("no_such_scenario"); });
+  EXPECT_NE(message.find("only_mine"), std::string::npos) << message;
+  // Set but empty: as if unset.
+  ::setenv("MMSIM_SCENARIO_DIR", "", 1);
+  EXPECT_EQ(fs::path(resolve_scenario_path("prismatic_4")).parent_path().filename(), "scenarios");
+  EXPECT_THROW(resolve_scenario_path("only_mine"), InputError);
 }
 
 }  // namespace
