@@ -46,6 +46,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # headless/: the mmsim-headless program.
 add_subdirectory(src)
 add_subdirectory(headless)
+# cmake --install: the programs, the scenarios, the core library with its
+# public headers and the CMake package mmsim (docs/library.md).
+include(cmake/install.cmake)
 
 if(MMSIM_BUILD_TESTS)
   enable_testing()

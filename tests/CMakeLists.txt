@@ -150,3 +150,5 @@ add_dependencies(version_test mmsim-headless)
 add_test(NAME git_commit_script
          COMMAND ${MM_TESTS_DIR}/cmake/git_commit_test.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR}/cmake/git_commit_script.cmake)
 set_tests_properties(git_commit_script PROPERTIES TIMEOUT 60)
+# cmake --install, a copied prefix, and a program built on find_package(mmsim).
+add_subdirectory(install)

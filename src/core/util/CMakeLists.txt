@@ -6,5 +6,10 @@ add_library(mm_util STATIC
   number_text.cpp
   output_dir.cpp
   progress.cpp)
-target_include_directories(mm_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# Headers are included as "core/FOLDER/NAME.hpp": from src/ in the build
+# tree, from include/mmsim/ once installed (cmake/install.cmake).
+target_include_directories(mm_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmsim>)
+# The headers are C++20; a program that includes them compiles as C++20 too.
+target_compile_features(mm_util PUBLIC cxx_std_20)
 target_link_libraries(mm_util PUBLIC Eigen3::Eigen)
