@@ -19,6 +19,7 @@ if(MMSIM_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MMSIM_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/embed_text.cmake)
 
 # Every dependency comes from a Debian package; nothing is downloaded.
@@ -45,6 +46,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # headless/: the mmsim-headless program.
 add_subdirectory(src)
 add_subdirectory(headless)
+# cmake --install: the programs, the scenarios, the core library with its
+# public headers and the CMake package mmsim (docs/library.md).
+include(cmake/install.cmake)
 
 if(MMSIM_BUILD_TESTS)
   enable_testing()

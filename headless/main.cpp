@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/version.hpp"
 #include "commands.hpp"
 #include "core/util/input_error.hpp"
 #include "core/util/atomic_file.hpp"
@@ -64,7 +65,8 @@ std::string indent_lines(const std::string& text, std::size_t indent) {
 }
 
 const char* kScenarioNotes =
-    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r); a name\n"
+    "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r; once\n"
+    "installed, PREFIX/share/mmsim/scenarios, or $MMSIM_SCENARIO_DIR first); a name\n"
     "(no '/', no .toml) is looked up there before the working directory. Without it\n"
     "the built-in paper_3r is used. --set overrides any scenario key,\n"
     "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
@@ -80,7 +82,8 @@ const char* kExitNotes =
 std::string usage() {
   std::string u =
       "usage: mmsim-headless COMMAND [SCENARIO] [options]\n"
-      "       mmsim-headless COMMAND --help: the options of COMMAND\n\ncommands:\n";
+      "       mmsim-headless COMMAND --help: the options of COMMAND\n"
+      "       mmsim-headless --version: the version and the git commit built\n\ncommands:\n";
   constexpr std::size_t kColumn = 10;  // where the summaries start
   for (const Command& c : kCommands) {
     const std::string name = c.name;
@@ -111,6 +114,10 @@ int main(int argc, char** argv) {
   if (args.empty() || is_help(args[0]) || (args[0] == "help" && args.size() == 1)) {
     std::cout << usage();
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << mm::cli::version_line("mmsim-headless");
+    return 0;
   }
   // "help COMMAND" is "COMMAND --help".
   if (args[0] == "help") args = {args[1], "--help"};

@@ -6,7 +6,7 @@ need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev l
 if [ "${1:-build}" = test ]; then
   # slurmctld, slurmd and slurm-client are what slurm-wlm pulls in; munge and
   # parallel for the cluster tests (tests/cluster/).
-  need="$need python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel"
+  need="$need git python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel"
 fi
 missing=""
 for p in $need; do

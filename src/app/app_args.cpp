@@ -38,6 +38,10 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.help = true;
     return out;
   }
+  if (std::find(argv.begin(), argv.end(), "--version") != argv.end()) {
+    out.version = true;
+    return out;
+  }
   // --print-item may repeat; the shared reader keeps one value per option,
   // so its values are taken out here, in order.
   std::vector<std::string> rest;
@@ -86,7 +90,8 @@ const char* app_usage() {
           "usage: mmsim [SCENARIO] [--set KEY=VALUE]... [options]\n"
           "\n"
           "Interactive simulator window: the robot, its controller's modes and a live panel.\n"
-          "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r);\n"
+          "SCENARIO is a TOML file or the name of one in assets/scenarios (paper_3r; once\n"
+          "installed, PREFIX/share/mmsim/scenarios, or $MMSIM_SCENARIO_DIR first);\n"
           "without it the built-in paper_3r is used. --set overrides any scenario key.\n"
           "A cooperative scenario (coop_bar, coop_triangle) shows every robot and the object;\n"
           "the panel's editors act on the robot chosen under Robots (--set robots.I.KEY sets\n"
@@ -115,6 +120,8 @@ const char* app_usage() {
           "                             repeat it for more fields, printed in the order given\n"
           "  --echo-input               print a line for every key, wheel notch, button and\n"
           "                             mouse motion once its frame is drawn (scripted tests)\n"
+          "  --version                  print the version and the git commit built, and exit\n"
+          "  --help, -h                 print this text and exit\n"
           "\n") +
       bindings_text() +
       "\n"
