@@ -66,9 +66,11 @@ san-build: san-configure
 # The cluster tests (tests/cluster/) are left out: they run the sweep and
 # sweep-merge code that sweep_command_test already runs here (shards, merge,
 # a killed sweep resumed), and add only Slurm's and GNU parallel's own
-# programs, which are not built with the sanitizers.
+# programs, which are not built with the sanitizers. So are the docs tests
+# (tests/docs/): their commands are the headless paths the headless tests run
+# here, and their renders under softpipe would cost minutes for no new code.
 test-asan: san-build
-	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^(app|cluster)\.'
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^(app|cluster|docs)\.'
 	# The window tests with every ASan and UBSan check but leaks: SDL dlopens
 	# and, at exit, dlcloses libraries (D-Bus and the GL driver) whose
 	# allocations it never frees, and LSan cannot name an unloaded library.
