@@ -5,6 +5,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "core/sim/simulation.hpp"
@@ -18,7 +19,8 @@ namespace {
 // OpenGL 3 backend (built with a custom loader, so it runs on OSMesa).
 class HeadlessPanel {
  public:
-  explicit HeadlessPanel(const Run& run) : sim_(run) {
+  HeadlessPanel(const Run& run, std::vector<std::string> print_items)
+      : sim_(run), print_items_(std::move(print_items)) {
     ctx_ = ImGui::CreateContext();
     ImGui::SetCurrentContext(ctx_);
     ImGuiIO& io = ImGui::GetIO();
@@ -46,18 +48,36 @@ class HeadlessPanel {
     record_plots(sim_, model_);
     const float panel_w = ui::panel_width_for(width);
     // The first frame lays the window out twice, so auto-sized widgets settle.
+    ui::ItemRects rects;
     for (int pass = 0; pass < (frames_ == 0 ? 2 : 1); ++pass) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
+      model_.item_rects = frames_ == 0 ? &rects : nullptr;
       ui::draw_panel(sim_, model_, panel_w, static_cast<float>(height));
+      model_.item_rects = nullptr;
       ImGui::Render();
     }
+    if (frames_ == 0) print_items(rects);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frames_;
   }
 
  private:
+  void print_items(const ui::ItemRects& rects) const {
+    for (const std::string& key : print_items_) {
+      const auto at = rects.find(key);
+      if (at == rects.end()) {
+        std::printf("mmsim-headless: item %s not found in the panel\n", key.c_str());
+      } else {
+        const ui::ItemRect& r = at->second;
+        std::printf("mmsim-headless: item %s at %.1f %.1f %.1f %.1f\n", key.c_str(), r.x0, r.y0, r.x1, r.y1);
+      }
+    }
+    std::fflush(stdout);
+  }
+
   const Run& sim_;  // the run drawn
+  std::vector<std::string> print_items_;
   ui::PanelModel model_;
   ImGuiContext* ctx_ = nullptr;
   bool backend_ = false;
@@ -66,8 +86,8 @@ class HeadlessPanel {
 
 }  // namespace
 
-PanelHook make_panel_hook(const Run& run) {
-  auto panel = std::make_shared<HeadlessPanel>(run);
+PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_items) {
+  auto panel = std::make_shared<HeadlessPanel>(run, print_items);
   return [panel](int width, int height) { panel->draw(width, height); };
 }
 

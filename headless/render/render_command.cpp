@@ -159,7 +159,7 @@ int render_command(const std::vector<std::string>& argv) {
   Run run(spec);
   PanelHook panel;
   if (opt.panel) {
-    panel = make_panel_hook(run);
+    panel = make_panel_hook(run, opt.print_items);
     if (!panel) throw InputError("--panel", "option '--panel': the panel is not built in");
   }
   std::string ffmpeg;

@@ -13,7 +13,8 @@ constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
 
 }  // namespace
 
-const std::vector<std::string> kRenderValueOptions = {"frames", "fps", "size", "duration", "plot", "video"};
+const std::vector<std::string> kRenderValueOptions = {"frames", "fps",   "size",      "duration",
+                                                      "plot",   "video", "print-item"};
 const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
 long RenderOptions::step_of(long k) const { return std::lround(static_cast<double>(k) * steps_per_frame); }
@@ -28,6 +29,11 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   if (a.has("size")) parse_size(a.get("size", ""), kMinSide, kMaxSide, o.width, o.height);
   o.duration = a.get_positive("duration", scenario.sim.duration);
   o.panel = a.has("panel");
+  o.print_items = a.print_items;
+  if (!o.print_items.empty() && !o.panel) {
+    throw InputError("--print-item",
+                     "option '--print-item " + o.print_items.front() + "': names a panel field, so it needs --panel");
+  }
   o.plot_path = a.get("plot", "");
   o.video_path = a.get("video", "");
   if (a.has("plot") && o.plot_path.empty()) {

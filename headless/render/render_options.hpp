@@ -16,6 +16,9 @@ struct RenderOptions {
   int width = 1280, height = 720;  // [px]
   double duration = 0.0;           // [s]
   bool panel = false;
+  // --print-item KEY: where the panel draws field KEY (or section.NAME, or
+  // panel.end, where its content ends) in the first frame, on stdout.
+  std::vector<std::string> print_items;
   std::string plot_path;   // "" without --plot
   std::string video_path;  // "" without --video
   bool resume = false;     // keep the valid frames already in frames_dir

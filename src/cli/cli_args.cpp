@@ -51,6 +51,8 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
       a.sets.push_back(parse_override(value));
     } else if (name == "vary") {
       a.varies.push_back(value);
+    } else if (name == "print-item") {
+      a.print_items.push_back(value);
     } else {
       a.values[name] = value;
     }

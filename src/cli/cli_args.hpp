@@ -15,6 +15,7 @@ struct Args {
   std::string scenario;                       // empty: the built-in default
   std::vector<Override> sets;                 // --set, in order
   std::vector<std::string> varies;            // --vary, in order (where the command takes it)
+  std::vector<std::string> print_items;       // --print-item, in order (where the command takes it)
   std::map<std::string, std::string> values;  // --name VALUE
   std::vector<std::string> flags;             // --name (no value)
 

@@ -284,7 +284,9 @@ void mode_plot(const PanelModel& m) {
 // fit in a 720-pixel frame.
 bool section(const char* name, const PanelModel& m, bool open_offline = true) {
   if (!m.interactive) ImGui::SetNextItemOpen(open_offline, ImGuiCond_Always);
-  return ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
+  const bool open = ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
+  note_item(m, ("section." + std::string(name)).c_str());  // the header, e.g. section.Plots
+  return open;
 }
 
 void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
@@ -484,9 +486,11 @@ void plots_section(const Simulation& sim, PanelModel& m) {
   const float h = m.interactive ? 70.0f : 44.0f;
   mode_plot(m);
   const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
-  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}}, h);
+  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}},
+       h);
   const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
-  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}}, h);
+  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}},
+       h);
   const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
               dp = static_cast<float>(p.delta_p);
   plot("align [m]: eps_m, eps_m' (dashed), delta_p (grey)", m, kAlign, -2.0f, 2.0f,
@@ -620,6 +624,10 @@ PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float heigh
   conditions_section(m);
   plots_section(sim, m);
   files_section(m, r);
+  // Where the panel's content ends (panel.end): inside the frame, every
+  // section is visible without scrolling.
+  ImGui::Dummy(ImVec2(0.0f, 0.0f));
+  note_item(m, "panel.end");
   ImGui::End();
   return r;
 }

@@ -3,6 +3,8 @@
 // it, the robots' links in the colour of their own modes, and the options
 // that show one robot's controller refused with exit 2.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <unistd.h>
 
 #include <cmath>
@@ -107,14 +109,13 @@ TEST_F(CoopRender, FramesShowTheObjectWhereTheCameraPutsIt) {
 // the robots' links.
 TEST_F(CoopRender, APolygonObjectIsFilledEvenly) {
   const fs::path dir = tmp_ / "frames";
-  const auto r = run_binary(kBin, {"render", "coop_triangle", "--frames", dir.string(), "--duration", "0.1", "--fps", "10",
-                                   "--size", "1280x720"});
+  const auto r = run_binary(kBin, {"render", "coop_triangle", "--frames", dir.string(), "--duration", "0.1", "--fps",
+                                   "10", "--size", "1280x720"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string manifest = read_text(dir / "frames.json");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      manifest, m,
-      std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
+      manifest, m, std::regex(R"re("center": \[([-0-9.e]+), ([-0-9.e]+)\], "pixels_per_meter": ([0-9.e]+))re")));
   const double cx = std::stod(m[1]), cy = std::stod(m[2]), ppm = std::stod(m[3]);
   const mm::test::Image img = mm::test::read_png((dir / "frame_000000.png").string());
   ASSERT_TRUE(img.error.empty()) << img.error;
@@ -190,11 +191,23 @@ TEST_F(CoopRender, EveryPanelSectionFitsA720PixelFrame) {
   for (const auto& [scenario, sections] : {std::pair{"paper_3r", 7}, std::pair{"coop_bar", 9}}) {
     const fs::path dir = tmp_ / scenario;
     const auto r = run_binary(kBin, {"render", scenario, "--frames", dir.string(), "--duration", "8", "--fps", "1",
-                                     "--panel"});
+                                     "--panel", "--print-item", "section.Plots", "--print-item", "panel.end"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const mm::test::Image img = mm::test::read_png((dir / "frame_000008.png").string());
     ASSERT_TRUE(img.error.empty()) << img.error;
     EXPECT_EQ(header_bands(img, 1260), sections) << scenario;
+    // The panel says where the last section's header and its content's end
+    // are: both inside the 720 px frame, so nothing needs scrolling.
+    for (const char* key : {"section.Plots", "panel.end"}) {
+      const std::string tag = std::string("mmsim-headless: item ") + key + " at ";
+      const std::size_t at = r.out.find(tag);
+      ASSERT_NE(at, std::string::npos) << key << " not printed: " << r.out;
+      float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      ASSERT_EQ(std::sscanf(r.out.c_str() + at + tag.size(), "%f %f %f %f", &x0, &y0, &x1, &y1), 4) << r.out;
+      EXPECT_GT(y0, 100.0f) << scenario << " " << key;
+      EXPECT_LE(y1, 720.0f) << scenario << " " << key;
+      EXPECT_GE(x0, 1280.0f - 440.0f) << scenario << " " << key;  // in the panel (ui::panel_width_for(1280))
+    }
   }
 }
 

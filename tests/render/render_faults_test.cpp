@@ -305,6 +305,13 @@ TEST_F(RenderFaultsTest, ResumeRefusesOtherArgumentsAndSaysWhich) {
   const RunResult v = mm::test::run_binary(kBin, none);
   EXPECT_EQ(v.exit_code, 2) << describe(v);
   EXPECT_NE(v.err.find("'--resume' cannot be combined with '--video'"), std::string::npos) << v.err;
+  // --print-item names a panel field: without --panel it is refused, and no frame is written.
+  const RunResult p = mm::test::run_binary(
+      kBin, {"render", "--frames", (tmp_ / "p").string(), "--duration", "0.1", "--print-item", "panel.end"});
+  EXPECT_EQ(p.exit_code, 2) << describe(p);
+  EXPECT_NE(p.err.find("'--print-item panel.end': names a panel field, so it needs --panel"), std::string::npos)
+      << p.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "p"));
 }
 
 }  // namespace
