@@ -14,13 +14,11 @@
 #include "commands.hpp"
 #include "core/io/run_loader.hpp"
 #include "core/util/input_error.hpp"
-#include "core/sim/run_monitor.hpp"
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
 #include "sample_replay.hpp"
-#include "world/push_task.hpp"
-#include "world/world.hpp"
+#include "world/monitored_run.hpp"
 
 namespace mm::cli {
 
@@ -52,25 +50,12 @@ int run_command(const std::vector<std::string>& argv) {
   }
 
   const auto wall0 = std::chrono::steady_clock::now();
-  Run run(spec);
-  // The Box2D world only matters when there is something to touch: props
-  // and walls belong to a single robot's scenario. It changes the run only
-  // through a [push] task, and counts robot-wall overlaps for the summary.
-  const Scenario& first = spec.robots.front();
-  std::optional<World> world;
-  if (!spec.cooperative() && (!first.world.props.empty() || !first.world.walls.empty())) world.emplace(first);
-  // [push] moves the target from the prop's pose (it has a prop, so a world).
-  std::optional<PushTask> push;
-  if (world) push = PushTask::from(first);
-  RunMonitor monitor(run);
-  monitor.observe(run);
+  MonitoredRun monitored(spec);
+  const Run& run = monitored.run();
   if (trace) trace->write_row(run);
   const long steps = std::lround(duration / spec.sim.dt);
   for (long k = 1; k <= steps; ++k) {
-    run.step();
-    if (world) world->advance(run.robot(0));
-    if (push) push->update(run.robot(0), *world);
-    monitor.observe(run);
+    monitored.step();
     if (trace && (k % every == 0 || k == steps)) trace->write_row(run);
     if (!run.finite()) {
       std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time()
@@ -80,12 +65,7 @@ int run_command(const std::vector<std::string>& argv) {
   }
   if (trace_file) trace_file->commit();
 
-  RunSummary summary = monitor.summary();
-  if (world) summary.robots.front().wall_overlap_steps = world->snapshot().overlap_steps;
-  if (push) {
-    push->report(*world, summary.robots.front());  // clears converged unless the prop got to its goal
-    summary.converged = summary.robots.front().converged;
-  }
+  RunSummary summary = monitored.summary();
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (format == "csv") {
     RobotSummary row = summary.robots.front();

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/sim/simulation.hpp"
+#include "scene/run_scene.hpp"
 #include "ui/panel.hpp"
 
 namespace mm::cli {
@@ -69,6 +70,15 @@ class HeadlessPanel {
 PanelHook make_panel_hook(const Run& run) {
   auto panel = std::make_shared<HeadlessPanel>(run);
   return [panel](int width, int height) { panel->draw(width, height); };
+}
+
+scene::Camera frame_camera(const Run& run, int width, int height, bool panel) {
+  if (!panel) return scene::fit_run_camera(run, width, height);
+  const int panel_w = static_cast<int>(ui::panel_width_for(width));
+  scene::Camera cam = scene::fit_run_camera(run, width - panel_w, height);
+  cam.center.x() += 0.5 * panel_w / cam.pixels_per_meter;
+  cam.width = width;
+  return cam;
 }
 
 }  // namespace mm::cli

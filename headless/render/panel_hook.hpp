@@ -1,8 +1,12 @@
 // --panel: the Dear ImGui panel drawn over every frame, after the scene and
-// before the pixels are read, into the same GL context and framebuffer.
+// before the pixels are read, into the same GL context and framebuffer; and
+// the camera a render frames its run with. A library of their own
+// (mm_headless_frame), for render and the Python module's render().
 #pragma once
 
 #include <functional>
+
+#include "scene/camera.hpp"
 
 namespace mm {
 class Run;
@@ -16,5 +20,9 @@ using PanelHook = std::function<void(int width, int height)>;
 // The panel for a render of run, or an empty hook when no panel is built
 // into this program (then --panel is refused before rendering).
 PanelHook make_panel_hook(const Run& run);
+
+// The camera of a whole render, fitted to run (at t = 0): with the panel,
+// the scene is framed in the part of the picture that the panel leaves free.
+scene::Camera frame_camera(const Run& run, int width, int height, bool panel);
 
 }  // namespace mm::cli

@@ -136,17 +136,6 @@ void print_summary(const RenderOptions& opt, const std::string& dir, long first_
 
 }  // namespace
 
-// The camera of the whole render, fitted at t = 0. With --panel, the scene
-// is framed in the part of the picture that the panel leaves free.
-scene::Camera frame_camera(const Run& run, const RenderOptions& opt) {
-  if (!opt.panel) return scene::fit_run_camera(run, opt.width, opt.height);
-  const int panel_w = static_cast<int>(ui::panel_width_for(opt.width));
-  scene::Camera cam = scene::fit_run_camera(run, opt.width - panel_w, opt.height);
-  cam.center.x() += 0.5 * panel_w / cam.pixels_per_meter;
-  cam.width = opt.width;
-  return cam;
-}
-
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   const RunSpec spec = load_run_arg(a.scenario, a.sets);
@@ -199,7 +188,7 @@ int render_command(const std::vector<std::string>& argv) {
   std::vector<scene::History> histories;
   std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
   for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
-  const scene::Camera camera = frame_camera(run, opt);
+  const scene::Camera camera = frame_camera(run, opt.width, opt.height, opt.panel);
   const scene::SceneOptions scene_options;
   scene::Scene frame_scene;
   const auto record = [&] {

@@ -4,6 +4,7 @@ add_library(mm_world STATIC
   body_tags.cpp
   contact_rules.cpp
   coop_world.cpp
+  monitored_run.cpp
   overlap.cpp
   picking.cpp
   props_walls.cpp

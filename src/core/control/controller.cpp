@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/control/mode_laws.hpp"
 #include "core/control/transition.hpp"
 
 namespace mm {
@@ -32,9 +31,10 @@ void Controller::set_params(const ControllerParams& params) {
 
 void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed) {
   ms_ = ModeState{};
+  steps_ = 0;
   // No step has been taken yet: measure the rates along the e command
   // instead, over one step (||J^+|| and d(q, F^c) depend on q only).
-  const Controls u = e_law(LawInput{*robot_, params_, s, k, guard_horizon()}, ref, path_speed, 1.0, r_star_);
+  const Controls u = e_law(law_input(s, k, 0.0), ref, path_speed, 1.0, r_star_);
   State ahead = s;
   ahead.q += dt_ * u.u_q;
   Kinematics ka;
@@ -68,6 +68,7 @@ void Controller::begin_transition(Mode from, Mode to, const State& s, const Kine
 
 void Controller::update_mode(const State& s, const Kinematics& k, const Controls& last) {
   // Rates over the step just taken, meaningful only if it ran the e law.
+  ++steps_;
   rates_.valid = prev_was_e_;
   rates_.sigma_min_sq = (k.sigma_min_sq - prev_sigma_min_sq_) * inv_dt_;
   rates_.qdot = last.u_q;
@@ -107,8 +108,8 @@ bool Controller::in_rho_guarantee() const {
 }
 
 Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
-                         double ref_moving) const {
-  const LawInput in{*robot_, params_, s, k, guard_horizon()};
+                         double ref_moving, double tau) const {
+  const LawInput in = law_input(s, k, tau);
   switch (m) {
     case Mode::E:
       return e_law(in, ref, path_speed, ref_moving, r_star_);
@@ -124,7 +125,7 @@ Controls Controller::law(Mode m, const State& s, const Kinematics& k, const RefS
 
 Controls Controller::compute(const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
                              double tau) const {
-  if (ms_.mode != Mode::T) return law(ms_.mode, s, k, ref, path_speed, path_rate_);
+  if (ms_.mode != Mode::T) return law(ms_.mode, s, k, ref, path_speed, path_rate_, tau);
   // (23): the previous law in the first half, the next law in the second,
   // both at the current state and scaled by g.
   const double elapsed = ms_.t_step * dt_ + tau;
@@ -134,7 +135,7 @@ Controls Controller::compute(const State& s, const Kinematics& k, const RefSampl
   // The whole law is scaled by g, so its feed-forward is divided by g to
   // match the reference's speed path_rate * path_speed.
   const double ff = (active == Mode::E && g > 0.0) ? std::min(1.0, path_rate_ / g) : 0.0;
-  Controls c = law(active, s, k, ref, path_speed, ff);
+  Controls c = law(active, s, k, ref, path_speed, ff, tau);
   c.u_v *= g;
   c.u_w *= g;
   c.u_q *= g;

@@ -2,8 +2,10 @@
 // mode. It owns only the discrete state; the continuous state is the sim's.
 #pragma once
 
+#include "core/control/e_law_hook.hpp"
 #include "core/control/mode.hpp"
 #include "core/control/params.hpp"
+#include "core/control/mode_laws.hpp"
 #include "core/control/switching.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/path/reference.hpp"
@@ -38,6 +40,10 @@ class Controller {
 
   // Replaces the parameters (live edits); the mode machine carries on.
   void set_params(const ControllerParams& params);
+  // The caller's desired EE velocity for e (e_law_hook.hpp); a hook with a
+  // null fn restores the built-in one. Takes effect at the next evaluation.
+  void set_e_desired(const EDesiredHook& hook) { e_desired_ = hook; }
+  const EDesiredHook& e_desired() const { return e_desired_; }
 
   const ModeState& mode() const { return ms_; }
   const ControllerParams& params() const { return params_; }
@@ -51,8 +57,12 @@ class Controller {
 
  private:
   void begin_transition(Mode from, Mode to, const State& s, const Kinematics& k);
-  Controls law(Mode m, const State& s, const Kinematics& k, const RefSample& ref, double path_speed,
-               double path_rate) const;
+  Controls law(Mode m, const State& s, const Kinematics& k, const RefSample& ref, double path_speed, double path_rate,
+               double tau) const;
+  // The LawInput at s, tau [s] into the current step.
+  LawInput law_input(const State& s, const Kinematics& k, double tau) const {
+    return {*robot_, params_, s, k, guard_horizon(), e_desired_.fn ? &e_desired_ : nullptr, steps_ * dt_ + tau};
+  }
 
   const Robot* robot_;
   ControllerParams params_;
@@ -66,6 +76,8 @@ class Controller {
   double prev_abs_align_ = 0.0;  // |align| at the last step [m]
   bool prev_was_e_ = false;      // the last step ran the e law at full gain
   double path_rate_ = 0.0;
+  EDesiredHook e_desired_;
+  long steps_ = 0;  // steps since reset(): the time the hook is told
 };
 
 }  // namespace mm

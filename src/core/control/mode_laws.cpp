@@ -50,8 +50,15 @@ VecQ joint_error_to_star(const VecQ& q, const VecQ& q_star) {
 Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, double path_rate, const Vec2& r_star) {
   const Kinematics& k = in.kin;
   const ControllerParams& p = in.params;
-  const Vec2 feed_forward = (path_rate * path_speed) * ref.tangent;
-  const Vec2 u_e = saturate(feed_forward + p.k_e * (ref.p - k.p_e), p.v_e_max);
+  Vec2 u_e;
+  if (in.e_desired) {
+    // The caller's law replaces the built-in desired velocity only; the
+    // saturation and everything after it stay.
+    u_e = saturate(in.e_desired->fn(in.e_desired->context, EDesiredQuery{in.t, in.state, k, ref}), p.v_e_max);
+  } else {
+    const Vec2 feed_forward = (path_rate * path_speed) * ref.tangent;
+    u_e = saturate(feed_forward + p.k_e * (ref.p - k.p_e), p.v_e_max);
+  }
 
   Controls c = Controls::zero(in.robot.n);
   if (p.platform_assist) platform_assist(in, u_e, r_star, c);

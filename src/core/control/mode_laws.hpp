@@ -2,6 +2,7 @@
 // command that already respects the input bounds (8).
 #pragma once
 
+#include "core/control/e_law_hook.hpp"
 #include "core/control/params.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/model/robot.hpp"
@@ -17,10 +18,15 @@ struct LawInput {
   // T [s] of the e-law guard (e_guard.hpp); 0: no guard (unit tests of the
   // bare law).
   double guard_horizon = 0.0;
+  // The caller's desired EE velocity for e (e_law_hook.hpp), or null for
+  // the built-in one; t: the time of `state` [s], passed to it.
+  const EDesiredHook* e_desired = nullptr;
+  double t = 0.0;
 };
 
 // e (13): u_q = J^+ (u_e - u_v R e1 - u_w S p_em), so that p_e' = u_e, with
-//   u_e = sat(path_rate * speed * tangent + k_e (p_ref - p_e), v_e_max).
+//   u_e = sat(path_rate * speed * tangent + k_e (p_ref - p_e), v_e_max),
+// or u_e = sat(w, v_e_max) with w from in.e_desired when it is set.
 // path_rate is ds/dt over the path speed (1 in e, g in the first half of
 // e -> t, 0 when s is frozen). u_v = u_w = 0 unless platform_assist.
 // r_star: body-frame p_em at q* (for platform_assist). With

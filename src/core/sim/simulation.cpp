@@ -86,7 +86,9 @@ bool Simulation::finite() const {
 void Simulation::replace_scenario(const Scenario& scenario) {
   scenario_ = scenario;
   scenario_.path.prepare();
+  const EDesiredHook hook = controller_.e_desired();
   controller_ = Controller(scenario_.robot, scenario_.controller, scenario_.sim.dt);
+  controller_.set_e_desired(hook);
   reset();
 }
 
@@ -98,6 +100,11 @@ void Simulation::set_joint_limits(const Robot& limits) {
   scenario_.robot.A = limits.A;
   scenario_.robot.b = limits.b;
   compute_kinematics(scenario_.robot, state_, kin());  // d(q, F^c) under the new limits
+  compute_controls(controls_);
+}
+
+void Simulation::set_e_desired(const EDesiredHook& hook) {
+  controller_.set_e_desired(hook);
   compute_controls(controls_);
 }
 

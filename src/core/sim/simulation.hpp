@@ -52,6 +52,10 @@ class Simulation {
   // caller validates them first (check_conditions).
   void set_target(const Vec2& target);
   void set_controller_params(const ControllerParams& params);
+  // The caller's desired EE velocity for e (control/e_law_hook.hpp); the
+  // pending controls are computed again with it. reset() afterwards runs
+  // the whole run with it, the first mode's choice included.
+  void set_e_desired(const EDesiredHook& hook);
   // Starts over on another scenario (the window's Open), at its t = 0.
   void replace_scenario(const Scenario& scenario);
   // New joint limits and linear constraints (same joints otherwise). If q

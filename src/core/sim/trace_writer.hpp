@@ -12,11 +12,27 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/sim/run.hpp"
 
 namespace mm {
+
+// The trace's columns in order, as the header names them; letter: the
+// column holds a mode letter (mode, from, to), else a number.
+struct TraceColumn {
+  std::string name;
+  bool letter = false;
+};
+std::vector<TraceColumn> trace_columns(const RunSpec& spec);
+
+// One row's fields in the order of trace_columns(): sink.number(double) for
+// a number, sink.letter(char) for a mode letter. The CSV writer below and
+// other front ends (the Python module) read rows through it.
+template <class Sink>
+void visit_trace_row(const Run& run, Sink& sink);
 
 class TraceWriter {
  public:
@@ -25,11 +41,53 @@ class TraceWriter {
   void write_row(const Run& run);
 
  private:
-  void header_columns(std::string_view prefix, int n_joints);
-  void robot_fields(const Simulation& sim);
-  void num(double v);
   std::ostream& out_;
   const RunSpec* spec_;
 };
+
+template <class Sink>
+void visit_trace_robot(const Simulation& sim, Sink& sink) {
+  const int n = sim.scenario().robot.n;
+  const ModeState& m = sim.mode();
+  const State& s = sim.state();
+  const Kinematics& k = sim.kinematics();
+  const Controls& u = sim.controls();
+  sink.letter(mode_char(m.mode));
+  sink.letter(mode_char(m.from));
+  sink.letter(mode_char(m.to));
+  sink.number(s.x);
+  sink.number(s.y);
+  sink.number(s.theta);
+  for (int i = 0; i < n; ++i) sink.number(s.q[i]);
+  sink.number(k.p_e.x());
+  sink.number(k.p_e.y());
+  sink.number(sim.reference().p.x());
+  sink.number(sim.reference().p.y());
+  sink.number(u.u_v);
+  sink.number(u.u_w);
+  for (int i = 0; i < n; ++i) sink.number(u.u_q[i]);
+  sink.number(k.jpinv());
+  sink.number(k.d_feas);
+  sink.number(k.align);
+  sink.number(sim.path_s());
+}
+
+template <class Sink>
+void visit_trace_row(const Run& run, Sink& sink) {
+  sink.number(run.time());
+  if (run.transport()) {
+    sink.number(run.path_s());
+    sink.number(run.path_rate());
+    const Pose2 ref = run.reference_pose();
+    const Pose2 fit = run.fitted_pose();
+    sink.number(ref.p.x());
+    sink.number(ref.p.y());
+    sink.number(ref.phi);
+    sink.number(fit.p.x());
+    sink.number(fit.p.y());
+    sink.number(fit.phi);
+  }
+  for (int i = 0; i < run.num_robots(); ++i) visit_trace_robot(run.robot(i), sink);
+}
 
 }  // namespace mm

@@ -126,6 +126,69 @@ TEST(PaperScenario, IdenticalRunsGiveByteIdenticalTraces) {
   EXPECT_EQ(a, b);
 }
 
+// The caller's desired EE velocity (control/e_law_hook.hpp) replaces only
+// the built-in one: the built-in formula through the hook gives the same
+// run, bit for bit; it is told the time of the step's midpoint; and a
+// far too fast one is still saturated, bounded and guarded.
+struct HookCalls {
+  double k_e = 1.0;
+  double gain = 0.0;  // 0: the built-in formula; else gain * (p_ref - p_e) unsaturated
+  long calls = 0;
+  double last_t = -1.0;
+};
+
+Vec2 desired(void* context, const EDesiredQuery& q) {
+  auto& h = *static_cast<HookCalls*>(context);
+  ++h.calls;
+  h.last_t = q.t;
+  return h.gain == 0.0 ? Vec2(h.k_e * (q.ref.p - q.kin.p_e)) : Vec2(h.gain * (q.ref.p - q.kin.p_e));
+}
+
+TEST(EDesiredHook, TheBuiltInFormulaThroughTheHookGivesTheSameRun) {
+  const Scenario sc = load_scenario_arg("");  // a set-point: no feed-forward
+  HookCalls calls{sc.controller.k_e};
+  Simulation hooked(sc), plain(sc);
+  hooked.set_e_desired({&desired, &calls});
+  hooked.reset();
+  for (int k = 0; k < 4000; ++k) {
+    hooked.step();
+    plain.step();
+    ASSERT_EQ(hooked.state().q, plain.state().q) << "step " << k;
+    ASSERT_EQ(hooked.controls().u_q, plain.controls().u_q) << "step " << k;
+    ASSERT_EQ(hooked.mode().mode, plain.mode().mode) << "step " << k;
+    // In e the law was last evaluated at the midpoint of the coming step.
+    if (hooked.mode().mode == Mode::E) ASSERT_EQ(calls.last_t, hooked.time() + 0.5 * sc.sim.dt) << "step " << k;
+  }
+  EXPECT_GT(calls.calls, 1000);
+}
+
+TEST(EDesiredHook, AFarTooFastLawIsBoundedAndKeepsEveryGuarantee) {
+  const Scenario sc = load_scenario_arg("");
+  HookCalls calls{sc.controller.k_e, 50.0};
+  Simulation sim(sc);
+  sim.set_e_desired({&desired, &calls});
+  sim.reset();
+  testing::GuaranteeChecker check(sc);
+  check.observe(sim);
+  double max_speed = 0.0;
+  Vec2 ee = sim.kinematics().p_e;
+  for (int k = 0; k < 20000; ++k) {
+    const bool in_e = sim.mode().mode == Mode::E;
+    sim.step();
+    check.observe(sim);
+    if (in_e && sim.mode().mode == Mode::E) {
+      max_speed = std::max(max_speed, (sim.kinematics().p_e - ee).norm() / sc.sim.dt);
+    }
+    ee = sim.kinematics().p_e;
+  }
+  EXPECT_LE(max_speed, sc.controller.v_e_max * (1 + 1e-6));
+  EXPECT_GT(max_speed, 0.5 * sc.controller.v_e_max);
+  // Continuity is not promised for any law, only the guarantees.
+  for (const testing::Violation& v : check.violations()) {
+    EXPECT_NE(v.what.find("jump"), std::string::npos) << "t = " << v.t << ": " << v.what;
+  }
+}
+
 TEST(PrismaticScenario, KeepsEveryGuaranteeAndConverges) {
   const Scenario sc = load_scenario_arg("prismatic_4");
   Simulation sim(sc);

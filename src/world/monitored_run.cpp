@@ -1,0 +1,50 @@
+#include "world/monitored_run.hpp"
+
+namespace mm {
+
+namespace {
+
+bool has_world(const RunSpec& spec) {
+  const Scenario& first = spec.robots.front();
+  return !spec.cooperative() && (!first.world.props.empty() || !first.world.walls.empty());
+}
+
+}  // namespace
+
+MonitoredRun::MonitoredRun(const RunSpec& spec) : run_(spec) { start(); }
+
+void MonitoredRun::reset() {
+  run_.reset();
+  start();
+}
+
+void MonitoredRun::start() {
+  world_.reset();
+  push_.reset();
+  if (has_world(run_.spec())) {
+    world_.emplace(run_.spec().robots.front());
+    // [push] moves the target from the prop's pose (it has a prop, so a world).
+    push_ = PushTask::from(run_.robot(0).scenario());
+  }
+  monitor_.emplace(run_);
+  monitor_->observe(run_);
+}
+
+void MonitoredRun::step() {
+  run_.step();
+  if (world_) world_->advance(run_.robot(0));
+  if (push_) push_->update(run_.robot(0), *world_);
+  monitor_->observe(run_);
+}
+
+RunSummary MonitoredRun::summary() const {
+  RunSummary summary = monitor_->summary();
+  if (world_) summary.robots.front().wall_overlap_steps = world_->snapshot().overlap_steps;
+  if (push_) {
+    push_->report(*world_, summary.robots.front());  // clears converged unless the prop got to its goal
+    summary.converged = summary.robots.front().converged;
+  }
+  return summary;
+}
+
+}  // namespace mm
