@@ -40,11 +40,54 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# The Python module (python/, docs/python.md), for Debian's own python3:
+# another python3 may come first on PATH, so the interpreter is named.
+# MMSIM_PYTHON=AUTO (the default) builds it whenever pybind11 and numpy are
+# there for that interpreter, decided again at each configure, so a build
+# made before they were installed picks it up; ON insists, OFF leaves it out.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 the module is built and tested for")
+set(MMSIM_PYTHON AUTO CACHE STRING "Build the Python module (pybind11, numpy): AUTO, ON or OFF")
+set_property(CACHE MMSIM_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(MMSIM_PYTHON STREQUAL "AUTO")
+  set(MM_PYTHON OFF)
+  if(EXISTS ${Python_EXECUTABLE})
+    execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE MM_NUMPY_STATUS
+                    OUTPUT_QUIET ERROR_QUIET)
+    # FindPython first: pybind11 then takes its interpreter instead of
+    # searching PATH for one.
+    find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+    if(Python_FOUND)
+      find_package(pybind11 CONFIG QUIET)
+    endif()
+    if(Python_FOUND AND pybind11_FOUND AND MM_NUMPY_STATUS EQUAL 0)
+      set(MM_PYTHON ON)
+    endif()
+  endif()
+  message(STATUS "mmsim: Python module ${MM_PYTHON} (MMSIM_PYTHON=AUTO: pybind11 and numpy for ${Python_EXECUTABLE})")
+elseif(MMSIM_PYTHON)
+  set(MM_PYTHON ON)
+else()
+  set(MM_PYTHON OFF)
+endif()
+if(MM_PYTHON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  # The module is a shared object made of the same static libraries as the
+  # programs, so they are compiled as position-independent code. Without
+  # semantic interposition the code is the same as the default -fPIE's
+  # (bench/step_bench measures a step either way, docs/python.md "Cost").
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # src/: the core's libraries, then the world, scene, renderer, panel,
 # argument reader and offscreen layers, and the window (src/CMakeLists.txt);
-# headless/: the mmsim-headless program.
+# headless/: the mmsim-headless program; python/: the Python module.
 add_subdirectory(src)
 add_subdirectory(headless)
+if(MM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(MMSIM_BUILD_TESTS)
   enable_testing()

@@ -2,11 +2,16 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build run test test-app-slow mutate bench clean format san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
+.PHONY: build python run test test-app-slow mutate bench clean format san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The Python module alone (python/, docs/python.md): build/python/mmsim.
+python:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_PYTHON=ON
+	cmake --build $(BUILD) -j $(JOBS) --target python
 
 # The main job: the window on the built-in paper scenario. Without a display
 # (mmsim exits 3), the same scenario rendered headless, with where it went.
@@ -57,8 +62,12 @@ SAN_ENV = GALLIUM_DRIVER=softpipe \
   ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+# No Python module here (MMSIM_PYTHON=OFF): an ASan-instrumented extension
+# cannot be loaded into Debian's uninstrumented python3 without preloading
+# the ASan runtime, and LSan would then report the interpreter's own
+# allocations that live until exit. The module's tests run in the main build.
 san-configure:
-	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF -DMMSIM_BUILD_FUZZ=ON \
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DMMSIM_BUILD_BENCH=OFF -DMMSIM_BUILD_FUZZ=ON -DMMSIM_PYTHON=OFF \
 	  -DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_EXE_LINKER_FLAGS=$(SAN_FLAGS)"
 san-build: san-configure

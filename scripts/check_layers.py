@@ -10,6 +10,8 @@ The layers, from the bottom up (README, "Layout"):
   src/render, src/ui                    on the core and the scene
   src/offscreen                         on the core, the scene and the renderer
   src/app (the window), headless/       on any of the above, not on each other
+  python/ (the Python module)           on any of the above but the window, and
+                                        headless/render/panel_hook.hpp (the render's panel and camera)
 
 Prints one line per include that breaks a rule (file:line, the include,
 the rule) and exits 1 if there is any; exits 0 otherwise.
@@ -29,6 +31,7 @@ OUTER = {
     "offscreen": {"scene", "render"},
     "app": {"world", "scene", "render", "ui", "cli", "offscreen"},
     "headless": {"world", "scene", "render", "ui", "cli", "offscreen"},
+    "python": {"world", "scene", "render", "ui", "cli", "offscreen", "headless/render/panel_hook.hpp"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
@@ -36,8 +39,8 @@ INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 def layer_of(path):
     """The layer of a source file, as 'core/NAME' or an outer layer's name."""
     parts = path.parts
-    if parts[0] == "headless":
-        return "headless"
+    if parts[0] in ("headless", "python"):
+        return parts[0]
     if parts[0] == "src" and len(parts) > 2:
         if parts[1] == "core" and len(parts) > 3:
             return "core/" + parts[2]
@@ -74,7 +77,7 @@ def allowed(own, target, include):
 
 def check(root):
     broken = []
-    files = sorted(p for d in ("src", "headless") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp", ".h"))
+    files = sorted(p for d in ("src", "headless", "python") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp", ".h"))
     for f in files:
         rel = f.relative_to(root)
         own = layer_of(rel)

@@ -4,7 +4,8 @@
 set -eu
 need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev"
 if [ "${1:-build}" = test ]; then
-  need="$need python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev"
+  # python3-*, pybind11-dev: the Python module and its tests (docs/python.md).
+  need="$need python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas python3-pil"
 fi
 missing=""
 for p in $need; do

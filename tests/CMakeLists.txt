@@ -141,3 +141,8 @@ mm_test(soak_test core/sim/soak_test.cpp)
 target_link_libraries(soak_test PRIVATE mm_test_support)
 mm_test(toml_text_check_test core/io/toml_text_check_test.cpp)
 target_compile_definitions(toml_text_check_test PRIVATE MMSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The Python module's pytest suite (python/, docs/python.md).
+if(MM_PYTHON)
+  add_subdirectory(python)
+endif()

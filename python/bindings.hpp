@@ -1,0 +1,102 @@
+// The C++ side of the Python module (docs/python.md): the objects that the
+// Python classes hold and the functions that register each part. A thin
+// layer: every rule, law and number comes from the core, the world, the
+// scene and the renderer, as the CLI uses them.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/scenario_loader.hpp"
+#include "core/spec/run_spec.hpp"
+#include "scene/history.hpp"
+#include "world/monitored_run.hpp"
+
+namespace mm::py {
+
+namespace pyb = pybind11;
+
+// A loaded scenario: the CLI argument it came from, the --set overrides in
+// force, and the run they give. Parameter writes load it again with one more
+// override, so a write obeys exactly the rules of --set and fails with the
+// CLI's message.
+struct PyScenario {
+  std::string arg;
+  std::vector<Override> overrides;
+  RunSpec spec;
+};
+
+PyScenario load_scenario(const std::string& arg, const std::vector<Override>& overrides);
+
+// The value of a Python object as TOML value text, as --set takes it.
+std::string toml_value_text(const pyb::handle& value);
+
+// The trace's row layout as a numpy structured dtype: one float64 per
+// number column and one 'U1' per mode letter, packed, in the trace's order.
+struct TraceLayout {
+  pyb::dtype dtype;
+  std::size_t row_bytes = 0;
+};
+TraceLayout trace_layout(const RunSpec& spec);
+// Appends the run's current row in that layout.
+void append_trace_row(const Run& run, std::vector<unsigned char>& rows);
+// rows (row_bytes each) as a structured array.
+pyb::array trace_array(const TraceLayout& layout, const std::vector<unsigned char>& rows);
+
+class PySimulation;
+
+// The state an e law is called with: valid during the call only.
+struct LawState {
+  const EDesiredQuery* query = nullptr;
+  const PySimulation* sim = nullptr;
+  Kinematics full;  // the whole kinematics at query->state, computed on demand
+  bool full_valid = false;
+  const EDesiredQuery& get() const;
+};
+
+// One robot stepped as `run` steps it, with the history render() draws.
+class PySimulation {
+ public:
+  PySimulation(const PyScenario& scenario, pyb::object e_law);
+  ~PySimulation();
+  PySimulation(const PySimulation&) = delete;
+  PySimulation& operator=(const PySimulation&) = delete;
+
+  void step(long n);
+  void reset();
+  void set_target(double x, double y);
+
+  const RunSpec& spec() const { return spec_; }
+  const MonitoredRun& monitored() const { return *run_; }
+  const Simulation& sim() const { return run_->run().robot(0); }
+  const std::vector<scene::History>& histories() const { return histories_; }
+  pyb::object e_law() const { return e_law_; }
+  LawState& law_state() { return *law_state_; }
+  pyb::object law_state_object() const { return law_state_object_; }
+
+ private:
+  void check_usable() const;
+  void record();
+  RunSpec spec_;
+  std::unique_ptr<MonitoredRun> run_;
+  std::vector<scene::History> histories_;
+  pyb::object e_law_;  // None: the built-in law
+  // What e_law's state argument reads; shared with its Python object, which
+  // may outlive the simulation (it then refuses every read).
+  std::shared_ptr<LawState> law_state_ = std::make_shared<LawState>();
+  pyb::object law_state_object_;  // the Python object of law_state_, made once
+  std::string broken_;            // why the simulation must be reset, or ""
+};
+
+void bind_scenario(pyb::module_& m);
+void bind_run(pyb::module_& m);
+void bind_simulation(pyb::module_& m);
+void bind_render(pyb::module_& m);
+void bind_sweep(pyb::module_& m);
+
+}  // namespace mm::py

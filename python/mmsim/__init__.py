@@ -1,0 +1,229 @@
+"""mmsim for Python: load a scenario, run it, step it, render it, sweep it.
+
+A thin layer over mmsim's C++ core (the extension mmsim._core): the
+controller, the loader's rules, the trace, the summary, the renderer and the
+sweep are the ones mmsim-headless uses. docs/python.md walks through it.
+
+    import mmsim
+    scenario = mmsim.load("paper_3r", set={"controller.rho_switch": 3.5})
+    result = mmsim.run(scenario)
+    result.summary["converged"], result.trace["jpinv"]
+"""
+import json
+import warnings as _warnings
+
+import numpy as _np
+
+from . import _core
+from ._core import InputError, IoError, LawState, Simulation as _Simulation
+
+__all__ = ["load", "run", "Simulation", "render", "sweep", "keys", "Scenario", "Result", "InputError",
+           "ScenarioWarning"]
+
+
+class ScenarioWarning(UserWarning):
+    """A failed warning condition of the loader (the CLI prints these on stderr)."""
+
+
+def keys():
+    """The parameter table's keys, e.g. 'controller.rho_switch', in its order."""
+    return [k for k, _, _ in _core._param_keys()]
+
+
+_SECTIONS = {}
+for _key, _unit, _meaning in _core._param_keys():
+    _section, _name = _key.split(".", 1)
+    _SECTIONS.setdefault(_section, {})[_name] = (_unit, _meaning)
+
+
+class _Section:
+    """scenario.controller, scenario.sim: the parameters as attributes."""
+
+    def __init__(self, scenario, section):
+        object.__setattr__(self, "_scenario", scenario)
+        object.__setattr__(self, "_section", section)
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return self._scenario._core.get(f"{self._section}.{name}")
+
+    def __setattr__(self, name, value):
+        self._scenario.set(f"{self._section}.{name}", value)
+
+    def __dir__(self):
+        return sorted(_SECTIONS[self._section])
+
+    def __repr__(self):
+        values = ", ".join(f"{n}={getattr(self, n)!r}" for n in _SECTIONS[self._section])
+        return f"<{self._section}: {values}>"
+
+
+class Scenario:
+    """A loaded scenario. Parameters read and write as attributes,
+    scenario.controller.rho_switch or scenario.sim.dt, or by key,
+    scenario["controller.rho_switch"]. A write goes through the loader as
+    --set KEY=VALUE does, so it obeys the same rules, and a bad value raises
+    InputError with the CLI's message and leaves the scenario as it was.
+    Scenario.set(key, value) writes any key --set takes (joints.1.min, ...).
+    """
+
+    def __init__(self, core):
+        self._core = core
+
+    @property
+    def controller(self):
+        return _Section(self, "controller")
+
+    @property
+    def sim(self):
+        return _Section(self, "sim")
+
+    name = property(lambda self: self._core.name)
+    source = property(lambda self: self._core.source)
+    n_joints = property(lambda self: self._core.n_joints)
+    num_robots = property(lambda self: self._core.num_robots)
+    cooperative = property(lambda self: self._core.cooperative)
+    warnings = property(lambda self: list(self._core.warnings))
+    overrides = property(lambda self: dict(self._core.overrides), doc="The --set values in force, as TOML text.")
+
+    def set(self, key, value):
+        before = set(self._core.warnings)
+        self._core.set(key, value)
+        _warn(w for w in self._core.warnings if w not in before)
+
+    def get(self, key):
+        return self._core.get(key)
+
+    def __getitem__(self, key):
+        return self._core.get(key)
+
+    def __setitem__(self, key, value):
+        self.set(key, value)
+
+    def copy(self):
+        return Scenario(self._core.copy())
+
+    def __repr__(self):
+        sets = "".join(f" --set {k}={v}" for k, v in self.overrides.items())
+        return f"<mmsim.Scenario {self.name!r} ({self.source}){sets}>"
+
+
+def _warn(messages):
+    for m in messages:
+        _warnings.warn(m, ScenarioWarning, stacklevel=3)
+
+
+def load(name_or_path="", set=None):
+    """A scenario by name (assets/scenarios/NAME.toml), path, or '' for the
+    built-in paper_3r; set: {key: value} overrides, applied as --set."""
+    scenario = Scenario(_core._load(str(name_or_path), set))
+    _warn(scenario.warnings)
+    return scenario
+
+
+def _core_of(scenario):
+    if isinstance(scenario, Scenario):
+        return scenario._core
+    if isinstance(scenario, str):
+        return _core._load(scenario, None)
+    raise TypeError(f"expected an mmsim.Scenario (mmsim.load) or a scenario name, not {type(scenario).__name__}")
+
+
+class Result:
+    """What run() returns: trace (structured array, the trace CSV's columns),
+    summary (the JSON summary as a dict), columns, to_pandas()."""
+
+    def __init__(self, trace, summary):
+        self.trace = trace
+        self.summary = summary
+
+    @property
+    def columns(self):
+        return list(self.trace.dtype.names) if self.trace is not None else []
+
+    def to_pandas(self):
+        """The trace as a pandas DataFrame (pandas must be installed)."""
+        import pandas
+        return pandas.DataFrame.from_records(self.trace)
+
+    def __repr__(self):
+        rows = 0 if self.trace is None else len(self.trace)
+        return f"<mmsim.Result converged={self.summary.get('converged')} rows={rows}>"
+
+
+def run(scenario, duration=None, trace_every=1, trace=True):
+    """Runs the scenario as `mmsim-headless run` does (its Box2D world and
+    [push] task included) for duration [s] (default sim.duration). The trace
+    keeps every trace_every-th row and the last, as --trace-every does."""
+    rows, summary = _core._run(_core_of(scenario), duration, int(trace_every), bool(trace))
+    return Result(rows, json.loads(summary))
+
+
+class Simulation(_Simulation):
+    """One robot, stepped as `mmsim-headless run` steps it.
+
+    Simulation(scenario, e_law=None): e_law(t, state, ref) -> the desired EE
+    velocity [m/s] as a length-2 array, in place of the e law's own
+    v_ff + k_e (p_ref - p_e). The hybrid controller still wraps it: it is
+    saturated to v_e_max, solved with J^+, bounded by (8) and the e-law
+    guard, and the switching, m, p and t are unchanged. state has the
+    attributes of a Simulation (t, mode, q, pose, ee, J, jpinv, d_feas,
+    align) and is valid during the call only; ref is the reference point.
+    """
+
+    def __init__(self, scenario, e_law=None):
+        super().__init__(_core_of(scenario), e_law)
+
+    @property
+    def summary(self):
+        """The run's summary so far, as run() gives it (wall_s is 0)."""
+        return json.loads(self._summary_json)
+
+    def trace_row(self):
+        """The current row of the trace, with run()'s dtype."""
+        return self._trace_row()[0]
+
+
+def render(what, size=(1280, 720), panel=False):
+    """An H x W x 3 uint8 frame, as `mmsim-headless render` draws it: a
+    Scenario at t = 0, or a Simulation now (its trail and ghosts included,
+    the camera fitted at t = 0). panel=True draws the window's panel too."""
+    width, height = (int(v) for v in size)
+    if isinstance(what, _Simulation):
+        return _core._render_simulation(what, width, height, bool(panel))
+    return _core._render_scenario(_core_of(what), width, height, bool(panel))
+
+
+_SWEEP_TEXT = {"status", "reason"}
+_SWEEP_INT = {"index"}
+
+
+def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None):
+    """The rows of `mmsim-headless sweep` (samples, seed, --vary "KEY=LO:HI"
+    ranges, margin and target radius as its options; threads=0: every core)
+    as a structured array with the CSV's columns. Empty fields (a rejected
+    sample's results) are NaN."""
+    if isinstance(vary, str):
+        vary = [vary]
+    columns, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
+                                 margin, target_radius)
+    fields = []
+    for i, name in enumerate(columns):
+        if name in _SWEEP_TEXT:
+            width = max([1] + [len(r[i]) for r in rows])
+            fields.append((name, f"<U{width}"))
+        elif name in _SWEEP_INT:
+            fields.append((name, "<i8"))
+        else:
+            fields.append((name, "<f8"))
+    out = _np.empty(len(rows), dtype=fields)
+    for i, (name, kind) in enumerate(fields):
+        values = [r[i] for r in rows]
+        if kind == "<f8":
+            out[name] = [float(v) if v != "" else _np.nan for v in values]
+        elif kind == "<i8":
+            out[name] = [int(v) for v in values]
+        else:
+            out[name] = values
+    return out

@@ -1,0 +1,113 @@
+// mmsim.render: one frame as mmsim-headless render draws it (OSMesa, the
+// same scene, camera and panel), as an H x W x 3 uint8 array.
+#include <pybind11/stl.h>
+
+#include <cstring>
+
+#include "bindings.hpp"
+#include "core/util/input_error.hpp"
+#include "headless/render/panel_hook.hpp"
+#include "offscreen/osmesa_context.hpp"
+#include "render/gl_renderer.hpp"
+#include "scene/run_scene.hpp"
+#include "world/run_world.hpp"
+
+namespace mm::py {
+
+namespace {
+
+constexpr int kMinSide = 8, kMaxSide = 8192;  // [px], as render --size
+
+// One GL context and renderer for the process, made on the first render:
+// compiling the shaders and uploading the font cost more than a frame.
+struct Gl {
+  offscreen::OsMesaContext context{kMinSide, kMinSide};
+  render::Renderer renderer;
+  Gl() { renderer.init(); }
+};
+
+Gl& gl() {
+  static Gl* instance = new Gl();  // never destroyed: Mesa may be gone at exit
+  return *instance;
+}
+
+// Draws run (whose histories and world are given) into a width x height
+// frame: the camera fitted to the run at t = 0 (start), as render does.
+pyb::array draw(const Run& run, const Run& start, const std::vector<scene::History>& histories,
+                const WorldSnapshot* snapshot, const Pose2* object, int width, int height, bool panel) {
+  std::vector<std::uint8_t> rgba;
+  {
+    Gl& g = gl();
+    g.context.resize(width, height);
+    const scene::Camera camera = cli::frame_camera(start, width, height, panel);
+    scene::Scene frame;
+    scene::build_run_scene(run, histories, snapshot, object, camera, scene::SceneOptions{}, frame);
+    g.renderer.draw(frame, camera);
+    if (panel) {
+      cli::PanelHook hook = cli::make_panel_hook(run);
+      if (!hook) throw InputError("panel", "render(panel=True): the panel is not built in");
+      hook(width, height);
+    }  // the panel's GL objects are freed here, with the context current
+    g.renderer.read_pixels(rgba);
+  }
+  // GL's rows run bottom to top; an image's top to bottom. Alpha is dropped.
+  pyb::array_t<std::uint8_t> out({height, width, 3});
+  std::uint8_t* dst = out.mutable_data();
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
+    for (int x = 0; x < width; ++x, src += 4, dst += 3) std::memcpy(dst, src, 3);
+  }
+  return out;
+}
+
+void check_size(int width, int height) {
+  if (width < kMinSide || width > kMaxSide || height < kMinSide || height > kMaxSide) {
+    throw InputError("size", "size (" + std::to_string(width) + ", " + std::to_string(height) +
+                                 "): each side must be " + std::to_string(kMinSide) + " to " +
+                                 std::to_string(kMaxSide) + " px");
+  }
+}
+
+}  // namespace
+
+void bind_render(pyb::module_& m) {
+  m.def(
+      "_render_scenario",
+      [](const PyScenario& s, int width, int height, bool panel) {
+        check_size(width, height);
+        // The frame at t = 0, as render's first frame.
+        Run run(s.spec);
+        RunWorld world(s.spec);
+        std::vector<scene::History> histories;
+        for (int i = 0; i < run.num_robots(); ++i) {
+          histories.emplace_back(s.spec.sim.dt);
+          histories.back().record(run.robot(i));
+        }
+        const std::optional<WorldSnapshot> snapshot = world.snapshot();
+        const std::optional<Pose2> object = world.object_pose();
+        return draw(run, run, histories, snapshot ? &*snapshot : nullptr, object ? &*object : nullptr, width, height,
+                    panel);
+      },
+      pyb::arg("scenario"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"));
+  m.def(
+      "_render_simulation",
+      [](const PySimulation& s, int width, int height, bool panel) {
+        check_size(width, height);
+        const Run& run = s.monitored().run();
+        const Run start(s.spec());
+        // Without props and walls nothing in the world moves on its own, so
+        // a world put at the current pose shows what render's would.
+        std::optional<World> fresh;
+        const World* world = s.monitored().world();
+        if (!world) {
+          fresh.emplace(run.robot(0).scenario());
+          fresh->reset(run.robot(0));
+          world = &*fresh;
+        }
+        const WorldSnapshot snapshot = world->snapshot();
+        return draw(run, start, s.histories(), &snapshot, nullptr, width, height, panel);
+      },
+      pyb::arg("simulation"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"));
+}
+
+}  // namespace mm::py

@@ -1,0 +1,102 @@
+// mmsim.run: the loop of `mmsim-headless run` (world/monitored_run.hpp),
+// its trace rows as a numpy structured array and its JSON summary.
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "bindings.hpp"
+#include "core/sim/summary_format.hpp"
+#include "core/sim/trace_writer.hpp"
+#include "core/util/input_error.hpp"
+
+namespace mm::py {
+
+namespace {
+
+// Writes a row's fields into packed records: a double per number, a UCS-4
+// code unit per mode letter (numpy's 'U1').
+struct RecordSink {
+  std::vector<unsigned char>& out;
+  void number(double v) {
+    const std::size_t at = out.size();
+    out.resize(at + sizeof v);
+    std::memcpy(out.data() + at, &v, sizeof v);
+  }
+  void letter(char c) {
+    const std::uint32_t code = static_cast<unsigned char>(c);
+    const std::size_t at = out.size();
+    out.resize(at + sizeof code);
+    std::memcpy(out.data() + at, &code, sizeof code);
+  }
+};
+
+}  // namespace
+
+TraceLayout trace_layout(const RunSpec& spec) {
+  pyb::list fields;
+  std::size_t bytes = 0;
+  for (const TraceColumn& c : trace_columns(spec)) {
+    fields.append(pyb::make_tuple(c.name, c.letter ? "<U1" : "<f8"));
+    bytes += c.letter ? 4 : 8;
+  }
+  return {pyb::dtype::from_args(fields), bytes};
+}
+
+void append_trace_row(const Run& run, std::vector<unsigned char>& rows) {
+  RecordSink sink{rows};
+  visit_trace_row(run, sink);
+}
+
+pyb::array trace_array(const TraceLayout& layout, const std::vector<unsigned char>& rows) {
+  const auto n = static_cast<pyb::ssize_t>(rows.size() / layout.row_bytes);
+  pyb::array out(layout.dtype, std::vector<pyb::ssize_t>{n});
+  if (n > 0) std::memcpy(out.mutable_data(), rows.data(), rows.size());
+  return out;
+}
+
+void bind_run(pyb::module_& m) {
+  m.def(
+      "_run",
+      [](const PyScenario& scenario, std::optional<double> duration_arg, long every, bool with_trace) {
+        const RunSpec& spec = scenario.spec;
+        const double duration = duration_arg.value_or(spec.sim.duration);
+        if (!(duration > 0) || !std::isfinite(duration)) {
+          throw InputError("duration", "duration " + std::to_string(duration) + ": expected a number > 0 [s]");
+        }
+        if (duration / spec.sim.dt > 1e10) {
+          throw InputError("duration", "duration " + std::to_string(duration) + ": more than 1e10 steps of sim.dt");
+        }
+        if (every < 1) throw InputError("trace_every", "trace_every " + std::to_string(every) + ": expected >= 1");
+        const TraceLayout layout = trace_layout(spec);
+        const long steps = std::lround(duration / spec.sim.dt);
+        std::vector<unsigned char> rows;
+        std::string summary;
+        {
+          pyb::gil_scoped_release nogil;
+          if (with_trace) rows.reserve(static_cast<std::size_t>(steps / every + 2) * layout.row_bytes);
+          const auto wall0 = std::chrono::steady_clock::now();
+          MonitoredRun monitored(spec);
+          const Run& run = monitored.run();
+          if (with_trace) append_trace_row(run, rows);
+          for (long k = 1; k <= steps; ++k) {
+            monitored.step();
+            if (with_trace && (k % every == 0 || k == steps)) append_trace_row(run, rows);
+            if (!run.finite()) {
+              throw std::runtime_error(
+                  "internal error: the state became non-finite at t = " + std::to_string(run.time()) + " s");
+            }
+          }
+          RunSummary s = monitored.summary();
+          s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+          summary = summary_json(s);
+        }
+        pyb::object trace = with_trace ? pyb::object(trace_array(layout, rows)) : pyb::none();
+        return pyb::make_tuple(trace, summary);
+      },
+      pyb::arg("scenario"), pyb::arg("duration") = pyb::none(), pyb::arg("trace_every") = 1, pyb::arg("trace") = true);
+  m.def("_trace_dtype", [](const PyScenario& s) { return trace_layout(s.spec).dtype; });
+}
+
+}  // namespace mm::py

@@ -1,0 +1,100 @@
+"""Bad keys and bad values: a Python exception (mmsim.InputError, a
+ValueError) whose message is the CLI's, naming the same key."""
+import pytest
+
+import mmsim
+
+
+def cli_error(cli, *args):
+    r = cli("run", *args, "--duration", "0.001", ok=(2,))
+    prefix = "mmsim-headless: error: "
+    assert r.stderr.startswith(prefix), r.stderr
+    return r.stderr[len(prefix):].rstrip("\n")
+
+
+@pytest.mark.parametrize("key, value, text", [
+    ("controller.rhoo", 6.0, "6.0"),               # a misspelt key
+    ("controller.rho_switch", 6.0, "6.0"),         # rho' < rho broken
+    ("controller.k_e", -1.0, "-1.0"),              # must be > 0
+    ("controller.platform_assist", 3, "3"),        # a flag needs true or false
+    ("sim.dt", 0.5, "0.5"),                        # the step against dtau^t
+    ("controller.u_q_max", [1.0, 2.0], "[1.0, 2.0]"),  # one per joint
+])
+def test_load_with_a_bad_set_raises_the_cli_message(cli, key, value, text):
+    expected = cli_error(cli, "paper_3r", "--set", f"{key}={text}")
+    with pytest.raises(mmsim.InputError) as e:
+        mmsim.load("paper_3r", set={key: value})
+    assert str(e.value) == expected
+    assert isinstance(e.value, ValueError)
+    assert e.value.key
+
+
+def test_an_attribute_write_is_checked_as_set_and_leaves_the_scenario_unchanged(cli):
+    scenario = mmsim.load("paper_3r")
+    expected = cli_error(cli, "paper_3r", "--set", "controller.rho_switch=6.0")
+    with pytest.raises(mmsim.InputError) as e:
+        scenario.controller.rho_switch = 6.0
+    assert str(e.value) == expected
+    assert e.value.key == "controller.rho_switch"
+    assert scenario.controller.rho_switch == 4.0
+    assert scenario.overrides == {}
+    # A good value goes in, and reads back.
+    scenario.controller.rho_switch = 3.5
+    assert scenario.controller.rho_switch == 3.5
+    assert scenario["controller.rho_switch"] == 3.5
+    assert scenario.overrides == {"controller.rho_switch": "3.5"}
+
+
+def test_a_write_against_an_earlier_write_names_the_same_key_as_the_cli(cli):
+    scenario = mmsim.load("paper_3r", set={"controller.rho": 6.0})
+    expected = cli_error(cli, "paper_3r", "--set", "controller.rho=6.0", "--set", "controller.rho_switch=6.5")
+    with pytest.raises(mmsim.InputError) as e:
+        scenario.controller.rho_switch = 6.5
+    assert str(e.value) == expected
+
+
+def test_any_key_can_be_set_with_the_cli_rules(cli):
+    scenario = mmsim.load("paper_3r")
+    scenario.set("joints.1.min", -1.5)
+    assert scenario.overrides == {"joints.1.min": "-1.5"}
+    expected = cli_error(cli, "paper_3r", "--set", "joints.1.min=5.0")
+    with pytest.raises(mmsim.InputError) as e:
+        scenario.set("joints.1.min", 5.0)
+    assert str(e.value) == expected
+
+
+def test_an_unknown_scenario_raises_the_cli_message(cli):
+    expected = cli_error(cli, "no_such_scenario")
+    with pytest.raises(mmsim.InputError) as e:
+        mmsim.load("no_such_scenario")
+    assert str(e.value) == expected
+
+
+def test_reading_an_unknown_parameter_suggests_the_near_one():
+    scenario = mmsim.load("paper_3r")
+    with pytest.raises(KeyError, match="did you mean 'controller.rho'"):
+        scenario.controller.rhoo
+    with pytest.raises(KeyError):
+        scenario["sim.dtt"]
+
+
+def test_parameters_read_as_the_file_gives_them():
+    scenario = mmsim.load("paper_3r")
+    assert scenario.controller.rho == 5.0
+    assert scenario.controller.predictive_switch is True
+    assert scenario.sim.dt == 0.001
+    assert list(scenario.controller.u_q_max) == [2.0, 2.0, 2.0] or len(scenario.controller.u_q_max) == 3
+    assert "controller.rho_switch" in mmsim.keys() and "sim.dt" in mmsim.keys()
+    assert "rho_switch" in dir(scenario.controller)
+
+
+def test_bad_run_arguments_raise():
+    scenario = mmsim.load("paper_3r")
+    with pytest.raises(mmsim.InputError, match="duration"):
+        mmsim.run(scenario, duration=-1)
+    with pytest.raises(mmsim.InputError, match="trace_every"):
+        mmsim.run(scenario, duration=1, trace_every=0)
+    with pytest.raises(mmsim.InputError, match="size"):
+        mmsim.render(scenario, size=(4, 4))
+    with pytest.raises(TypeError, match="cannot write a dict"):
+        scenario.controller.k_e = {}

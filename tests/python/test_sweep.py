@@ -1,0 +1,70 @@
+"""mmsim.sweep against mmsim-headless sweep: the same rows."""
+import csv
+import math
+
+import numpy as np
+import pytest
+
+import mmsim
+
+
+def cli_rows(cli, tmp_path, *args):
+    out = tmp_path / "sweep.csv"
+    cli("sweep", *args, "--out", out)
+    lines = [l for l in out.read_text().splitlines() if not l.startswith("#")]
+    reader = csv.reader(lines)
+    header = next(reader)
+    return header, list(reader)
+
+
+def assert_rows_equal(array, header, rows):
+    assert list(array.dtype.names) == header
+    assert len(array) == len(rows)
+    for i, row in enumerate(rows):
+        for name, text in zip(header, row):
+            if name == "wall_s":
+                continue
+            value = array[name][i]
+            if isinstance(value, str):
+                assert value == text, (i, name)
+            elif text == "":
+                assert math.isnan(value), (i, name)
+            else:
+                expected = float(text)
+                assert value == expected or (math.isnan(value) and math.isnan(expected)), (i, name, value, text)
+
+
+def test_sweep_equals_the_cli(cli, tmp_path):
+    header, rows = cli_rows(cli, tmp_path, "paper_3r", "--samples", "6", "--seed", "3", "--threads", "2",
+                            "--duration", "4")
+    array = mmsim.sweep(mmsim.load("paper_3r"), samples=6, seed=3, threads=2, duration=4)
+    assert_rows_equal(array, header, rows)
+    assert set(array["status"]) <= {"ok", "rejected", "nonfinite"}
+    assert array["index"].tolist() == list(range(6))
+
+
+def test_sweep_with_vary_and_set_equals_the_cli(cli, tmp_path):
+    header, rows = cli_rows(cli, tmp_path, "paper_3r", "--samples", "5", "--seed", "11", "--threads", "1",
+                            "--duration", "3", "--vary", "controller.k_e=0.5:2", "--set", "controller.rho_switch=3.8",
+                            "--margin", "0.3", "--target-radius", "2")
+    scenario = mmsim.load("paper_3r", set={"controller.rho_switch": "3.8"})
+    array = mmsim.sweep(scenario, samples=5, seed=11, threads=1, duration=3, vary=["controller.k_e=0.5:2"],
+                        margin=0.3, target_radius=2)
+    assert_rows_equal(array, header, rows)
+    assert np.all((array["controller.k_e"] >= 0.5) & (array["controller.k_e"] <= 2))
+
+
+def test_threads_do_not_change_the_rows():
+    scenario = mmsim.load("paper_3r")
+    a = mmsim.sweep(scenario, samples=4, seed=5, threads=1, duration=2)
+    b = mmsim.sweep(scenario, samples=4, seed=5, threads=2, duration=2)
+    for name in a.dtype.names:
+        if name != "wall_s":
+            assert np.array_equal(a[name], b[name], equal_nan=a.dtype[name].kind == "f"), name
+
+
+def test_bad_sweep_arguments_raise_the_cli_message(cli, tmp_path):
+    r = cli("sweep", "paper_3r", "--samples", "2", "--vary", "controller.k_e=2", "--out", tmp_path / "x.csv", ok=(2,))
+    with pytest.raises(mmsim.InputError) as e:
+        mmsim.sweep(mmsim.load("paper_3r"), samples=2, vary=["controller.k_e=2"])
+    assert str(e.value) in r.stderr
