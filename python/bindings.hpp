@@ -43,8 +43,8 @@ struct TraceLayout {
   std::size_t row_bytes = 0;
 };
 TraceLayout trace_layout(const RunSpec& spec);
-// Appends the run's current row in that layout.
-void append_trace_row(const Run& run, std::vector<unsigned char>& rows);
+// Appends the run's current row in that layout (row_bytes long).
+void append_trace_row(const Run& run, std::size_t row_bytes, std::vector<unsigned char>& rows);
 // rows (row_bytes each) as a structured array.
 pyb::array trace_array(const TraceLayout& layout, const std::vector<unsigned char>& rows);
 

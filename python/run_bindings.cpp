@@ -15,20 +15,18 @@ namespace mm::py {
 
 namespace {
 
-// Writes a row's fields into packed records: a double per number, a UCS-4
-// code unit per mode letter (numpy's 'U1').
+// Writes a row's fields into a packed record: a double per number, a
+// UCS-4 code unit per mode letter (numpy's 'U1').
 struct RecordSink {
-  std::vector<unsigned char>& out;
+  unsigned char* at;
   void number(double v) {
-    const std::size_t at = out.size();
-    out.resize(at + sizeof v);
-    std::memcpy(out.data() + at, &v, sizeof v);
+    std::memcpy(at, &v, sizeof v);
+    at += sizeof v;
   }
   void letter(char c) {
     const std::uint32_t code = static_cast<unsigned char>(c);
-    const std::size_t at = out.size();
-    out.resize(at + sizeof code);
-    std::memcpy(out.data() + at, &code, sizeof code);
+    std::memcpy(at, &code, sizeof code);
+    at += sizeof code;
   }
 };
 
@@ -44,8 +42,10 @@ TraceLayout trace_layout(const RunSpec& spec) {
   return {pyb::dtype::from_args(fields), bytes};
 }
 
-void append_trace_row(const Run& run, std::vector<unsigned char>& rows) {
-  RecordSink sink{rows};
+void append_trace_row(const Run& run, std::size_t row_bytes, std::vector<unsigned char>& rows) {
+  const std::size_t at = rows.size();
+  rows.resize(at + row_bytes);
+  RecordSink sink{rows.data() + at};
   visit_trace_row(run, sink);
 }
 
@@ -79,10 +79,10 @@ void bind_run(pyb::module_& m) {
           const auto wall0 = std::chrono::steady_clock::now();
           MonitoredRun monitored(spec);
           const Run& run = monitored.run();
-          if (with_trace) append_trace_row(run, rows);
+          if (with_trace) append_trace_row(run, layout.row_bytes, rows);
           for (long k = 1; k <= steps; ++k) {
             monitored.step();
-            if (with_trace && (k % every == 0 || k == steps)) append_trace_row(run, rows);
+            if (with_trace && (k % every == 0 || k == steps)) append_trace_row(run, layout.row_bytes, rows);
             if (!run.finite()) {
               throw std::runtime_error(
                   "internal error: the state became non-finite at t = " + std::to_string(run.time()) + " s");

@@ -261,9 +261,10 @@ void bind_simulation(pyb::module_& m) {
       .def_property_readonly("_summary_json",
                              [](const PySimulation& s) { return summary_json(s.monitored().summary()); })
       .def("_trace_row", [](const PySimulation& s) {
+        const TraceLayout layout = trace_layout(s.spec());
         std::vector<unsigned char> row;
-        append_trace_row(s.monitored().run(), row);
-        return trace_array(trace_layout(s.spec()), row);
+        append_trace_row(s.monitored().run(), layout.row_bytes, row);
+        return trace_array(layout, row);
       });
 }
 
