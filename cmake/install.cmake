@@ -46,6 +46,8 @@ set(MM_PUBLIC_HEADERS
   # What those include.
   core/control/conditions.hpp
   core/control/controller.hpp
+  core/control/e_law_hook.hpp
+  core/control/mode_laws.hpp
   core/control/params.hpp
   core/control/switching.hpp
   core/model/kinematics.hpp

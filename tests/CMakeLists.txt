@@ -167,3 +167,7 @@ add_test(NAME git_commit_script
 set_tests_properties(git_commit_script PROPERTIES TIMEOUT 60)
 # cmake --install, a copied prefix, and a program built on find_package(mmsim).
 add_subdirectory(install)
+# The Python module's pytest suite (python/, docs/python.md).
+if(MM_PYTHON)
+  add_subdirectory(python)
+endif()
