@@ -48,21 +48,4 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples) {
   return spec;
 }
 
-void check_step_count(const study::SweepSpec& spec, const RunSpec& base) {
-  // The smallest dt and the longest duration any sample can draw.
-  double dt = base.sim.dt, duration = spec.duration.value_or(base.sim.duration);
-  for (const study::VaryRange& r : spec.varies) {
-    if (r.key == "sim.dt" && !(r.lo > 0)) {
-      throw InputError("--vary", "--vary " + r.text + ": sim.dt must be > 0 over the whole range (LO > 0)");
-    }
-    if (r.key == "sim.dt") dt = std::min(dt, r.lo);
-    if (r.key == "sim.duration" && !spec.duration) duration = std::max(duration, r.hi);
-  }
-  if (duration / dt > 1e10) {
-    throw InputError(spec.duration ? "--duration" : "sim.duration",
-                     "a sample could run more than 1e10 steps (duration " + study::exact_number(duration) +
-                         " s at sim.dt " + study::exact_number(dt) + " s); shorten it or raise sim.dt");
-  }
-}
-
 }  // namespace mm::cli

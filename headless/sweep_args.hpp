@@ -21,7 +21,5 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples);
 // A non-negative whole number (e.g. --seed, --sample); InputError naming the option.
 std::uint64_t get_index(const Args& a, const std::string& name, std::uint64_t fallback);
 
-// Refuses a --duration whose step count passes 1e10 (as run does).
-void check_step_count(const study::SweepSpec& spec, const RunSpec& base);
 
 }  // namespace mm::cli

@@ -3,6 +3,7 @@
 // them into a structured array).
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <thread>
 
 #include "bindings.hpp"
@@ -21,9 +22,12 @@ void bind_sweep(pyb::module_& m) {
         if (threads < 0 || threads > 1024) {
           throw InputError("threads", "threads = " + std::to_string(threads) + ": expected 0 (every core) to 1024");
         }
-        if (duration && !(*duration > 0)) throw InputError("duration", "duration: expected a number > 0 [s]");
-        if (margin && !(*margin >= 0)) throw InputError("margin", "margin: expected a finite number >= 0");
-        if (target_radius && !(*target_radius > 0)) throw InputError("target_radius", "target_radius: expected > 0");
+        if (duration && !(std::isfinite(*duration) && *duration > 0))
+          throw InputError("duration", "duration: expected a finite number > 0 [s]");
+        if (margin && !(std::isfinite(*margin) && *margin >= 0))
+          throw InputError("margin", "margin: expected a finite number >= 0");
+        if (target_radius && !(std::isfinite(*target_radius) && *target_radius > 0))
+          throw InputError("target_radius", "target_radius: expected a finite number > 0");
         study::SweepSpec spec;
         spec.scenario_arg = s.arg;
         spec.sets = s.overrides;
@@ -34,6 +38,7 @@ void bind_sweep(pyb::module_& m) {
         if (margin) spec.draw.margin = *margin;
         if (target_radius) spec.draw.target_radius = *target_radius;
         const RunSpec base = study::load_sweep_base(spec);
+        study::check_step_count(spec, base);
         if (threads == 0) {
           const unsigned hw = std::thread::hardware_concurrency();
           threads = hw > 0 ? hw : 1;

@@ -19,17 +19,17 @@ import numpy as _np
 def _scenario_dir():
     """Where the shipped scenarios are for this copy of the package: an
     installed one's prefix (P/lib/python3*/dist-packages/mmsim ->
-    P/share/mmsim/scenarios, wherever P was copied), else the source tree of
-    the build it sits in (_build_paths.py, which is never installed)."""
-    here = _os.path.dirname(_os.path.abspath(__file__))
-    installed = _os.path.normpath(_os.path.join(here, "..", "..", "..", "..", "share", "mmsim", "scenarios"))
-    if _os.path.isdir(installed):
-        return installed
+    P/share/mmsim/scenarios, wherever P was copied), or the source tree of
+    the build it sits in (_build_paths.py, which is never installed).
+    Programs the interpreter starts inherit the variable set below."""
     try:
         from . import _build_paths
+        return _build_paths.SCENARIO_DIR
     except ImportError:
-        return None
-    return _build_paths.SCENARIO_DIR
+        pass
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    installed = _os.path.normpath(_os.path.join(here, "..", "..", "..", "..", "share", "mmsim", "scenarios"))
+    return installed if _os.path.isdir(installed) else None
 
 
 # The core looks names up in $MMSIM_SCENARIO_DIR first (docs/library.md);

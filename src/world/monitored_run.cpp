@@ -14,6 +14,9 @@ bool has_world(const RunSpec& spec) {
 MonitoredRun::MonitoredRun(const RunSpec& spec) : run_(spec) { start(); }
 
 void MonitoredRun::reset() {
+  // A [push] task or set_target() moved robot 0's set-point in its own copy
+  // of the scenario: the run starts over from the spec's.
+  if (!run_.spec().cooperative()) run_.robot(0).replace_scenario(run_.spec().robots.front());
   run_.reset();
   start();
 }

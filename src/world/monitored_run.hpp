@@ -16,7 +16,7 @@ namespace mm {
 
 class MonitoredRun {
  public:
-  // spec must outlive this; the monitor observes the initial state.
+  // The run keeps its own copy of spec; the monitor observes the initial state.
   explicit MonitoredRun(const RunSpec& spec);
   MonitoredRun(const MonitoredRun&) = delete;
   MonitoredRun& operator=(const MonitoredRun&) = delete;

@@ -83,7 +83,7 @@ def test_parameters_read_as_the_file_gives_them():
     assert scenario.controller.rho == 5.0
     assert scenario.controller.predictive_switch is True
     assert scenario.sim.dt == 0.001
-    assert list(scenario.controller.u_q_max) == [2.0, 2.0, 2.0] or len(scenario.controller.u_q_max) == 3
+    assert list(scenario.controller.u_q_max) == [2.0, 2.0, 2.0]  # the file's one number, for every joint
     assert "controller.rho_switch" in mmsim.keys() and "sim.dt" in mmsim.keys()
     assert "rho_switch" in dir(scenario.controller)
 

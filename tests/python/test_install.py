@@ -22,10 +22,17 @@ def install(tmp_path, prefix, destdir=None):
 def imports_from(site):
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env["PYTHONPATH"] = str(site)
-    code = "import mmsim; print(mmsim.__file__); print(mmsim.run(mmsim.load('paper_3r'), duration=0.1).summary['steps'])"
+    env.pop("MMSIM_SCENARIO_DIR", None)
+    # prismatic_4 is not compiled in: the installed package must find it
+    # under its own prefix's share/mmsim/scenarios, not in the source tree.
+    code = ("import mmsim; s = mmsim.load('prismatic_4'); print(mmsim.__file__); "
+            "print(mmsim.run(s, duration=0.1).summary['steps']); print(s.source)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd="/")
     assert r.returncode == 0, r.stderr
-    return r.stdout.split()
+    path, steps, source = r.stdout.split()
+    prefix = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(path)))))
+    assert source == os.path.join(prefix, "share", "mmsim", "scenarios", "prismatic_4.toml"), (source, path)
+    return path, steps
 
 
 def test_prefix_usr_goes_to_dist_packages(tmp_path):

@@ -73,6 +73,19 @@ def test_reset_starts_over():
     assert stepped_rows(sim, 700).tobytes() == first.tobytes()
 
 
+@pytest.mark.parametrize("name", ["obstacle_push", "paper_3r"])
+def test_reset_starts_over_from_the_files_target(name):
+    # [push] moves the set-point every step, and set_target() moves it too:
+    # after reset() the run is the file's again, step for step.
+    fresh = stepped_rows(mmsim.Simulation(mmsim.load(name)), 1500)
+    sim = mmsim.Simulation(mmsim.load(name))
+    sim.step(3000)
+    sim.set_target(0.5, -0.5)
+    sim.step(10)
+    sim.reset()
+    assert stepped_rows(sim, 1500).tobytes() == fresh.tobytes()
+
+
 def test_set_target_moves_the_reference_and_the_ee_follows():
     sim = mmsim.Simulation(mmsim.load("paper_3r"))
     sim.step(100)

@@ -15,7 +15,7 @@
 namespace mm {
 
 struct EDesiredQuery {
-  double t;               // time of the state [s] (a step's midpoint)
+  double t;               // time of the state [s] (a step's midpoint; at a reset, the time itself)
   const State& state;     // the state the e law is evaluated at
   const Kinematics& kin;  // its kinematics; sigma_min_sq and d_feas may be NaN (Scope::Laws)
   const RefSample& ref;   // the reference there

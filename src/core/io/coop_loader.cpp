@@ -164,7 +164,8 @@ void check_start(const toml::table& doc, const RunSpec& c) {
   }
 }
 
-RunSpec build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides) {
+RunSpec build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides,
+                   DryRun dry_run) {
   const TableReader root(doc, "", source);
   root.check_keys(scenario_io::section_keys("coop.top"));
   RunSpec c;
@@ -191,7 +192,9 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
   t.object_path.heading_scale = radius;
   t.object_path.prepare();
   check_path(doc, c);
-  check_start(doc, c);
+  // The sweep (DryRun::Skip) places every robot on its grasp point itself
+  // (study/sample_draw.hpp), whatever the file's platforms say.
+  if (dry_run == DryRun::Check) check_start(doc, c);
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     // Only the speed of the placeholder path is used: the reference is the
     // grasp point on the object path (GraspReference).
@@ -234,7 +237,7 @@ void check_coop_interval_budget(const RunSpec& c, const std::vector<Override>& o
 
 RunSpec coop_io::load_coop_document(const toml::table& doc, const std::string& source,
                                     const std::vector<Override>& overrides, DryRun dry_run) {
-  RunSpec c = build_coop(doc, source, overrides);
+  RunSpec c = build_coop(doc, source, overrides, dry_run);
   if (dry_run == DryRun::Check) check_coop_interval_budget(c, overrides);
   return c;
 }

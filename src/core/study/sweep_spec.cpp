@@ -133,6 +133,23 @@ std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
   return id;
 }
 
+void check_step_count(const SweepSpec& spec, const RunSpec& base) {
+  // The smallest dt and the longest duration any sample can draw.
+  double dt = base.sim.dt, duration = spec.duration.value_or(base.sim.duration);
+  for (const VaryRange& r : spec.varies) {
+    if (r.key == "sim.dt" && !(r.lo > 0)) {
+      throw InputError("--vary", "--vary " + r.text + ": sim.dt must be > 0 over the whole range (LO > 0)");
+    }
+    if (r.key == "sim.dt") dt = std::min(dt, r.lo);
+    if (r.key == "sim.duration" && !spec.duration) duration = std::max(duration, r.hi);
+  }
+  if (duration / dt > 1e10) {
+    throw InputError(spec.duration ? "--duration" : "sim.duration",
+                     "a sample could run more than 1e10 steps (duration " + exact_number(duration) +
+                         " s at sim.dt " + exact_number(dt) + " s); shorten it or raise sim.dt");
+  }
+}
+
 IndexRange shard_range(long samples, long shard, long count) {
   // The first samples % count shards hold one row more than the others.
   const long q = samples / count, r = samples % count;

@@ -32,6 +32,10 @@ struct SweepSpec {
 // robot, or a transport (each robot's start drawn, sample_draw.hpp).
 RunSpec load_sweep_base(const SweepSpec& spec);
 
+// Refuses a duration whose step count could pass 1e10 for some sample (the
+// shortest sim.dt and the longest duration a --vary can draw), as run does.
+void check_step_count(const SweepSpec& spec, const RunSpec& base);
+
 // One sample, ready to run, or the reason it was rejected.
 struct SampleSetup {
   long index = 0;

@@ -46,13 +46,13 @@ VaryRange parse_vary(std::string_view arg) {
 }
 
 bool is_drawn_key(std::string_view key) {
-  // A transport's robot I: robots.I.joints.J.q0 and robots.I.platform.*
-  // (the platform is placed so that the EE starts on its grasp point).
+  // A transport's robot I: robots.I.joints.J.q0 and robots.I.platform's x,
+  // y and theta (placed so that the EE starts on its grasp point).
   if (key.substr(0, 7) == "robots.") {
     const std::size_t dot = key.find('.', 7);
     if (dot == std::string_view::npos) return false;
     const std::string_view own = key.substr(dot + 1);
-    return own == "platform" || own.substr(0, 9) == "platform." ||
+    return own == "platform" || own == "platform.x" || own == "platform.y" || own == "platform.theta" ||
            (own.substr(0, 7) == "joints." && own.size() >= 3 && own.substr(own.size() - 3) == ".q0");
   }
   const auto starts = [&](std::string_view p) { return key.substr(0, p.size()) == p; };

@@ -79,6 +79,7 @@ TEST(SampleDraw, ATransportsDrawnKeysAreRefused) {
   EXPECT_FALSE(is_drawn_key("robots.1.joints.2.min"));
   EXPECT_FALSE(is_drawn_key("robots.1.controller.rho_switch"));
   EXPECT_FALSE(is_drawn_key("robots.1.grasp"));
+  EXPECT_FALSE(is_drawn_key("robots.0.platform.joint_offset"));  // the body, not the start
   EXPECT_FALSE(is_drawn_key("object_path.speed"));
 }
 
