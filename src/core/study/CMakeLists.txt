@@ -9,4 +9,6 @@ add_library(mm_study STATIC
   sweep_spec.cpp
   sweep_summary.cpp
   vary.cpp)
-target_link_libraries(mm_study PUBLIC mm_io)
+# The sweep runner's worker threads (sweep_runner.cpp; Threads is found at
+# the top level).
+target_link_libraries(mm_study PUBLIC mm_io Threads::Threads)
