@@ -91,6 +91,7 @@ class PySimulation {
   std::shared_ptr<LawState> law_state_ = std::make_shared<LawState>();
   pyb::object law_state_object_;  // the Python object of law_state_, made once
   std::string broken_;            // why the simulation must be reset, or ""
+  bool in_call_ = false;          // a step() or reset() is running (an e law may not nest one)
 };
 
 void bind_scenario(pyb::module_& m);

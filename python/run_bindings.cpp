@@ -60,7 +60,9 @@ void bind_run(pyb::module_& m) {
   m.def(
       "_run",
       [](const PyScenario& scenario, std::optional<double> duration_arg, long every, bool with_trace) {
-        const RunSpec& spec = scenario.spec;
+        // A copy: the run goes on without the GIL, while another thread may
+        // give the scenario new values.
+        const RunSpec spec = scenario.spec;
         const double duration = duration_arg.value_or(spec.sim.duration);
         if (!(duration > 0) || !std::isfinite(duration)) {
           throw InputError("duration", "duration " + std::to_string(duration) + ": expected a number > 0 [s]");

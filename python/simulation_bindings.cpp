@@ -91,6 +91,15 @@ Vec2 call_e_law(void* context, const EDesiredQuery& q) {
   return to_velocity(r, q.t);
 }
 
+// Marks a step() or reset() as running for its scope.
+struct InCall {
+  bool& flag;
+  explicit InCall(bool& f) : flag(f) { flag = true; }
+  ~InCall() { flag = false; }
+  InCall(const InCall&) = delete;
+  InCall& operator=(const InCall&) = delete;
+};
+
 const char* kStateExpired =
     "the state passed to e_law is valid during the call only; keep copies of what you need (state.q, ...)";
 
@@ -137,6 +146,9 @@ void PySimulation::record() {
 
 void PySimulation::step(long n) {
   check_usable();
+  // An e law that steps or resets its own simulation would nest its call.
+  if (in_call_) throw std::runtime_error("step() was called while this simulation's step or reset was running");
+  const InCall in_call(in_call_);
   if (n < 0) throw pyb::value_error("step(n): n = " + std::to_string(n) + ", expected n >= 0");
   const auto loop = [&] {
     for (long k = 0; k < n; ++k) {
@@ -162,6 +174,8 @@ void PySimulation::step(long n) {
 }
 
 void PySimulation::reset() {
+  if (in_call_) throw std::runtime_error("reset() was called while this simulation's step or reset was running");
+  const InCall in_call(in_call_);
   broken_.clear();
   try {
     run_->reset();

@@ -154,3 +154,22 @@ def test_the_state_is_valid_during_the_call_only():
 def test_e_law_must_be_callable():
     with pytest.raises(TypeError, match="e_law must be a callable"):
         mmsim.Simulation(mmsim.load("paper_3r"), e_law=3)
+
+
+def test_an_e_law_cannot_step_or_reset_its_own_simulation():
+    holder = {}
+
+    def law(t, state, ref):
+        if "sim" in holder:
+            holder["sim"].step()
+        return np.zeros(2)
+
+    sim = mmsim.Simulation(mmsim.load("paper_3r"), e_law=law)
+    holder["sim"] = sim
+    with pytest.raises(Exception) as err:
+        sim.step(5)
+    assert "while this simulation's step or reset was running" in str(err.value), str(err.value)
+    del holder["sim"]
+    sim.reset()  # usable again once reset
+    sim.step(5)
+    assert sim.steps == 5

@@ -145,8 +145,8 @@ void check_step_count(const SweepSpec& spec, const RunSpec& base) {
   }
   if (duration / dt > 1e10) {
     throw InputError(spec.duration ? "--duration" : "sim.duration",
-                     "a sample could run more than 1e10 steps (duration " + exact_number(duration) +
-                         " s at sim.dt " + exact_number(dt) + " s); shorten it or raise sim.dt");
+                     "a sample could run more than 1e10 steps (duration " + exact_number(duration) + " s at sim.dt " +
+                         exact_number(dt) + " s); shorten it or raise sim.dt");
   }
 }
 
