@@ -53,8 +53,10 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
   Vec2 u_e;
   if (in.e_desired) {
     // The caller's law replaces the built-in desired velocity only; the
-    // saturation and everything after it stay.
-    u_e = saturate(in.e_desired->fn(in.e_desired->context, EDesiredQuery{in.t, in.state, k, ref}), p.v_e_max);
+    // saturation and everything after it stay. A non-finite velocity would
+    // pass saturate() (NaN compares false) into u_q: the EE holds instead.
+    const Vec2 wanted = in.e_desired->fn(in.e_desired->context, EDesiredQuery{in.t, in.state, k, ref});
+    u_e = wanted.allFinite() ? saturate(wanted, p.v_e_max) : Vec2::Zero();
   } else {
     const Vec2 feed_forward = (path_rate * path_speed) * ref.tangent;
     u_e = saturate(feed_forward + p.k_e * (ref.p - k.p_e), p.v_e_max);

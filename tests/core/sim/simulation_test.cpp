@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <sstream>
 
 #include "core/control/conditions.hpp"
@@ -184,6 +186,34 @@ TEST(EDesiredHook, AFarTooFastLawIsBoundedAndKeepsEveryGuarantee) {
   EXPECT_LE(max_speed, sc.controller.v_e_max * (1 + 1e-6));
   EXPECT_GT(max_speed, 0.5 * sc.controller.v_e_max);
   // Continuity is not promised for any law, only the guarantees.
+  for (const testing::Violation& v : check.violations()) {
+    EXPECT_NE(v.what.find("jump"), std::string::npos) << "t = " << v.t << ": " << v.what;
+  }
+}
+
+// A law that answers NaN now and then: the EE holds in those steps, and the
+// state stays finite with every guarantee kept.
+Vec2 sometimes_nan(void* context, const EDesiredQuery& q) {
+  auto& calls = *static_cast<long*>(context);
+  if (++calls % 7 == 0) return Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  return 1.0 * (q.ref.p - q.kin.p_e);
+}
+
+TEST(EDesiredHook, ANonFiniteAnswerHoldsTheEEInsteadOfPoisoningTheControls) {
+  const Scenario sc = load_scenario_arg("");
+  long calls = 0;
+  Simulation sim(sc);
+  sim.set_e_desired({&sometimes_nan, &calls});
+  sim.reset();
+  testing::GuaranteeChecker check(sc);
+  check.observe(sim);
+  for (int k = 0; k < 5000; ++k) {
+    sim.step();
+    ASSERT_TRUE(sim.finite()) << "step " << k;
+    ASSERT_TRUE(sim.controls().u_q.allFinite()) << "step " << k;
+    check.observe(sim);
+  }
+  EXPECT_GT(calls, 100);
   for (const testing::Violation& v : check.violations()) {
     EXPECT_NE(v.what.find("jump"), std::string::npos) << "t = " << v.t << ": " << v.what;
   }
