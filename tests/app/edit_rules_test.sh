@@ -43,8 +43,15 @@ field() {
   item_centre "$line"
 }
 # type_into KEY TEXT ACK: points at the field KEY, types TEXT and Return.
+# First a move off the panel, acknowledged: the frame that takes it comes
+# after the one that applied or refused the last edit, so the probe has
+# printed any field that edit moved (the move alternates between two
+# points, so that each one is an input).
+parked=0
 type_into() {
   local x y
+  parked=$((1 - parked))
+  act "input motion $((300 + parked)) 400" xdotool mousemove --window "$wid" $((300 + parked)) 400
   read -r x y < <(field "$1")
   act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
   enter_text "$2" "$3"
@@ -54,7 +61,7 @@ type_into controller.rho_switch 10 "status controller\.rho_switch = 10 not appli
 type_into controller.eps_e_switch 0.2 'status applied at t = 0\.000 s'
 type_into joints.2.max -3 "status joints\.2\.max = -3 not applied: .*"
 type_into joints.2.q_star -0.5 'status applied at t = 0\.000 s.*'
-act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
+act 'input motion 310 410' xdotool mousemove --window "$wid" 310 410
 act 'input key Space' xdotool key space
 
 wait_app 120
