@@ -45,6 +45,11 @@ struct CsvSink {
 
 }  // namespace
 
+std::string robot_column_prefix(int i) {
+  std::string prefix = "r";  // appended: GCC 12 warns falsely about "r" + std::string
+  return prefix.append(std::to_string(i)).append(1, '.');
+}
+
 std::vector<TraceColumn> trace_columns(const RunSpec& spec) {
   std::vector<TraceColumn> out = {{"t"}};
   if (spec.cooperative()) {
@@ -56,9 +61,7 @@ std::vector<TraceColumn> trace_columns(const RunSpec& spec) {
     robot_columns(out, "", spec.robots.front().robot.n);
   } else {
     for (int i = 0; i < spec.num_robots(); ++i) {
-      std::string prefix = "r";  // appended: GCC 12 warns falsely about "r" + std::string
-      robot_columns(out, prefix.append(std::to_string(i)).append(1, '.'),
-                    spec.robots[static_cast<std::size_t>(i)].robot.n);
+      robot_columns(out, robot_column_prefix(i), spec.robots[static_cast<std::size_t>(i)].robot.n);
     }
   }
   return out;

@@ -28,6 +28,10 @@ struct TraceColumn {
 };
 std::vector<TraceColumn> trace_columns(const RunSpec& spec);
 
+// The column prefix of robot i (from 0) in a run of several: "r0.", "r1.", ...
+// (the sweep's results use it too, study/sweep_csv.hpp).
+std::string robot_column_prefix(int i);
+
 // One row's fields in the order of trace_columns(): sink.number(double) for
 // a number, sink.letter(char) for a mode letter. The CSV writer below and
 // other front ends (the Python module) read rows through it.

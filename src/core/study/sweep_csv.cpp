@@ -1,4 +1,5 @@
 #include "core/study/sweep_csv.hpp"
+#include "core/sim/trace_writer.hpp"
 #include "core/util/number_text.hpp"
 
 #include <cmath>
@@ -41,10 +42,7 @@ void add(std::string& row, const std::string& field) {
 std::string bit(bool v) { return v ? "1" : "0"; }
 
 // The column prefix of robot i in a transport, as in the trace: "r0.".
-std::string robot_prefix(std::size_t i) {
-  std::string p = "r";
-  return p.append(std::to_string(i)).append(1, '.');
-}
+std::string robot_prefix(std::size_t i) { return robot_column_prefix(static_cast<int>(i)); }
 
 // intervals_e .. viol_ee_hold of one robot.
 void add_robot_results(std::string& row, const RobotSummary& s) {
