@@ -68,3 +68,14 @@ def test_bad_sweep_arguments_raise_the_cli_message(cli, tmp_path):
     with pytest.raises(mmsim.InputError) as e:
         mmsim.sweep(mmsim.load("paper_3r"), samples=2, vary=["controller.k_e=2"])
     assert str(e.value) in r.stderr
+
+
+@pytest.mark.parametrize("kw, says", [({"duration": float("inf")}, "duration: expected a finite number > 0"),
+                                      ({"margin": float("nan")}, "margin: expected a finite number >= 0"),
+                                      ({"target_radius": float("inf")}, "target_radius: expected a finite number > 0"),
+                                      ({"vary": ["sim.dt=1e-9:1e-3"], "duration": 60},
+                                       "more than 1e10 steps")])
+def test_bad_sweep_arguments_are_refused_with_the_rule(kw, says):
+    with pytest.raises(mmsim.InputError) as err:
+        mmsim.sweep(mmsim.load("paper_3r"), samples=2, **kw)
+    assert says in str(err.value), str(err.value)
