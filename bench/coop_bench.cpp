@@ -26,8 +26,9 @@ mm::RunSpec replicated(int n) {
   const mm::RunSpec base = mm::load_run_arg("coop_triangle");
   mm::RunSpec c = base;
   c.robots.clear();
+  c.references.clear();
   c.transport->grasps.clear();
-  const mm::Scenario& model = base.robots.front();
+  const mm::RobotSpec& model = base.robots.front();
   // The EE in the platform frame at q0 (platform at the origin, heading 0).
   mm::State home = model.initial;
   home.x = home.y = home.theta = 0.0;
@@ -36,7 +37,7 @@ mm::RunSpec replicated(int n) {
   const mm::Pose2& start = base.transport->object_path.poses.front();
   for (int i = 0; i < n; ++i) {
     const double a = 2.0 * std::numbers::pi * i / n + 0.5 * std::numbers::pi;
-    mm::Scenario r = model;
+    mm::RobotSpec r = model;
     const mm::Vec2 g = kGraspRadius * mm::Vec2(std::cos(a), std::sin(a));
     const double theta = a + std::numbers::pi;
     const mm::Vec2 ee_offset(std::cos(theta) * k.p_e.x() - std::sin(theta) * k.p_e.y(),
@@ -46,6 +47,7 @@ mm::RunSpec replicated(int n) {
     r.initial.x = grasp.x() - ee_offset.x();
     r.initial.y = grasp.y() - ee_offset.y();
     c.robots.push_back(r);
+    c.references.push_back(base.references.front());  // only its speed, the object path's, is read
     c.transport->grasps.push_back(g);
   }
   return c;

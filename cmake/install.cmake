@@ -58,8 +58,10 @@ set(MM_PUBLIC_HEADERS
   core/path/reference.hpp
   core/path/reference_source.hpp
   core/sim/transport.hpp
+  core/spec/robot_spec.hpp
   core/spec/run_spec.hpp
   core/spec/scenario.hpp
+  core/spec/sim_params.hpp
   core/spec/transport_spec.hpp
   core/spec/world_spec.hpp)
 foreach(header ${MM_PUBLIC_HEADERS})

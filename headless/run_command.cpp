@@ -29,7 +29,7 @@ int run_command(const std::vector<std::string>& argv) {
   // --sample I: sample I of the sweep with the same arguments.
   const std::optional<SampleReplay> replay = sample_replay(a);
   const RunSpec spec = replay ? replay->run : load_run_arg(a.scenario, a.sets);
-  for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
+  show_warnings(spec.warnings, a.has("strict"), "mmsim-headless");
   const double duration = a.get_positive("duration", spec.sim.duration);
   if (duration / spec.sim.dt > 1e10) {
     throw InputError("--duration", "option '--duration " + a.get("duration", "") + "': more than 1e10 steps of sim.dt");

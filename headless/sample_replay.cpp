@@ -64,7 +64,7 @@ std::string sample_text(const SampleReplay& r) {
     o << "  " << r.spec.varies[i].key << " = " << r.setup.vary_values[i] << "\n";
   }
   for (std::size_t k = 0; k < r.run.robots.size(); ++k) {
-    const Scenario& s = r.run.robots[k];
+    const RobotSpec& s = r.run.robots[k];
     o << "  ";
     if (r.run.cooperative()) o << "robot " << k << ": ";
     o << "q0 =";
@@ -73,7 +73,8 @@ std::string sample_text(const SampleReplay& r) {
     if (r.run.cooperative()) {
       o << ", platform = (" << s.initial.x << ", " << s.initial.y << ")\n";
     } else {
-      o << ", target = (" << s.path.target.x() << ", " << s.path.target.y() << ")\n";
+      const Vec2& target = r.run.references[k].target;
+      o << ", target = (" << target.x() << ", " << target.y() << ")\n";
     }
   }
   return o.str();

@@ -63,7 +63,7 @@ int sweep_command(const std::vector<std::string>& argv) {
 
   const study::SweepSpec spec = sweep_spec_from(a, samples);
   const RunSpec base = study::load_sweep_base(spec);
-  for (const Scenario& robot : base.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
+  show_warnings(base.warnings, a.has("strict"), "mmsim-headless");
   study::check_step_count(spec, base);
   const study::IndexRange range = study::shard_range(samples, shard.index, shard.count);
 

@@ -100,7 +100,7 @@ void bind_render(pyb::module_& m) {
         std::optional<World> fresh;
         const World* world = s.monitored().world();
         if (!world) {
-          fresh.emplace(run.robot(0).scenario());
+          fresh.emplace(run.robot(0).robot_spec(), run.spec().world);
           fresh->reset(run.robot(0));
           world = &*fresh;
         }

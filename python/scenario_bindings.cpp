@@ -78,7 +78,7 @@ const ParamInfo& param_or_throw(const std::string& key) {
 
 pyb::object param_value(const PyScenario& s, const std::string& key) {
   const ParamInfo& p = param_or_throw(key);
-  const Scenario& first = s.spec.robots.front();
+  const RobotSpec& first = s.spec.robots.front();
   switch (p.type) {
     case ParamType::Flag:
       return pyb::bool_(first.controller.*(p.controller_flag));
@@ -105,13 +105,7 @@ void bind_scenario(pyb::module_& m) {
       .def_property_readonly("cooperative", [](const PyScenario& s) { return s.spec.cooperative(); })
       .def_property_readonly("n_joints", [](const PyScenario& s) { return s.spec.robots.front().robot.n; })
       .def_property_readonly("warnings",
-                             [](const PyScenario& s) {
-                               std::vector<std::string> out;
-                               for (const Scenario& r : s.spec.robots) {
-                                 out.insert(out.end(), r.warnings.begin(), r.warnings.end());
-                               }
-                               return out;
-                             })
+                             [](const PyScenario& s) { return s.spec.warnings; })
       .def_property_readonly("overrides",
                              [](const PyScenario& s) {
                                pyb::dict d;

@@ -224,7 +224,7 @@ void bind_simulation(pyb::module_& m) {
                              [](LawState& s) {
                                const EDesiredQuery& q = s.get();
                                if (!s.full_valid) {
-                                 compute_kinematics(s.sim->sim().scenario().robot, q.state, s.full);
+                                 compute_kinematics(s.sim->sim().robot_spec().robot, q.state, s.full);
                                  s.full_valid = true;
                                }
                                return s.full.d_feas;

@@ -80,27 +80,6 @@ std::vector<std::uint8_t> render_plot(offscreen::OsMesaContext& gl, render::Rend
   return png;
 }
 
-// What the frames depend on, as text, for --resume to tell a changed run:
-// each robot's scenario in the file format and, in a transport, the grasp
-// points and the object path.
-std::string run_text(const RunSpec& spec) {
-  std::string text;
-  for (const Scenario& robot : spec.robots) text += scenario_to_toml(robot);
-  if (spec.transport) {
-    const TransportSpec& t = *spec.transport;
-    text += "[transport]\nspeed = " + number_text(t.object_path.speed, NumberStyle::TomlFloat) + "\n";
-    for (const Vec2& g : t.grasps) {
-      text += "grasp = " + number_text(g.x(), NumberStyle::TomlFloat) + " " +
-              number_text(g.y(), NumberStyle::TomlFloat) + "\n";
-    }
-    for (const Pose2& p : t.object_path.poses) {
-      text += "pose = " + number_text(p.p.x(), NumberStyle::TomlFloat) + " " +
-              number_text(p.p.y(), NumberStyle::TomlFloat) + " " + number_text(p.phi, NumberStyle::TomlFloat) + "\n";
-    }
-  }
-  return text;
-}
-
 render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& spec, const scene::Camera& camera) {
   render::FramesManifest m;
   m.fps = opt.fps;
@@ -112,7 +91,7 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& s
   m.camera = camera;
   m.frames.reserve(static_cast<size_t>(opt.frame_count));
   m.complete = false;
-  m.render = render::RenderKey{opt.duration, opt.panel, offscreen::text_digest(run_text(spec))};
+  m.render = render::RenderKey{opt.duration, opt.panel, offscreen::text_digest(run_to_toml(spec))};
   return m;
 }
 
@@ -139,11 +118,8 @@ void print_summary(const RenderOptions& opt, const std::string& dir, long first_
 int render_command(const std::vector<std::string>& argv) {
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   const RunSpec spec = load_run_arg(a.scenario, a.sets);
-  for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
-  // The option reader needs only the shared [sim] keys.
-  Scenario timing = spec.robots.front();
-  timing.sim = spec.sim;
-  const RenderOptions opt = read_render_options(a, timing);
+  show_warnings(spec.warnings, a.has("strict"), "mmsim-headless");
+  const RenderOptions opt = read_render_options(a, spec.sim);
 
   Run run(spec);
   PanelHook panel;
@@ -247,7 +223,7 @@ int render_command(const std::vector<std::string>& argv) {
   if (video) video->commit();
   if (plot_file) {
     offscreen::PlotInfo info{spec.name, {}, opt.duration};
-    for (const Scenario& robot : spec.robots) info.robots.push_back(robot.controller);
+    for (const RobotSpec& robot : spec.robots) info.robots.push_back(robot.controller);
     const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
     plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     plot_file->commit();

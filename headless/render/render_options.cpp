@@ -19,7 +19,7 @@ const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
 long RenderOptions::step_of(long k) const { return std::lround(static_cast<double>(k) * steps_per_frame); }
 
-RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
+RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   RenderOptions o;
   if (!a.has("frames") || a.get("frames", "").empty()) {
     throw InputError("--frames", "option '--frames DIR' is required: the directory for the PNG frames");
@@ -27,7 +27,7 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
   o.frames_dir = a.get("frames", "");
   o.fps = a.get_positive("fps", 30.0);
   if (a.has("size")) parse_size(a.get("size", ""), kMinSide, kMaxSide, o.width, o.height);
-  o.duration = a.get_positive("duration", scenario.sim.duration);
+  o.duration = a.get_positive("duration", sim.duration);
   o.panel = a.has("panel");
   o.print_items = a.print_items;
   if (!o.print_items.empty() && !o.panel) {
@@ -53,7 +53,7 @@ RenderOptions read_render_options(const Args& a, const Scenario& scenario) {
                                    "': --video (yuv420p) needs an even width and height");
   }
 
-  const double dt = scenario.sim.dt;
+  const double dt = sim.dt;
   o.steps_per_frame = 1.0 / (o.fps * dt);
   if (o.steps_per_frame < 1.0 - 1e-9) {
     throw InputError("--fps", "option '--fps " + a.get("fps", "30") + "': more frames than sim steps; at most 1/dt = " +

@@ -33,6 +33,6 @@ struct RenderOptions {
 extern const std::vector<std::string> kRenderValueOptions;
 extern const std::vector<std::string> kRenderFlagOptions;
 
-RenderOptions read_render_options(const Args& a, const Scenario& scenario);
+RenderOptions read_render_options(const Args& a, const SimParams& sim);
 
 }  // namespace mm::cli

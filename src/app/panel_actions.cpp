@@ -85,7 +85,7 @@ void open_scenario(AppState& app) {
 
 ParamSet in_force(const Run& run, int robot) {
   const Simulation& sim = run.robot(robot);
-  return {robot, sim.controller().params(), sim.scenario().robot};
+  return {robot, sim.controller().params(), sim.robot_spec().robot};
 }
 
 // Puts a parameter set in force on its robot: the limits, then the
@@ -93,7 +93,7 @@ ParamSet in_force(const Run& run, int robot) {
 // Returns whether the limits changed.
 bool apply_set(AppState& app, const ParamSet& set) {
   Simulation& sim = app.run().robot(set.robot);
-  const bool limits = limits_edited(sim.scenario().robot, set.limits);
+  const bool limits = limits_edited(sim.robot_spec().robot, set.limits);
   if (limits) sim.set_joint_limits(set.limits);
   sim.set_controller_params(set.params);
   app.run().share_path_rate();
@@ -162,7 +162,7 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   if (r.reset_to_file) {
     // The chosen robot's parameters as its file gave them: one more edit,
     // so undo takes it back.
-    const Scenario& file = app.run().spec().robots[static_cast<std::size_t>(m.robot)];
+    const RobotSpec& file = app.run().spec().robots[static_cast<std::size_t>(m.robot)];
     app.edits.applied(in_force(app.run(), m.robot));
     put_in_force(app, {m.robot, file.controller, file.robot});
     m.status = "parameters as in the file";

@@ -79,7 +79,7 @@ int run_window(const AppArgs& args) {
     throw InputError("--print-target-pixel",
                      "option '--print-target-pixel': a cooperative run (" + spec.source + ") has no draggable target");
   }
-  for (const Scenario& robot : spec.robots) cli::show_warnings(robot.warnings, args.strict, "mmsim");
+  cli::show_warnings(spec.warnings, args.strict, "mmsim");
   AppState app(spec, args.scenario);
   app.panel.status = "opened " + spec.source;  // the file a name resolved to
   app.panel.paused = args.paused;

@@ -32,7 +32,11 @@ SavePlan plan_save(const std::string& name) {
 
 std::string text_in_force(const Run& run) {
   RunSpec spec = run.spec();
-  for (int i = 0; i < run.num_robots(); ++i) spec.robots[static_cast<std::size_t>(i)] = run.robot(i).scenario();
+  for (int i = 0; i < run.num_robots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    spec.robots[k] = run.robot(i).robot_spec();
+    spec.references[k] = run.robot(i).path();
+  }
   return run_to_toml(spec);
 }
 

@@ -19,22 +19,22 @@ struct Bounds {
   }
 };
 
-Bounds content(const Simulation& sim) {
+Bounds content(const Simulation& sim, const WorldSpec* surroundings) {
   const Kinematics& k = sim.kinematics();
-  const BodySpec& b = sim.scenario().world.body;
-  const Path& path = sim.scenario().path;
+  const BodySpec& b = sim.robot_spec().body;
+  const Path& path = sim.path();
   Bounds bb;
   // The chassis and wheels fit in a circle about p_m.
   const double body_r =
       std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width);
   bb.add(k.p_m, body_r);
-  for (int i = 0; i <= sim.scenario().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
-  for (int i = 0; i < sim.scenario().robot.n; ++i) bb.add(k.link_end[i], 0.5 * b.link_width);  // the tips of a tree
+  for (int i = 0; i <= sim.robot_spec().robot.n; ++i) bb.add(k.points[i], 0.5 * b.link_width);
+  for (int i = 0; i < sim.robot_spec().robot.n; ++i) bb.add(k.link_end[i], 0.5 * b.link_width);  // the tips of a tree
   bb.add(sim.reference().p);
   // [push]: the pushed prop where it starts, and its goal.
-  const PushSpec& push = sim.scenario().world.push;
-  if (push.enabled) {
-    const PropSpec& prop = sim.scenario().world.props.at(static_cast<std::size_t>(push.prop));
+  if (surroundings && surroundings->push.enabled) {
+    const PushSpec& push = surroundings->push;
+    const PropSpec& prop = surroundings->props.at(static_cast<std::size_t>(push.prop));
     bb.add(prop.position, prop.shape == PropShape::Disc ? prop.radius : 0.5 * prop.size.norm());
     bb.add(push.goal, push.tolerance);
   }
@@ -57,8 +57,8 @@ Bounds content(const Simulation& sim) {
 
 }  // namespace
 
-Camera fit_camera(const Simulation& sim, int width, int height) {
-  const Bounds bb = content(sim);
+Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings) {
+  const Bounds bb = content(sim, surroundings);
   return fit_camera_box(bb.lo, bb.hi, width, height);
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/sim/simulation.hpp"
+#include "core/spec/world_spec.hpp"
 #include "scene/camera.hpp"
 
 namespace mm::scene {
@@ -16,9 +17,11 @@ inline constexpr double kMaxPixelsPerMeter = 400.0;
 // the viewport from each edge. The left kOverlayBand of the viewport is
 // also kept clear for the overlay and legend unless that costs more than
 // 15 % of the zoom (on a 16:9 view of a scene about as wide as it is tall
-// the height binds, so it is free). Width and height in pixels.
+// the height binds, so it is free). Width and height in pixels. surroundings:
+// the robot's props and push task, whose prop and goal are framed too (null:
+// none).
 inline constexpr double kOverlayBand = 0.28;
-Camera fit_camera(const Simulation& sim, int width, int height);
+Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings = nullptr);
 // The same framing of the world box [lo, hi] [m] (cooperative scenes).
 Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height);
 

@@ -156,20 +156,20 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
   add_object(sc.transport->object, object ? *object : sim.fitted_pose(), out);
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
-    const Scenario& rs = r.scenario();
+    const RobotSpec& rs = r.robot_spec();
     if (static_cast<std::size_t>(i) < histories.size()) {
       const History& h = histories[static_cast<std::size_t>(i)];
       add_trail(h.trail(), r.kinematics().p_e, r.time(), h.options().trail_seconds, out);
     }
-    add_robot(rs.robot, rs.world.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
-    add_joints(rs.robot, rs.world.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{},
+    add_robot(rs.robot, rs.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
+    add_joints(rs.robot, rs.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{},
                out);
     add_target(r.reference().p, out);
     // Each robot named beside its platform, in its mode's colour, as the
     // overlay, the panel and the trace (rI.) number it.
     char name[16];
     std::snprintf(name, sizeof name, "robot %d", i);
-    const Vec2 at = r.kinematics().p_m + Vec2(-0.25, -0.5 * rs.world.body.chassis_width - 0.18);
+    const Vec2 at = r.kinematics().p_m + Vec2(-0.25, -0.5 * rs.body.chassis_width - 0.18);
     labels.add(name, {static_cast<float>(at.x()), static_cast<float>(at.y())}, false, kOverlayText,
                mode_color(r.mode().mode));
   }
@@ -194,10 +194,10 @@ Camera fit_coop_camera(const Run& sim, int width, int height) {
   };
   for (int i = 0; i < sim.num_robots(); ++i) {
     const Simulation& r = sim.robot(i);
-    const BodySpec& b = r.scenario().world.body;
+    const BodySpec& b = r.robot_spec().body;
     add(r.kinematics().p_m,
         std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width));
-    for (int j = 0; j <= r.scenario().robot.n; ++j) add(r.kinematics().points[j], 0.5 * b.link_width);
+    for (int j = 0; j <= r.robot_spec().robot.n; ++j) add(r.kinematics().points[j], 0.5 * b.link_width);
   }
   return fit_camera_box(lo, hi, width, height);
 }

@@ -36,7 +36,7 @@ struct Lines {
 
 float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels) {
   const Kinematics& k = sim.kinematics();
-  const ControllerParams& c = sim.scenario().controller;
+  const ControllerParams& c = sim.robot_spec().controller;
   const ModeState& ms = sim.mode();
   Lines L;
   char v[32];

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/model/kinematics.hpp"
-#include "core/spec/world_spec.hpp"
+#include "core/spec/robot_spec.hpp"
 #include "scene/scene.hpp"
 
 namespace mm::scene {

@@ -10,12 +10,12 @@ void build_run_scene(const Run& run, const std::vector<History>& histories, cons
   if (run.transport()) {
     build_coop_scene(run, histories, object, cam, out);
   } else {
-    build_scene(run.robot(0), histories.front(), world, cam, opt, out);
+    build_scene(run.robot(0), histories.front(), world, cam, opt, out, &run.spec().world);
   }
 }
 
 Camera fit_run_camera(const Run& run, int width, int height) {
-  return run.transport() ? fit_coop_camera(run, width, height) : fit_camera(run.robot(0), width, height);
+  return run.transport() ? fit_coop_camera(run, width, height) : fit_camera(run.robot(0), width, height, &run.spec().world);
 }
 
 }  // namespace mm::scene

@@ -11,19 +11,19 @@
 namespace mm::scene {
 
 void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world, const Camera& cam,
-                 const SceneOptions& opt, Scene& out) {
+                 const SceneOptions& opt, Scene& out, const WorldSpec* surroundings) {
   out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
 
-  const Scenario& sc = sim.scenario();
+  const RobotSpec& sc = sim.robot_spec();
   const Robot& robot = sc.robot;
-  const BodySpec& body = sc.world.body;
+  const BodySpec& body = sc.body;
   const Kinematics& k = sim.kinematics();
 
   if (opt.grid) add_grid(cam, opt.grid_min_px, out);
   if (world && opt.world) add_world(*world, out);
-  if (opt.path) add_path(sc.path, out);
-  if (opt.path) add_push_goal(sc.world.push, out);
+  if (opt.path) add_path(sim.path(), out);
+  if (opt.path && surroundings) add_push_goal(surroundings->push, out);
   if (opt.trail) add_trail(hist.trail(), k.p_e, sim.time(), hist.options().trail_seconds, out);
   if (opt.ghosts) {
     Kinematics gk;

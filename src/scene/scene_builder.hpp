@@ -32,8 +32,10 @@ struct SceneOptions {
 };
 
 // Fills out (everything but out.clear is replaced). Links take the colour
-// of the current mode (palette.hpp; t has its own colour).
+// of the current mode (palette.hpp; t has its own colour). world: the Box2D
+// world's bodies now (null: none); surroundings: the robot's props and push
+// task as the file gives them, for the push goal (null: none).
 void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot* world, const Camera& cam,
-                 const SceneOptions& opt, Scene& out);
+                 const SceneOptions& opt, Scene& out, const WorldSpec* surroundings = nullptr);
 
 }  // namespace mm::scene

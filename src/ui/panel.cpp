@@ -311,7 +311,7 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
 void reference_section(const Run& run, const Simulation& sim, PanelModel& m, PanelRequests& r) {
   // Offline, a transport's reference is said by the Object section.
   if (!section("Reference", m, run.transport() == nullptr)) return;
-  const Path& path = sim.scenario().path;
+  const Path& path = sim.path();
   if (run.transport()) {
     ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
   } else if (path.kind == PathKind::SetPoint) {
@@ -408,7 +408,7 @@ void switching_section(const Run& run, PanelModel& m, PanelRequests& r) {
 void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Joints", m, false)) return;
   const Simulation& sim = run.robot(m.robot);
-  const Robot& robot = sim.scenario().robot;
+  const Robot& robot = sim.robot_spec().robot;
   const State& s = sim.state();
   for (int i = 0; i < robot.n; ++i) {
     // No PushID: the fields' keys are unique, and --print-item finds them
@@ -553,8 +553,8 @@ void sync_drafts(const Run& run, PanelModel& m) {
   m.robot = std::clamp(m.robot, 0, run.num_robots() - 1);
   const Simulation& sim = run.robot(m.robot);
   m.draft = sim.controller().params();
-  m.draft_robot = sim.scenario().robot;
-  m.draft_target = sim.scenario().path.target;
+  m.draft_robot = sim.robot_spec().robot;
+  m.draft_target = sim.path().target;
   validate_drafts(run, m);
 }
 
@@ -566,7 +566,7 @@ void validate_drafts(const Run& run, PanelModel& m) {
   if (m.conditions.empty()) m.conditions = check_joint_limits(m.draft_robot);
   if (m.conditions.empty()) {
     m.conditions =
-        check_conditions(m.draft_robot, m.draft, sim.state(), sim.scenario().sim.dt, sim.scenario().sim.duration);
+        check_conditions(m.draft_robot, m.draft, sim.state(), sim.sim_params().dt, sim.sim_params().duration);
   }
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {

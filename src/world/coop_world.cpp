@@ -46,9 +46,9 @@ struct CoopWorld::Impl {
 };
 
 CoopWorld::Impl::Impl(const RunSpec& scenario) {
-  for (const Scenario& r : scenario.robots) {
+  for (const RobotSpec& r : scenario.robots) {
     robots.push_back(r.robot);
-    bodies.push_back(build_robot(world, r.robot, r.world.body));
+    bodies.push_back(build_robot(world, r.robot, r.body));
     Kinematics k;
     compute_kinematics(r.robot, r.initial, k);
     fit_link_lengths(bodies.back(), r.robot, k);

@@ -5,8 +5,7 @@ namespace mm {
 namespace {
 
 bool has_world(const RunSpec& spec) {
-  const Scenario& first = spec.robots.front();
-  return !spec.cooperative() && (!first.world.props.empty() || !first.world.walls.empty());
+  return !spec.cooperative() && (!spec.world.props.empty() || !spec.world.walls.empty());
 }
 
 }  // namespace
@@ -15,8 +14,8 @@ MonitoredRun::MonitoredRun(const RunSpec& spec) : run_(spec) { start(); }
 
 void MonitoredRun::reset() {
   // A [push] task or set_target() moved robot 0's set-point in its own copy
-  // of the scenario: the run starts over from the spec's.
-  if (!run_.spec().cooperative()) run_.robot(0).replace_scenario(run_.spec().robots.front());
+  // of the path: the run starts over from the spec's.
+  if (!run_.spec().cooperative()) run_.robot(0).replace(run_.spec().robots.front(), run_.spec().references.front());
   run_.reset();
   start();
 }
@@ -25,9 +24,9 @@ void MonitoredRun::start() {
   world_.reset();
   push_.reset();
   if (has_world(run_.spec())) {
-    world_.emplace(run_.spec().robots.front());
+    world_.emplace(run_.spec().robots.front(), run_.spec().world);
     // [push] moves the target from the prop's pose (it has a prop, so a world).
-    push_ = PushTask::from(run_.robot(0).scenario());
+    push_ = PushTask::from(run_.spec().world);
   }
   monitor_.emplace(run_);
   monitor_->observe(run_);

@@ -6,10 +6,10 @@
 
 namespace mm {
 
-std::optional<PushTask> PushTask::from(const Scenario& scenario) {
-  const PushSpec& spec = scenario.world.push;
+std::optional<PushTask> PushTask::from(const WorldSpec& world) {
+  const PushSpec& spec = world.push;
   if (!spec.enabled) return std::nullopt;
-  return PushTask(spec, scenario.world.props.at(static_cast<std::size_t>(spec.prop)));
+  return PushTask(spec, world.props.at(static_cast<std::size_t>(spec.prop)));
 }
 
 PushTask::PushTask(const PushSpec& spec, const PropSpec& prop) : spec_(spec), prop_(prop) {}
@@ -68,7 +68,7 @@ void PushTask::update(Simulation& sim, const World& world) {
 
   // Rate limit: at most target_speed * dt per step.
   const Vec2 move = goal_point - target_;
-  const double max_move = spec_.target_speed * sim.scenario().sim.dt;
+  const double max_move = spec_.target_speed * sim.sim_params().dt;
   const double len = move.norm();
   target_ += len > max_move ? Vec2(move * (max_move / len)) : move;
   sim.set_target(target_);

@@ -34,7 +34,7 @@ class PushTask {
   static constexpr double kSteerRadius = 0.1;  // [m] d is held within this of the goal
 
   // nullopt when the scenario has no [push].
-  static std::optional<PushTask> from(const Scenario& scenario);
+  static std::optional<PushTask> from(const WorldSpec& world);
 
   // After sim.step() and world.advance(sim).
   void update(Simulation& sim, const World& world);

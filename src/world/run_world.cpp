@@ -6,8 +6,8 @@ RunWorld::RunWorld(const RunSpec& spec) {
   if (spec.cooperative()) {
     transport_.emplace(spec);
   } else {
-    single_.emplace(spec.robots.front());
-    push_ = PushTask::from(spec.robots.front());
+    single_.emplace(spec.robots.front(), spec.world);
+    push_ = PushTask::from(spec.world);
   }
 }
 
@@ -26,7 +26,7 @@ void RunWorld::reset(const Run& run) {
     return;
   }
   single_->reset(run.robot(0));
-  push_ = PushTask::from(run.robot(0).scenario());
+  push_ = PushTask::from(run.spec().world);
 }
 
 std::optional<WorldSnapshot> RunWorld::snapshot() const {

@@ -19,16 +19,16 @@ constexpr int kPositionIterations = 3;
 
 }  // namespace
 
-World::Impl::Impl(const Scenario& scenario) : robot(scenario.robot), spec(scenario.world) {
+World::Impl::Impl(const RobotSpec& r, const WorldSpec& surroundings) : robot(r.robot), spec(surroundings) {
   world.SetContactListener(&friction);
   b2BodyDef ground_def;
   ground = world.CreateBody(&ground_def);
-  bodies = build_robot(world, robot, spec.body);
+  bodies = build_robot(world, robot, r.body);
   props = build_props(world, spec.props);
   walls = build_walls(world, spec.walls);
   Kinematics k;
-  compute_kinematics(robot, scenario.initial, k);
-  teleport(scenario.initial.theta, k);
+  compute_kinematics(robot, r.initial, k);
+  teleport(r.initial.theta, k);
 }
 
 void World::Impl::step(double dt) {
@@ -43,12 +43,13 @@ void World::Impl::teleport(double theta, const Kinematics& k) {
   find_overlaps(bodies, walls, overlaps);
 }
 
-World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+World::World(const RobotSpec& robot, const WorldSpec& surroundings)
+    : impl_(std::make_unique<Impl>(robot, surroundings)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
-void World::advance(const Simulation& sim) { follow(sim.state().theta, sim.kinematics(), sim.scenario().sim.dt); }
+void World::advance(const Simulation& sim) { follow(sim.state().theta, sim.kinematics(), sim.sim_params().dt); }
 
 void World::follow(double theta, const Kinematics& target, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("World::follow: dt must be > 0");

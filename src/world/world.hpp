@@ -22,7 +22,9 @@ struct BodyPose {
 
 class World {
  public:
-  explicit World(const Scenario& scenario);
+  // The robot's bodies at its initial state, and its surroundings.
+  World(const RobotSpec& robot, const WorldSpec& surroundings);
+  explicit World(const Scenario& scenario) : World(scenario, scenario.world) {}
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;

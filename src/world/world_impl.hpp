@@ -77,7 +77,7 @@ struct Overlaps {
 void find_overlaps(const RobotBodies& robot, const std::vector<b2Body*>& walls, Overlaps& out);
 
 struct World::Impl {
-  explicit Impl(const Scenario& scenario);
+  Impl(const RobotSpec& robot, const WorldSpec& surroundings);
   // Box2D step plus the overlap test and count.
   void step(double dt);
   void teleport(double theta, const Kinematics& k);

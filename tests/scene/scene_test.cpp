@@ -64,7 +64,7 @@ struct SimRun {
       hist.record(sim);
     }
   }
-  void until(double t) { steps(std::lround((t - sim.time()) / sim.scenario().sim.dt)); }
+  void until(double t) { steps(std::lround((t - sim.time()) / sim.sim_params().dt)); }
   Scene build(const WorldSnapshot* world = nullptr, const SceneOptions& opt = {}) {
     Scene s;
     build_scene(sim, hist, world, fit_camera(sim, 1280, 720), opt, s);
@@ -102,8 +102,8 @@ const Label* find_label(const Scene& s, const std::string& prefix) {
 void expect_links_at_fk(SimRun& run) {
   const Scene s = run.build();
   const Kinematics& k = run.sim.kinematics();
-  const int n = run.sim.scenario().robot.n;
-  const float lw = static_cast<float>(run.sim.scenario().world.body.link_width);
+  const int n = run.sim.robot_spec().robot.n;
+  const float lw = static_cast<float>(run.sim.robot_spec().body.link_width);
   for (int i = 0; i < n; ++i) {
     const Capsule* c = find_capsule(s, Layer::Robot, k.points[i], k.points[i + 1]);
     ASSERT_NE(c, nullptr) << "link " << i;
@@ -214,7 +214,7 @@ TEST(Ranges, LimitArcsSpanMinToMaxInWorldAngles) {
     SimRun run(load_scenario_arg(name));
     run.steps(500);
     const Scene s = run.build();
-    const Robot& r = run.sim.scenario().robot;
+    const Robot& r = run.sim.robot_spec().robot;
     const Kinematics& k = run.sim.kinematics();
     const State& st = run.sim.state();
     int expected = 0;
@@ -228,9 +228,9 @@ TEST(Ranges, LimitArcsSpanMinToMaxInWorldAngles) {
       const double prev = prev_angle(r, st, i);
       EXPECT_NEAR(wrap_angle(arc->a0 - (prev + j.min)), 0.0, 1e-5) << name << " joint " << i;
       EXPECT_NEAR(arc->a1 - arc->a0, j.max - j.min, 1e-5) << name << " joint " << i;
-      EXPECT_NEAR(arc->r, limit_arc_radius(run.sim.scenario().world.body), 1e-6);
+      EXPECT_NEAR(arc->r, limit_arc_radius(run.sim.robot_spec().body), 1e-6);
       // The needle points at prev + q_i.
-      const double ra = 1.2 * limit_arc_radius(run.sim.scenario().world.body);
+      const double ra = 1.2 * limit_arc_radius(run.sim.robot_spec().body);
       const Vec2 tip = k.points[i] + ra * Vec2(std::cos(prev + st.q[i]), std::sin(prev + st.q[i]));
       EXPECT_NE(find_capsule(s, Layer::Joints, k.points[i], tip, 1e-5), nullptr) << name << " joint " << i;
     }
@@ -245,7 +245,7 @@ TEST(Ranges, PrismaticStrokeRunsAlongTheAxisFromMinToMax) {
   SimRun run(load_scenario_arg("prismatic_4"));
   run.steps(300);
   const Scene s = run.build();
-  const Joint& j = run.sim.scenario().robot.joints[1];
+  const Joint& j = run.sim.robot_spec().robot.joints[1];
   ASSERT_EQ(j.type, JointType::Prismatic);
   const Kinematics& k = run.sim.kinematics();
   const Vec2 d = k.link_dir[1];
@@ -264,7 +264,7 @@ TEST(Ghosts, ThreePosesAtWholeSecondsMatchTheirForwardKinematics) {
   run.until(3.5);
   ASSERT_EQ(run.hist.ghosts().size(), 3u);
   const Scene s = run.build();
-  const float lw = static_cast<float>(sc.world.body.link_width);
+  const float lw = static_cast<float>(sc.body.link_width);
   int ghost_links = 0;
   for (const Capsule& c : capsules_in(s, Layer::Ghosts)) ghost_links += c.width == lw;
   EXPECT_EQ(ghost_links, 3 * sc.robot.n);
@@ -560,7 +560,7 @@ TEST(Overlay, ShowsTheStateInAsciiAndRedPastThresholds) {
   EXPECT_TRUE(panel);
 
   // Past rho' (in m, ||J^+|| rises on toward rho) the value turns red.
-  while (run.sim.kinematics().jpinv() < run.sim.scenario().controller.rho_switch && run.sim.time() < 5.0) {
+  while (run.sim.kinematics().jpinv() < run.sim.robot_spec().controller.rho_switch && run.sim.time() < 5.0) {
     run.steps(1);
   }
   ASSERT_GE(run.sim.kinematics().jpinv(), 4.0);

@@ -63,7 +63,7 @@ Geometry geometry(const Robot& r, const State& s) {
 }
 
 struct TreeRun {
-  explicit TreeRun(const char* name) : sim(load_scenario_arg(name)), hist(sim.scenario().sim.dt, {}) {
+  explicit TreeRun(const char* name) : sim(load_scenario_arg(name)), hist(sim.sim_params().dt, {}) {
     hist.record(sim);
     for (int i = 0; i < 2500; ++i) {  // into the first p interval
       sim.step();
@@ -82,7 +82,7 @@ struct TreeRun {
 TEST(TreeScene, LinksHangFromTheirParentsEnd) {
   TreeRun run("dual_arm");
   const Scene s = run.build();
-  const Robot& r = run.sim.scenario().robot;
+  const Robot& r = run.sim.robot_spec().robot;
   const Geometry g = geometry(r, run.sim.state());
   for (int i = 0; i < r.n; ++i) {
     EXPECT_NE(find_capsule(s, Layer::Robot, g.origin[i], g.end[i]), nullptr) << "link " << i + 1;
@@ -95,7 +95,7 @@ TEST(TreeScene, LinksHangFromTheirParentsEnd) {
 TEST(TreeScene, ShoulderArcsTurnWithTheTorso) {
   TreeRun run("dual_arm");
   const Scene s = run.build();
-  const Robot& r = run.sim.scenario().robot;
+  const Robot& r = run.sim.robot_spec().robot;
   const Geometry g = geometry(r, run.sim.state());
   for (int i : {1, 2, 3, 4}) {
     const Joint& j = r.joints[i];
@@ -112,7 +112,7 @@ TEST(TreeScene, ShoulderArcsTurnWithTheTorso) {
 TEST(TreeScene, HandsAndOperationalPointAreMarked) {
   TreeRun run("dual_arm");
   const Scene s = run.build();
-  const Robot& r = run.sim.scenario().robot;
+  const Robot& r = run.sim.robot_spec().robot;
   const Geometry g = geometry(r, run.sim.state());
   const Vec2 mid = 0.5 * (g.end[2] + g.end[4]);
   ASSERT_LT((run.sim.kinematics().p_e - mid).norm(), 1e-12);
@@ -128,7 +128,7 @@ TEST(TreeScene, HandsAndOperationalPointAreMarked) {
 TEST(TreeScene, CameraFramesBothHands) {
   Simulation sim(load_scenario_arg("dual_arm"));
   const Camera cam = fit_camera(sim, 1280, 720);
-  const Geometry g = geometry(sim.scenario().robot, sim.state());
+  const Geometry g = geometry(sim.robot_spec().robot, sim.state());
   for (int tip : {2, 4}) {
     const Vec2 px = cam.to_pixels(g.end[tip]);
     EXPECT_GT(px.x(), 0.0);

@@ -39,11 +39,11 @@ double distance_to_limits(const Robot& r, const VecQ& q) {
 }
 }  // namespace
 
-GuaranteeChecker::GuaranteeChecker(const Scenario& scenario) : scenario_(scenario) {
-  const ControllerParams& p = scenario.controller;
+GuaranteeChecker::GuaranteeChecker(const RobotSpec& robot, const SimParams& sim) : robot_(robot), dt_(sim.dt) {
+  const ControllerParams& p = robot.controller;
   const double u_max = std::max({p.u_v_max, p.u_w_max, p.u_q_max.maxCoeff()});
-  const double half = std::max(1.0, std::round(p.dtau_t / scenario.sim.dt)) * scenario.sim.dt;
-  jump_limit_ = 3.0 * u_max / half * scenario.sim.dt;
+  const double half = std::max(1.0, std::round(p.dtau_t / sim.dt)) * sim.dt;
+  jump_limit_ = 3.0 * u_max / half * sim.dt;
 }
 
 void GuaranteeChecker::fail(double t, std::string what) {
@@ -51,13 +51,13 @@ void GuaranteeChecker::fail(double t, std::string what) {
 }
 
 void GuaranteeChecker::observe(const Simulation& sim) {
-  const ControllerParams& p = scenario_.controller;
+  const ControllerParams& p = robot_.controller;
   const double t = sim.time();
-  const double dt = scenario_.sim.dt;
+  const double dt = dt_;
   const ModeState& ms = sim.mode();
   const Controls& u = sim.controls();
   Kinematics k;
-  compute_kinematics(scenario_.robot, sim.state(), k);
+  compute_kinematics(robot_.robot, sim.state(), k);
   auto num = [](double v) {
     std::ostringstream o;
     o << v;
@@ -103,7 +103,7 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   }
 
   // (11) at every step.
-  const double d = distance_to_limits(scenario_.robot, sim.state().q);
+  const double d = distance_to_limits(robot_.robot, sim.state().q);
   min_d_feas = std::min(min_d_feas, d);
   if (!(d >= p.eps_e)) fail(t, "(11): d(q, F^c) = " + num(d) + " < eps_e");
 

@@ -22,7 +22,8 @@ class GuaranteeChecker {
  public:
   // Documented continuity bound: consecutive controls differ by at most
   // L dt with L = 3 U_max / dtau^t (docs/controller.md, "The laws in short").
-  explicit GuaranteeChecker(const Scenario& scenario);
+  GuaranteeChecker(const RobotSpec& robot, const SimParams& sim);
+  explicit GuaranteeChecker(const Scenario& scenario) : GuaranteeChecker(scenario, scenario.sim) {}
 
   // Call on the initial state and after every step.
   void observe(const Simulation& sim);
@@ -41,7 +42,8 @@ class GuaranteeChecker {
  private:
   void fail(double t, std::string what);
 
-  Scenario scenario_;
+  RobotSpec robot_;
+  double dt_;
   std::vector<Violation> violations_;
   double jump_limit_ = 0.0;
   bool first_ = true;

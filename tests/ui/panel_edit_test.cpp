@@ -43,7 +43,7 @@ TEST(PanelEdit, OneBadFieldDoesNotBlockTheNext) {
 
 TEST(PanelEdit, AnInvertedJointLimitIsRefusedWithTheLoadersRule) {
   Fixture f;
-  const double max_before = f.sim.robot(0).scenario().robot.joints[2].max;
+  const double max_before = f.sim.robot(0).robot_spec().robot.joints[2].max;
   f.m.draft_robot.joints[2].max = -3.142;  // below min = -2.0944
   EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.2.max", "-3.142"));
   EXPECT_NE(f.m.rejected_message.find("min must be < max"), std::string::npos) << f.m.rejected_message;

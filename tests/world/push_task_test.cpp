@@ -24,7 +24,7 @@ TEST(PushTask, ObstaclePushBringsThePropToItsGoalWithEveryGuarantee) {
   ASSERT_TRUE(sc.world.push.enabled);
   Simulation sim(sc);
   World world(sc);
-  std::optional<PushTask> push = PushTask::from(sc);
+  std::optional<PushTask> push = PushTask::from(sc.world);
   ASSERT_TRUE(push.has_value());
   testing::GuaranteeChecker check(sc);
   RobotMonitor monitor;

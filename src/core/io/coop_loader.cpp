@@ -142,7 +142,7 @@ void check_path(const toml::table& doc, const RunSpec& c) {
 void check_start(const toml::table& doc, const RunSpec& c) {
   const Pose2& start = c.transport->object_path.poses.front();
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
-    const Scenario& s = c.robots[i];
+    const RobotSpec& s = c.robots[i];
     const std::string prefix = robot_key(i);
     Kinematics k;
     compute_kinematics(s.robot, s.initial, k);
@@ -182,8 +182,11 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
                                   "; cooperative transport takes 2 to " + std::to_string(kMaxCoopRobots));
   }
   t.grasps.resize(robots->size());
-  for (std::size_t i = 0; i < robots->size(); ++i)
-    c.robots.push_back(read_robot(doc, root, i, c, overrides, t.grasps[i]));
+  for (std::size_t i = 0; i < robots->size(); ++i) {
+    Scenario robot = read_robot(doc, root, i, c, overrides, t.grasps[i]);
+    c.warnings.insert(c.warnings.end(), robot.warnings.begin(), robot.warnings.end());
+    c.robots.push_back(std::move(robot));
+  }
   coop_io::read_object(root, t.object);
   coop_io::read_object_path(root, t.object_path);
   // A turn of the object moves the farthest grasp point by this much per radian.
@@ -195,10 +198,11 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
   // The sweep (DryRun::Skip) places every robot on its grasp point itself
   // (study/sample_draw.hpp), whatever the file's platforms say.
   if (dry_run == DryRun::Check) check_start(doc, c);
+  c.references.resize(c.robots.size());
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     // Only the speed of the placeholder path is used: the reference is the
     // grasp point on the object path (GraspReference).
-    Path& path = c.robots[i].path;
+    Path& path = c.references[i];
     path.kind = PathKind::SetPoint;
     path.target = object_point(t.object_path.poses.front(), t.grasps[i]);
     path.speed = t.object_path.speed;

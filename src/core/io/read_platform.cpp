@@ -29,7 +29,7 @@ void read_platform(const TableReader& root, Scenario& out) {
   out.initial.theta = wrap_angle(out.initial.theta);
   out.robot.joint_offset = platform.number("joint_offset", 0.0);
   // The outline only shapes the Box2D bodies and the picture [m].
-  BodySpec& b = out.world.body;
+  BodySpec& b = out.body;
   b.chassis_length = platform.positive("length", b.chassis_length);
   b.chassis_width = platform.positive("width", b.chassis_width);
   b.wheel_radius = platform.positive("wheel_radius", b.wheel_radius);

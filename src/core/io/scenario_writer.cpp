@@ -56,7 +56,7 @@ class Writer {
   std::string prefix_;
 };
 
-void write_joints(Writer& w, const Scenario& s) {
+void write_joints(Writer& w, const RobotSpec& s) {
   for (int i = 0; i < s.robot.n; ++i) {
     const Joint& j = s.robot.joints[i];
     w.array_table("joints");
@@ -171,17 +171,17 @@ void write_world(Writer& w, const WorldSpec& world) {
 }
 
 // A robot's own keys: [platform], [[joints]], [ee], [constraints].
-void write_robot(Writer& w, const Scenario& s) {
+void write_robot(Writer& w, const RobotSpec& s) {
   w.table("platform");
   w.key("x", s.initial.x);
   w.key("y", s.initial.y);
   w.key("theta", s.initial.theta);
   w.key("joint_offset", s.robot.joint_offset);
-  w.key("length", s.world.body.chassis_length);
-  w.key("width", s.world.body.chassis_width);
-  w.key("wheel_radius", s.world.body.wheel_radius);
-  w.key("wheel_width", s.world.body.wheel_width);
-  w.key("link_width", s.world.body.link_width);
+  w.key("length", s.body.chassis_length);
+  w.key("width", s.body.chassis_width);
+  w.key("wheel_radius", s.body.wheel_radius);
+  w.key("wheel_width", s.body.wheel_width);
+  w.key("link_width", s.body.link_width);
   write_joints(w, s);
 }
 
@@ -199,7 +199,7 @@ std::string scenario_to_toml(const Scenario& s) {
 }
 
 std::string run_to_toml(const RunSpec& spec) {
-  if (!spec.transport) return scenario_to_toml(spec.robots.front());
+  if (!spec.transport) return scenario_to_toml(single_robot_scenario(spec));
   const TransportSpec& t = *spec.transport;
   Writer w;
   w.key("name", spec.name);
@@ -222,13 +222,13 @@ std::string run_to_toml(const RunSpec& spec) {
         }));
   w.key("speed", t.object_path.speed);
   for (std::size_t i = 0; i < spec.robots.size(); ++i) {
-    const Scenario& r = spec.robots[i];
+    const RobotSpec& r = spec.robots[i];
     w.set_prefix("");
     w.array_table("robots");
     w.key("grasp", t.grasps[i]);
     w.set_prefix("robots.");
     write_robot(w, r);
-    write_section(w, "controller", r.controller, r.sim);
+    write_section(w, "controller", r.controller, spec.sim);
   }
   w.set_prefix("");
   write_section(w, "sim", spec.robots.front().controller, spec.sim);

@@ -103,7 +103,7 @@ void RobotMonitor::observe(const Simulation& sim) {
 
   const double err = sim.tracking_error();
   if (m.mode == Mode::E && !sim.reference().finished) {
-    if (err <= sim.scenario().sim.tolerance) on_path_ = true;
+    if (err <= sim.sim_params().tolerance) on_path_ = true;
     if (on_path_) {
       ++sum_.track_steps_e;
       track_sum_sq_ += err * err;
@@ -111,7 +111,7 @@ void RobotMonitor::observe(const Simulation& sim) {
       sum_.track_rms_e = std::sqrt(track_sum_sq_ / static_cast<double>(sum_.track_steps_e));
     }
   }
-  const bool ok = m.mode == Mode::E && err <= sim.scenario().sim.tolerance;
+  const bool ok = m.mode == Mode::E && err <= sim.sim_params().tolerance;
   if (ok && !converged_now_) sum_.t_converged = sim.time();
   converged_now_ = ok;
   sum_.converged = ok;

@@ -2,26 +2,25 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <string>
 
 namespace mm {
 
-RunSpec single_robot_run(const Scenario& scenario) {
-  RunSpec spec;
-  spec.name = scenario.name;
-  spec.source = scenario.source;
-  spec.robots = {scenario};
-  spec.sim = scenario.sim;
-  return spec;
-}
-
 Run::Run(const RunSpec& spec) : spec_(spec) {
+  if (spec_.robots.empty() || spec_.references.size() != spec_.robots.size()) {
+    throw std::invalid_argument("a run needs one reference per robot and at least one robot: " +
+                                std::to_string(spec_.robots.size()) + " robots, " +
+                                std::to_string(spec_.references.size()) + " references");
+  }
   if (spec_.transport) {
     spec_.transport->object_path.prepare();
     transport_ = std::make_unique<Transport>(*spec_.transport);
   }
   for (int i = 0; i < spec_.num_robots(); ++i) {
     const ReferenceSource* reference = transport_ ? transport_->reference(i) : nullptr;
-    robots_.push_back(std::make_unique<Simulation>(spec_.robots[static_cast<std::size_t>(i)], reference));
+    const auto k = static_cast<std::size_t>(i);
+    robots_.push_back(std::make_unique<Simulation>(spec_.robots[k], spec_.references[k], spec_.sim, reference));
   }
   share_path_rate();
 }

@@ -21,6 +21,7 @@ namespace mm {
 
 class Run {
  public:
+  // Throws std::invalid_argument unless spec has N >= 1 robots and N references.
   explicit Run(const RunSpec& spec);
   explicit Run(const Scenario& scenario) : Run(single_robot_run(scenario)) {}
   Run(const Run&) = delete;  // the robots point into spec_ and transport_

@@ -6,17 +6,21 @@
 
 #include "core/control/controller.hpp"
 #include "core/spec/scenario.hpp"
+#include "core/spec/sim_params.hpp"
 #include "core/path/reference_source.hpp"
 
 namespace mm {
 
 class Simulation {
  public:
-  // reference: where the EE goes at each path parameter s, instead of the
-  // scenario's own path; not owned, must outlive the Simulation (null: the
-  // scenario's path). scenario.path.speed stays the rate ds/dt.
-  explicit Simulation(const Scenario& scenario, const ReferenceSource* reference = nullptr);
-  Simulation(const Simulation&) = delete;  // the controller points into scenario_
+  // path: the robot's set-point or path. reference: where the EE goes at
+  // each path parameter s, instead of path; not owned, must outlive the
+  // Simulation (null: path itself). path.speed stays the rate ds/dt.
+  Simulation(const RobotSpec& robot, const Path& path, const SimParams& sim,
+             const ReferenceSource* reference = nullptr);
+  // A single-robot scenario: its robot, path and clock.
+  explicit Simulation(const Scenario& scenario) : Simulation(scenario, scenario.path, scenario.sim) {}
+  Simulation(const Simulation&) = delete;  // the controller points into spec_
   Simulation& operator=(const Simulation&) = delete;
 
   // Integrates one step of sim.dt with the pending controls, then decides the
@@ -29,12 +33,16 @@ class Simulation {
   void advance();
   void cap_path_rate(double cap) { controller_.cap_path_rate(cap); }
   void prepare_controls() { compute_controls(controls_); }
-  // Back to the scenario's initial state.
+  // Back to the robot's initial state.
   void reset();
 
-  double time() const { return step_count_ * scenario_.sim.dt; }
+  double time() const { return step_count_ * sim_.dt; }
   long step_count() const { return step_count_; }
-  const Scenario& scenario() const { return scenario_; }
+  // The robot as it runs now (live edits included), its set-point or path
+  // (a transport's placeholder: sim/run.hpp), and the clock.
+  const RobotSpec& robot_spec() const { return spec_; }
+  const Path& path() const { return path_; }
+  const SimParams& sim_params() const { return sim_; }
   const State& state() const { return state_; }
   const Kinematics& kinematics() const { return kin_buf_[cur_]; }
   const ModeState& mode() const { return controller_.mode(); }
@@ -56,8 +64,9 @@ class Simulation {
   // pending controls are computed again with it. reset() afterwards runs
   // the whole run with it, the first mode's choice included.
   void set_e_desired(const EDesiredHook& hook);
-  // Starts over on another scenario (the window's Open), at its t = 0.
-  void replace_scenario(const Scenario& scenario);
+  // Starts over on another robot and path (the window's Open, reset to the
+  // file), at t = 0; the clock stays.
+  void replace(const RobotSpec& robot, const Path& path);
   // New joint limits and linear constraints (same joints otherwise). If q
   // is now outside F, e is left at once and m brings q back along the
   // straight line to q*, which the caller keeps feasible (fit_q_star_to_limits).
@@ -70,7 +79,9 @@ class Simulation {
   void compute_controls(const Controls& predictor);
   RefSample sample_reference(double s) const;
 
-  Scenario scenario_;
+  RobotSpec spec_;
+  Path path_;
+  SimParams sim_;
   const ReferenceSource* reference_source_ = nullptr;
   Controller controller_;
   State state_;

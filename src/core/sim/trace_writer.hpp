@@ -51,7 +51,7 @@ class TraceWriter {
 
 template <class Sink>
 void visit_trace_robot(const Simulation& sim, Sink& sink) {
-  const int n = sim.scenario().robot.n;
+  const int n = sim.robot_spec().robot.n;
   const ModeState& m = sim.mode();
   const State& s = sim.state();
   const Kinematics& k = sim.kinematics();

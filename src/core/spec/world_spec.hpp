@@ -1,5 +1,5 @@
-// What the scenario says about the robot's body and its surroundings, for
-// the Box2D world and the picture. Plain data: the core runs without them.
+// What the scenario says about the robot's surroundings, for the Box2D
+// world and the picture. Plain data: the core runs without them.
 #pragma once
 
 #include <string>
@@ -8,16 +8,6 @@
 #include "core/model/types.hpp"
 
 namespace mm {
-
-// The robot's outline [m]. The chassis is centred on p_m, length along the
-// heading; the two wheels sit on the axle at +-width/2.
-struct BodySpec {
-  double chassis_length = 0.5;
-  double chassis_width = 0.4;
-  double wheel_radius = 0.1;
-  double wheel_width = 0.05;
-  double link_width = 0.06;  // every link is a capsule of this diameter
-};
 
 enum class PropShape { Box, Disc };
 
@@ -57,8 +47,9 @@ struct PushSpec {
   double target_speed = 0.3;  // the target moves at most this fast [m/s]
 };
 
+// A single robot's surroundings. A robot's own outline is in its RobotSpec
+// (spec/robot_spec.hpp).
 struct WorldSpec {
-  BodySpec body;
   std::vector<PropSpec> props;
   std::vector<WallSpec> walls;
   PushSpec push;

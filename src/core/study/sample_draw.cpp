@@ -50,15 +50,15 @@ bool draw_joints(std::mt19937_64& rng, const Robot& r, double margin, VecQ& q) {
 
 }  // namespace
 
-bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
+bool draw_initial(RobotSpec& s, Path& reference, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec) {
   std::mt19937_64 rng = sample_generator(seed, index, 0);
   const bool found = draw_joints(rng, s.robot, spec.margin, s.initial.q);
   s.initial.theta = std::numbers::pi * (2 * unit_uniform(rng) - 1);
   const double rad = spec.target_radius * std::sqrt(unit_uniform(rng));
   const double ang = 2 * std::numbers::pi * unit_uniform(rng);
-  s.path = Path{};
-  s.path.kind = PathKind::SetPoint;
-  s.path.target = Vec2(s.initial.x, s.initial.y) + rad * Vec2(std::cos(ang), std::sin(ang));
+  reference = Path{};
+  reference.kind = PathKind::SetPoint;
+  reference.target = Vec2(s.initial.x, s.initial.y) + rad * Vec2(std::cos(ang), std::sin(ang));
   return found;
 }
 
@@ -67,7 +67,7 @@ bool draw_grasping_starts(RunSpec& run, std::uint64_t seed, std::uint64_t index,
   const Pose2& start = run.transport->object_path.poses.front();
   bool found = true;
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
-    Scenario& s = run.robots[i];
+    RobotSpec& s = run.robots[i];
     found = draw_joints(rng, s.robot, spec.margin, s.initial.q) && found;
     s.initial.theta = std::numbers::pi * (2 * unit_uniform(rng) - 1);
     // The EE in the world is p_m + R(theta) f(q), with f(q) the EE in the

@@ -27,13 +27,14 @@ std::mt19937_64 sample_generator(std::uint64_t seed, std::uint64_t index, int st
 // unlike std::uniform_real_distribution, whose algorithm is unspecified).
 double unit_uniform(std::mt19937_64& rng);
 
-// Overwrites s.initial (q, heading) and makes the reference a set-point:
+// Overwrites robot.initial (q, heading) and makes reference a set-point:
 // q uniform in {q in F : d(q, F^c) >= margin} (each limited joint uniform in
 // [min + margin, max - margin], unlimited ones in [-pi, pi), redrawn while
 // A q <= b is not met with the margin), heading uniform in [-pi, pi), target
 // uniform in the disc. Returns false when 10000 draws found no such q (the
-// margin leaves no room); s.initial then holds the last draw.
-bool draw_initial(Scenario& s, std::uint64_t seed, std::uint64_t index, const SampleSpec& spec = {});
+// margin leaves no room); robot.initial then holds the last draw.
+bool draw_initial(RobotSpec& robot, Path& reference, std::uint64_t seed, std::uint64_t index,
+                  const SampleSpec& spec = {});
 
 // A transport's sample: for each robot in turn, q and the heading drawn as
 // above, then the platform placed so that the EE starts on its grasp point

@@ -10,13 +10,14 @@ namespace mm::study {
 
 std::vector<RobotDraw> robot_draws(const RunSpec& run) {
   std::vector<RobotDraw> draws;
-  for (const Scenario& s : run.robots) {
+  for (std::size_t i = 0; i < run.robots.size(); ++i) {
+    const RobotSpec& s = run.robots[i];
     RobotDraw d;
     d.n = s.robot.n;
     d.q0 = s.initial.q;
     d.theta0 = s.initial.theta;
     d.platform = Vec2(s.initial.x, s.initial.y);
-    d.target = s.path.target;
+    d.target = run.references[i].target;
     draws.push_back(d);
   }
   return draws;
@@ -65,7 +66,7 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
   }
   r.summary = monitor.summary();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!spec.cooperative() && spec.robots.front().world.push.enabled) return r;
+  if (spec.world.push.enabled) return r;
   for (std::size_t i = 0; i < chatter.size(); ++i) {
     if (!chatter[i].count().over()) continue;
     r.rejected = true;

@@ -60,7 +60,7 @@ std::size_t column_count(const CsvLayout& layout) { return split_csv(csv_header(
 CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base) {
   CsvLayout layout;
   layout.vary_keys = vary_keys;
-  for (const Scenario& s : base.robots) layout.joints.push_back(s.robot.n);
+  for (const RobotSpec& s : base.robots) layout.joints.push_back(s.robot.n);
   layout.transport = base.cooperative();
   return layout;
 }

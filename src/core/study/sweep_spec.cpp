@@ -39,7 +39,7 @@ RunSpec load_sweep_base(const SweepSpec& spec) {
     }
   }
   RunSpec base = load_run_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
-  if (!base.cooperative() && base.robots.front().world.push.enabled) {
+  if (base.world.push.enabled) {
     throw InputError("push", base.source +
                                  ": [push]: a sweep draws each sample's target and runs without the "
                                  "Box2D world, while [push] moves the target from the world; sweep a scenario "
@@ -98,14 +98,14 @@ SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index)
   }
   const std::uint64_t i = static_cast<std::uint64_t>(index);
   const bool drawn = run.cooperative() ? draw_grasping_starts(run, spec.seed, i, spec.draw)
-                                       : draw_initial(run.robots.front(), spec.seed, i, spec.draw);
+                                       : draw_initial(run.robots.front(), run.references.front(), spec.seed, i, spec.draw);
   if (!drawn) {
     out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;
   }
   // q0 is new: the conditions that involve it are checked again.
   for (std::size_t r = 0; r < run.robots.size(); ++r) {
-    const Scenario& s = run.robots[r];
+    const RobotSpec& s = run.robots[r];
     const std::string prefix = run.cooperative() ? "robots." + std::to_string(r) + "." : "";
     for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, run.sim.dt, run.sim.duration)) {
       if (c.ok || c.severity != Severity::Error) continue;
@@ -113,14 +113,14 @@ SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index)
       return out;
     }
   }
-  if (!run.cooperative()) run.robots.front().path.prepare();
+  if (!run.cooperative()) run.references.front().prepare();
   out.run = std::move(run);
   return out;
 }
 
 std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
   char hash[17];
-  const std::string text = base.cooperative() ? run_to_toml(base) : scenario_to_toml(base.robots.front());
+  const std::string text = run_to_toml(base);
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   // The hash, not the path: shards on other machines may keep the file elsewhere.
   std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +

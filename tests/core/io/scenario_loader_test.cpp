@@ -258,7 +258,7 @@ TEST(ScenarioLoader, PropsWallsAndBody) {
   EXPECT_DOUBLE_EQ(s.world.walls[1].size.y(), 4.0);
   const Scenario plain = load(kBase);
   EXPECT_TRUE(plain.world.props.empty());
-  EXPECT_DOUBLE_EQ(plain.world.body.link_width, BodySpec{}.link_width);
+  EXPECT_DOUBLE_EQ(plain.body.link_width, BodySpec{}.link_width);
 }
 
 // ---- Malformed inputs: each a one-place change of the base text ----

@@ -10,8 +10,7 @@
 namespace mm {
 namespace {
 
-void expect_same(const Scenario& a, const Scenario& b) {
-  EXPECT_EQ(a.name, b.name);
+void expect_same_robot(const RobotSpec& a, const RobotSpec& b) {
   ASSERT_EQ(a.robot.n, b.robot.n);
   EXPECT_EQ(a.robot.joint_offset, b.robot.joint_offset);
   for (int i = 0; i < a.robot.n; ++i) {
@@ -42,6 +41,13 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.predictive_switch, q.predictive_switch);
   EXPECT_EQ(p.u_q_max, q.u_q_max);
   EXPECT_EQ(p.q_star, q.q_star);
+  EXPECT_EQ(a.body.chassis_length, b.body.chassis_length);
+  EXPECT_EQ(a.body.link_width, b.body.link_width);
+}
+
+void expect_same(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  expect_same_robot(a, b);
   EXPECT_EQ(a.path.kind, b.path.kind);
   if (a.path.kind == PathKind::SetPoint) {
     EXPECT_EQ(a.path.target, b.path.target);
@@ -169,7 +175,7 @@ TEST(RunWriter, CooperativeScenariosReadBackExactly) {
     EXPECT_EQ(b.transport->object_path.speed, a.transport->object_path.speed) << name;
     EXPECT_EQ(b.transport->object.mass, a.transport->object.mass) << name;
     for (int i = 0; i < a.num_robots(); ++i) {
-      expect_same(a.robots[static_cast<std::size_t>(i)], b.robots[static_cast<std::size_t>(i)]);
+      expect_same_robot(a.robots[static_cast<std::size_t>(i)], b.robots[static_cast<std::size_t>(i)]);
     }
     EXPECT_EQ(run_to_toml(b), text) << name << ": writing what was read changes nothing";
     mm::Run ra(a), rb(b);
@@ -184,7 +190,7 @@ TEST(RunWriter, CooperativeScenariosReadBackExactly) {
 
 TEST(RunWriter, OneRobotIsItsScenario) {
   const RunSpec a = load_run_arg("paper_3r");
-  EXPECT_EQ(run_to_toml(a), scenario_to_toml(a.robots.front()));
+  EXPECT_EQ(run_to_toml(a), scenario_to_toml(load_scenario_arg("paper_3r")));
 }
 
 }  // namespace

@@ -169,7 +169,7 @@ PathRun run_path(const Scenario& sc) {
     // The error recomputed from the state: fresh FK, the reference at s.
     Kinematics fresh;
     compute_kinematics(sc.robot, sim.state(), fresh);
-    const RefSample ref = sample_path(sim.scenario().path, sim.path_s());
+    const RefSample ref = sample_path(sim.path(), sim.path_s());
     const double err = (fresh.p_e - ref.p).norm();
     if (sim.mode().mode == Mode::E && !ref.finished) {
       if (err <= sc.sim.tolerance) reached = true;
@@ -259,14 +259,14 @@ TEST(PathScenarios, EEKeepsPaceWithTheReferenceAsETRampsDown) {
   for (int k = 0; k < 60000; ++k) {
     const ModeState before = sim.mode();
     const Vec2 ee0 = sim.kinematics().p_e;
-    const Vec2 ref0 = sample_path(sim.scenario().path, sim.path_s()).p;
+    const Vec2 ref0 = sample_path(sim.path(), sim.path_s()).p;
     const double err0 = sim.tracking_error();
     sim.step();
     const bool ramp_down =
         before.mode == Mode::T && before.from == Mode::E && before.t_step < sim.controller().half_steps() - 1;
     if (!ramp_down || err0 > 2 * sc.sim.tolerance) continue;
     const Vec2 v_ee = (sim.kinematics().p_e - ee0) / dt;
-    const Vec2 v_ref = (sample_path(sim.scenario().path, sim.path_s()).p - ref0) / dt;
+    const Vec2 v_ref = (sample_path(sim.path(), sim.path_s()).p - ref0) / dt;
     worst = std::max(worst, (v_ee - v_ref).norm());
     ++counted;
   }

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/io/run_loader.hpp"
@@ -59,7 +61,8 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
   mm::Run sim(scenario);
   const int n = sim.num_robots();
   std::vector<std::unique_ptr<testing::GuaranteeChecker>> checkers;
-  for (const Scenario& r : scenario.robots) checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r));
+  for (const RobotSpec& r : scenario.robots)
+    checkers.push_back(std::make_unique<testing::GuaranteeChecker>(r, scenario.sim));
   std::vector<double> d0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) d0.push_back(ee_distance(sim, i, j));
@@ -82,7 +85,7 @@ RunResult run_checked(const RunSpec& scenario, double duration) {
     bool all_allow = true;
     for (int i = 0; i < n; ++i) {
       const Simulation& r = sim.robot(i);
-      const long half = std::max(1L, std::lround(r.scenario().controller.dtau_t / scenario.sim.dt));
+      const long half = std::max(1L, std::lround(r.robot_spec().controller.dtau_t / scenario.sim.dt));
       all_allow = watch[static_cast<std::size_t>(i)].allows_path(r.mode(), half) && all_allow;
       if (r.mode().mode != Mode::E) left_e[static_cast<std::size_t>(i)] = true;
       if (r.mode().mode == Mode::P) ++out.p_steps;
@@ -185,7 +188,7 @@ TEST(SingleRobotRun, StepsExactlyAsItsSimulation) {
     ASSERT_EQ(spec.num_robots(), 1) << name;
     ASSERT_FALSE(spec.cooperative()) << name;
     mm::Run run(spec);
-    Simulation alone(spec.robots.front());
+    Simulation alone(load_scenario_arg(name));
     for (int k = 0; k < 6000; ++k) {
       run.step();
       alone.step();
@@ -206,7 +209,7 @@ TEST(RunLoader, TellsTheKindOfFileFromItsText) {
   const RunSpec single = load_run_arg("paper_3r");
   EXPECT_EQ(single.num_robots(), 1);
   EXPECT_FALSE(single.transport.has_value());
-  EXPECT_EQ(single.sim.dt, single.robots.front().sim.dt);
+  EXPECT_EQ(single.sim.dt, load_scenario_arg("paper_3r").sim.dt);
   const RunSpec coop = load_run_arg("coop_triangle");
   EXPECT_EQ(coop.num_robots(), 3);
   ASSERT_TRUE(coop.transport.has_value());
@@ -221,11 +224,11 @@ TEST(RunLoader, TellsTheKindOfFileFromItsText) {
 // reference, and each advances as it would alone.
 TEST(RunOfIndependentRobots, EachRobotStepsAsIfAlone) {
   RunSpec spec = load_run_arg("paper_3r");
-  Scenario second = load_run_arg("path_circle").robots.front();
-  second.sim = spec.sim;
-  spec.robots.push_back(second);
+  const RunSpec circle = load_run_arg("path_circle");
+  spec.robots.push_back(circle.robots.front());
+  spec.references.push_back(circle.references.front());
   mm::Run run(spec);
-  Simulation a(spec.robots[0]), b(spec.robots[1]);
+  Simulation a(spec.robots[0], spec.references[0], spec.sim), b(spec.robots[1], spec.references[1], spec.sim);
   for (int k = 0; k < 3000; ++k) {
     run.step();
     a.step();
@@ -235,6 +238,24 @@ TEST(RunOfIndependentRobots, EachRobotStepsAsIfAlone) {
   EXPECT_EQ(run.robot(1).state().q, b.state().q);
   EXPECT_EQ(run.robot(1).path_s(), b.path_s());
   EXPECT_EQ(run.transport(), nullptr);
+}
+
+// A run built by hand must give each robot its reference: the robots and
+// the references are two lists of one length, and the run says when not.
+TEST(RunSpecShape, OneReferencePerRobotOrARefusal) {
+  RunSpec spec = load_run_arg("paper_3r");
+  ASSERT_EQ(spec.references.size(), spec.robots.size());
+  spec.robots.push_back(spec.robots.front());
+  try {
+    mm::Run run(spec);
+    FAIL() << "a run of 2 robots with 1 reference was built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("2 robots, 1 references"), std::string::npos) << e.what();
+  }
+  spec.references.push_back(spec.references.front());
+  EXPECT_NO_THROW(mm::Run{spec});
+  const RunSpec coop = load_run_arg("coop_bar");
+  EXPECT_EQ(coop.references.size(), coop.robots.size());
 }
 
 }  // namespace

@@ -305,7 +305,7 @@ TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
   const Scenario sc = load_scenario_arg("");
   Simulation sim(sc);
   for (int k = 0; k < 3000; ++k) sim.step();
-  Robot narrowed = sim.scenario().robot;
+  Robot narrowed = sim.robot_spec().robot;
   const double q2 = sim.state().q[1];
   narrowed.joints[1].min = q2 + 0.3;  // q2 is now 0.3 rad outside F
   narrowed.joints[1].max = q2 + 1.2;

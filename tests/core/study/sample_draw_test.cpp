@@ -22,7 +22,7 @@ namespace {
 
 Scenario drawn(const Scenario& base, std::uint64_t seed, std::uint64_t index) {
   Scenario s = base;
-  EXPECT_TRUE(draw_initial(s, seed, index));
+  EXPECT_TRUE(draw_initial(s, s.path, seed, index));
   return s;
 }
 
@@ -52,7 +52,7 @@ TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
     ASSERT_TRUE(draw_grasping_starts(run, 3, i, spec));
     const Pose2& start = run.transport->object_path.poses.front();
     for (std::size_t r = 0; r < run.robots.size(); ++r) {
-      const Scenario& s = run.robots[r];
+      const RobotSpec& s = run.robots[r];
       EXPECT_GE(feasible_distance(s.robot, s.initial.q), spec.margin - 1e-12);
       EXPECT_LT(std::abs(s.initial.theta), std::numbers::pi + 1e-15);
       Kinematics k;
@@ -170,7 +170,7 @@ TEST(SampleDraw, LinearConstraintsHoldWithTheMargin) {
     Scenario box = base;
     box.robot.A.resize(0, box.robot.n);
     box.robot.b.resize(0);
-    draw_initial(box, 3, i);
+    draw_initial(box, box.path, 3, i);
     box_draws_outside += box.initial.q[1] + box.initial.q[2] > 0.5;
   }
   EXPECT_GT(box_draws_outside, 50) << "the constraint cuts off too little to test the redraw";
@@ -180,7 +180,7 @@ TEST(SampleDraw, ReportsAMarginThatLeavesNoRoom) {
   Scenario s = load_scenario_arg("paper_3r");
   SampleSpec spec;
   spec.margin = 10.0;
-  EXPECT_FALSE(draw_initial(s, 1, 0, spec));
+  EXPECT_FALSE(draw_initial(s, s.path, 1, 0, spec));
 }
 
 TEST(Vary, ParsesAndRefuses) {
