@@ -63,7 +63,7 @@ std::string check_numbers(const Scenario& s) {
   for (const double v : {s.sim.dt, s.sim.duration, s.sim.tolerance}) {
     if (!std::isfinite(v) || v <= 0) return "sim";
   }
-  const BodySpec& b = s.world.body;
+  const BodySpec& b = s.body;
   for (const double v : {b.chassis_length, b.chassis_width, b.wheel_radius, b.wheel_width, b.link_width}) {
     if (!std::isfinite(v)) return "body outline";
   }
