@@ -1,6 +1,6 @@
 // Cost of one 1280x720 frame of the paper scenario: building the scene,
 // drawing it with the GL 3.3 renderer on OSMesa (llvmpipe), reading the
-// pixels back, and PNG-encoding them (zlib level 1, Up filter).
+// pixels back, and PNG-encoding them (render::kFramePng).
 //
 //   BM_Frame/scene_render_readback   everything but the encoding
 //   BM_Frame/png_encode              the encoding alone
@@ -9,6 +9,12 @@
 //                                    frame on a second thread)
 // Each iteration advances the sim by 1/30 s first (not timed), so the
 // frames change as in a real render.
+//
+//   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
+//                                    each choice of library, filter and
+//                                    deflate strategy; libpng_level1_up is
+//                                    what frames were written with before,
+//                                    frame_png what they are written with now
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -65,7 +71,74 @@ void BM_Frame(benchmark::State& state, Part part) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The paper scenario's frame at t = 1 s, as read back (RGBA, bottom up).
+std::vector<std::uint8_t> frame_at_one_second() {
+  const mm::Scenario scenario = mm::load_scenario_arg("");
+  mm::Simulation sim(scenario);
+  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
+  mm::render::Renderer renderer;
+  renderer.init();
+  mm::scene::History history(scenario.sim.dt);
+  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
+  history.record(sim);
+  while (sim.time() < 1.0) {
+    sim.step();
+    history.record(sim);
+  }
+  mm::scene::Scene scene;
+  mm::scene::build_scene(sim, history, nullptr, camera, mm::scene::SceneOptions{}, scene);
+  renderer.draw(scene, camera);
+  std::vector<std::uint8_t> pixels;
+  renderer.read_pixels(pixels);
+  return pixels;
+}
+
+void BM_EncodePng(benchmark::State& state, mm::render::PngSettings settings) {
+  static const std::vector<std::uint8_t> pixels = frame_at_one_second();
+  std::vector<std::uint8_t> png;
+  for (auto _ : state) {
+    mm::render::encode_png(pixels.data(), kWidth, kHeight, png, settings);
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["png_bytes"] = static_cast<double>(png.size());
+}
+
+using mm::render::DeflateStrategy;
+using mm::render::PngFilter;
+using mm::render::PngLibrary;
+using mm::render::PngSettings;
+
 }  // namespace
+
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up, mm::render::kLibpngLevel1Up)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up_rle,
+                  PngSettings{PngLibrary::Libpng, 1, PngFilter::Up, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_sub_rle,
+                  PngSettings{PngLibrary::Libpng, 1, PngFilter::Sub, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_all,
+                  PngSettings{PngLibrary::Libpng, 1, PngFilter::All, DeflateStrategy::Default})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_up,
+                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Up, DeflateStrategy::Default})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_up_rle,
+                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Up, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_sub_rle,
+                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Sub, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_none_rle,
+                  PngSettings{PngLibrary::Libspng, 1, PngFilter::None, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_all_rle,
+                  PngSettings{PngLibrary::Libspng, 1, PngFilter::All, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libspng_level6_up_rle,
+                  PngSettings{PngLibrary::Libspng, 6, PngFilter::Up, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, frame_png, mm::render::kFramePng)->Unit(benchmark::kMillisecond);
 
 // Process CPU time, since llvmpipe renders on threads of its own.
 BENCHMARK_CAPTURE(BM_Frame, scene_render_readback, Part::SceneRenderReadback)

@@ -27,4 +27,4 @@ add_library(mm_render STATIC
   shader_program.cpp
   shape_instances.cpp
   ${MM_SHADER_SOURCES})
-target_link_libraries(mm_render PUBLIC mm_scene mm_core PRIVATE PkgConfig::IMGUI PNG::PNG)
+target_link_libraries(mm_render PUBLIC mm_scene mm_core PRIVATE PkgConfig::IMGUI PkgConfig::SPNG PNG::PNG ZLIB::ZLIB)
