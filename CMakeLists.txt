@@ -28,8 +28,6 @@ find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# Frames are encoded with libspng; libpng stays for reading PNGs back.
-pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 find_package(box2d REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)

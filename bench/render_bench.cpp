@@ -11,9 +11,10 @@
 // frames change as in a real render.
 //
 //   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
-//                                    each choice of library, filter and
-//                                    deflate strategy; libpng_level1_up is
-//                                    what frames were written with before,
+//                                    libpng at several filters and deflate
+//                                    strategies, and with the frames' own
+//                                    encoder; libpng_level1_up is what
+//                                    frames were written with before,
 //                                    frame_png what they are written with now
 #include <benchmark/benchmark.h>
 
@@ -105,38 +106,20 @@ void BM_EncodePng(benchmark::State& state, mm::render::PngSettings settings) {
 
 using mm::render::DeflateStrategy;
 using mm::render::PngFilter;
-using mm::render::PngLibrary;
+using mm::render::PngEncoder;
 using mm::render::PngSettings;
 
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up, mm::render::kLibpngLevel1Up)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up_rle,
-                  PngSettings{PngLibrary::Libpng, 1, PngFilter::Up, DeflateStrategy::Rle})
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::Up, DeflateStrategy::Rle})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_sub_rle,
-                  PngSettings{PngLibrary::Libpng, 1, PngFilter::Sub, DeflateStrategy::Rle})
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::Sub, DeflateStrategy::Rle})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_all,
-                  PngSettings{PngLibrary::Libpng, 1, PngFilter::All, DeflateStrategy::Default})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_up,
-                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Up, DeflateStrategy::Default})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_up_rle,
-                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Up, DeflateStrategy::Rle})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_sub_rle,
-                  PngSettings{PngLibrary::Libspng, 1, PngFilter::Sub, DeflateStrategy::Rle})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_none_rle,
-                  PngSettings{PngLibrary::Libspng, 1, PngFilter::None, DeflateStrategy::Rle})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level1_all_rle,
-                  PngSettings{PngLibrary::Libspng, 1, PngFilter::All, DeflateStrategy::Rle})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodePng, libspng_level6_up_rle,
-                  PngSettings{PngLibrary::Libspng, 6, PngFilter::Up, DeflateStrategy::Rle})
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::All, DeflateStrategy::Default})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EncodePng, frame_png, mm::render::kFramePng)->Unit(benchmark::kMillisecond);
 

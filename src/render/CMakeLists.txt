@@ -24,7 +24,8 @@ add_library(mm_render STATIC
   instanced_quads.cpp
   overlay_quads.cpp
   png_encoder.cpp
+  run_deflate.cpp
   shader_program.cpp
   shape_instances.cpp
   ${MM_SHADER_SOURCES})
-target_link_libraries(mm_render PUBLIC mm_scene mm_core PRIVATE PkgConfig::IMGUI PkgConfig::SPNG PNG::PNG ZLIB::ZLIB)
+target_link_libraries(mm_render PUBLIC mm_scene mm_core PRIVATE PkgConfig::IMGUI PNG::PNG ZLIB::ZLIB)

@@ -1,13 +1,14 @@
 #include "render/png_encoder.hpp"
 
 #include <png.h>
-#include <spng.h>
 #include <zlib.h>
 
 #include <csetjmp>
-#include <memory>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "render/run_deflate.hpp"
 
 namespace mm::render {
 
@@ -101,71 +102,76 @@ void encode_libpng(const std::uint8_t* rgba, int width, int height, const PngSet
   if (!ok) throw std::runtime_error(std::string("libpng: ") + (sink.error ? sink.error : "encoding failed"));
 }
 
-// ---- libspng ----
+// ---- runs only (render/run_deflate.hpp) ----
 
-int spng_filter(PngFilter f) {
-  switch (f) {
-    case PngFilter::None:
-      return SPNG_FILTER_CHOICE_NONE;
-    case PngFilter::Sub:
-      return SPNG_FILTER_CHOICE_SUB;
-    case PngFilter::Up:
-      return SPNG_FILTER_CHOICE_UP;
-    case PngFilter::All:
-      break;
-  }
-  return SPNG_FILTER_CHOICE_ALL;
+void put_u32(std::uint8_t* p, std::uint32_t v) {
+  p[0] = static_cast<std::uint8_t>(v >> 24);
+  p[1] = static_cast<std::uint8_t>(v >> 16);
+  p[2] = static_cast<std::uint8_t>(v >> 8);
+  p[3] = static_cast<std::uint8_t>(v);
 }
 
-int on_spng_write(spng_ctx*, void* user, void* data, size_t length) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(user);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + length);
-  return 0;
+// A chunk whose type and data are already at p + 4 (type) and p + 8: its
+// length in front and its CRC behind; returns the bytes it takes.
+std::size_t close_chunk(std::uint8_t* p, std::size_t data_length) {
+  put_u32(p, static_cast<std::uint32_t>(data_length));
+  const auto crc = static_cast<std::uint32_t>(::crc32(0, p + 4, static_cast<uInt>(data_length + 4)));
+  put_u32(p + 8 + data_length, crc);
+  return data_length + 12;
 }
 
-struct SpngFree {
-  void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
-};
-
-void check_spng(int rc, const char* what) {
-  if (rc != 0) throw std::runtime_error(std::string("libspng: ") + what + ": " + spng_strerror(rc));
-}
-
-void encode_libspng(const std::uint8_t* rgba, int width, int height, const PngSettings& s,
-                    std::vector<std::uint8_t>& out) {
-  const std::unique_ptr<spng_ctx, SpngFree> ctx(spng_ctx_new(SPNG_CTX_ENCODER));
-  if (!ctx) throw std::runtime_error("libspng: cannot create an encoder");
-  spng_ctx* c = ctx.get();
-  check_spng(spng_set_png_stream(c, on_spng_write, &out), "set the output");
-  check_spng(spng_set_option(c, SPNG_IMG_COMPRESSION_LEVEL, s.level), "set the level");
-  check_spng(spng_set_option(c, SPNG_IMG_COMPRESSION_STRATEGY, zlib_strategy(s.strategy)), "set the strategy");
-  check_spng(spng_set_option(c, SPNG_FILTER_CHOICE, spng_filter(s.filter)), "set the filter");
-  spng_ihdr ihdr{};
-  ihdr.width = static_cast<std::uint32_t>(width);
-  ihdr.height = static_cast<std::uint32_t>(height);
-  ihdr.bit_depth = 8;
-  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
-  check_spng(spng_set_ihdr(c, &ihdr), "set the header");
-  check_spng(spng_encode_image(c, nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
-             "start the image");
-  // libspng takes rows in the PNG's own format: drop the A here, one row
-  // at a time, from the top (GL row height-1).
+void encode_runs(const std::uint8_t* rgba, int width, int height, std::vector<std::uint8_t>& out) {
   const size_t rgb_stride = static_cast<size_t>(width) * 3, rgba_stride = static_cast<size_t>(width) * 4;
-  thread_local std::vector<std::uint8_t> row;  // reused by each encoding thread
-  row.resize(rgb_stride);
+  const size_t filtered = (rgb_stride + 1) * static_cast<size_t>(height);
+  // Reused by each encoding thread; neither is cleared, both are written
+  // before they are read.
+  thread_local std::vector<std::uint8_t> file, line;
+  const size_t most = 8 + 25 + 12 + RunDeflate::bound(filtered) + 12;
+  if (file.size() < most) file.resize(most);
+  // line: the last 3 bytes of the stream so far (copies reach back into
+  // them), the filter byte, the filtered row.
+  line.resize(3 + 1 + rgb_stride);
+
+  std::uint8_t* p = file.data();
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  std::memcpy(p, kSignature, 8);
+  std::uint8_t* chunk = p + 8;
+  std::memcpy(chunk + 4, "IHDR", 4);
+  put_u32(chunk + 8, static_cast<std::uint32_t>(width));
+  put_u32(chunk + 12, static_cast<std::uint32_t>(height));
+  chunk[16] = 8;  // bits per sample
+  chunk[17] = 2;  // truecolour: RGB
+  chunk[18] = chunk[19] = chunk[20] = 0;  // deflate, adaptive filters, not interlaced
+  chunk += close_chunk(chunk, 13);
+
+  std::memcpy(chunk + 4, "IDAT", 4);
+  RunDeflate deflate(chunk + 8);
+  std::uint8_t* const row = line.data() + 4;
+  const std::uint8_t* above = nullptr;  // the GL row of the PNG row above
   for (int y = 0; y < height; ++y) {
-    const std::uint8_t* src = rgba + static_cast<size_t>(height - 1 - y) * rgba_stride;
-    std::uint8_t* dst = row.data();
-    for (int x = 0; x < width; ++x, src += 4, dst += 3) {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
+    const std::uint8_t* src = rgba + static_cast<size_t>(height - 1 - y) * rgba_stride;  // PNG row y
+    line[3] = 2;  // the Up filter: each byte minus the byte above
+    if (above != nullptr && std::memcmp(src, above, rgba_stride) == 0) {
+      deflate.add(line.data() + 3, 1);
+      deflate.add_zeros(rgb_stride);
+      line[0] = line[1] = line[2] = 0;
+    } else {
+      for (int x = 0; x < width; ++x) {
+        const size_t i = static_cast<size_t>(x) * 4, o = static_cast<size_t>(x) * 3;
+        for (size_t c = 0; c < 3; ++c) {
+          row[o + c] = static_cast<std::uint8_t>(src[i + c] - (above != nullptr ? above[i + c] : 0));
+        }
+      }
+      deflate.add(line.data() + 3, 1 + rgb_stride);
+      std::memcpy(line.data(), row + rgb_stride - 3, 3);
     }
-    const int rc = spng_encode_row(c, row.data(), rgb_stride);
-    // The last row answers SPNG_EOI: the image is complete.
-    if (rc != 0 && !(rc == SPNG_EOI && y == height - 1)) check_spng(rc, "encode a row");
+    above = src;
   }
+  chunk += close_chunk(chunk, deflate.finish());
+
+  std::memcpy(chunk + 4, "IEND", 4);
+  chunk += close_chunk(chunk, 0);
+  out.assign(file.data(), chunk);
 }
 
 }  // namespace
@@ -173,10 +179,13 @@ void encode_libspng(const std::uint8_t* rgba, int width, int height, const PngSe
 void encode_png(const std::uint8_t* rgba_bottom_up, int width, int height, std::vector<std::uint8_t>& out,
                 const PngSettings& settings) {
   out.clear();
-  if (settings.library == PngLibrary::Libspng) {
-    encode_libspng(rgba_bottom_up, width, height, settings, out);
-  } else {
-    encode_libpng(rgba_bottom_up, width, height, settings, out);
+  switch (settings.encoder) {
+    case PngEncoder::Runs:
+      encode_runs(rgba_bottom_up, width, height, out);
+      break;
+    case PngEncoder::Libpng:
+      encode_libpng(rgba_bottom_up, width, height, settings, out);
+      break;
   }
 }
 

@@ -65,6 +65,41 @@ TEST_F(PngWriterTest, RoundTripsAndFlipsToTopRowFirst) {
   }
 }
 
+// Flat colour, rows equal to the one above, and a row that differs in one
+// pixel, at widths whose zero runs (3 * width bytes) leave every remainder
+// after copies of 258: what the runs encoder codes as copies, not literals.
+TEST_F(PngWriterTest, FlatAndRepeatedRowsRoundTripAtManyWidths) {
+  for (int w : {1, 2, 3, 85, 86, 87, 172, 173, 300}) {
+    const int h = 7;
+    std::vector<std::uint8_t> rgba(static_cast<size_t>(w * h * 4));
+    for (int r = 0; r < h; ++r) {
+      for (int x = 0; x < w; ++x) {
+        std::uint8_t* p = &rgba[static_cast<size_t>((r * w + x) * 4)];
+        const bool odd = r == 3 && x == w / 2;
+        p[0] = odd ? 1 : 250;
+        p[1] = r < 5 ? 0 : 17;
+        p[2] = 0;
+        p[3] = 255;
+      }
+    }
+    std::vector<std::uint8_t> png;
+    mm::render::encode_png(rgba.data(), w, h, png);
+    const std::string path = (dir_ / ("w" + std::to_string(w) + ".png")).string();
+    mm::write_file_atomically(path.c_str(), png.data(), png.size());
+    const mm::test::Image img = mm::test::read_png(path);
+    ASSERT_TRUE(img.error.empty()) << "width " << w << ": " << img.error;
+    ASSERT_EQ(img.width, w);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::uint8_t* want = &rgba[static_cast<size_t>(((h - 1 - y) * w + x) * 4)];
+        const std::uint8_t* got = img.at(x, y);
+        ASSERT_EQ(std::vector<int>(got, got + 4), std::vector<int>(want, want + 4)) << "width " << w << " at " << x
+                                                                                    << ", " << y;
+      }
+    }
+  }
+}
+
 TEST_F(PngWriterTest, EncodingTwiceGivesTheSameBytesInTheSameBuffer) {
   const auto rgba = pattern(64, 48);
   std::vector<std::uint8_t> a, b;
