@@ -66,7 +66,7 @@ set_target_properties(no_allocation_test PROPERTIES ENABLE_EXPORTS ON)
 add_test(NAME layers COMMAND ${MM_TESTS_DIR}/layers/layers_test.sh ${PROJECT_SOURCE_DIR})
 
 # The layers above the core keep their tests in their own folder.
-foreach(layer world scene render ui app)
+foreach(layer world scene render offscreen ui app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,13 +1,20 @@
 // Where rendered frames go: DIR/frame_000000.png, frame_000001.png, ...,
-// each encoded and written (atomically) on a worker thread while the next
-// frame renders, and optionally piped to a video encoder too.
+// encoded by a small pool of encoder threads while the next frames render,
+// and written (atomically) strictly in order, optionally piped to a video
+// encoder too.
+//
+// Encoding runs in parallel, writing does not: a frame is written only
+// after every frame before it, so the frames on disk are always a complete
+// prefix first_index .. frames_written() - 1, whatever fails or stops the
+// run (frames.json and render --resume rely on it). An encoder that
+// finishes early holds its PNG until its turn.
 //
 // A fixed pool of frame buffers bounds the queue: acquire() blocks while
-// all of them wait for the worker, so memory stays at kDepth frames and
-// nothing is allocated per frame.
+// all of them are queued or being encoded, so memory stays at depth()
+// frames and nothing is allocated per frame once each encoder's PNG buffer
+// has grown to a frame's size.
 #pragma once
 
-#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -22,55 +29,58 @@ class VideoPipe;
 
 class FrameSink {
  public:
-  static constexpr int kDepth = 3;  // one rendering, up to two queued
-
   // dir must exist. video may be null; it must outlive the sink. The first
   // frame submitted gets first_index (render --resume starts past 0).
-  FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index = 0);
-  // Stops the worker. The frames written stay: each is a complete PNG under
-  // its final name, and render --resume can continue from them.
+  // encoders: the number of encoder threads; 0 means one per core.
+  FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index = 0, int encoders = 0);
+  // Stops the encoders. The frames written stay: each is a complete PNG
+  // under its final name, and render --resume can continue from them.
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
 
   // A free buffer for the next frame: width * height * 4 bytes of RGBA,
-  // rows bottom to top. Rethrows the worker's error (an IoError naming the
-  // file) if it has failed.
+  // rows bottom to top. Rethrows an encoder's error (an IoError naming the
+  // file) if one has failed.
   std::vector<std::uint8_t>& acquire();
   // Queues the acquired buffer as the next frame; returns its index.
   long submit();
-  // Waits until every queued frame is written; rethrows the worker's error.
+  // Waits until every queued frame is written; rethrows an encoder's error.
   void finish();
   // After a failure: waits for the frame being written (if any), drops the
-  // queued ones and stops the worker. Then frames first_index ..
-  // frames_written() - 1 are on disk, and nothing else.
+  // queued and encoded ones and stops the encoders. Then frames first_index
+  // .. frames_written() - 1 are on disk, and nothing else.
   void abandon();
-  long frames_written() const { return written_; }
+  long frames_written() const;
+
+  int encoders() const { return static_cast<int>(threads_.size()); }
+  int depth() const { return static_cast<int>(buffers_.size()); }
 
   static std::string frame_name(long index);  // "frame_000042.png"
-  // CPU time the worker spent encoding and writing [s]; read after finish().
-  double worker_cpu_seconds() const { return worker_cpu_s_; }
+  // CPU time the encoders spent encoding and writing, summed over them [s];
+  // read after finish().
+  double worker_cpu_seconds() const;
 
  private:
   struct Job {
     int buffer = 0;
     long index = 0;
   };
-  void work();
-  void write_frame(const Job& job);
+  void work(int encoder);
+  void encode_frame(const Job& job, std::vector<std::uint8_t>& png) const;
+  void write_frame(const Job& job, const std::vector<std::uint8_t>& png) const;
 
   std::string dir_;
   int width_, height_;
   VideoPipe* video_;
-  std::array<std::vector<std::uint8_t>, kDepth> buffers_;
+  std::vector<std::vector<std::uint8_t>> buffers_;
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::array<int, kDepth> free_{};  // stack of free buffers
-  int free_count_ = 0;
-  std::array<Job, kDepth> jobs_{};  // ring of queued frames
+  std::vector<int> free_;  // stack of free buffers
+  std::vector<Job> jobs_;  // ring of queued frames, in index order
   int job_head_ = 0, job_count_ = 0;
-  bool busy_ = false;  // the worker holds a job
+  int busy_ = 0;  // encoders holding a job
   bool stop_ = false;
   std::exception_ptr error_;
   int acquired_ = -1;
@@ -78,8 +88,8 @@ class FrameSink {
   long written_ = 0;  // frames first_index .. written_-1 are on disk
   double worker_cpu_s_ = 0;
 
-  std::vector<std::uint8_t> png_;  // the worker's encoding buffer
-  std::thread worker_;
+  std::vector<std::vector<std::uint8_t>> pngs_;  // each encoder's PNG buffer
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace mm::offscreen
