@@ -10,6 +10,7 @@
 // frames.json is written at the start (complete: false), again with the
 // finished frames if the run fails, and at the end (complete: true); with
 // --resume the frames a failed run left are kept (offscreen/resume.hpp).
+#include <malloc.h>
 #include <sys/resource.h>
 #include <time.h>
 
@@ -137,6 +138,14 @@ void print_summary(const RenderOptions& opt, const std::string& dir, long first_
 }  // namespace
 
 int render_command(const std::vector<std::string>& argv) {
+  // llvmpipe frees its per-frame bins and vertex buffers after every frame
+  // and allocates them again for the next; by default glibc hands the freed
+  // memory back to the kernel (trimming the heap, unmapping large blocks),
+  // so every frame page-faults it in, zeroed, anew (about 70 faults and
+  // 1 ms of CPU a frame at 1280x720). Keep it instead: a render's own
+  // footprint is bounded (the frame buffers and Mesa's), so nothing grows.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);   // [bytes] blocks below this come from the heap
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);  // [bytes] free heap top kept up to this
   const Args a = parse_args(argv, kRenderValueOptions, kRenderFlagOptions);
   const RunSpec spec = load_run_arg(a.scenario, a.sets);
   for (const Scenario& robot : spec.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
