@@ -10,6 +10,10 @@
 // Each iteration advances the sim by 1/30 s first (not timed), so the
 // frames change as in a real render.
 //
+//   BM_Draw/WHAT                     the draw alone (build and read-back not
+//                                    timed, glFinish timed), with all of the
+//                                    scene or with one part switched off:
+//                                    what each part costs llvmpipe
 //   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
 //                                    libpng at several filters and deflate
 //                                    strategies, and with the frames' own
@@ -24,6 +28,7 @@
 #include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "offscreen/osmesa_context.hpp"
+#include "render/gl.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/png_encoder.hpp"
 #include "scene/camera_fit.hpp"
@@ -72,6 +77,42 @@ void BM_Frame(benchmark::State& state, Part part) {
   state.SetItemsProcessed(state.iterations());
 }
 
+void BM_Draw(benchmark::State& state, mm::scene::SceneOptions options) {
+  const mm::Scenario scenario = mm::load_scenario_arg("");
+  mm::Simulation sim(scenario);
+  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
+  mm::render::Renderer renderer;
+  renderer.init();
+  mm::scene::History history(scenario.sim.dt);
+  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
+  mm::scene::Scene scene;
+  history.record(sim);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int k = 0; k < 33; ++k) {
+      if (sim.time() >= scenario.sim.duration) sim.reset();
+      sim.step();
+      history.record(sim);
+    }
+    mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+    state.ResumeTiming();
+    renderer.draw(scene, camera);
+    glFinish();  // llvmpipe rasterizes on its own threads: wait for them
+  }
+}
+
+mm::scene::SceneOptions without(bool mm::scene::SceneOptions::*part) {
+  mm::scene::SceneOptions o;
+  o.*part = false;
+  return o;
+}
+
+mm::scene::SceneOptions without_text() {
+  mm::scene::SceneOptions o;
+  o.overlay = o.legend = o.scale_bar = false;
+  return o;
+}
+
 // The paper scenario's frame at t = 1 s, as read back (RGBA, bottom up).
 std::vector<std::uint8_t> frame_at_one_second() {
   const mm::Scenario scenario = mm::load_scenario_arg("");
@@ -110,6 +151,27 @@ using mm::render::PngEncoder;
 using mm::render::PngSettings;
 
 }  // namespace
+
+BENCHMARK_CAPTURE(BM_Draw, all, mm::scene::SceneOptions{})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_grid, without(&mm::scene::SceneOptions::grid))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_text_panels, without_text())
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_trail, without(&mm::scene::SceneOptions::trail))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_ghosts, without(&mm::scene::SceneOptions::ghosts))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up, mm::render::kLibpngLevel1Up)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up_rle,
