@@ -1,6 +1,6 @@
 // Cost of one 1280x720 frame of the paper scenario: building the scene,
 // drawing it with the GL 3.3 renderer on OSMesa (llvmpipe), reading the
-// pixels back, and PNG-encoding them (zlib level 1, Up filter).
+// pixels back, and PNG-encoding them (render::kFramePng).
 //
 //   BM_Frame/scene_render_readback   everything but the encoding
 //   BM_Frame/png_encode              the encoding alone
@@ -9,6 +9,17 @@
 //                                    frame on a second thread)
 // Each iteration advances the sim by 1/30 s first (not timed), so the
 // frames change as in a real render.
+//
+//   BM_Draw/WHAT                     the draw alone (build and read-back not
+//                                    timed, glFinish timed), with all of the
+//                                    scene or with one part switched off:
+//                                    what each part costs llvmpipe
+//   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
+//                                    libpng at several filters and deflate
+//                                    strategies, and with the frames' own
+//                                    encoder; libpng_level1_up is what
+//                                    frames were written with before,
+//                                    frame_png what they are written with now
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -17,6 +28,7 @@
 #include "core/io/scenario_loader.hpp"
 #include "core/sim/simulation.hpp"
 #include "offscreen/osmesa_context.hpp"
+#include "render/gl.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/png_encoder.hpp"
 #include "scene/camera_fit.hpp"
@@ -65,7 +77,113 @@ void BM_Frame(benchmark::State& state, Part part) {
   state.SetItemsProcessed(state.iterations());
 }
 
+void BM_Draw(benchmark::State& state, mm::scene::SceneOptions options) {
+  const mm::Scenario scenario = mm::load_scenario_arg("");
+  mm::Simulation sim(scenario);
+  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
+  mm::render::Renderer renderer;
+  renderer.init();
+  mm::scene::History history(scenario.sim.dt);
+  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
+  mm::scene::Scene scene;
+  history.record(sim);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int k = 0; k < 33; ++k) {
+      if (sim.time() >= scenario.sim.duration) sim.reset();
+      sim.step();
+      history.record(sim);
+    }
+    mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+    state.ResumeTiming();
+    renderer.draw(scene, camera);
+    glFinish();  // llvmpipe rasterizes on its own threads: wait for them
+  }
+}
+
+mm::scene::SceneOptions without(bool mm::scene::SceneOptions::*part) {
+  mm::scene::SceneOptions o;
+  o.*part = false;
+  return o;
+}
+
+mm::scene::SceneOptions without_text() {
+  mm::scene::SceneOptions o;
+  o.overlay = o.legend = o.scale_bar = false;
+  return o;
+}
+
+// The paper scenario's frame at t = 1 s, as read back (RGBA, bottom up).
+std::vector<std::uint8_t> frame_at_one_second() {
+  const mm::Scenario scenario = mm::load_scenario_arg("");
+  mm::Simulation sim(scenario);
+  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
+  mm::render::Renderer renderer;
+  renderer.init();
+  mm::scene::History history(scenario.sim.dt);
+  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
+  history.record(sim);
+  while (sim.time() < 1.0) {
+    sim.step();
+    history.record(sim);
+  }
+  mm::scene::Scene scene;
+  mm::scene::build_scene(sim, history, nullptr, camera, mm::scene::SceneOptions{}, scene);
+  renderer.draw(scene, camera);
+  std::vector<std::uint8_t> pixels;
+  renderer.read_pixels(pixels);
+  return pixels;
+}
+
+void BM_EncodePng(benchmark::State& state, mm::render::PngSettings settings) {
+  static const std::vector<std::uint8_t> pixels = frame_at_one_second();
+  std::vector<std::uint8_t> png;
+  for (auto _ : state) {
+    mm::render::encode_png(pixels.data(), kWidth, kHeight, png, settings);
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["png_bytes"] = static_cast<double>(png.size());
+}
+
+using mm::render::DeflateStrategy;
+using mm::render::PngFilter;
+using mm::render::PngEncoder;
+using mm::render::PngSettings;
+
 }  // namespace
+
+BENCHMARK_CAPTURE(BM_Draw, all, mm::scene::SceneOptions{})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_grid, without(&mm::scene::SceneOptions::grid))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_text_panels, without_text())
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_trail, without(&mm::scene::SceneOptions::trail))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, no_ghosts, without(&mm::scene::SceneOptions::ghosts))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up, mm::render::kLibpngLevel1Up)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_up_rle,
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::Up, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_sub_rle,
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::Sub, DeflateStrategy::Rle})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, libpng_level1_all,
+                  PngSettings{PngEncoder::Libpng, 1, PngFilter::All, DeflateStrategy::Default})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodePng, frame_png, mm::render::kFramePng)->Unit(benchmark::kMillisecond);
 
 // Process CPU time, since llvmpipe renders on threads of its own.
 BENCHMARK_CAPTURE(BM_Frame, scene_render_readback, Part::SceneRenderReadback)
