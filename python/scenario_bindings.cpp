@@ -76,9 +76,37 @@ const ParamInfo& param_or_throw(const std::string& key) {
                        "; other keys can be written with Scenario.set(key, value), as --set does");
 }
 
-pyb::object param_value(const PyScenario& s, const std::string& key) {
+// The robot a key reads: "robots.I.controller.X" is robot I's in a
+// cooperative scenario (as --set spells it); a bare controller key is the
+// one robot's. strips the prefix from key.
+std::size_t robot_of(const PyScenario& s, std::string& key) {
+  const std::string prefix = "robots.";
+  if (key.rfind(prefix, 0) != 0) {
+    if (s.spec.cooperative() && key.rfind("controller.", 0) == 0) {
+      throw pyb::key_error("'" + key + "': a cooperative scenario has one controller per robot; read robots.I." + key +
+                           " (I from 0 to " + std::to_string(s.spec.num_robots() - 1) +
+                           "), or scenario.robots[I].controller");
+    }
+    return 0;
+  }
+  const std::size_t dot = key.find('.', prefix.size());
+  const std::string index = key.substr(prefix.size(), dot == std::string::npos ? std::string::npos : dot - prefix.size());
+  const bool digits = !index.empty() && index.size() < 4 &&
+                      index.find_first_not_of("0123456789") == std::string::npos;
+  if (!s.spec.cooperative() || !digits || dot == std::string::npos ||
+      std::stoul(index) >= static_cast<std::size_t>(s.spec.num_robots())) {
+    throw pyb::key_error("'" + key + "': robots.I. keys name a robot of a cooperative scenario, I from 0 to " +
+                         std::to_string(s.spec.num_robots() - 1) +
+                         (s.spec.cooperative() ? std::string() : "; this scenario has one robot: drop the prefix"));
+  }
+  key = key.substr(dot + 1);
+  return std::stoul(index);
+}
+
+pyb::object param_value(const PyScenario& s, std::string key) {
+  const std::size_t robot = robot_of(s, key);
   const ParamInfo& p = param_or_throw(key);
-  const RobotSpec& first = s.spec.robots.front();
+  const RobotSpec& first = s.spec.robots[robot];
   switch (p.type) {
     case ParamType::Flag:
       return pyb::bool_(first.controller.*(p.controller_flag));

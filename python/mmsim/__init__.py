@@ -63,24 +63,37 @@ for _key, _unit, _meaning in _core._param_keys():
 class _Section:
     """scenario.controller, scenario.sim: the parameters as attributes."""
 
-    def __init__(self, scenario, section):
+    def __init__(self, scenario, section, prefix=""):
         object.__setattr__(self, "_scenario", scenario)
         object.__setattr__(self, "_section", section)
+        object.__setattr__(self, "_prefix", prefix)  # "robots.I." for robot I of a cooperative scenario
 
     def __getattr__(self, name):
         if name.startswith("_"):
             raise AttributeError(name)
-        return self._scenario._core.get(f"{self._section}.{name}")
+        return self._scenario._core.get(f"{self._prefix}{self._section}.{name}")
 
     def __setattr__(self, name, value):
-        self._scenario.set(f"{self._section}.{name}", value)
+        self._scenario.set(f"{self._prefix}{self._section}.{name}", value)
 
     def __dir__(self):
         return sorted(_SECTIONS[self._section])
 
     def __repr__(self):
         values = ", ".join(f"{n}={getattr(self, n)!r}" for n in _SECTIONS[self._section])
-        return f"<{self._section}: {values}>"
+        return f"<{self._prefix}{self._section}: {values}>"
+
+
+class _Robot:
+    """scenario.robots[I]: robot I of a cooperative scenario; its
+    controller's parameters as attributes, as robots.I.controller.KEY."""
+
+    def __init__(self, scenario, index):
+        self.index = index
+        self.controller = _Section(scenario, "controller", f"robots.{index}.")
+
+    def __repr__(self):
+        return f"<robot {self.index}>"
 
 
 class Scenario:
@@ -97,7 +110,17 @@ class Scenario:
 
     @property
     def controller(self):
+        if self.cooperative:
+            raise AttributeError(
+                f"a cooperative scenario has one controller per robot: scenario.robots[I].controller, "
+                f"I from 0 to {self.num_robots - 1}")
         return _Section(self, "controller")
+
+    @property
+    def robots(self):
+        """Robot I of a cooperative scenario, whose controller reads and
+        writes as scenario.robots[I].controller.KEY; [] for one robot."""
+        return [_Robot(self, i) for i in range(self.num_robots)] if self.cooperative else []
 
     @property
     def sim(self):

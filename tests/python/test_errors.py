@@ -98,3 +98,27 @@ def test_bad_run_arguments_raise():
         mmsim.render(scenario, size=(4, 4))
     with pytest.raises(TypeError, match="cannot write a dict"):
         scenario.controller.k_e = {}
+
+
+def test_a_cooperative_scenario_reads_and_writes_each_robots_controller():
+    coop = mmsim.load("coop_bar")
+    assert coop.cooperative and len(coop.robots) == coop.num_robots == 2
+    before = coop.robots[0].controller.eps_e_switch
+    coop.robots[1].controller.eps_e_switch = 0.4
+    assert coop.robots[1].controller.eps_e_switch == 0.4
+    assert coop["robots.1.controller.eps_e_switch"] == 0.4
+    assert coop.robots[0].controller.eps_e_switch == before
+    assert coop.overrides == {"robots.1.controller.eps_e_switch": "0.4"}
+    # One robot has no robots.I. keys, and a transport has no single controller.
+    with pytest.raises(AttributeError, match="one controller per robot"):
+        coop.controller
+    with pytest.raises(KeyError, match="robots.I.controller.rho"):
+        coop["controller.rho"]
+    with pytest.raises(KeyError, match="I from 0 to 1"):
+        coop["robots.2.controller.rho"]
+    single = mmsim.load("paper_3r")
+    assert single.robots == []
+    with pytest.raises(KeyError, match="drop the prefix"):
+        single["robots.0.controller.rho"]
+    # The sim keys are shared: no prefix.
+    assert coop.sim.dt == coop["sim.dt"]
