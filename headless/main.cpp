@@ -46,9 +46,11 @@ const Command kCommands[] = {
     {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
      "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
-     "[--margin M] [--target-radius R]",
+     "[--margin M] [--target-radius R] [--no-early-stop]",
      "--margin M and --target-radius R: the draw of q and of the target;\n"
-     "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n",
+     "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n"
+     "A sample stops once its run has settled (only steps and wall_s change);\n"
+     "--no-early-stop runs every sample to its end.\n",
      mm::cli::sweep_command},
     {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
     {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",

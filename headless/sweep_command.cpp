@@ -1,10 +1,11 @@
 // mmsim-headless sweep [SCENARIO] --samples N [--seed S] [--vary KEY=LO:HI]...
 //   [--threads K] [--shard I/M] [--duration S] [--margin M] [--target-radius R]
-//   --out results.csv [--resume] [--set KEY=VALUE]...
+//   --out results.csv [--resume] [--no-early-stop] [--set KEY=VALUE]...
 //
 // Runs N samples (random initial conditions and --vary values, sample i a
 // function of (seed, i) alone) on K threads, without the Box2D world or a
-// trace, and writes one CSV row per sample in index order.
+// trace, and writes one CSV row per sample in index order. A sample stops
+// once it has settled (study/settle_detector.hpp) unless --no-early-stop.
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -52,7 +53,7 @@ Shard parse_shard(const Args& a) {
 int sweep_command(const std::vector<std::string>& argv) {
   std::vector<std::string> options = {"samples", "threads", "shard", "out"};
   options.insert(options.end(), sample_options().begin(), sample_options().end());
-  const Args a = parse_args(argv, options, {"resume"});
+  const Args a = parse_args(argv, options, {"resume", "no-early-stop"});
   if (!a.values.count("samples")) throw InputError("--samples", "sweep needs --samples N");
   if (!a.values.count("out")) throw InputError("--out", "sweep needs --out FILE.csv");
   const long samples = a.get_count("samples", 1);
@@ -61,7 +62,8 @@ int sweep_command(const std::vector<std::string>& argv) {
   if (threads > 1024) throw InputError("--threads", "option '--threads': at most 1024");
   const Shard shard = parse_shard(a);
 
-  const study::SweepSpec spec = sweep_spec_from(a, samples);
+  study::SweepSpec spec = sweep_spec_from(a, samples);
+  spec.early_stop = !a.has("no-early-stop");
   const RunSpec base = study::load_sweep_base(spec);
   for (const Scenario& robot : base.robots) show_warnings(robot.warnings, a.has("strict"), "mmsim-headless");
   study::check_step_count(spec, base);

@@ -63,8 +63,12 @@ class Simulation {
   // straight line to q*, which the caller keeps feasible (fit_q_star_to_limits).
   void set_joint_limits(const Robot& limits);
 
- private:
+ // The kinematics are computed from scratch on every step whose count is
+  // a multiple of this, and carried over from the last step otherwise
+  // (public: a sweep's early stop must see both kinds of step).
   static constexpr long kFreshKinematicsEvery = 256;
+
+ private:
   // The controls for the step that starts now, in the current mode;
   // predictor: controls close to them, to find the step's midpoint.
   void compute_controls(const Controls& predictor);

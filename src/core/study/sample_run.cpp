@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/sim/interval_budget.hpp"
+#include "core/study/settle_detector.hpp"
 
 namespace mm::study {
 
@@ -31,7 +32,7 @@ bool broke(const RunSummary& s, Guarantee g) {
   return false;
 }
 
-SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration) {
+SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop) {
   SampleResult r;
   r.index = setup.index;
   r.vary_values = setup.vary_values;
@@ -54,6 +55,7 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
   // sweep rejects it.
   std::vector<IntervalCounter> chatter;
   for (int i = 0; i < run.num_robots(); ++i) chatter.emplace_back(run.robot(i).mode().mode, run_s, spec.sim.dt);
+  SettleDetector settle(run);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a
   // fraction of the cost of a check per step.
   for (long k = 1; k <= steps && r.finite; ++k) {
@@ -61,7 +63,12 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
     monitor.observe(run);
     for (int i = 0; i < run.num_robots(); ++i)
       chatter[static_cast<std::size_t>(i)].observe(k, run.robot(i).mode().mode);
-    if ((k & 255) == 0 || k == steps) r.finite = run.finite();
+    // Settled: the steps left would repeat this one exactly, so neither the
+    // monitor nor the chattering count could change (docs/headless.md,
+    // "Early stop").
+    const bool stop = early_stop && settle.observe(run);
+    if ((k & 255) == 0 || k == steps || stop) r.finite = run.finite();
+    if (stop) break;
   }
   r.summary = monitor.summary();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -40,6 +40,9 @@ bool broke(const RobotSummary& s, Guarantee g);
 bool broke(const RunSummary& s, Guarantee g);
 
 // The run lasts `duration` [s] if given, else the run's sim.duration.
-SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration);
+// early_stop: stop once the run has settled (settle_detector.hpp); every
+// field of the result but summary.steps and wall_s is then the same as
+// without it.
+SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop = false);
 
 }  // namespace mm::study

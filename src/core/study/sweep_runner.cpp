@@ -22,7 +22,7 @@ void run_range(const SweepSpec& spec, const RunSpec& base, IndexRange range, int
   const auto work = [&] {
     try {
       for (long i = next++; i < range.last && !stop; i = next++) {
-        SampleResult r = run_sample(build_sample(spec, base, i), spec.duration);
+        SampleResult r = run_sample(build_sample(spec, base, i), spec.duration, spec.early_stop);
         const std::lock_guard<std::mutex> lock(mutex);
         done.emplace(i, std::move(r));
         ready.notify_one();

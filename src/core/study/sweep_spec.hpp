@@ -23,6 +23,9 @@ struct SweepSpec {
   long samples = 1;
   std::optional<double> duration;  // --duration [s]; otherwise each sample's sim.duration
   SampleSpec draw;
+  // Stop each sample once it has settled (--no-early-stop: false); only
+  // the steps and wall_s columns depend on it.
+  bool early_stop = true;
 };
 
 // The run with the --set overrides (InputError if they break a rule), and a
