@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -230,6 +231,82 @@ TEST_F(SweepCommandTest, RunSampleReplaysARowWithTheWorldAndATrace) {
     const double err =
         std::hypot(col(tn, tl, "ee_x") - col(tn, tl, "ref_x"), col(tn, tl, "ee_y") - col(tn, tl, "ref_y"));
     EXPECT_NEAR(err, col(names, fields, "final_error"), 1e-8 + 1e-6 * err);
+  }
+}
+
+// The fields of each data row of a results file (or of run --sample's
+// --summary csv), with the named columns blanked.
+std::vector<std::vector<std::string>> rows_without(const std::string& text, const std::vector<std::string>& blank) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("index,", 0) == 0) {
+      names = study::split_csv(line);
+      continue;
+    }
+    std::vector<std::string> fields = study::split_csv(line);
+    for (std::size_t k = 0; k < names.size() && k < fields.size(); ++k) {
+      if (std::find(blank.begin(), blank.end(), names[k]) != blank.end()) fields[k] = "-";
+    }
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+// The steps column of each data row.
+std::vector<long> steps_of(const std::string& text) {
+  std::vector<long> steps;
+  std::istringstream in(text);
+  std::string line;
+  long at = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> fields = study::split_csv(line);
+    if (line.rfind("index,", 0) == 0) {
+      at = std::find(fields.begin(), fields.end(), "steps") - fields.begin();
+    } else if (at >= 0 && static_cast<std::size_t>(at) < fields.size()) {
+      steps.push_back(std::stol(fields[static_cast<std::size_t>(at)]));
+    }
+  }
+  return steps;
+}
+
+// A sample that settles stops early in the sweep (steps smaller), and its
+// row is otherwise the one --no-early-stop gives, which is today's row in
+// full: run --sample, which always runs to the end, gives it back.
+TEST_F(SweepCommandTest, EarlyStopChangesOnlyStepsAndNoEarlyStopRunsToTheEnd) {
+  // k_e = 4 and near targets: samples 1 to 3 of seed 3 settle before 12 s.
+  const std::vector<std::string> args = {"paper_3r", "--samples", "4",       "--duration",      "12",
+                                         "--seed",   "3",         "--set",   "controller.k_e=4", "--target-radius",
+                                         "2"};
+  ASSERT_EQ(sweep(args, "early.csv").exit_code, 0);
+  ASSERT_EQ(sweep(cat(args, {"--no-early-stop"}), "full.csv").exit_code, 0);
+  const std::string early = read_file(path("early.csv")), full = read_file(path("full.csv"));
+  const std::vector<long> early_steps = steps_of(early), full_steps = steps_of(full);
+  ASSERT_EQ(early_steps.size(), 4u);
+  ASSERT_EQ(full_steps.size(), 4u);
+  int stopped = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(full_steps[i], 12000) << "row " << i;
+    EXPECT_LE(early_steps[i], 12000) << "row " << i;
+    stopped += early_steps[i] < 12000;
+  }
+  EXPECT_GE(stopped, 2);
+  EXPECT_EQ(rows_without(early, {"steps", "wall_s"}), rows_without(full, {"steps", "wall_s"}));
+  // The identity and shard lines do not name early stop: shards and resumes
+  // may mix the two, whose rows differ in steps only.
+  EXPECT_EQ(without_wall(early)[0], without_wall(full)[0]);
+  for (const int i : {1, 2}) {
+    const RunResult r = run_binary(kBin, cat(cat({"run"}, args), {"--sample", std::to_string(i), "--summary", "csv"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto replay = rows_without(r.out, {"wall_s"});
+    ASSERT_EQ(replay.size(), 1u) << r.out;
+    EXPECT_EQ(replay[0], rows_without(full, {"wall_s"})[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(rows_without(r.out, {"steps", "wall_s"})[0],
+              rows_without(early, {"steps", "wall_s"})[static_cast<std::size_t>(i)]);
   }
 }
 
