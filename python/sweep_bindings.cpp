@@ -17,7 +17,8 @@ void bind_sweep(pyb::module_& m) {
   m.def(
       "_sweep",
       [](const PyScenario& s, long samples, std::uint64_t seed, long threads, std::optional<double> duration,
-         const std::vector<std::string>& vary, std::optional<double> margin, std::optional<double> target_radius) {
+         const std::vector<std::string>& vary, std::optional<double> margin, std::optional<double> target_radius,
+         bool early_stop) {
         if (samples < 1) throw InputError("samples", "samples = " + std::to_string(samples) + ": expected >= 1");
         if (threads < 0 || threads > 1024) {
           throw InputError("threads", "threads = " + std::to_string(threads) + ": expected 0 (every core) to 1024");
@@ -37,6 +38,7 @@ void bind_sweep(pyb::module_& m) {
         spec.duration = duration;
         if (margin) spec.draw.margin = *margin;
         if (target_radius) spec.draw.target_radius = *target_radius;
+        spec.early_stop = early_stop;
         const RunSpec base = study::load_sweep_base(spec);
         study::check_step_count(spec, base);
         if (threads == 0) {
@@ -60,7 +62,7 @@ void bind_sweep(pyb::module_& m) {
         return pyb::make_tuple(columns, rows);
       },
       pyb::arg("scenario"), pyb::arg("samples"), pyb::arg("seed"), pyb::arg("threads"), pyb::arg("duration"),
-      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"));
+      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"));
 }
 
 }  // namespace mm::py

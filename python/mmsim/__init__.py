@@ -223,15 +223,17 @@ _SWEEP_TEXT = {"status", "reason"}
 _SWEEP_INT = {"index"}
 
 
-def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None):
+def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None,
+          early_stop=True):
     """The rows of `mmsim-headless sweep` (samples, seed, --vary "KEY=LO:HI"
     ranges, margin and target radius as its options; threads=0: every core)
     as a structured array with the CSV's columns. Empty fields (a rejected
-    sample's results) are NaN."""
+    sample's results) are NaN. early_stop=False is --no-early-stop: every
+    sample runs to its end (only the steps column differs)."""
     if isinstance(vary, str):
         vary = [vary]
     columns, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
-                                 margin, target_radius)
+                                 margin, target_radius, bool(early_stop))
     fields = []
     for i, name in enumerate(columns):
         if name in _SWEEP_TEXT:

@@ -63,6 +63,19 @@ def test_threads_do_not_change_the_rows():
             assert np.array_equal(a[name], b[name], equal_nan=a.dtype[name].kind == "f"), name
 
 
+def test_early_stop_false_is_no_early_stop(cli, tmp_path):
+    # k_e = 4 and near targets: samples 1 to 3 of seed 3 settle before 12 s.
+    args = ("paper_3r", "--samples", "4", "--seed", "3", "--duration", "12", "--set", "controller.k_e=4",
+            "--target-radius", "2")
+    scenario = mmsim.load("paper_3r", set={"controller.k_e": "4"})
+    early = mmsim.sweep(scenario, samples=4, seed=3, threads=2, duration=12, target_radius=2)
+    full = mmsim.sweep(scenario, samples=4, seed=3, threads=2, duration=12, target_radius=2, early_stop=False)
+    assert_rows_equal(early, *cli_rows(cli, tmp_path, *args))
+    assert_rows_equal(full, *cli_rows(cli, tmp_path, *args, "--no-early-stop"))
+    assert full["steps"].tolist() == [12000] * 4
+    assert sum(early["steps"] < 12000) >= 2
+
+
 def test_bad_sweep_arguments_raise_the_cli_message(cli, tmp_path):
     r = cli("sweep", "paper_3r", "--samples", "2", "--vary", "controller.k_e=2", "--out", tmp_path / "x.csv", ok=(2,))
     with pytest.raises(mmsim.InputError) as e:

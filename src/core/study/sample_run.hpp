@@ -41,8 +41,8 @@ bool broke(const RunSummary& s, Guarantee g);
 
 // The run lasts `duration` [s] if given, else the run's sim.duration.
 // early_stop: stop once the run has settled (settle_detector.hpp); every
-// field of the result but summary.steps and wall_s is then the same as
-// without it.
+// column of the sample's row but steps and wall_s is then the same as
+// without it (the summary's step counts, of breaches too, are not).
 SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop = false);
 
 }  // namespace mm::study
