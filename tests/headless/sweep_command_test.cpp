@@ -279,8 +279,8 @@ std::vector<long> steps_of(const std::string& text) {
 // full: run --sample, which always runs to the end, gives it back.
 TEST_F(SweepCommandTest, EarlyStopChangesOnlyStepsAndNoEarlyStopRunsToTheEnd) {
   // k_e = 4 and near targets: samples 1 to 3 of seed 3 settle before 12 s.
-  const std::vector<std::string> args = {"paper_3r", "--samples", "4",       "--duration",      "12",
-                                         "--seed",   "3",         "--set",   "controller.k_e=4", "--target-radius",
+  const std::vector<std::string> args = {"paper_3r", "--samples", "4",     "--duration",       "12",
+                                         "--seed",   "3",         "--set", "controller.k_e=4", "--target-radius",
                                          "2"};
   ASSERT_EQ(sweep(args, "early.csv").exit_code, 0);
   ASSERT_EQ(sweep(cat(args, {"--no-early-stop"}), "full.csv").exit_code, 0);

@@ -63,7 +63,7 @@ class Simulation {
   // straight line to q*, which the caller keeps feasible (fit_q_star_to_limits).
   void set_joint_limits(const Robot& limits);
 
- // The kinematics are computed from scratch on every step whose count is
+  // The kinematics are computed from scratch on every step whose count is
   // a multiple of this, and carried over from the last step otherwise
   // (public: a sweep's early stop must see both kinds of step).
   static constexpr long kFreshKinematicsEvery = 256;

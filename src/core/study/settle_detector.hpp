@@ -45,7 +45,7 @@ class SettleDetector {
   };
   std::vector<RobotSnapshot> last_;
   bool rest_known_ = false;  // last_[i] holds all of the last observation, not its state only
-  bool eligible_ = true;    // false: a caller's e law (time-dependent)
+  bool eligible_ = true;     // false: a caller's e law (time-dependent)
   long unchanged_ = 0;
 };
 

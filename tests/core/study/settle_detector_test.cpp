@@ -22,9 +22,9 @@ struct Case {
   std::string scenario;
   std::vector<Override> sets;
   std::vector<std::string> varies;
-  double duration;    // [s]
+  double duration;  // [s]
   double target_radius;
-  int samples;        // in the normal build (a fifth under the sanitizers)
+  int samples;  // in the normal build (a fifth under the sanitizers)
 };
 
 // Shipped scenarios, with settings that make many samples settle well
