@@ -84,7 +84,7 @@ bool SettleDetector::observe(const Run& run) {
     if (!sim.reference().finished || sim.mode().mode != Mode::E) all_same = false;
     if (rest_known_ && same(sim.controls(), last.controls) && same(sim.mode(), last.mode) &&
         same(sim.controller().path_rate(), last.path_rate) &&
-        same(sim.kinematics(), last.kin, sim.scenario().robot.n)) {
+        same(sim.kinematics(), last.kin, sim.robot_spec().robot.n)) {
       continue;
     }
     all_same = false;
