@@ -15,6 +15,7 @@
 #include "core/util/input_error.hpp"
 #include "core/io/toml_reader.hpp"
 #include "core/util/atomic_file.hpp"
+#include "scene/notation.hpp"
 
 namespace mm::cli {
 
@@ -68,7 +69,8 @@ void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view 
         << "| key | symbol | unit | default | rule | meaning |\n"
         << "| --- | --- | --- | --- | --- | --- |\n";
     }
-    o << "| `" << p.key() << "` | " << p.symbol << " | " << (p.unit.empty() ? "–" : std::string(p.unit)) << " | "
+    // The notation of the panel, the overlay and the plots (εᵉ', not ε^e').
+    o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | " << (p.unit.empty() ? "–" : std::string(p.unit)) << " | "
       << default_text(p, s) << " | " << rule_text(p) << " | " << cell(p.meaning) << " |\n";
   }
 }

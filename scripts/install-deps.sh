@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages mmsim needs, skipping those already there.
 # Usage: scripts/install-deps.sh [build|test]   (test adds what the suite needs)
 set -eu
-need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev"
+need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev fonts-dejavu-core"
 if [ "${1:-build}" = test ]; then
   # slurmctld, slurmd and slurm-client are what slurm-wlm pulls in; munge and
   # parallel for the cluster tests (tests/cluster/). python3-*, pybind11-dev:

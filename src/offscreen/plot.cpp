@@ -6,6 +6,7 @@
 
 #include "core/sim/simulation.hpp"
 #include "offscreen/plot_canvas.hpp"
+#include "scene/notation.hpp"
 #include "scene/palette.hpp"
 #include "core/util/number_text.hpp"
 
@@ -255,8 +256,10 @@ void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& inf
     const Panel dfeas{kLeft, jpinv.y1 + kGap, x1, jpinv.y1 + kGap + kValueH};
     const Panel align{kLeft, dfeas.y1 + kGap, x1, dfeas.y1 + kGap + kValueH};
     cv.text(who + "mode", kLeft, modes.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
-    cv.text(who + "||J+|| [1/m]", kLeft, jpinv.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
-    cv.text(who + "d(q, F^c) [rad or m]", kLeft, dfeas.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
+    // The panel's and the overlay's notation (scene/notation.hpp).
+    using scene::key_symbol;
+    cv.text(who + scene::sym(scene::Sym::Jpinv) + " [1/m]", kLeft, jpinv.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
+    cv.text(who + scene::sym(scene::Sym::DFeas) + " [rad or m]", kLeft, dfeas.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
     cv.text(who + "|align| [m]", kLeft, align.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
     const bool last = r + 1 == series.size();
     for (const Panel* p : {&modes, &jpinv, &dfeas, &align}) {
@@ -268,19 +271,20 @@ void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& inf
     const double jp_max = std::max(1.2 * c.rho, std::min(1.05 * peak_of(sr, 0.0, jp), 2.0 * c.rho));
     value_panel(
         cv, jpinv, sr, t_end, jp_max,
-        {{"rho = " + number_text(c.rho), c.rho, false}, {"rho' = " + number_text(c.rho_switch), c.rho_switch, true}},
+        {{key_symbol("rho") + " = " + number_text(c.rho), c.rho, false},
+         {key_symbol("rho_switch") + " = " + number_text(c.rho_switch), c.rho_switch, true}},
         jp);
     const auto df = [&](size_t i) { return sr.d_feas(i); };
     const double df_max = 1.05 * peak_of(sr, 1.5 * c.eps_e_switch, df);
     value_panel(cv, dfeas, sr, t_end, df_max,
-                {{"eps^e = " + number_text(c.eps_e), c.eps_e, false},
-                 {"eps^e' = " + number_text(c.eps_e_switch), c.eps_e_switch, true}},
+                {{key_symbol("eps_e") + " = " + number_text(c.eps_e), c.eps_e, false},
+                 {key_symbol("eps_e_switch") + " = " + number_text(c.eps_e_switch), c.eps_e_switch, true}},
                 df);
     const auto al = [&](size_t i) { return sr.abs_align(i); };
     const double al_max = 1.05 * peak_of(sr, 1.2 * std::max(c.delta_p, c.eps_m_switch), al);
     value_panel(cv, align, sr, t_end, al_max,
-                {{"eps^m' = " + number_text(c.eps_m_switch), c.eps_m_switch, true},
-                 {"delta^p = " + number_text(c.delta_p), c.delta_p, true}},
+                {{key_symbol("eps_m_switch") + " = " + number_text(c.eps_m_switch), c.eps_m_switch, true},
+                 {key_symbol("delta_p") + " = " + number_text(c.delta_p), c.delta_p, true}},
                 al);
     for (const Panel* p : {&modes, &jpinv, &dfeas, &align}) {
       cv.frame(p->x0, p->y0, p->x1, p->y1, palette::ink_muted);

@@ -1,10 +1,10 @@
 // --plot: the run as a chart in the style of the paper's Fig. 8, one block
 // of four panels per robot on one time axis: the mode as a step line over
-// the levels e, m, p, t (each stretch in its mode's colour); ||J+|| [1/m]
-// with the bound rho (solid) and the switching threshold rho' (dashed);
-// d(q, F^c) with eps^e (solid) and eps^e' (dashed); and |align| [m] with
-// eps^m' and delta^p (dashed). Every switch is then a crossing of a line in
-// one of them. Built as a Scene whose world unit is one pixel
+// the levels e, m, p, t (each stretch in its mode's colour); ‖J⁺‖ [1/m]
+// with the bound ρ (solid) and the switching threshold ρ' (dashed);
+// d(q, Fᶜ) with εᵉ (solid) and εᵉ' (dashed); and |align| [m] with εᵐ' and
+// δᵖ (dashed). Every switch is then a crossing of a line in one of them.
+// The labels are in the notation of the panel (scene/notation.hpp). Built as a Scene whose world unit is one pixel
 // (plot_camera), so the frame renderer draws it.
 #pragma once
 

@@ -4,13 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
 #include <stdexcept>
+#include <vector>
+
+#include "scene/notation.hpp"
 
 namespace mm::render {
 
 namespace {
 
-constexpr float kBaseSize = 13.0f;  // ProggyClean's design size [px]
+constexpr float kBaseSize = 13.0f;  // ProggyClean's design size [px], the smallest level
 
 // Next code point of UTF-8 text; malformed bytes come out as '?'.
 unsigned next_code_point(std::string_view text, size_t& i) {
@@ -32,17 +38,67 @@ const ImFontGlyph* glyph(const ImFont* font, unsigned cp) {
   return font->FindGlyph(static_cast<ImWchar>(cp <= 0xFFFF ? cp : '?'));
 }
 
+// ASCII and Latin-1, then every character of the notation: pairs of
+// first and last code points, 0-terminated. The atlas reads them when it
+// is built, so they live for the program.
+const ImWchar* glyph_ranges() {
+  static const ImVector<ImWchar> ranges = [] {
+    ImFontGlyphRangesBuilder b;
+    b.AddRanges(ImFontAtlas().GetGlyphRangesDefault());
+    const std::string_view text = scene::notation_glyphs();
+    b.AddText(text.data(), text.data() + text.size());
+    ImVector<ImWchar> out;
+    b.BuildRanges(&out);
+    return out;
+  }();
+  return ranges.Data;
+}
+
+// The file's bytes in ImGui's allocator (the atlas owns and frees them);
+// nullptr if it cannot be read.
+void* read_font_file(const std::string& path, int& size) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return nullptr;
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.empty()) return nullptr;
+  size = static_cast<int>(bytes.size());
+  void* data = ImGui::MemAlloc(bytes.size());
+  std::copy(bytes.begin(), bytes.end(), static_cast<char*>(data));
+  return data;
+}
+
 }  // namespace
+
+ImFont* add_notation_font(ImFontAtlas& atlas, float size_px, bool mono) {
+  ImFontConfig config;
+  config.SizePixels = size_px;
+  if (mono) {
+    // Baked at the drawn size: no oversampling, whole-pixel advances, and
+    // ProggyClean's advance (7 px per 13 px), the one the scene sizes the
+    // boxes behind its text by (scene/label_writer.hpp); DejaVu Sans Mono's
+    // own is 6.7 px at 13 px, each glyph is centred in the wider cell.
+    config.OversampleH = config.OversampleV = 1;
+    config.PixelSnapH = true;
+    config.GlyphMinAdvanceX = config.GlyphMaxAdvanceX = std::round(size_px * 7.0f / 13.0f);
+  }
+  if (scene::unicode_notation()) {
+    const std::string path = scene::font_file(mono);
+    int size = 0;
+    if (void* data = read_font_file(path, size)) {
+      if (ImFont* f = atlas.AddFontFromMemoryTTF(data, size, size_px, &config, glyph_ranges())) return f;
+    }
+    std::cerr << "note: font '" << path << "' did not load: symbols are drawn in ASCII (rho', eps_e')\n";
+    scene::set_notation(scene::Notation::Ascii);
+  }
+  // ProggyClean is a pixel font: whatever the use, no oversampling.
+  config.OversampleH = config.OversampleV = 1;
+  config.PixelSnapH = true;
+  return atlas.AddFontDefault(&config);
+}
 
 Font::Font() : atlas_(std::make_unique<ImFontAtlas>()) {
   for (int level = 0; level < kLevels; ++level) {
-    ImFontConfig config;
-    config.SizePixels = kBaseSize * static_cast<float>(level + 1);
-    // What AddFontDefault() sets without a template: a pixel font wants
-    // no oversampling and whole-pixel advances.
-    config.OversampleH = config.OversampleV = 1;
-    config.PixelSnapH = true;
-    fonts_[static_cast<size_t>(level)] = atlas_->AddFontDefault(&config);
+    fonts_[static_cast<size_t>(level)] = add_notation_font(*atlas_, kBaseSize * static_cast<float>(level + 1), true);
   }
   atlas_->GetTexDataAsAlpha8(&pixels_, &width_, &height_);
   if (pixels_ == nullptr || width_ <= 0 || height_ <= 0) {
@@ -54,6 +110,10 @@ Font::Font() : atlas_(std::make_unique<ImFontAtlas>()) {
 }
 
 Font::~Font() = default;
+
+bool Font::has_glyph(unsigned cp) const {
+  return cp <= 0xFFFF && fonts_[0]->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
+}
 
 const ImFont* Font::pick(float size) const {
   const int level = std::clamp(static_cast<int>(std::lround(size / kBaseSize)), 1, kLevels);

@@ -1,11 +1,15 @@
-// The built-in font: Dear ImGui's ProggyClean (compiled into libimgui),
-// baked by ImFontAtlas into a coverage atlas. No ImGui context and no ImGui
-// renderer are involved: the atlas is only the glyph source.
+// The renderer's font: DejaVu Sans Mono (Debian's fonts-dejavu-core), with
+// ASCII, Latin-1 and the glyphs of the notation (scene/notation.hpp), baked
+// by ImFontAtlas into a coverage atlas. No ImGui context and no ImGui
+// renderer are involved: the atlas is only the glyph source. Without the
+// font file it is Dear ImGui's built-in ProggyClean (Latin-1 only), and the
+// notation is ASCII.
 //
-// ProggyClean is a pixel font designed for 13 px, so it is baked at 13, 26
-// and 39 px and a label is drawn, unscaled and pixel-snapped, at the one
-// nearest to its requested size (14 -> 13, 24 -> 26): crisp, never blurred
-// by resampling. Latin-1 only; other characters are drawn as '?'.
+// The font is baked at 13, 26 and 39 px (ProggyClean's design size and its
+// multiples) and a label is drawn, unscaled and pixel-snapped, at the one
+// nearest to its requested size (14 -> 13, 24 -> 26): never blurred by
+// resampling. Characters the atlas lacks are drawn as '?'. The same file
+// gives the same atlas, so frames stay deterministic.
 #pragma once
 
 #include <array>
@@ -21,6 +25,13 @@ struct ImFont;
 
 namespace mm::render {
 
+// Adds the notation's font at size_px [px] to atlas: for the panel (mono =
+// false: DejaVu Sans, ImGui's default oversampling) or for the renderer's
+// text (mono = true: DejaVu Sans Mono, no oversampling, whole-pixel
+// advances). In the ASCII notation, or when the file does not load (the
+// notation then falls back to ASCII), it is ProggyClean. Never nullptr.
+ImFont* add_notation_font(ImFontAtlas& atlas, float size_px, bool mono);
+
 class Font {
  public:
   Font();
@@ -32,6 +43,9 @@ class Font {
   const unsigned char* atlas_pixels() const { return pixels_; }
   int atlas_width() const { return width_; }
   int atlas_height() const { return height_; }
+
+  // The atlas has the glyph of code point cp (else it is drawn as '?').
+  bool has_glyph(unsigned cp) const;
 
   // The size [px] text of the requested size is drawn at.
   float drawn_size(float size) const;

@@ -7,6 +7,7 @@ add_library(mm_scene STATIC
   history.cpp
   manipulability.cpp
   markers.cpp
+  notation.cpp
   overlay.cpp
   robot_shapes.cpp
   run_scene.cpp

@@ -12,12 +12,18 @@
 namespace mm::scene {
 
 // Advance of the renderer's font [px per character at size 1], used only
-// to size the translucent panels behind text: the built-in pixel font
-// (ProggyClean) advances 7 px at its 13 px design size.
+// to size the translucent panels behind text: both of its monospaced
+// fonts (render/font.hpp) advance 7 px at 13 px, 14 at 26 and 21 at 39.
 inline constexpr float kCharWidth = 7.0f / 13.0f;
-// Text sizes [px]: the pixel font is drawn crisp, unscaled, at 13, 26 or 39.
+// Text sizes [px]: the font is drawn unscaled at 13, 26 or 39.
 inline constexpr float kTextSize = 13.0f;
 inline float text_width_px(std::size_t chars, float size) { return kCharWidth * size * chars; }
+// Characters (code points) of UTF-8 text: each is one advance wide.
+inline std::size_t char_count(std::string_view text) {
+  std::size_t n = 0;
+  for (const char c : text) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return n;
+}
 
 class LabelWriter {
  public:

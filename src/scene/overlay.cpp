@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "scene/notation.hpp"
 #include "scene/palette.hpp"
 #include "scene/world_shapes.hpp"
 
@@ -48,12 +49,19 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   }
   const double jp = k.jpinv();
   fmt_value(v, sizeof v, jp);
-  std::snprintf(L.next(jp >= c.rho_switch), 96, "||J+|| = %s  (rho' %g, rho %g)", v, c.rho_switch, c.rho);
+  // The thresholds in the notation of the panel and the plots
+  // (scene/notation.hpp); each symbol fits a std::string's own buffer, so
+  // this allocates nothing.
+  const std::string rho = key_symbol("rho"), rho_s = key_symbol("rho_switch"), eps = key_symbol("eps_e"),
+                           eps_s = key_symbol("eps_e_switch"), em_s = key_symbol("eps_m_switch"),
+                           dp = key_symbol("delta_p");
+  std::snprintf(L.next(jp >= c.rho_switch), 96, "%s = %s  (%s %g, %s %g)", sym(Sym::Jpinv), v, rho_s.c_str(),
+                c.rho_switch, rho.c_str(), c.rho);
   fmt_value(v, sizeof v, k.d_feas);
-  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "d(q,F^c) = %s  (eps_e' %g, eps_e %g)", v, c.eps_e_switch,
-                c.eps_e);
-  std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (eps_m' %g, delta_p %g)", k.align,
-                c.eps_m_switch, c.delta_p);
+  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "%s = %s  (%s %g, %s %g)", sym(Sym::DFeas), v,
+                eps_s.c_str(), c.eps_e_switch, eps.c_str(), c.eps_e);
+  std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (%s %g, %s %g)", k.align,
+                em_s.c_str(), c.eps_m_switch, dp.c_str(), c.delta_p);
   std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());
   if (world) {
     const bool now = any_overlap(*world);
@@ -63,7 +71,7 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   const float line = std::round(kOverlayText * 1.35f);
   const float pad = 8.0f;
   std::size_t widest = 0;
-  for (int i = 0; i < L.n; ++i) widest = std::max(widest, std::strlen(L.text[i]));
+  for (int i = 0; i < L.n; ++i) widest = std::max(widest, char_count(L.text[i]));
   const float x0 = kOverlayMargin, y0 = kOverlayMargin;
   const float bottom = y0 + 2.0f * pad + L.n * line;
   out.screen_rects.push_back(
@@ -81,7 +89,7 @@ void add_legend(std::optional<Mode> current, float y, Scene& out, LabelWriter& l
   const float marker = text_width_px(2, kLegendText);  // room for "> "
   const float x0 = kOverlayMargin, y0 = y + kOverlayMargin;
   float widest = 0.0f;
-  for (const ModeInfo& e : kModeTable) widest = std::max(widest, text_width_px(std::strlen(e.legend), kLegendText));
+  for (const ModeInfo& e : kModeTable) widest = std::max(widest, text_width_px(char_count(e.legend), kLegendText));
   const float x1 = x0 + 2.0f * pad + marker + swatch + gap + widest;
   out.screen_rects.push_back({{x0, y0}, {x1, y0 + 2.0f * pad + 4 * line}, palette::panel});
   float row = y0 + pad;

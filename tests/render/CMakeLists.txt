@@ -26,3 +26,6 @@ target_link_libraries(render_faults_test PRIVATE PNG::PNG)
 target_compile_definitions(render_faults_test PRIVATE
   MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")
 add_dependencies(render_faults_test mmsim-headless)
+
+mm_test(font_test font_test.cpp)
+target_link_libraries(font_test PRIVATE mm_render)

@@ -424,6 +424,50 @@ TEST_F(RenderCommandTest, PanelFramesContainThePanel) {
   EXPECT_GT(with_panel, 5 * plain);
 }
 
+// Without the font file (MMSIM_FONT_DIR names an empty directory) the
+// frames are drawn with ProggyClean and ASCII labels: one note, no crash.
+TEST_F(RenderCommandTest, WithoutTheFontFileLabelsAreAsciiWithOneNote) {
+  const fs::path fonts = tmp_ / "no-fonts", with = tmp_ / "with", without = tmp_ / "without";
+  fs::create_directories(fonts);
+  const std::vector<std::string> args = {"--duration", "0.1", "--fps", "10", "--panel", "--size", "640x360"};
+  std::vector<std::string> a = args, b = args;
+  a.insert(a.end(), {"--frames", with.string()});
+  b.insert(b.end(), {"--frames", without.string()});
+  const RunResult r = render(b, {"MMSIM_FONT_DIR=" + fonts.string()});
+  EXPECT_RUN(r, 0);
+  std::size_t notes = 0;
+  for (std::size_t at = r.err.find("note: font"); at != std::string::npos; at = r.err.find("note: font", at + 1)) {
+    ++notes;
+  }
+  EXPECT_EQ(notes, 1u) << r.err;
+  EXPECT_NE(r.err.find("symbols are drawn in ASCII"), std::string::npos) << r.err;
+  const RunResult ok = render(a);
+  EXPECT_RUN(ok, 0);
+  EXPECT_EQ(ok.err.find("note: font"), std::string::npos) << ok.err;
+  const mm::test::Image p = mm::test::read_png((with / "frame_000000.png").string());
+  const mm::test::Image q = mm::test::read_png((without / "frame_000000.png").string());
+  ASSERT_TRUE(p.error.empty() && q.error.empty()) << p.error << q.error;
+  // The overlay's text is another font: its pixels differ.
+  long differ = 0;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 200; ++x) differ += std::memcmp(p.at(x, y), q.at(x, y), 3) != 0;
+  }
+  EXPECT_GT(differ, 200);
+}
+
+TEST_F(RenderCommandTest, PanelRendersAreByteIdentical) {
+  const fs::path a = tmp_ / "a", b = tmp_ / "b";
+  for (const fs::path& d : {a, b}) {
+    EXPECT_RUN(render({"--frames", d.string(), "--size", "640x360", "--duration", "0.1", "--fps", "10", "--panel"}),
+               0);
+  }
+  const std::vector<std::string> names = files_in(a);
+  ASSERT_EQ(names, files_in(b));
+  for (const std::string& n : names) {
+    EXPECT_TRUE(mm::test::read_file(a / n) == mm::test::read_file(b / n)) << n << " differs";
+  }
+}
+
 TEST_F(RenderCommandTest, VideoWithoutFfmpegIsRefusedBeforeRendering) {
   const fs::path dir = tmp_ / "f";
   const RunResult r =

@@ -20,6 +20,8 @@
 #include "scene/grid.hpp"
 #include "scene/history.hpp"
 #include "scene/markers.hpp"
+#include "scene/notation.hpp"
+#include "scene/overlay.hpp"
 #include "scene/palette.hpp"
 #include "scene/robot_shapes.hpp"
 #include "scene/scene_builder.hpp"
@@ -536,6 +538,8 @@ TEST(World, HitWallIsRedAndPropSitsAtItsPose) {
 }
 
 TEST(Overlay, ShowsTheStateInAsciiAndRedPastThresholds) {
+  // Without the font file (scene/notation.hpp).
+  set_notation(Notation::Ascii);
   SimRun run(load_scenario_arg(""));
   run.until(0.3);
   Scene s = run.build();
@@ -566,6 +570,38 @@ TEST(Overlay, ShowsTheStateInAsciiAndRedPastThresholds) {
   ASSERT_GE(run.sim.kinematics().jpinv(), 4.0);
   s = run.build();
   EXPECT_TRUE(same(find_label(s, "||J+|| = ")->color, palette::alarm));
+}
+
+TEST(Overlay, WritesThePapersSymbolsWithTheFont) {
+  set_notation(Notation::Unicode);
+  SimRun run(load_scenario_arg(""));
+  run.until(0.3);
+  const Scene s = run.build();
+  const Label* jp = find_label(s, "‖J⁺‖ = ");
+  ASSERT_NE(jp, nullptr);
+  EXPECT_NE(jp->text.find("(ρ' 4, ρ 5)"), std::string::npos) << jp->text;
+  const Label* d = find_label(s, "d(q, Fᶜ) = ");
+  ASSERT_NE(d, nullptr);
+  EXPECT_NE(d->text.find("(εᵉ' 0.15, εᵉ 0.05)"), std::string::npos) << d->text;
+  const Label* al = find_label(s, "align = ");
+  ASSERT_NE(al, nullptr);
+  EXPECT_NE(al->text.find("(εᵐ' 0.15, δᵖ 0.4)"), std::string::npos) << al->text;
+  // The box behind the text is sized by characters, not bytes: as wide
+  // as the ASCII overlay's, whose longest line has as many characters.
+  const auto box_width = [](const Scene& sc) {
+    float w = 0;
+    for (const ScreenRect& r : sc.screen_rects) {
+      if (r.min.y < 20.0f) w = std::max(w, r.max.x - r.min.x);
+    }
+    return w;
+  };
+  const float unicode_w = box_width(s);
+  set_notation(Notation::Ascii);
+  const float ascii_w = box_width(run.build());
+  // "d(q, Fᶜ) = 1.11  (εᵉ' 0.15, εᵉ 0.05)" has 36 characters (66 bytes);
+  // "d(q,F^c) = 1.11  (eps_e' 0.15, eps_e 0.05)" has 42.
+  EXPECT_LT(unicode_w, ascii_w);
+  EXPECT_GT(unicode_w, text_width_px(36, kOverlayText));
 }
 
 TEST(Overlay, LegendListsTheFourModesAndMarksTheCurrentOne) {

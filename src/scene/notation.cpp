@@ -1,0 +1,109 @@
+#include "scene/notation.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+
+namespace mm::scene {
+
+namespace {
+
+// -1: not decided yet.
+std::atomic<int> g_notation{-1};
+std::once_flag g_decided;
+
+bool readable(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char c;
+  return in.good() && in.read(&c, 1).good();
+}
+
+void decide() {
+  for (bool mono : {false, true}) {
+    const std::string path = font_file(mono);
+    if (!readable(path)) {
+      std::cerr << "note: font '" << path
+                << "' cannot be read (Debian package fonts-dejavu-core): symbols are drawn in ASCII (rho', "
+                   "eps_e')\n";
+      g_notation.store(static_cast<int>(Notation::Ascii));
+      return;
+    }
+  }
+  g_notation.store(static_cast<int>(Notation::Unicode));
+}
+
+}  // namespace
+
+Notation notation() {
+  if (g_notation.load() < 0) {
+    std::call_once(g_decided, [] {
+      if (g_notation.load() < 0) decide();
+    });
+  }
+  return static_cast<Notation>(g_notation.load());
+}
+
+void set_notation(Notation n) { g_notation.store(static_cast<int>(n)); }
+
+std::string font_file(bool mono) {
+  const char* dir = std::getenv("MMSIM_FONT_DIR");
+  const std::string base = dir && *dir ? dir : "/usr/share/fonts/truetype/dejavu";
+  return base + (mono ? "/DejaVuSansMono.ttf" : "/DejaVuSans.ttf");
+}
+
+std::string_view notation_glyphs() {
+  // Greek of the paper, the superscript letters, ‖ ⁺ ± − ≤ ≥ → ✓ ✗ ↺ and ·.
+  return "αβγδεζηθικλμνξοπρστυφχψωΔΣΩ ᵉᵐᵖᵗᶜᵃ⁺⁻ ‖−≤≥→←↺✓✗·";
+}
+
+std::string superscripted(std::string_view symbol) {
+  std::string out;
+  for (std::size_t i = 0; i < symbol.size(); ++i) {
+    if (symbol[i] == '^' && i + 1 < symbol.size()) {
+      const char* sup = nullptr;
+      switch (symbol[i + 1]) {
+        case 'e': sup = "ᵉ"; break;
+        case 'm': sup = "ᵐ"; break;
+        case 'p': sup = "ᵖ"; break;
+        case 't': sup = "ᵗ"; break;
+        case 'c': sup = "ᶜ"; break;
+        default: break;
+      }
+      if (sup) {
+        out += sup;
+        ++i;
+        continue;
+      }
+    }
+    out += symbol[i];
+  }
+  return out;
+}
+
+std::string param_symbol(const ParamInfo& row) {
+  return unicode_notation() ? superscripted(row.symbol) : std::string(row.label);
+}
+
+const char* sym(Sym s) {
+  const bool u = unicode_notation();
+  switch (s) {
+    case Sym::Jpinv:
+      return u ? "‖J⁺‖" : "||J+||";
+    case Sym::DFeas:
+      return u ? "d(q, Fᶜ)" : "d(q,F^c)";
+    case Sym::PlusMinus:
+      return u ? "±" : "+-";
+  }
+  return "";
+}
+
+std::string key_symbol(std::string_view name) {
+  for (const ParamInfo& row : param_table()) {
+    if (row.section == "controller" && row.name == name) return param_symbol(row);
+  }
+  return std::string(name);
+}
+
+}  // namespace mm::scene
