@@ -1,5 +1,10 @@
 #include "ui/plot_buffer.hpp"
 
+#include <cmath>
+#include <cstdio>
+
+#include "core/control/mode.hpp"
+
 namespace mm::ui {
 
 PlotBuffer::PlotBuffer(int capacity) : capacity_(capacity), t_(capacity) {
@@ -18,5 +23,38 @@ void PlotBuffer::push(double t, const std::array<float, kSeriesCount>& values) {
 }
 
 void PlotBuffer::clear() { head_ = size_ = 0; }
+
+int PlotBuffer::nearest(double t) const {
+  if (size_ == 0) return -1;
+  // The first sample at or after t, by bisection, then the nearer of it
+  // and the one before.
+  int lo = 0, hi = size_ - 1;
+  if (t >= time(hi)) return hi;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (time(mid) < t) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  if (lo > 0 && t - time(lo - 1) <= time(lo) - t) return lo - 1;
+  return lo;
+}
+
+std::string readout_text(const PlotBuffer& b, int i, int series, const std::string& name) {
+  char text[96];
+  const float v = b.value(series, i);
+  if (series == kMode) {
+    const int mode = static_cast<int>(v);
+    const char letter = mode >= 0 && mode < 4 ? mode_char(static_cast<Mode>(mode)) : '?';
+    std::snprintf(text, sizeof text, "t = %.3f s\nmode %c", b.time(i), letter);
+  } else if (std::isfinite(v)) {
+    std::snprintf(text, sizeof text, "t = %.3f s\n%s = %.4g", b.time(i), name.c_str(), v);
+  } else {
+    std::snprintf(text, sizeof text, "t = %.3f s\n%s = inf", b.time(i), name.c_str());
+  }
+  return text;
+}
 
 }  // namespace mm::ui

@@ -1,8 +1,10 @@
 // Scrolling time series for the panel's plots: a fixed-capacity ring of
-// samples, so recording never allocates after construction.
+// samples, so recording never allocates after construction; and the
+// read-out of one sample, shown where the pointer hovers a plot.
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace mm::ui {
@@ -19,6 +21,9 @@ class PlotBuffer {
   // i = 0 is the oldest sample kept.
   double time(int i) const { return t_[index(i)]; }
   float value(int series, int i) const { return v_[series][index(i)]; }
+  // The sample nearest in time to t [s] (the earlier of two as near); -1
+  // when empty. Times increase with i (cleared on a reset).
+  int nearest(double t) const;
 
  private:
   int index(int i) const { return (head_ + i) % capacity_; }
@@ -27,5 +32,9 @@ class PlotBuffer {
   std::vector<double> t_;
   std::array<std::vector<float>, kSeriesCount> v_;
 };
+
+// "t = 1.234 s\nNAME = 3.21" for sample i of a value series, "t = 1.234 s\n
+// mode m" for kMode.
+std::string readout_text(const PlotBuffer& b, int i, int series, const std::string& name);
 
 }  // namespace mm::ui

@@ -1,2 +1,4 @@
 mm_test(panel_edit_test panel_edit_test.cpp)
 target_link_libraries(panel_edit_test PRIVATE mm_ui)
+mm_test(plot_buffer_test plot_buffer_test.cpp)
+target_link_libraries(plot_buffer_test PRIVATE mm_ui)
