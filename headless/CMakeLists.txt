@@ -5,7 +5,7 @@
 add_library(mm_headless_frame STATIC render/panel_hook.cpp)
 target_include_directories(mm_headless_frame PUBLIC ${PROJECT_SOURCE_DIR})
 # mm_ui before mm_imgui_gl3 and libimgui: the panel is the window's panel.
-target_link_libraries(mm_headless_frame PUBLIC mm_ui mm_imgui_gl3 mm_scene mm_core PkgConfig::OSMESA)
+target_link_libraries(mm_headless_frame PUBLIC mm_ui mm_imgui_gl3 mm_render mm_scene mm_core PkgConfig::OSMESA)
 
 add_executable(mmsim-headless
   keys_command.cpp

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/sim/simulation.hpp"
+#include "render/font.hpp"
 #include "scene/run_scene.hpp"
 #include "ui/panel.hpp"
 
@@ -27,6 +28,7 @@ class HeadlessPanel {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // frames must not depend on a layout file
     ImGui::StyleColorsLight();
+    render::add_notation_font(*io.Fonts, ui::kPanelFontPx, false);  // as the window's panel
     model_.interactive = false;
   }
   ~HeadlessPanel() {

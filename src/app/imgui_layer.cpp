@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "app/ini_path.hpp"
+#include "render/font.hpp"
+#include "ui/panel.hpp"
 
 namespace mm::app {
 
@@ -17,7 +19,12 @@ ImGuiLayer::ImGuiLayer(const Window& window) : ini_path_(imgui_ini_path()) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  // Every number is a drag field (ui/panel.cpp): a click without a drag
+  // types into it, as a Ctrl+click or a double-click does.
+  io.ConfigDragClickToInputText = true;
   ImGui::StyleColorsLight();
+  // The notation's glyphs (ρ', εᵉ', ‖J⁺‖), or ProggyClean without the file.
+  render::add_notation_font(*io.Fonts, ui::kPanelFontPx, false);
   if (!ImGui_ImplSDL2_InitForOpenGL(window.sdl(), window.gl_context()) ||
       !ImGui_ImplOpenGL3_Init("#version 330 core")) {
     throw std::runtime_error("Dear ImGui backends failed to initialise");
@@ -37,6 +44,11 @@ void ImGuiLayer::begin_events() {
 }
 
 void ImGuiLayer::process(const SDL_Event& event) {
+  if (event.type == SDL_MOUSEMOTION) {
+    pointer_x_ = static_cast<float>(event.motion.x);
+    pointer_y_ = static_cast<float>(event.motion.y);
+    have_pointer_ = true;
+  }
   if (event.type == SDL_KEYDOWN) {
     key_went_down_ = true;
   } else if (event.type == SDL_KEYUP && key_went_down_) {
@@ -63,6 +75,14 @@ void ImGuiLayer::forward(const SDL_Event& event) {
 void ImGuiLayer::new_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
+  // While a button is held the backend captures the mouse and reads SDL's
+  // global mouse state, which SDL refreshes only on raw input events; a
+  // warped pointer (xdotool, some remote desktops) sends none, and a drag
+  // field would not move. The window's own motion events have it.
+  ImGuiIO& io = ImGui::GetIO();
+  if (have_pointer_ && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2])) {
+    io.MousePos = ImVec2(pointer_x_, pointer_y_);
+  }
   ImGui::NewFrame();
 }
 

@@ -44,6 +44,9 @@ class ImGuiLayer {
   std::string ini_path_;         // io.IniFilename points into it
   bool key_went_down_ = false;   // since begin_events()
   std::vector<SDL_Event> held_;  // releases for the next frame
+  // The pointer [window points] as the last motion event put it.
+  float pointer_x_ = 0, pointer_y_ = 0;
+  bool have_pointer_ = false;
 };
 
 }  // namespace mm::app

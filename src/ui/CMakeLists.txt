@@ -15,4 +15,4 @@ add_library(mm_ui STATIC
   panel_edit.cpp
   plot_buffer.cpp
   run_controls.cpp)
-target_link_libraries(mm_ui PUBLIC mm_core PkgConfig::IMGUI)
+target_link_libraries(mm_ui PUBLIC mm_scene mm_core PkgConfig::IMGUI)

@@ -10,6 +10,7 @@
 #include "core/control/q_star_fit.hpp"
 #include "core/spec/param_table.hpp"
 #include "core/util/number_text.hpp"
+#include "scene/notation.hpp"
 #include "ui/mode_badge.hpp"
 #include "ui/panel_edit.hpp"
 #include "ui/run_controls.hpp"
@@ -49,8 +50,6 @@ void rejection(const PanelModel& m, const char* key) {
   }
 }
 
-// An input for one parameter, labelled "symbol  key", with a tooltip when
-// given. Returns true on edit.
 // Notes where the item just drawn is, under `key`, if the model asks.
 void note_item(const PanelModel& m, const char* key) {
   if (m.item_rects == nullptr) return;
@@ -58,23 +57,61 @@ void note_item(const PanelModel& m, const char* key) {
   (*m.item_rects)[key] = ui::ItemRect{a.x, a.y, b.x, b.y};
 }
 
-bool param(const PanelModel& m, const char* symbol, const char* key, double* v, const char* fmt = "%.4g",
+// How the editor of a field was used this frame.
+enum class Edit { None, Changing, Ended };
+
+// The one editor of every number: a drag field. Drag to scrub (Shift: x10,
+// Alt: x0.01), click, double-click or Ctrl+click to type (Enter, Tab or a
+// click elsewhere ends the typing, Esc puts back the value it started
+// from). The value changes in the drafts as it goes; Ended is returned
+// once, when the drag or the typing ends with a value other than the one
+// it started from: only then is the edit validated and applied.
+Edit number_editor(PanelModel& m, const char* key, double* v, const char* fmt) {
+  ImGui::SetNextItemWidth(90);
+  // A step of one hundredth of the value's decade per pixel (0.01 for 4,
+  // 0.001 for 0.15), fixed when the edit starts, so that a long drag does
+  // not speed up as the value grows.
+  const bool editing = m.edit_key == key;
+  const double mag = std::abs(editing ? m.edit_from : *v);
+  const double speed = mag > 0 && std::isfinite(mag) ? std::pow(10.0, std::floor(std::log10(mag))) * 0.01 : 0.01;
+  ImGui::DragScalar("##v", ImGuiDataType_Double, v, static_cast<float>(speed), nullptr, nullptr, fmt);
+  note_item(m, key);
+  if (ImGui::IsItemActivated()) {
+    m.edit_key = key;
+    m.edit_from = *v;
+  }
+  if (ImGui::IsItemDeactivated() && m.edit_key == key) {
+    m.edit_key.clear();
+    if (ImGui::IsItemDeactivatedAfterEdit() && !(*v == m.edit_from)) return Edit::Ended;
+    *v = m.edit_from;  // nothing changed (or Esc): the value in force
+    return Edit::None;
+  }
+  return ImGui::IsItemActive() ? Edit::Changing : Edit::None;
+}
+
+// A number of one parameter: its editor (or, offline, its value), then its
+// symbol and key, with the tooltip on both. Returns true when an edit ended.
+bool param(PanelModel& m, const std::string& symbol, const char* key, double* v, const char* fmt = "%.4g",
            const char* tooltip = nullptr) {
   ImGui::PushID(key);
-  ImGui::SetNextItemWidth(90);
-  bool changed = false;
+  bool ended = false;
+  const float x = ImGui::GetCursorPosX();
   if (m.interactive) {
-    changed = ImGui::InputDouble("##v", v, 0.0, 0.0, fmt, ImGuiInputTextFlags_EnterReturnsTrue);
+    ended = number_editor(m, key, v, fmt) == Edit::Ended;
   } else {
     ImGui::Text(fmt, *v);
+    note_item(m, key);
   }
-  note_item(m, key);
   if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
-  ImGui::SameLine();
-  ImGui::Text("%-8s %s", symbol, key);
+  // The symbol and the key in columns: the font is proportional.
+  ImGui::SameLine(x + 98.0f);
+  ImGui::TextUnformatted(symbol.c_str());
+  if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
+  ImGui::SameLine(x + 168.0f);
+  ImGui::TextDisabled("%s", key);
   if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
   ImGui::PopID();
-  return changed;
+  return ended;
 }
 
 // Validates the edit of `key` (now in the drafts) and asks to apply it, or
@@ -90,7 +127,7 @@ void commit(const Run& run, PanelModel& m, PanelRequests& r, const std::string& 
 // One number field of the drafts: edited, validated, applied or reverted.
 void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::string& label, const std::string& key,
                   double* v, const std::string& tooltip) {
-  if (param(m, label.c_str(), key.c_str(), v, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
+  if (param(m, label, key.c_str(), v, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
     commit(run, m, r, key, number_text(*v));
   }
   rejection(m, key.c_str());
@@ -100,8 +137,11 @@ void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::st
 // editor of the drafts.
 void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
   ControllerParams& p = m.draft;
-  const std::string key = row.key(), label(row.label), tip(row.meaning);
-  const std::string tooltip = tip + (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
+  // The symbol in the notation of the overlay and the plots (ρ', or rho'
+  // without the font); a flag is named in words.
+  const std::string key = row.key(), label = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
+  const std::string tooltip = label + "  (" + key + ")\n" + std::string(row.meaning) +
+                              (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
   if (row.type == ParamType::Number) {
     number_field(run, m, r, label, key, &(p.*row.controller_number), tooltip);
     return;
@@ -135,11 +175,13 @@ const ImU32 kZeroCol = IM_COL32(160, 160, 160, 255);
 const ImU32 kInkCol = IM_COL32(30, 30, 30, 255);
 const ImU32 kAxisText = IM_COL32(90, 90, 90, 255);
 
-// A horizontal line across the plot: a bound, a threshold or zero.
+// A horizontal line across the plot: a bound, a threshold or zero; named
+// in the legend unless its label is empty (the mirror -eps of +eps).
 struct Threshold {
   float value;
   ImU32 color;
   bool dashed = false;
+  std::string label = {};
 };
 
 // The plot area of one plot: a left margin for the y axis's numbers, and
@@ -150,9 +192,9 @@ struct PlotArea {
   float y(float v) const { return p1.y - (std::clamp(v, lo, hi) - lo) / (hi - lo) * (p1.y - p0.y); }
 };
 
-PlotArea plot_frame(const char* title, float lo, float hi, float height) {
-  ImGui::TextUnformatted(title);
-  constexpr float kAxis = 34.0f;  // room for "-1.5"
+constexpr float kAxis = 34.0f;  // room for "-1.5" left of a plot [px]
+
+PlotArea plot_frame(float lo, float hi, float height) {
   const ImVec2 c = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x;
   const float pad = 0.08f * (hi - lo);
@@ -162,6 +204,39 @@ PlotArea plot_frame(const char* title, float lo, float hi, float height) {
   dl->AddRect(a.p0, a.p1, IM_COL32(180, 180, 180, 255));
   ImGui::Dummy(ImVec2(w, height));
   return a;
+}
+
+// A short sample of a line [px], solid or dashed, in the text line.
+void line_swatch(ImU32 color, bool dashed, float thickness) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = 18.0f, y = p.y + 0.5f * ImGui::GetTextLineHeight();
+  if (dashed) {
+    for (float x = 0; x < w; x += 8.0f) dl->AddLine(ImVec2(p.x + x, y), ImVec2(p.x + std::min(x + 4.0f, w), y), color);
+  } else {
+    dl->AddLine(ImVec2(p.x, y), ImVec2(p.x + w, y), color, thickness);
+  }
+  ImGui::Dummy(ImVec2(w, ImGui::GetTextLineHeight()));
+  ImGui::SameLine(0.0f, 3.0f);
+}
+
+// The plot's title line as its legend: the series in ink, then each named
+// line in its style with its value ("ρ' = 4"), wrapping as room runs out.
+void legend(const std::string& series, const std::vector<Threshold>& lines) {
+  const float right = ImGui::GetWindowContentRegionMax().x;
+  const auto entry = [&](ImU32 color, bool dashed, float thickness, const std::string& text) {
+    const float w = 21.0f + ImGui::CalcTextSize(text.c_str()).x;
+    if (ImGui::GetCursorPosX() + w > right) ImGui::NewLine();
+    line_swatch(color, dashed, thickness);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::SameLine(0.0f, 12.0f);
+  };
+  ImGui::SetCursorPosX(ImGui::GetCursorPosX() + kAxis);
+  entry(kInkCol, false, 1.5f, series);
+  for (const Threshold& th : lines) {
+    if (!th.label.empty()) entry(th.color, th.dashed, 1.0f, th.label);
+  }
+  ImGui::NewLine();
 }
 
 // A y-axis number at value v, right-aligned left of the plot.
@@ -193,6 +268,7 @@ struct TimeWindow {
   double t0 = 0.0, span = 1.0;  // [s]
   float x0 = 0.0f, x1 = 0.0f;   // [px]
   float x(double t) const { return x0 + static_cast<float>((t - t0) / span) * (x1 - x0); }
+  double t(float x) const { return t0 + static_cast<double>((x - x0) / (x1 - x0)) * span; }
 };
 
 TimeWindow time_window(const PanelModel& m, const PlotArea& a) {
@@ -208,11 +284,25 @@ TimeWindow time_window(const PanelModel& m, const PlotArea& a) {
   return w;
 }
 
-// The last window_s seconds of one series, with its thresholds, the range's
-// ends and every threshold numbered on the y axis.
-void plot(const char* title, const PanelModel& m, int series, float lo, float hi,
-          std::initializer_list<Threshold> lines, float height = 70) {
-  const PlotArea a = plot_frame(title, lo, hi, height);
+// Under the pointer (the window only): a vertical line at the sample
+// nearest to it in time, and the read-out of that sample as a tooltip.
+void hover_readout(const PanelModel& m, const PlotArea& a, const TimeWindow& w, int series, const char* name) {
+  if (!m.interactive || w.samples == nullptr || !ImGui::IsWindowHovered() ||
+      !ImGui::IsMouseHoveringRect(a.p0, a.p1))
+    return;
+  const int i = w.samples->nearest(w.t(ImGui::GetIO().MousePos.x));
+  if (i < 0 || w.samples->time(i) < w.t0) return;
+  const float x = w.x(w.samples->time(i));
+  ImGui::GetWindowDrawList()->AddLine(ImVec2(x, a.p0.y), ImVec2(x, a.p1.y), IM_COL32(120, 120, 120, 200));
+  ImGui::SetTooltip("%s", readout_text(*w.samples, i, series, name).c_str());
+}
+
+// The last window_s seconds of one series, with its legend, its
+// thresholds, the range's ends and every threshold numbered on the y axis.
+void plot(const std::string& name, const PanelModel& m, int series, float lo, float hi,
+          const std::vector<Threshold>& lines, float height = 70) {
+  legend(name, lines);
+  const PlotArea a = plot_frame(lo, hi, height);
   // Numbers at the range's ends and at each line, none within 11 px of
   // another (the font is 13 px high).
   std::vector<float> labelled;
@@ -250,12 +340,15 @@ void plot(const char* title, const PanelModel& m, int series, float lo, float hi
     prev = q;
     have = true;
   }
+  hover_readout(m, a, w, series, name.c_str());
 }
 
 // The mode over the window: one row per mode, labelled e m p t on the y
 // axis, each stretch drawn in its mode's colour (the mode table).
 void mode_plot(const PanelModel& m) {
-  const PlotArea a = plot_frame("mode", 0.0f, 3.0f, 48.0f);
+  ImGui::SetCursorPosX(ImGui::GetCursorPosX() + kAxis);
+  ImGui::TextUnformatted("mode");
+  const PlotArea a = plot_frame(0.0f, 3.0f, 48.0f);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   for (const ModeInfo& mi : kModeTable) {
     const char text[2] = {mi.letter, 0};
@@ -276,6 +369,7 @@ void mode_plot(const PanelModel& m) {
     const float y = a.y(static_cast<float>(mode));
     dl->AddLine(ImVec2(x_of(std::max(t0, pb.time(i - 1))), y), ImVec2(x_of(pb.time(i)), y), col, 3.0f);
   }
+  hover_readout(m, a, w, kMode, "mode");
 }
 
 // A section header. The window opens every section but the last; a frame
@@ -315,8 +409,9 @@ void reference_section(const Run& run, const Simulation& sim, PanelModel& m, Pan
   if (run.transport()) {
     ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
   } else if (path.kind == PathKind::SetPoint) {
-    bool changed = param(m, "x", "target.x", &m.draft_target.x());
-    changed |= param(m, "y", "target.y", &m.draft_target.y());
+    // Applied when the drag or the typing ends, as every other number.
+    bool changed = param(m, "x", "target.x", &m.draft_target.x(), "%.4g", "The set-point's x [m]");
+    changed |= param(m, "y", "target.y", &m.draft_target.y(), "%.4g", "The set-point's y [m]");
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
   } else {
     ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(), path.speed,
@@ -422,8 +517,9 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
                  "The configuration m reconfigures the arm to (joints.q_star)" + unit);
     if (j.has_min() && j.has_max()) {
       const double min0 = j.min;
-      const bool edited = param(m, "min", (base + "min").c_str(), &j.min, "%.4g") |
-                          param(m, "max", (base + "max").c_str(), &j.max, "%.4g");
+      const bool edited =
+          param(m, "min", (base + "min").c_str(), &j.min, "%.4g", ("Joint q" + std::to_string(i + 1) + "'s lower limit" + unit).c_str()) |
+          param(m, "max", (base + "max").c_str(), &j.max, "%.4g", ("Joint q" + std::to_string(i + 1) + "'s upper limit" + unit).c_str());
       if (edited) {
         // q* is kept inside narrowed limits (core/control/q_star_fit.hpp).
         const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
@@ -485,26 +581,34 @@ void plots_section(const Simulation& sim, PanelModel& m) {
   // section fits a 720-pixel frame.
   const float h = m.interactive ? 70.0f : 44.0f;
   mode_plot(m);
+  using scene::key_symbol;
+  const auto named = [](const std::string& symbol, double v) { return symbol + " = " + number_text(v); };
   const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
-  plot("||J+||: rho (solid), rho' (dashed)", m, kJpinv, 0.0f, rho * 1.2f, {{rho, kBoundCol}, {rho_s, kBoundCol, true}},
+  plot(scene::sym(scene::Sym::Jpinv), m, kJpinv, 0.0f, rho * 1.2f,
+       {{rho, kBoundCol, false, named(key_symbol("rho"), p.rho)},
+        {rho_s, kBoundCol, true, named(key_symbol("rho_switch"), p.rho_switch)}},
        h);
   const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
-  plot("d(q,F^c): eps_e (solid), eps_e' (dashed)", m, kDFeas, 0.0f, 1.0f, {{eps, kBoundCol}, {eps_s, kBoundCol, true}},
+  plot(scene::sym(scene::Sym::DFeas), m, kDFeas, 0.0f, 1.0f,
+       {{eps, kBoundCol, false, named(key_symbol("eps_e"), p.eps_e)},
+        {eps_s, kBoundCol, true, named(key_symbol("eps_e_switch"), p.eps_e_switch)}},
        h);
   const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
               dp = static_cast<float>(p.delta_p);
-  plot("align [m]: eps_m, eps_m' (dashed), delta_p (grey)", m, kAlign, -2.0f, 2.0f,
-       {{em, kBoundCol},
+  const std::string pm = scene::sym(scene::Sym::PlusMinus);
+  const auto named_pm = [&](const std::string& symbol, double v) { return symbol + " = " + pm + number_text(v); };
+  plot("align [m]", m, kAlign, -2.0f, 2.0f,
+       {{em, kBoundCol, false, named_pm(key_symbol("eps_m"), p.eps_m)},
         {-em, kBoundCol},
-        {em_s, kBoundCol, true},
+        {em_s, kBoundCol, true, named_pm(key_symbol("eps_m_switch"), p.eps_m_switch)},
         {-em_s, kBoundCol, true},
-        {dp, kZeroCol, true},
+        {dp, kZeroCol, true, named_pm(key_symbol("delta_p"), p.delta_p)},
         {-dp, kZeroCol, true}},
        h);
   if (!m.interactive) return;
   const float uv = static_cast<float>(p.u_v_max), uw = static_cast<float>(p.u_w_max);
-  plot("u_v [m/s]: +-U_v", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
-  plot("u_w [rad/s]: +-U_w", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);
+  plot("u_v [m/s]", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
+  plot("u_w [rad/s]", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);
 }
 
 void files_section(PanelModel& m, PanelRequests& r) {
@@ -600,7 +704,10 @@ PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float heigh
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGui::Begin("mmsim");
+  // The scroll bar is always there in the window, so that the content
+  // does not get narrower (and wrapped text taller, moving every field
+  // under it) the frame the panel's content first outgrows the window.
+  ImGui::Begin("mmsim", nullptr, m.interactive ? ImGuiWindowFlags_AlwaysVerticalScrollbar : 0);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", key_help());
   ImGui::PopStyleColor();

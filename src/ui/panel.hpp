@@ -47,6 +47,10 @@ struct PanelModel {
   // rule it broke, shown in red under that field until the next edit.
   std::string rejected_key;
   std::string rejected_message;
+  // The field being dragged or typed into (its key), and its value in
+  // force when the edit started (ui/panel.cpp, number_editor).
+  std::string edit_key;
+  double edit_from = 0.0;
 
   std::vector<PlotBuffer> plots;  // one per robot (record_plots)
   float plot_window_s = 10.0f;
@@ -90,6 +94,10 @@ PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float heigh
 enum class PathState { Moving, Held, Finished };
 PathState path_state(const Run& run);
 const char* path_state_name(PathState s);
+
+// The panel's text size [px]: the height of a line of DejaVu Sans (or of
+// ProggyClean, without the font file; render/font.hpp).
+inline constexpr float kPanelFontPx = 13.0f;
 
 // The panel's width [px] in a frame width px wide: docked on the right.
 inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }
