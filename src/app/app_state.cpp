@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/io/scenario_loader.hpp"
 #include "scene/run_scene.hpp"
 
 namespace mm::app {
@@ -11,6 +12,7 @@ namespace mm::app {
 AppState::AppState(const RunSpec& spec, const std::string& scenario_path)
     : run_(std::make_unique<Run>(spec)), world_(std::make_unique<RunWorld>(spec)) {
   panel.scenario_path = scenario_path.empty() ? spec.source : scenario_path;
+  panel.scenario_names = scenario_names();  // the picker's list
   start_histories();
   ui::sync_drafts(*run_, panel);
   ui::record_plots(*run_, panel);

@@ -48,6 +48,7 @@ void save_scenario_to(AppState& app, const std::string& path) {
   try {
     write_scenario_file(text_in_force(app.run()), path);
     m.scenario_path = path;
+    remember_recent(m.recent_files, path);
     m.status = "saved " + path;
   } catch (const std::exception& e) {
     m.status = std::string("not saved: ") + e.what();
@@ -77,6 +78,7 @@ void open_scenario(AppState& app) {
       return;
     }
     app.replace(s);
+    remember_recent(m.recent_files, s.source);
     m.status = "opened " + s.source;
   } catch (const std::exception& e) {
     m.status = std::string("not opened: ") + e.what();

@@ -1,5 +1,7 @@
 #include "app/scenario_file.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -54,5 +56,12 @@ bool dump_params_on_exit(const std::string& path, const Run& running) {
 }
 
 bool is_scenario_file_name(const std::string& path) { return ends_with_toml(path); }
+
+void remember_recent(std::vector<std::string>& recent, const std::string& path) {
+  if (path.empty() || path.front() == '<') return;
+  recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+  recent.insert(recent.begin(), path);
+  if (recent.size() > kRecentFiles) recent.resize(kRecentFiles);
+}
 
 }  // namespace mm::app

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/sim/run.hpp"
 
@@ -36,6 +37,11 @@ void write_scenario_file(const std::string& text, const std::string& path);
 // failure prints the option, the path and why on stderr and returns false
 // (the caller exits 2).
 bool dump_params_on_exit(const std::string& path, const Run& running);
+
+// The picker's recent files: path first, once, at most kRecentFiles kept.
+// A built-in ("<built-in paper_3r>") is not a file and is not kept.
+inline constexpr std::size_t kRecentFiles = 8;
+void remember_recent(std::vector<std::string>& recent, const std::string& path);
 
 // A file dropped on the window is opened when it names a .toml file.
 bool is_scenario_file_name(const std::string& path);

@@ -5,6 +5,7 @@
 #include <SDL_keycode.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -319,6 +320,36 @@ TEST(Bindings, CtrlZUndoesAndCtrlShiftZRedoes) {
   // Shift+= on a US layout).
   EXPECT_EQ(action_for_key(SDLK_r, kCtrl), KeyAction::None);
   EXPECT_EQ(action_for_key(SDLK_EQUALS, kShift), KeyAction::Faster);
+}
+
+}  // namespace
+}  // namespace mm::app
+
+namespace mm::app {
+namespace {
+
+// The scenario picker (src/ui/panel.cpp): the shipped names, and the files
+// of the session, the latest first, each once.
+TEST(ScenarioPicker, ListsTheShippedScenariosByName) {
+  const std::vector<std::string> names = scenario_names();
+  for (const char* n : {"paper_3r", "coop_bar", "coop_triangle", "obstacle_push"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  }
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+}
+
+TEST(ScenarioPicker, RecentFilesLatestFirstOnceAndAtMostEight) {
+  std::vector<std::string> recent;
+  remember_recent(recent, "a.toml");
+  remember_recent(recent, "b.toml");
+  remember_recent(recent, "<built-in paper_3r>");
+  remember_recent(recent, "a.toml");
+  EXPECT_EQ(recent, (std::vector<std::string>{"a.toml", "b.toml"}));
+  for (int i = 0; i < 10; ++i) remember_recent(recent, "f" + std::to_string(i) + ".toml");
+  ASSERT_EQ(recent.size(), 8u);
+  EXPECT_EQ(recent.front(), "f9.toml");
+  EXPECT_EQ(recent.back(), "f2.toml");
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ std::vector<fs::path> scenario_dirs() {
   return dirs;
 }
 
-std::string known_names(const std::vector<fs::path>& dirs) {
+std::set<std::string> names_in(const std::vector<fs::path>& dirs) {
   std::set<std::string> names = {kDefaultName};
   for (const fs::path& dir : dirs) {
     std::error_code ec;
@@ -58,14 +58,23 @@ std::string known_names(const std::vector<fs::path>& dirs) {
       if (entry.path().extension() == ".toml") names.insert(entry.path().stem().string());
     }
   }
+  return names;
+}
+
+std::string known_names(const std::vector<fs::path>& dirs) {
   std::string list;
-  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  for (const std::string& name : names_in(dirs)) list += (list.empty() ? "" : ", ") + name;
   return list;
 }
 
 }  // namespace
 
 std::string_view default_scenario_text() { return std::string_view(kDefaultScenarioToml); }
+
+std::vector<std::string> scenario_names() {
+  const std::set<std::string> names = names_in(scenario_dirs());
+  return {names.begin(), names.end()};
+}
 
 std::string resolve_scenario_path(const std::string& arg) {
   if (arg.empty()) return {};

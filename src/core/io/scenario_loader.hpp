@@ -51,6 +51,9 @@ std::string_view default_scenario_text();
 // the working directory; anything else is a path.
 // Throws InputError for a directory, or a name that matches nothing.
 std::string resolve_scenario_path(const std::string& arg);
+// Every name a bare scenario argument finds (the scenarios' directories
+// above, and the built-in paper_3r), sorted: the window's scenario picker.
+std::vector<std::string> scenario_names();
 // Resolves a CLI scenario argument: an existing path, or a name in
 // assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
 Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {},
