@@ -1,5 +1,7 @@
 #include "scene/camera_fit.hpp"
 
+#include "scene/overlay.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -57,6 +59,11 @@ Bounds content(const Simulation& sim) {
 
 }  // namespace
 
+double overlay_band(int width) {
+  if (width <= 0) return kOverlayBand;
+  return std::max(kOverlayBand, (overlay_width_px() + kOverlayMargin) / static_cast<double>(width));
+}
+
 Camera fit_camera(const Simulation& sim, int width, int height) {
   const Bounds bb = content(sim);
   return fit_camera_box(bb.lo, bb.hi, width, height);
@@ -70,7 +77,8 @@ Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height) {
   const double w = width, h = height;
   const double usable_h = (1.0 - 2.0 * kEdge) * h;
   const double full_w = (1.0 - 2.0 * kEdge) * w;
-  const double band_w = (1.0 - kOverlayBand - kEdge) * w;
+  const double band_frac = overlay_band(width);
+  const double band_w = (1.0 - band_frac - kEdge) * w;
 
   const double ppm_full = std::min(full_w / size.x(), usable_h / size.y());
   const double ppm_band = std::min(band_w / size.x(), usable_h / size.y());
@@ -81,7 +89,7 @@ Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height) {
   cam.height = height;
   cam.pixels_per_meter = std::clamp(band ? ppm_band : ppm_full, kMinPixelsPerMeter, kMaxPixelsPerMeter);
   // The content's centre goes to the centre of the area it was fitted in.
-  const double area_cx = band ? 0.5 * (kOverlayBand * w + (1.0 - kEdge) * w) : 0.5 * w;
+  const double area_cx = band ? 0.5 * (band_frac * w + (1.0 - kEdge) * w) : 0.5 * w;
   const Vec2 mid = 0.5 * (bb.lo + bb.hi);
   cam.center = mid - Vec2((area_cx - 0.5 * w) / cam.pixels_per_meter, 0.0);
   return cam;

@@ -13,11 +13,16 @@ inline constexpr double kMaxPixelsPerMeter = 400.0;
 
 // Frames the chassis and wheels, every joint and the EE, the reference
 // point, the set-point and the whole path, padded by 0.3 m and kept 5 % of
-// the viewport from each edge. The left kOverlayBand of the viewport is
-// also kept clear for the overlay and legend unless that costs more than
-// 15 % of the zoom (on a 16:9 view of a scene about as wide as it is tall
-// the height binds, so it is free). Width and height in pixels.
+// the viewport from each edge. The left band of the viewport that the
+// overlay and legend cover (overlay_band) is also kept clear unless that
+// costs more than 15 % of the zoom (on a 16:9 view of a scene about as
+// wide as it is tall the height binds, so it is free). Width and height in
+// pixels.
 inline constexpr double kOverlayBand = 0.28;
+// The band's fraction of a viewport width px wide: kOverlayBand, or more in
+// a narrow frame, where the overlay's fixed width in pixels
+// (overlay_width_px, scene/overlay.hpp) is a larger part of it.
+double overlay_band(int width);
 Camera fit_camera(const Simulation& sim, int width, int height);
 // The same framing of the world box [lo, hi] [m] (cooperative scenes).
 Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height);

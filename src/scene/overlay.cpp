@@ -35,17 +35,28 @@ struct Lines {
 
 }  // namespace
 
-float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels) {
+float overlay_width_px() {
+  constexpr float pad = 8.0f;  // as add_overlay's
+  return 2.0f * pad + text_width_px(unicode_notation() ? 38 : 44, kOverlayText);
+}
+
+float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels, bool compact) {
   const Kinematics& k = sim.kinematics();
   const ControllerParams& c = sim.scenario().controller;
   const ModeState& ms = sim.mode();
   Lines L;
   char v[32];
-  std::snprintf(L.next(false), 96, "t = %.3f s", sim.time());
+  char mode[32];
   if (ms.mode == Mode::T) {
-    std::snprintf(L.next(false), 96, "mode: t (%c -> %c)", mode_char(ms.from), mode_char(ms.to));
+    std::snprintf(mode, sizeof mode, "mode: t (%c -> %c)", mode_char(ms.from), mode_char(ms.to));
   } else {
-    std::snprintf(L.next(false), 96, "mode: %c", mode_char(ms.mode));
+    std::snprintf(mode, sizeof mode, "mode: %c", mode_char(ms.mode));
+  }
+  if (compact) {
+    std::snprintf(L.next(false), 96, "t = %.3f s  %s", sim.time(), mode);
+  } else {
+    std::snprintf(L.next(false), 96, "t = %.3f s", sim.time());
+    std::snprintf(L.next(false), 96, "%s", mode);
   }
   const double jp = k.jpinv();
   fmt_value(v, sizeof v, jp);
@@ -62,7 +73,7 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
                 eps_s.c_str(), c.eps_e_switch, eps.c_str(), c.eps_e);
   std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (%s %g, %s %g)", k.align,
                 em_s.c_str(), c.eps_m_switch, dp.c_str(), c.delta_p);
-  std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());
+  if (!compact) std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());
   if (world) {
     const bool now = any_overlap(*world);
     std::snprintf(L.next(now), 96, "overlap: %s  (%ld steps)", now ? "now" : "none", world->overlap_steps);

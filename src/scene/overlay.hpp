@@ -15,11 +15,22 @@ inline constexpr float kOverlayMargin = 8.0f;     // [px] from the top-left corn
 inline constexpr float kOverlayText = kTextSize;  // [px]
 inline constexpr float kLegendText = kTextSize;   // [px]
 
+// The overlay's width [px] from its left edge: the widest line it usually
+// has (the d(q, Fᶜ) and align lines with two-decimal values: 38
+// characters in the Unicode notation, 44 in ASCII), padded. The camera
+// keeps the scene clear of it (scene/camera_fit.hpp).
+float overlay_width_px();
+
 // t, the mode, ||J^+||, d(q, F^c), align and the tracking error, each value
 // with its switching thresholds, in red once past the threshold that makes
 // the controller leave its mode (>= rho', <= eps^e', |align| <= eps^m');
 // with a world, the robot-wall overlap. Returns the bottom of its panel [px].
-float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels);
+// Compact (a frame less than kCompactOverlayHeight px tall, where the full
+// overlay and the legend would cover half of it): t and the mode on one
+// line, no tracking error, and the caller leaves the legend out.
+inline constexpr int kCompactOverlayHeight = 480;
+float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels,
+                  bool compact = false);
 
 // The four mode colours with their meanings (the mode table), from y [px]
 // down; the current mode marked with ">" on a tinted row, the others muted.

@@ -45,8 +45,9 @@ void build_scene(const Simulation& sim, const History& hist, const WorldSnapshot
   if (opt.target) add_target(sim.reference().p, out);
 
   float y = 0.0f;
-  if (opt.overlay) y = add_overlay(sim, world, out, labels);
-  if (opt.legend) add_legend(sim.mode().mode, y, out, labels);
+  const bool compact = cam.height < kCompactOverlayHeight;
+  if (opt.overlay) y = add_overlay(sim, world, out, labels, compact);
+  if (opt.legend && !compact) add_legend(sim.mode().mode, y, out, labels);
   if (opt.scale_bar) add_scale_bar(cam, out, labels);
   labels.finish();
 }

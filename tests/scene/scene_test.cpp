@@ -572,6 +572,24 @@ TEST(Overlay, ShowsTheStateInAsciiAndRedPastThresholds) {
   EXPECT_TRUE(same(find_label(s, "||J+|| = ")->color, palette::alarm));
 }
 
+TEST(Notation, SuperscriptsTheTablesCaretsAndFallsBackToItsLabels) {
+  EXPECT_EQ(superscripted("ε^e'"), "εᵉ'");
+  EXPECT_EQ(superscripted("δ^m'"), "δᵐ'");
+  EXPECT_EQ(superscripted("δ^p"), "δᵖ");
+  EXPECT_EQ(superscripted("d(q, F^c)"), "d(q, Fᶜ)");
+  EXPECT_EQ(superscripted("Δτᵗ"), "Δτᵗ");
+  EXPECT_EQ(superscripted("x^2"), "x^2");
+  set_notation(Notation::Unicode);
+  EXPECT_EQ(key_symbol("eps_e_switch"), "εᵉ'");
+  EXPECT_EQ(key_symbol("eps_m_switch"), "εᵐ'");
+  EXPECT_EQ(key_symbol("rho_switch"), "ρ'");
+  EXPECT_STREQ(sym(Sym::Jpinv), "‖J⁺‖");
+  set_notation(Notation::Ascii);
+  EXPECT_EQ(key_symbol("eps_e_switch"), "eps_e'");
+  EXPECT_EQ(key_symbol("rho_switch"), "rho'");
+  EXPECT_STREQ(sym(Sym::Jpinv), "||J+||");
+}
+
 TEST(Overlay, WritesThePapersSymbolsWithTheFont) {
   set_notation(Notation::Unicode);
   SimRun run(load_scenario_arg(""));
@@ -602,6 +620,55 @@ TEST(Overlay, WritesThePapersSymbolsWithTheFont) {
   // "d(q,F^c) = 1.11  (eps_e' 0.15, eps_e 0.05)" has 42.
   EXPECT_LT(unicode_w, ascii_w);
   EXPECT_GT(unicode_w, text_width_px(36, kOverlayText));
+}
+
+// At 640x360 the overlay is half the frame's width: the camera keeps the
+// platform right of it (scene/camera_fit.hpp, overlay_band), in the Unicode
+// notation and in ASCII (the wider overlay).
+TEST(Overlay, ASmallFrameKeepsThePlatformClearOfTheOverlay) {
+  for (const Notation n : {Notation::Unicode, Notation::Ascii}) {
+    set_notation(n);
+    for (const char* name : {"paper_3r", "path_circle"}) {
+      SimRun run(load_scenario_arg(name));
+      const Camera cam = fit_camera(run.sim, 640, 360);
+      Scene s;
+      build_scene(run.sim, run.hist, nullptr, cam, {}, s);
+      // The overlay's and the legend's boxes: the screen rects at the left.
+      float right = 0;
+      for (const ScreenRect& r : s.screen_rects) {
+        if (r.min.x <= kOverlayMargin) right = std::max(right, r.max.x);
+      }
+      ASSERT_GT(right, 200.0f) << name;
+      const BodySpec& b = run.sim.scenario().world.body;
+      const double body_px = 0.5 * std::hypot(b.chassis_length, b.chassis_width) * cam.pixels_per_meter;
+      const Vec2 platform = cam.to_pixels(run.sim.kinematics().p_m);
+      EXPECT_GT(platform.x() - body_px, right) << name << (n == Notation::Ascii ? " (ASCII)" : "");
+    }
+  }
+}
+
+// A frame less than 480 px tall gets the compact overlay and no legend, so
+// that the wide pr_arm scene (whose camera cannot keep the band free) keeps
+// its platform clear of the text.
+TEST(Overlay, ASmallFrameGetsTheCompactOverlay) {
+  set_notation(Notation::Unicode);
+  SimRun run(load_scenario_arg("pr_arm"));
+  const Camera cam = fit_camera(run.sim, 640, 360);
+  Scene s;
+  build_scene(run.sim, run.hist, nullptr, cam, {}, s);
+  EXPECT_NE(find_label(s, "t = 0.000 s  mode: e"), nullptr);
+  EXPECT_EQ(find_label(s, "error = "), nullptr);
+  EXPECT_EQ(find_label(s, "end-effector task"), nullptr) << "the legend is left out";
+  const BodySpec& b = run.sim.scenario().world.body;
+  const Vec2 c = cam.to_pixels(run.sim.kinematics().p_m);
+  // Half the chassis and wheels' extent (pr_arm starts heading along x).
+  const double r = 0.5 * std::max(b.chassis_length, b.chassis_width + 2 * b.wheel_width) * cam.pixels_per_meter;
+  for (const ScreenRect& rect : s.screen_rects) {
+    if (rect.min.x > kOverlayMargin) continue;  // the scale bar and other boxes are elsewhere
+    const bool apart = c.x() - r > rect.max.x || c.y() - r > rect.max.y || c.y() + r < rect.min.y;
+    EXPECT_TRUE(apart) << "box " << rect.min.x << "," << rect.min.y << " .. " << rect.max.x << "," << rect.max.y
+                       << " covers the platform at " << c.transpose() << " (radius " << r << " px)";
+  }
 }
 
 TEST(Overlay, LegendListsTheFourModesAndMarksTheCurrentOne) {
