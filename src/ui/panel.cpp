@@ -451,11 +451,11 @@ void robots_section(const Run& run, PanelModel& m) {
     mode_badge(r.mode());
     ImGui::SameLine();
     // Red past the switching thresholds (e leaves there), as the overlay.
-    ImGui::TextColored(k.jpinv() > p.rho_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "||J+|| %.2f",
-                       k.jpinv());
+    ImGui::TextColored(k.jpinv() > p.rho_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s %.2f",
+                       scene::sym(scene::Sym::Jpinv), k.jpinv());
     ImGui::SameLine();
-    ImGui::TextColored(k.d_feas < p.eps_e_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "d(q,F^c) %.2f",
-                       k.d_feas);
+    ImGui::TextColored(k.d_feas < p.eps_e_switch ? kRed : ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s %.2f",
+                       scene::sym(scene::Sym::DFeas), k.d_feas);
     ImGui::PopID();
   }
   if (m.interactive) ImGui::TextDisabled("the sections below are robot %d's", m.robot);
@@ -611,9 +611,39 @@ void plots_section(const Simulation& sim, PanelModel& m) {
   plot("u_w [rad/s]", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);
 }
 
+// The scenario picker: a shipped scenario by name, or a recent file;
+// choosing one opens it as Open does. Each entry is an item for
+// --print-item: scenarios.NAME, recent.I.
+void scenario_picker(PanelModel& m, PanelRequests& r) {
+  ImGui::SetNextItemWidth(-1);
+  const bool open = ImGui::BeginCombo("##picker", "open a scenario or a recent file");
+  note_item(m, "files.picker");
+  if (!open) return;
+  const auto entry = [&](const std::string& label, const std::string& path, const std::string& key) {
+    if (ImGui::Selectable(label.c_str(), m.scenario_path == path)) {
+      m.scenario_path = path;
+      r.open_scenario = true;
+    }
+    note_item(m, key.c_str());
+  };
+  ImGui::TextDisabled("scenarios");
+  for (const std::string& name : m.scenario_names) entry(name, name, "scenarios." + name);
+  if (!m.recent_files.empty()) {
+    ImGui::Separator();
+    ImGui::TextDisabled("recent files");
+    for (std::size_t i = 0; i < m.recent_files.size(); ++i) {
+      entry(m.recent_files[i] + "##recent", m.recent_files[i], "recent." + std::to_string(i));
+    }
+  }
+  ImGui::EndCombo();
+}
+
 void files_section(PanelModel& m, PanelRequests& r) {
-  if (!ImGui::CollapsingHeader("Scenario and recording")) return;
+  const bool open = ImGui::CollapsingHeader("Scenario and recording");
+  note_item(m, "files.section");  // the header (section.NAME has no spaces)
+  if (!open) return;
   if (m.interactive) {
+    scenario_picker(m, r);
     ImGui::SetNextItemWidth(-1);
     ImGui::InputText("##path", &m.scenario_path);
   } else {

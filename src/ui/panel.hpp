@@ -59,6 +59,10 @@ struct PanelModel {
   ItemRects* item_rects = nullptr;
 
   std::string scenario_path;  // for open / save
+  // The scenario picker: the names a bare argument finds (paper_3r, ...)
+  // and the files opened or saved this session, the latest first.
+  std::vector<std::string> scenario_names;
+  std::vector<std::string> recent_files;
   std::string record_dir = "frames";
   bool recording = false;
   int recorded_frames = 0;
