@@ -639,7 +639,7 @@ TEST(Overlay, ASmallFrameKeepsThePlatformClearOfTheOverlay) {
         if (r.min.x <= kOverlayMargin) right = std::max(right, r.max.x);
       }
       ASSERT_GT(right, 200.0f) << name;
-      const BodySpec& b = run.sim.scenario().world.body;
+      const BodySpec& b = run.sim.robot_spec().body;
       const double body_px = 0.5 * std::hypot(b.chassis_length, b.chassis_width) * cam.pixels_per_meter;
       const Vec2 platform = cam.to_pixels(run.sim.kinematics().p_m);
       EXPECT_GT(platform.x() - body_px, right) << name << (n == Notation::Ascii ? " (ASCII)" : "");
@@ -659,7 +659,7 @@ TEST(Overlay, ASmallFrameGetsTheCompactOverlay) {
   EXPECT_NE(find_label(s, "t = 0.000 s  mode: e"), nullptr);
   EXPECT_EQ(find_label(s, "error = "), nullptr);
   EXPECT_EQ(find_label(s, "end-effector task"), nullptr) << "the legend is left out";
-  const BodySpec& b = run.sim.scenario().world.body;
+  const BodySpec& b = run.sim.robot_spec().body;
   const Vec2 c = cam.to_pixels(run.sim.kinematics().p_m);
   // Half the chassis and wheels' extent (pr_arm starts heading along x).
   const double r = 0.5 * std::max(b.chassis_length, b.chassis_width + 2 * b.wheel_width) * cam.pixels_per_meter;
