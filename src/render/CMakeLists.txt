@@ -7,7 +7,8 @@
 # shaders/NAME.EXT -> extern const char SYMBOL[] (render/shader_sources.hpp).
 set(MM_SHADER_SOURCES)
 foreach(entry shape.vert=kShapeVertSource shape.frag=kShapeFragSource
-              text.vert=kTextVertSource text.frag=kTextFragSource)
+              text.vert=kTextVertSource text.frag=kTextFragSource
+              line.vert=kLineVertSource line.frag=kLineFragSource)
   string(REPLACE "=" ";" pair ${entry})
   list(GET pair 0 shader_file)
   list(GET pair 1 shader_symbol)

@@ -10,6 +10,11 @@
 
 namespace mm::render {
 
+namespace {
+// The widest grid line drawn as GL_LINES [px]; a wider one gets only this many rows.
+constexpr int kLinePasses = 2;
+}  // namespace
+
 Renderer::~Renderer() {
   if (atlas_texture_ != 0) glDeleteTextures(1, &atlas_texture_);
 }
@@ -22,6 +27,11 @@ void Renderer::init() {
     sp.scale = sp.program.uniform("u_scale");
     sp.ppm = sp.program.uniform("u_ppm");
   }
+  line_program_.program.build("line", kLineVertSource, kLineFragSource);
+  line_program_.center = line_program_.program.uniform("u_center");
+  line_program_.scale = line_program_.program.uniform("u_scale");
+  line_program_.ppm = line_program_.program.uniform("u_ppm");
+  line_pass_ = line_program_.program.uniform("u_pass");
   text_program_.build("text", kTextVertSource, kTextFragSource);
   text_viewport_ = text_program_.uniform("u_viewport");
   text_program_.use();
@@ -70,13 +80,23 @@ void Renderer::draw(const scene::Scene& scene, const scene::Camera& camera) {
   collect_shapes(scene, shapes_, runs_);
   shape_quads_.upload(shapes_.data(), shapes_.size());
   const auto ppm = static_cast<float>(camera.pixels_per_meter);
-  for (const ShapeProgram& sp : shape_programs_) {
+  for (const ShapeProgram* p = shape_programs_.data(); p != shape_programs_.data() + kShapeKinds + 1; ++p) {
+    const ShapeProgram& sp = p == shape_programs_.data() + kShapeKinds ? line_program_ : *p;
     sp.program.use();
     glUniform2f(sp.center, static_cast<float>(camera.center.x()), static_cast<float>(camera.center.y()));
     glUniform2f(sp.scale, 2.0f * ppm / static_cast<float>(width_), 2.0f * ppm / static_cast<float>(height_));
     glUniform1f(sp.ppm, ppm);
   }
   for (const ShapeRun& run : runs_) {
+    if (run.line) {
+      line_program_.program.use();
+      // Grid lines are 1 or 2 px wide (scene/grid.cpp): one pass per pixel.
+      for (int pass = 0; pass < kLinePasses; ++pass) {
+        glUniform1f(line_pass_, static_cast<float>(pass));
+        shape_quads_.draw_lines(run.first, run.count);
+      }
+      continue;
+    }
     shape_programs_[static_cast<size_t>(run.kind)].program.use();
     shape_quads_.draw(run.first, run.count);
   }

@@ -59,6 +59,8 @@ class Renderer {
     int center = -1, scale = -1, ppm = -1;  // uniform locations
   };
   std::array<ShapeProgram, kShapeKinds> shape_programs_;  // by ShapeKind
+  ShapeProgram line_program_;                             // grid hairlines
+  int line_pass_ = -1;                                    // uniform location
   ShaderProgram text_program_;
   InstancedQuads shape_quads_, overlay_quads_;
   unsigned atlas_texture_ = 0;

@@ -58,4 +58,13 @@ void InstancedQuads::draw(size_t first, size_t count) {
   glBindVertexArray(0);
 }
 
+void InstancedQuads::draw_lines(size_t first, size_t count) {
+  if (count == 0) return;
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  point_attributes(first);
+  glDrawArraysInstanced(GL_LINES, 0, 2, static_cast<GLsizei>(count));
+  glBindVertexArray(0);
+}
+
 }  // namespace mm::render

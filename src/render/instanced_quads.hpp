@@ -22,6 +22,8 @@ class InstancedQuads {
   // Draws instances first .. first + count - 1 of the last upload with the
   // program in use.
   void draw(size_t first, size_t count);
+  // The same instances as GL_LINES, 2 vertices each (gl_VertexID 0, 1).
+  void draw_lines(size_t first, size_t count);
 
  private:
   void point_attributes(size_t first);

@@ -6,4 +6,6 @@ extern const char kShapeVertSource[];
 extern const char kShapeFragSource[];
 extern const char kTextVertSource[];
 extern const char kTextFragSource[];
+extern const char kLineVertSource[];
+extern const char kLineFragSource[];
 }  // namespace mm

@@ -57,7 +57,9 @@ void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out, 
   count(scene.arcs, next);
   count(scene.discs, next);
   size_t total = 0;
+  size_t grid_begin = 0, grid_end = 0;
   for (size_t& n : next) {
+    if (&n == &next[static_cast<size_t>(Layer::Grid)]) grid_begin = total, grid_end = total + n;
     const size_t start = total;
     total += n;
     n = start;
@@ -71,9 +73,14 @@ void collect_shapes(const scene::Scene& scene, std::vector<ShapeInstance>& out, 
 
   runs.clear();
   for (size_t i = 0; i < out.size(); ++i) {
-    const auto kind = static_cast<ShapeKind>(static_cast<int>(out[i].param[2]));
-    if (runs.empty() || runs.back().kind != kind) {
-      runs.push_back({kind, static_cast<std::uint32_t>(i), 0});
+    const ShapeInstance& s = out[i];
+    const auto kind = static_cast<ShapeKind>(static_cast<int>(s.param[2]));
+    // Only exactly horizontal or vertical hairlines: a line primitive has
+    // no anti-aliasing, which only an axis-aligned line can do without.
+    const bool line = i >= grid_begin && i < grid_end && kind == ShapeKind::Capsule && s.param[1] > 0.0f &&
+                      (s.geom[0] == s.geom[2] || s.geom[1] == s.geom[3]);
+    if (runs.empty() || runs.back().kind != kind || runs.back().line != line) {
+      runs.push_back({kind, static_cast<std::uint32_t>(i), 0, line});
     }
     ++runs.back().count;
   }

@@ -34,9 +34,12 @@ static_assert(sizeof(ShapeInstance) == 12 * sizeof(float));
 inline constexpr int kShapeKinds = 5;
 
 // A stretch of out with one kind: one draw with that kind's program.
+// line: axis-aligned hairlines (pixel_width set) of the grid layer, drawn
+// as GL_LINES (shaders/line.vert) rather than as capsule quads.
 struct ShapeRun {
   ShapeKind kind = ShapeKind::Disc;
   std::uint32_t first = 0, count = 0;
+  bool line = false;
 };
 
 // Replaces the contents of out and runs (consecutive, covering out in

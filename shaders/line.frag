@@ -1,0 +1,7 @@
+#version 330 core
+// Flat colour: a line fragment is a whole covered pixel.
+flat in vec4 v_color;
+
+out vec4 frag_color;
+
+void main() { frag_color = v_color; }
