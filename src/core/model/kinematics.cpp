@@ -32,9 +32,12 @@ void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, doubl
 
 // Everything after the trigonometry for a serial chain: joint points, J,
 // J J^T and the scalars. Needs k.heading, k.lateral, k.p_m and
-// k.link_dir[0..n).
+// k.link_dir[0..n). N > 0: the joint count as a constant (robot.n == N),
+// so that the loops unroll and no vector prologue runs for a short chain;
+// N = 0: robot.n at run time. The arithmetic is the same either way.
+template <int N>
 void finish_chain(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
-  const int n = robot.n;
+  const int n = N > 0 ? N : robot.n;
   k.p_j = k.p_m + robot.joint_offset * k.lateral;
 
   // Chain: a revolute joint turns the heading by q_i, then its link extends
@@ -132,12 +135,19 @@ int parent_of(const Robot& robot, int i) {
   return kTree ? robot.parent[i] : i - 1;
 }
 
+// The number of joints: N when it is a constant (a chain dispatched by
+// with_joint_count), else robot.n.
+template <int N>
+int joint_count(const Robot& robot) {
+  return N > 0 ? N : robot.n;
+}
+
 // World direction of each link: its parent's angle (the heading for the
 // root) plus q_i for a revolute joint. Needs k.heading.
-template <bool kTree>
+template <bool kTree, int N>
 void link_directions(const Robot& robot, const State& s, Kinematics& k) {
   std::array<double, kMaxJoints> phi{};  // link angles [rad]
-  for (int i = 0; i < robot.n; ++i) {
+  for (int i = 0; i < joint_count<N>(robot); ++i) {
     const int parent = parent_of<kTree>(robot, i);
     const double base = parent < 0 ? s.theta : phi[parent];
     if (robot.joints[i].type == JointType::Revolute) {
@@ -155,11 +165,11 @@ void link_directions(const Robot& robot, const State& s, Kinematics& k) {
 // Rotation of each link from `from` to `to` [rad]: the platform's turn plus
 // the revolute joints' on its path from the root. True when every one is
 // within the rotation series' range.
-template <bool kTree>
+template <bool kTree, int N>
 bool link_turns(const Robot& robot, const State& from, const State& to, std::array<double, kMaxJoints>& link_turn) {
   const double platform_turn = to.theta - from.theta;
   bool small = std::abs(platform_turn) <= kSmallAngle;
-  for (int i = 0; i < robot.n; ++i) {
+  for (int i = 0; i < joint_count<N>(robot); ++i) {
     const int parent = parent_of<kTree>(robot, i);
     double turn = parent < 0 ? platform_turn : link_turn[parent];
     if (robot.joints[i].type == JointType::Revolute) turn += to.q[i] - from.q[i];
@@ -169,44 +179,149 @@ bool link_turns(const Robot& robot, const State& from, const State& to, std::arr
   return small;
 }
 
-void finish(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope) {
-  if (robot.tree.active) {
-    finish_tree(robot, q, k, scope);
+// From scratch: a sine and a cosine per revolute link.
+template <bool kTree, int N>
+void fresh(const Robot& robot, const State& s, Kinematics& k) {
+  double st, ct;
+  ::sincos(s.theta, &st, &ct);
+  k.heading = {ct, st};
+  k.lateral = {-st, ct};
+  k.p_m = {s.x, s.y};
+  link_directions<kTree, N>(robot, s, k);
+  if constexpr (kTree) {
+    finish_tree(robot, s.q, k, Scope::All);
   } else {
-    finish_chain(robot, q, k, scope);
+    finish_chain<N>(robot, s.q, k, Scope::All);
+  }
+}
+
+// Near `from`: the headings by the rotation series, or from scratch when a
+// link turns too far for it.
+template <bool kTree, int N>
+void near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to, Kinematics& k,
+          Scope scope) {
+  std::array<double, kMaxJoints> link_turn{};
+  if (!link_turns<kTree, N>(robot, from, to, link_turn)) {
+    fresh<kTree, N>(robot, to, k);
+    return;
+  }
+  k.heading = rotate_small(at_from.heading, to.theta - from.theta);
+  k.lateral = perp(k.heading);
+  k.p_m = {to.x, to.y};
+  for (int i = 0; i < joint_count<N>(robot); ++i) k.link_dir[i] = rotate_small(at_from.link_dir[i], link_turn[i]);
+  if constexpr (kTree) {
+    finish_tree(robot, to.q, k, scope);
+  } else {
+    finish_chain<N>(robot, to.q, k, scope);
+  }
+}
+
+// sigma_min^2 at `to` for a chain whose every link turns within the
+// rotation series' range: the same operations as near() and finish_chain()
+// in the same order, with the points and columns kept in registers.
+template <int N>
+double chain_sigma_min_sq_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to,
+                               const std::array<double, kMaxJoints>& link_turn) {
+  const int n = joint_count<N>(robot);
+  const Vec2 heading = rotate_small(at_from.heading, to.theta - from.theta);
+  const Vec2 lateral = perp(heading);
+  const Vec2 p_m{to.x, to.y};
+  const Vec2 p_j = p_m + robot.joint_offset * lateral;
+  std::array<Vec2, kMaxJoints> dir;
+  std::array<Vec2, kMaxJoints> point;
+  double px = p_j.x(), py = p_j.y();
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[i];
+    dir[i] = rotate_small(at_from.link_dir[i], link_turn[i]);
+    point[i] = {px, py};
+    const double ext = j.type == JointType::Revolute ? j.length : j.length + to.q[i];
+    px += ext * dir[i].x();
+    py += ext * dir[i].y();
+  }
+  double a = 0.0, b = 0.0, c = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double jx, jy;
+    if (robot.joints[i].type == JointType::Revolute) {
+      jx = -(py - point[i].y());
+      jy = px - point[i].x();
+    } else {
+      jx = dir[i].x();
+      jy = dir[i].y();
+    }
+    a += jx * jx;
+    b += jx * jy;
+    c += jy * jy;
+  }
+  Mat2 jjt;
+  jjt << a, b, b, c;
+  return min_eigenvalue_sym2(jjt);
+}
+
+// Calls f.template operator()<kTree, N>(): a chain with the joint count as
+// a constant N (1 .. kMaxJoints), a tree (or anything else) with N = 0.
+template <class F>
+void with_joint_count(const Robot& robot, F&& f) {
+  if (robot.tree.active) {
+    f.template operator()<true, 0>();
+    return;
+  }
+  static_assert(kMaxJoints == 8, "one case per joint count");
+  switch (robot.n) {
+    case 1:
+      f.template operator()<false, 1>();
+      return;
+    case 2:
+      f.template operator()<false, 2>();
+      return;
+    case 3:
+      f.template operator()<false, 3>();
+      return;
+    case 4:
+      f.template operator()<false, 4>();
+      return;
+    case 5:
+      f.template operator()<false, 5>();
+      return;
+    case 6:
+      f.template operator()<false, 6>();
+      return;
+    case 7:
+      f.template operator()<false, 7>();
+      return;
+    case 8:
+      f.template operator()<false, 8>();
+      return;
+    default:
+      f.template operator()<false, 0>();
+      return;
   }
 }
 
 }  // namespace
 
 void compute_kinematics(const Robot& robot, const State& s, Kinematics& k) {
-  double st, ct;
-  ::sincos(s.theta, &st, &ct);
-  k.heading = {ct, st};
-  k.lateral = {-st, ct};
-  k.p_m = {s.x, s.y};
-  if (robot.tree.active) {
-    link_directions<true>(robot, s, k);
-  } else {
-    link_directions<false>(robot, s, k);
-  }
-  finish(robot, s.q, k, Scope::All);
+  with_joint_count(robot, [&]<bool kTree, int N>() { fresh<kTree, N>(robot, s, k); });
 }
 
 void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to,
                              Kinematics& k, Scope scope) {
-  std::array<double, kMaxJoints> link_turn{};
-  const bool small =
-      robot.tree.active ? link_turns<true>(robot, from, to, link_turn) : link_turns<false>(robot, from, to, link_turn);
-  if (!small) {
-    compute_kinematics(robot, to, k);
-    return;
-  }
-  k.heading = rotate_small(at_from.heading, to.theta - from.theta);
-  k.lateral = perp(k.heading);
-  k.p_m = {to.x, to.y};
-  for (int i = 0; i < robot.n; ++i) k.link_dir[i] = rotate_small(at_from.link_dir[i], link_turn[i]);
-  finish(robot, to.q, k, scope);
+  with_joint_count(robot, [&]<bool kTree, int N>() { near<kTree, N>(robot, from, at_from, to, k, scope); });
+}
+
+double sigma_min_sq_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to) {
+  double out = 0.0;
+  with_joint_count(robot, [&]<bool kTree, int N>() {
+    std::array<double, kMaxJoints> link_turn{};
+    if (!kTree && link_turns<false, N>(robot, from, to, link_turn)) {
+      out = chain_sigma_min_sq_near<N>(robot, from, at_from, to, link_turn);
+      return;
+    }
+    // A tree, or a turn past the series: the whole evaluation.
+    Kinematics k;
+    near<kTree, N>(robot, from, at_from, to, k, Scope::Laws);
+    out = min_eigenvalue_sym2(k.JJt);
+  });
+  return out;
 }
 
 }  // namespace mm

@@ -60,6 +60,12 @@ enum class Scope { All, Laws };
 void compute_kinematics_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to,
                              Kinematics& out, Scope scope = Scope::All);
 
+// sigma_min^2 of J at `to` (the smallest eigenvalue of J J^T), bit for bit
+// what compute_kinematics_near(robot, from, at_from, to, k) then
+// min_eigenvalue_sym2(k.JJt) give, without storing the rest. The e-law
+// guard's secant needs nothing else at its point a short step ahead.
+double sigma_min_sq_near(const Robot& robot, const State& from, const Kinematics& at_from, const State& to);
+
 // Smallest eigenvalue of a symmetric 2x2 PSD matrix, computed without
 // cancellation when it is tiny: lambda_min = det / lambda_max.
 double min_eigenvalue_sym2(const Mat2& m);
