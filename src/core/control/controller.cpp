@@ -14,6 +14,7 @@ Controller::Controller(const Robot& robot, const ControllerParams& params, doubl
 
 void Controller::set_params(const ControllerParams& params) {
   params_ = params;
+  guard_bounds_ = guard_bounds(params);
   const int old_half = half_steps_;
   half_steps_ = transition_half_steps(params.dtau_t, dt_);
   // A new dtau^t during t keeps the transition at the same fraction of its

@@ -2,6 +2,7 @@
 // mode. It owns only the discrete state; the continuous state is the sim's.
 #pragma once
 
+#include "core/control/e_guard.hpp"
 #include "core/control/e_law_hook.hpp"
 #include "core/control/mode.hpp"
 #include "core/control/params.hpp"
@@ -61,11 +62,14 @@ class Controller {
                double tau) const;
   // The LawInput at s, tau [s] into the current step.
   LawInput law_input(const State& s, const Kinematics& k, double tau) const {
-    return {*robot_, params_, s, k, guard_horizon(), e_desired_.fn ? &e_desired_ : nullptr, steps_ * dt_ + tau};
+    LawInput in{*robot_, params_, s, k, guard_horizon(), e_desired_.fn ? &e_desired_ : nullptr, steps_ * dt_ + tau};
+    in.guard_bounds = &guard_bounds_;
+    return in;
   }
 
   const Robot* robot_;
   ControllerParams params_;
+  GuardBounds guard_bounds_;  // guard_bounds(params_)
   double dt_;
   double inv_dt_;  // 1 / dt, to turn per-step changes into rates
   int half_steps_ = 1;

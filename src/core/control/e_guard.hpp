@@ -42,9 +42,23 @@ double barrier_factor(double margin, double rate, double horizon, double eta);
 double guard_sigma_sq_bound(const ControllerParams& p);
 double guard_distance_bound(const ControllerParams& p);
 
+// The guard's constants for one parameter set: the two barriers and the
+// two softenings. They depend on the parameters only, so the controller
+// computes them once (set_params) instead of in every evaluation.
+struct GuardBounds {
+  double distance = 0.0;  // guard_distance_bound [rad or m]
+  double eta_d = 0.0;     // softening of the distance barriers [rad or m]
+  double sigma_sq = 0.0;  // guard_sigma_sq_bound [m^2]
+  double eta_s = 0.0;     // softening of the sigma_min^2 barrier [m^2]
+};
+GuardBounds guard_bounds(const ControllerParams& p);
+
 // The factor in [0, 1] for joint rates u_q at configuration q (kinematics
-// k at q; k.JJt must be set). horizon: T [s], > 0.
+// k at q; k.JJt must be set). horizon: T [s], > 0. The second form takes
+// guard_bounds(p) precomputed; both give the same factor.
 double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s, const Kinematics& k,
                      const VecQ& u_q, double horizon);
+double e_guard_scale(const Robot& robot, const GuardBounds& g, const State& s, const Kinematics& k, const VecQ& u_q,
+                     double horizon);
 
 }  // namespace mm

@@ -78,7 +78,8 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
   }
   apply_input_bounds(c, p);
   if (in.guard_horizon > 0.0) {
-    const double s = e_guard_scale(in.robot, p, in.state, k, c.u_q, in.guard_horizon);
+    const double s = in.guard_bounds ? e_guard_scale(in.robot, *in.guard_bounds, in.state, k, c.u_q, in.guard_horizon)
+                                     : e_guard_scale(in.robot, p, in.state, k, c.u_q, in.guard_horizon);
     c.u_v *= s;
     c.u_w *= s;
     c.u_q *= s;

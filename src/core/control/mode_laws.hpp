@@ -10,6 +10,8 @@
 
 namespace mm {
 
+struct GuardBounds;  // e_guard.hpp
+
 struct LawInput {
   const Robot& robot;
   const ControllerParams& params;
@@ -22,6 +24,9 @@ struct LawInput {
   // the built-in one; t: the time of `state` [s], passed to it.
   const EDesiredHook* e_desired = nullptr;
   double t = 0.0;
+  // The guard's constants for `params` (guard_bounds(params)), or null to
+  // compute them in each evaluation.
+  const GuardBounds* guard_bounds = nullptr;
 };
 
 // e (13): u_q = J^+ (u_e - u_v R e1 - u_w S p_em), so that p_e' = u_e, with
