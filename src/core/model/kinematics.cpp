@@ -30,6 +30,21 @@ void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, doubl
   k.d_feas = feasible_distance(robot, q);
 }
 
+// Column of J for joint `type` of a chain at `point` with link direction
+// `dir`, the tip at (px, py): a revolute joint swings the rest of the chain
+// about its point (S (p_e - p_i)); a prismatic joint slides it along its
+// axis. One function for J and for the guard's J J^T ahead.
+inline void chain_column(JointType type, const Vec2& dir, const Vec2& point, double px, double py, double& jx,
+                         double& jy) {
+  if (type == JointType::Revolute) {
+    jx = -(py - point.y());
+    jy = px - point.x();
+  } else {
+    jx = dir.x();
+    jy = dir.y();
+  }
+}
+
 // Everything after the trigonometry for a serial chain: joint points, J,
 // J J^T and the scalars. Needs k.heading, k.lateral, k.p_m and
 // k.link_dir[0..n). N > 0: the joint count as a constant (robot.n == N),
@@ -56,20 +71,13 @@ void finish_chain(const Robot& robot, const VecQ& q, Kinematics& k, Scope scope)
   k.p_em = k.p_e - k.p_m;
   k.f = k.p_e - k.p_j;
 
-  // Column i: a revolute joint swings the rest of the chain about points[i]
-  // (S (p_e - p_i)); a prismatic joint slides it along its axis. J J^T is
-  // summed column by column (2 x 2, symmetric).
+  // Column i (chain_column); J J^T is summed column by column (2 x 2,
+  // symmetric).
   k.J.resize(2, n);
   double a = 0.0, b = 0.0, c = 0.0;
   for (int i = 0; i < n; ++i) {
     double jx, jy;
-    if (robot.joints[i].type == JointType::Revolute) {
-      jx = -(py - k.points[i].y());
-      jy = px - k.points[i].x();
-    } else {
-      jx = k.link_dir[i].x();
-      jy = k.link_dir[i].y();
-    }
+    chain_column(robot.joints[i].type, k.link_dir[i], k.points[i], px, py, jx, jy);
     k.J(0, i) = jx;
     k.J(1, i) = jy;
     a += jx * jx;
@@ -241,13 +249,7 @@ double chain_sigma_min_sq_near(const Robot& robot, const State& from, const Kine
   double a = 0.0, b = 0.0, c = 0.0;
   for (int i = 0; i < n; ++i) {
     double jx, jy;
-    if (robot.joints[i].type == JointType::Revolute) {
-      jx = -(py - point[i].y());
-      jy = px - point[i].x();
-    } else {
-      jx = dir[i].x();
-      jy = dir[i].y();
-    }
+    chain_column(robot.joints[i].type, dir[i], point[i], px, py, jx, jy);
     a += jx * jx;
     b += jx * jy;
     c += jy * jy;
