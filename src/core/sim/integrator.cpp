@@ -27,7 +27,9 @@ void integrate_zoh(State& s, const Controls& u, double dt, const Vec2& heading) 
   s.x += chord * mid.x();
   s.y += chord * mid.y();
   s.theta += u.u_w * dt;
-  s.q.noalias() += dt * u.u_q;
+  // Element by element: for a few joints Eigen's run-time-size loop
+  // (alignment peeling, packets) costs more than the additions.
+  for (int i = 0; i < s.q.size(); ++i) s.q[i] += dt * u.u_q[i];
 }
 
 }  // namespace mm

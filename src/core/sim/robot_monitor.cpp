@@ -65,8 +65,9 @@ void RobotMonitor::observe(const Simulation& sim) {
 
   const bool in_rho = sim.controller().in_rho_guarantee();
   if (in_rho) {
-    sum_.max_jpinv_e = std::max(sum_.max_jpinv_e, k.jpinv());
-    if (k.jpinv() > p.rho) breach(Guarantee::Rho, t, k.jpinv(), true);
+    const double jpinv = k.jpinv();
+    sum_.max_jpinv_e = std::max(sum_.max_jpinv_e, jpinv);
+    if (jpinv > p.rho) breach(Guarantee::Rho, t, jpinv, true);
   }
   sum_.min_d_feas = std::min(sum_.min_d_feas, k.d_feas);
   if (k.d_feas < p.eps_e) breach(Guarantee::EpsE, t, k.d_feas, false);
@@ -86,10 +87,17 @@ void RobotMonitor::observe(const Simulation& sim) {
   }
   prev_abs_align_ = std::abs(k.align);
 
+  // Each |u| / U only when some |u| > U: below every bound each quotient
+  // is at most 1, so no breach, and the divisions are skipped (NaN takes
+  // the long way, as before).
   const Controls& u = sim.controls();
-  double excess = std::max(std::abs(u.u_v) / p.u_v_max, std::abs(u.u_w) / p.u_w_max);
-  for (int i = 0; i < u.u_q.size(); ++i) excess = std::max(excess, std::abs(u.u_q[i]) / p.u_q_max[i]);
-  if (excess > 1.0 + 1e-9) breach(Guarantee::Bounds, t, excess, true);
+  bool within = std::abs(u.u_v) <= p.u_v_max && std::abs(u.u_w) <= p.u_w_max;
+  for (int i = 0; i < u.u_q.size(); ++i) within = within && std::abs(u.u_q[i]) <= p.u_q_max[i];
+  if (!within) {
+    double excess = std::max(std::abs(u.u_v) / p.u_v_max, std::abs(u.u_w) / p.u_w_max);
+    for (int i = 0; i < u.u_q.size(); ++i) excess = std::max(excess, std::abs(u.u_q[i]) / p.u_q_max[i]);
+    if (excess > 1.0 + 1e-9) breach(Guarantee::Bounds, t, excess, true);
+  }
 
   if (ee_held(m) && ee_hold_weight(k, p) >= 1.0) {
     if (!in_still_) still_start_ = k.p_e;
