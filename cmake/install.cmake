@@ -46,6 +46,7 @@ set(MM_PUBLIC_HEADERS
   # What those include.
   core/control/conditions.hpp
   core/control/controller.hpp
+  core/control/e_guard.hpp
   core/control/e_law_hook.hpp
   core/control/mode_laws.hpp
   core/control/params.hpp
