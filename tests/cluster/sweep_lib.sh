@@ -13,8 +13,12 @@ SWEEP_SAMPLES=96
 SWEEP_DURATION=100
 SWEEP_SEED=7
 SWEEP_SHARDS=4
+# Every sample runs all its 100 s, so that a shard's time is as said above
+# (with early stop, the samples that settle would end sooner and a shard
+# could finish before the kill lands).
+SWEEP_ARGS=--no-early-stop
 SHARD_ROWS=$((SWEEP_SAMPLES / SWEEP_SHARDS)) # every shard holds 24 rows
-export SWEEP_SCENARIO SWEEP_SAMPLES SWEEP_DURATION SWEEP_SEED SWEEP_SHARDS
+export SWEEP_SCENARIO SWEEP_SAMPLES SWEEP_DURATION SWEEP_SEED SWEEP_SHARDS SWEEP_ARGS
 
 STARTED=$(date +%s.%N)
 # A step, with the seconds since the test started (in ctest's log).
@@ -50,7 +54,7 @@ without_wall() {
 # The unsharded sweep that the shards must add up to, run here once.
 run_reference() { # BIN OUT
   "$1" sweep "$SWEEP_SCENARIO" --samples "$SWEEP_SAMPLES" --duration "$SWEEP_DURATION" --seed "$SWEEP_SEED" \
-    --threads 2 --out "$2" 2>"$2.err" || fail "the unsharded sweep failed: $(cat "$2.err")"
+    $SWEEP_ARGS --threads 2 --out "$2" 2>"$2.err" || fail "the unsharded sweep failed: $(cat "$2.err")"
   [ "$(data_rows "$2")" -eq "$SWEEP_SAMPLES" ] || fail "the unsharded sweep holds $(data_rows "$2") rows"
 }
 
