@@ -32,8 +32,8 @@ const MouseBinding kMouse[] = {
     {"right- or middle-drag", "pan", Scope::Both},
     {"wheel", "zoom about the cursor", Scope::Both},
     {"drop a .toml file", "open it (as the panel's Open)", Scope::OneRobot},
-    {"drag a number in the panel", "scrub it; it applies when the button is released", Scope::Both},
-    {"click or Ctrl+click a number", "type a value; Enter applies it, Esc leaves it as it was", Scope::Both},
+    {"drag a panel number", "scrub it; it applies when the button is released", Scope::Both},
+    {"click a panel number", "type a value (Ctrl+click too); Enter applies it, Esc keeps the old", Scope::Both},
 };
 
 }  // namespace
