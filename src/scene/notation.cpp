@@ -1,6 +1,7 @@
 #include "scene/notation.hpp"
 
 #include <atomic>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -78,6 +79,50 @@ std::string superscripted(std::string_view symbol) {
       }
     }
     out += symbol[i];
+  }
+  return out;
+}
+
+namespace {
+
+// The ASCII spellings of the core's text and their glyphs, longest first
+// where one begins another (eps_e' before eps_e).
+struct Spelling {
+  std::string_view ascii, glyphs;
+};
+constexpr Spelling kSpellings[] = {
+    {"||J+||", "‖J⁺‖"},  {"F^c", "Fᶜ"},     {"eps^e'", "εᵉ'"},  {"eps_e'", "εᵉ'"},  {"eps^e", "εᵉ"},
+    {"eps_e", "εᵉ"},      {"eps^m'", "εᵐ'"},  {"eps_m'", "εᵐ'"},  {"eps^m", "εᵐ"},   {"eps_m", "εᵐ"},
+    {"delta^m'", "δᵐ'"}, {"delta_m'", "δᵐ'"}, {"delta^p", "δᵖ"},  {"delta_p", "δᵖ"},  {"dtau^t", "Δτᵗ"},
+    {"dtau_t", "Δτᵗ"},   {"rho'", "ρ'"},      {"rho", "ρ"},       {"<=", "≤"},        {">=", "≥"},
+};
+
+// Part of a name: a key (controller.rho_switch) or a longer word (rhos).
+bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+
+}  // namespace
+
+std::string in_notation(std::string_view text) {
+  if (!unicode_notation()) return std::string(text);
+  std::string out;
+  out.reserve(text.size() + 16);
+  std::size_t i = 0;
+  while (i < text.size()) {
+    bool replaced = false;
+    // Only at the start of a word, so that a key's tail is never read as a symbol.
+    if (i == 0 || !name_char(text[i - 1])) {
+      for (const Spelling& s : kSpellings) {
+        if (text.substr(i, s.ascii.size()) != s.ascii) continue;
+        const std::size_t end = i + s.ascii.size();
+        const bool word = std::isalnum(static_cast<unsigned char>(s.ascii.back())) || s.ascii.back() == '\'';
+        if (word && end < text.size() && (name_char(text[end]) && text[end] != '.')) continue;
+        out += s.glyphs;
+        i = end;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += text[i++];
   }
   return out;
 }

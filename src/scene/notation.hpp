@@ -36,6 +36,14 @@ std::string_view notation_glyphs();
 // docs use the superscript glyph (εᵉ'). Other text is left as it is.
 std::string superscripted(std::string_view symbol);
 
+// Free text from the core (a parameter's meaning, a condition's rule, a
+// rejected edit's message) in the current notation. The core spells the
+// symbols in ASCII (rho', eps^e', eps_e', delta^m', dtau^t, ||J+||, F^c,
+// <=): in the Unicode notation each becomes its glyphs (ρ', εᵉ', δᵐ', Δτᵗ,
+// ‖J⁺‖, Fᶜ, ≤). A spelling that is part of a longer name (rho_switch,
+// controller.eps_e) is left alone; so is all text in the ASCII notation.
+std::string in_notation(std::string_view text);
+
 // A parameter's symbol in the current notation: superscripted(symbol), or
 // its ASCII label.
 std::string param_symbol(const ParamInfo& row);

@@ -45,7 +45,7 @@ void verdict(bool ok) {
 void rejection(const PanelModel& m, const char* key) {
   if (m.rejected_key == key) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
-    ImGui::TextWrapped("%s", m.rejected_message.c_str());
+    ImGui::TextWrapped("%s", scene::in_notation(m.rejected_message).c_str());
     ImGui::PopStyleColor();
   }
 }
@@ -140,7 +140,7 @@ void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequest
   // The symbol in the notation of the overlay and the plots (ρ', or rho'
   // without the font); a flag is named in words.
   const std::string key = row.key(), label = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
-  const std::string tooltip = label + "  (" + key + ")\n" + std::string(row.meaning) +
+  const std::string tooltip = label + "  (" + key + ")\n" + scene::in_notation(row.meaning) +
                               (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
   if (row.type == ParamType::Number) {
     number_field(run, m, r, label, key, &(p.*row.controller_number), tooltip);
@@ -560,13 +560,13 @@ void conditions_section(PanelModel& m) {
     const ImVec4 col = c.ok ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
                             : (c.severity == Severity::Error ? kRed : ImVec4(0.8f, 0.5f, 0.0f, 1));
     ImGui::PushStyleColor(ImGuiCol_Text, col);
-    ImGui::TextWrapped("%s  (%s)%s", c.rule.c_str(), c.detail.c_str(),
+    ImGui::TextWrapped("%s  (%s)%s", scene::in_notation(c.rule).c_str(), scene::in_notation(c.detail).c_str(),
                        !c.ok && c.severity == Severity::Warning ? " - warning" : "");
     ImGui::PopStyleColor();
   }
   // The drafts are always the running set (ui/panel_edit.hpp); the last
   // rejected edit is named here too, in case its field is scrolled away.
-  if (!m.rejected_message.empty()) ImGui::TextColored(kRed, "%s", m.rejected_message.c_str());
+  if (!m.rejected_message.empty()) ImGui::TextColored(kRed, "%s", scene::in_notation(m.rejected_message).c_str());
 }
 
 void plots_section(const Simulation& sim, PanelModel& m) {
