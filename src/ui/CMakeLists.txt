@@ -14,5 +14,6 @@ add_library(mm_ui STATIC
   panel.cpp
   panel_edit.cpp
   plot_buffer.cpp
-  run_controls.cpp)
+  run_controls.cpp
+  text_wrap.cpp)
 target_link_libraries(mm_ui PUBLIC mm_scene mm_core PkgConfig::IMGUI)

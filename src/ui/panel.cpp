@@ -14,6 +14,7 @@
 #include "ui/mode_badge.hpp"
 #include "ui/panel_edit.hpp"
 #include "ui/run_controls.hpp"
+#include "ui/text_wrap.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -41,11 +42,22 @@ void verdict(bool ok) {
   ImGui::SameLine();
 }
 
+// Text wrapped at spaces only, so that no number is split across lines
+// (ui/text_wrap.hpp); the group keeps every line at the x of the first, as
+// TextWrapped does after SameLine.
+void text_wrapped(const std::string& text) {
+  const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
+  ImGui::BeginGroup();
+  for (const std::string& line : wrap_at_spaces(text, ImGui::GetContentRegionAvail().x, measure))
+    ImGui::TextUnformatted(line.c_str());
+  ImGui::EndGroup();
+}
+
 // The rule a rejected edit of this field broke, in red under it.
 void rejection(const PanelModel& m, const char* key) {
   if (m.rejected_key == key) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
-    ImGui::TextWrapped("%s", scene::in_notation(m.rejected_message).c_str());
+    text_wrapped(scene::in_notation(m.rejected_message));
     ImGui::PopStyleColor();
   }
 }
@@ -560,8 +572,8 @@ void conditions_section(PanelModel& m) {
     const ImVec4 col = c.ok ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
                             : (c.severity == Severity::Error ? kRed : ImVec4(0.8f, 0.5f, 0.0f, 1));
     ImGui::PushStyleColor(ImGuiCol_Text, col);
-    ImGui::TextWrapped("%s  (%s)%s", scene::in_notation(c.rule).c_str(), scene::in_notation(c.detail).c_str(),
-                       !c.ok && c.severity == Severity::Warning ? " - warning" : "");
+    text_wrapped(scene::in_notation(c.rule) + "  (" + scene::in_notation(c.detail) + ")" +
+                 (!c.ok && c.severity == Severity::Warning ? " - warning" : ""));
     ImGui::PopStyleColor();
   }
   // The drafts are always the running set (ui/panel_edit.hpp); the last
