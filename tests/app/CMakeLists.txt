@@ -40,6 +40,8 @@ add_test(NAME app.edit_rules COMMAND ${MM_APP_TESTS}/edit_rules_test.sh $<TARGET
 set_tests_properties(app.edit_rules PROPERTIES TIMEOUT 240)
 add_test(NAME app.scrub_field COMMAND ${MM_APP_TESTS}/scrub_field_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.scrub_field PROPERTIES TIMEOUT 120)
+add_test(NAME app.drag_limit COMMAND ${MM_APP_TESTS}/drag_limit_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.drag_limit PROPERTIES TIMEOUT 120)
 add_test(NAME app.undo COMMAND ${MM_APP_TESTS}/undo_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.undo PROPERTIES TIMEOUT 240)
 add_test(NAME app.coop_edit COMMAND ${MM_APP_TESTS}/coop_edit_test.sh $<TARGET_FILE:mmsim>)
