@@ -658,13 +658,16 @@ void files_section(PanelModel& m, PanelRequests& r) {
     scenario_picker(m, r);
     ImGui::SetNextItemWidth(-1);
     ImGui::InputText("##path", &m.scenario_path);
+    note_item(m, "files.path");
   } else {
     ImGui::TextWrapped("scenario: %s", m.scenario_path.c_str());
   }
   if (m.interactive) {
     if (ImGui::Button("Open")) r.open_scenario = true;
+    note_item(m, "files.open");
     ImGui::SameLine();
     if (ImGui::Button("Save")) r.save_scenario = true;
+    note_item(m, "files.save");
     if (ImGui::Button(m.recording ? "Stop recording" : "Record PNGs")) {
       (m.recording ? r.stop_recording : r.start_recording) = true;
     }
