@@ -433,7 +433,9 @@ TEST_F(RenderCommandTest, WithoutTheFontFileLabelsAreAsciiWithOneNote) {
   std::vector<std::string> a = args, b = args;
   a.insert(a.end(), {"--frames", with.string()});
   b.insert(b.end(), {"--frames", without.string()});
-  const RunResult r = render(b, {"MMSIM_FONT_DIR=" + fonts.string()});
+  // The rest of the environment stays: the sanitizer build's LSAN_OPTIONS
+  // (its suppressions of Mesa's leaks) and Mesa's driver choice.
+  const RunResult r = render(b, mm::test::environment_with({"MMSIM_FONT_DIR=" + fonts.string()}));
   EXPECT_RUN(r, 0);
   std::size_t notes = 0;
   for (std::size_t at = r.err.find("note: font"); at != std::string::npos; at = r.err.find("note: font", at + 1)) {

@@ -22,7 +22,24 @@ struct RunResult {
   std::string out, err;
 };
 
-// env: the child's environment ("NAME=value" entries); empty: this one's.
+// This process's environment with the entries of extra ("NAME=value") added
+// or replacing those of the same name: for a child that needs one more
+// variable and must keep the rest (the sanitizers' options, Mesa's driver).
+inline std::vector<std::string> environment_with(const std::vector<std::string>& extra) {
+  std::vector<std::string> out;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    const std::string name = entry.substr(0, entry.find('='));
+    bool replaced = false;
+    for (const std::string& x : extra) replaced = replaced || x.substr(0, x.find('=')) == name;
+    if (!replaced) out.push_back(entry);
+  }
+  out.insert(out.end(), extra.begin(), extra.end());
+  return out;
+}
+
+// env: the child's whole environment ("NAME=value" entries; environment_with
+// for this one's and more); empty: this one's.
 // cwd: the child's working directory; empty: this one's.
 inline RunResult run_binary(const std::string& bin, const std::vector<std::string>& args,
                             const std::vector<std::string>& env = {}, const std::string& cwd = "") {
