@@ -20,14 +20,7 @@ start_xvfb 1280x1400
   --dump-params-on-exit "$WORK/params.toml" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
-item=$(wait_for_line "$WORK/out.txt" '^mmsim: item joints.2.max ' 20) || fail "mmsim did not report q3's max field"
-case "$item" in *"not found"*) fail "$item" ;; esac
-wid=$(find_window) || true
-[ -n "$wid" ] || fail "no mmsim window appeared"
-read -r fx fy < <(item_centre "$item")
-
-xdotool windowfocus --sync "$wid" 2>/dev/null || true
-act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+point_at_item joints.2.max "q3's max field"
 act 'input button 1 down' xdotool mousedown 1
 # In steps, as a hand drags: every frame with the button held sees a value.
 for dx in 100 200 300 400 500; do

@@ -19,14 +19,7 @@ start_xvfb 1280x720
   --dump-params-on-exit "$WORK/params.toml" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
-item=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller.rho_switch ' 20) || fail "mmsim did not report the rho' field"
-case "$item" in *"not found"*) fail "$item" ;; esac
-wid=$(find_window) || true
-[ -n "$wid" ] || fail "no mmsim window appeared"
-read -r fx fy < <(item_centre "$item")
-
-xdotool windowfocus --sync "$wid" 2>/dev/null || true
-act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+point_at_item controller.rho_switch "the rho' field"
 act 'input button 1 down' xdotool mousedown 1
 act "input motion $((fx - 100)) $fy" xdotool mousemove --window "$wid" $((fx - 100)) "$fy"
 # One more frame with the button held, so the drag has been seen.

@@ -18,14 +18,7 @@ start_xvfb 1280x720
   --dump-params-on-exit "$WORK/params.toml" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
-item=$(wait_for_line "$WORK/out.txt" '^mmsim: item controller.rho_switch ' 20) || fail "mmsim did not report the rho' field"
-case "$item" in *"not found"*) fail "$item" ;; esac
-wid=$(find_window) || true
-[ -n "$wid" ] || fail "no mmsim window appeared"
-read -r fx fy < <(item_centre "$item")
-
-xdotool windowfocus --sync "$wid" 2>/dev/null || true
-act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+point_at_item controller.rho_switch "the rho' field"
 enter_text 3.0 'status applied at t = 0\.000 s'
 # Off the panel, so the keys go to the window.
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400

@@ -100,6 +100,21 @@ enter_text() {
   act "$ack" xdotool key Return
 }
 
+# point_at_item KEY WHAT: waits for the probe's first line for item KEY
+# (--print-item), finds and focuses mmsim's window (sets wid) and moves the
+# pointer onto the item's centre (sets fx, fy). WHAT names the item in the
+# failure message.
+point_at_item() {
+  local item
+  item=$(wait_for_line "$WORK/out.txt" "^mmsim: item $1 " 20) || fail "mmsim did not report $2"
+  case "$item" in *"not found"*) fail "$item" ;; esac
+  wid=$(find_window) || true
+  [ -n "$wid" ] || fail "no mmsim window appeared"
+  read -r fx fy < <(item_centre "$item")
+  xdotool windowfocus --sync "$wid" 2>/dev/null || true
+  act "input motion $fx $fy" xdotool mousemove --window "$wid" "$fx" "$fy"
+}
+
 # The X window id of mmsim's window (waits up to 20 s).
 find_window() {
   timeout 20 xdotool search --sync --onlyvisible --name '^mmsim' 2>/dev/null | head -1

@@ -39,7 +39,7 @@ class Simulation {
   double time() const { return step_count_ * sim_.dt; }
   long step_count() const { return step_count_; }
   // The robot as it runs now (live edits included), its set-point or path
-  // (a transport's placeholder: sim/run.hpp), and the clock.
+  // (in a transport only its speed is read: sim/run.hpp), and the clock.
   const RobotSpec& robot_spec() const { return spec_; }
   const Path& path() const { return path_; }
   const SimParams& sim_params() const { return sim_; }
