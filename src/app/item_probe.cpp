@@ -13,7 +13,11 @@ constexpr int kFramesToFind = 5;
 }  // namespace
 
 ItemProbe::ItemProbe(std::vector<std::string> keys) {
-  for (std::string& k : keys) keys_.push_back({std::move(k)});
+  for (std::string& k : keys) {
+    Key key;
+    key.name = std::move(k);
+    keys_.push_back(std::move(key));
+  }
 }
 
 ui::ItemRects* ItemProbe::rects() {

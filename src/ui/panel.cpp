@@ -296,6 +296,14 @@ TimeWindow time_window(const PanelModel& m, const PlotArea& a) {
   return w;
 }
 
+// The largest |value| of a series over the chosen robot's plot window.
+float window_max(const PanelModel& m, int series) {
+  if (m.plots.empty()) return 0.0f;
+  const PlotBuffer& pb = m.plots[static_cast<std::size_t>(m.robot)];
+  if (pb.size() == 0) return 0.0f;
+  return pb.max_abs(series, pb.time(pb.size() - 1) - m.plot_window_s);
+}
+
 // Under the pointer (the window only): a vertical line at the sample
 // nearest to it in time, and the read-out of that sample as a tooltip.
 void hover_readout(const PanelModel& m, const PlotArea& a, const TimeWindow& w, int series, const char* name) {
@@ -327,6 +335,7 @@ void plot(const std::string& name, const PanelModel& m, int series, float lo, fl
   };
   label(lo);
   label(hi);
+  if (lo < 0.0f && hi > 0.0f) label(0.0f);
   for (const Threshold& th : lines) {
     h_line(a, th);
     label(th.value);
@@ -595,21 +604,27 @@ void plots_section(const Simulation& sim, PanelModel& m) {
   mode_plot(m);
   using scene::key_symbol;
   const auto named = [](const std::string& symbol, double v) { return symbol + " = " + number_text(v); };
+  // Each range holds its thresholds with room to spare and grows in 1-2-5
+  // steps to hold the samples in the window, so that a value past a line is
+  // not clipped at the border. ||J^+|| is capped at 2.5 rho: outside e it
+  // is unbounded near a singularity, and would flatten the lines that matter.
+  const auto fit = [&](int series, float floor) { return std::max(floor, nice_ceil(window_max(m, series))); };
   const float rho = static_cast<float>(p.rho), rho_s = static_cast<float>(p.rho_switch);
-  plot(scene::sym(scene::Sym::Jpinv), m, kJpinv, 0.0f, rho * 1.2f,
+  plot(scene::sym(scene::Sym::Jpinv), m, kJpinv, 0.0f, std::min(fit(kJpinv, rho * 1.2f), rho * 2.5f),
        {{rho, kBoundCol, false, named(key_symbol("rho"), p.rho)},
         {rho_s, kBoundCol, true, named(key_symbol("rho_switch"), p.rho_switch)}},
        h);
   const float eps = static_cast<float>(p.eps_e), eps_s = static_cast<float>(p.eps_e_switch);
-  plot(scene::sym(scene::Sym::DFeas), m, kDFeas, 0.0f, 1.0f,
+  plot(scene::sym(scene::Sym::DFeas), m, kDFeas, 0.0f, fit(kDFeas, nice_ceil(2.0f * eps_s)),
        {{eps, kBoundCol, false, named(key_symbol("eps_e"), p.eps_e)},
         {eps_s, kBoundCol, true, named(key_symbol("eps_e_switch"), p.eps_e_switch)}},
        h);
   const float em = static_cast<float>(p.eps_m), em_s = static_cast<float>(p.eps_m_switch),
               dp = static_cast<float>(p.delta_p);
+  const float align_max = fit(kAlign, nice_ceil(1.2f * std::max(dp, em_s)));
   const std::string pm = scene::sym(scene::Sym::PlusMinus);
   const auto named_pm = [&](const std::string& symbol, double v) { return symbol + " = " + pm + number_text(v); };
-  plot("align [m]", m, kAlign, -2.0f, 2.0f,
+  plot("align [m]", m, kAlign, -align_max, align_max,
        {{em, kBoundCol, false, named_pm(key_symbol("eps_m"), p.eps_m)},
         {-em, kBoundCol},
         {em_s, kBoundCol, true, named_pm(key_symbol("eps_m_switch"), p.eps_m_switch)},

@@ -1,5 +1,6 @@
 #include "ui/plot_buffer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -40,6 +41,25 @@ int PlotBuffer::nearest(double t) const {
   }
   if (lo > 0 && t - time(lo - 1) <= time(lo) - t) return lo - 1;
   return lo;
+}
+
+float PlotBuffer::max_abs(int series, double since) const {
+  float m = 0.0f;
+  for (int i = 0; i < size_; ++i) {
+    const float v = value(series, i);
+    if (time(i) >= since && std::isfinite(v)) m = std::max(m, std::abs(v));
+  }
+  return m;
+}
+
+float nice_ceil(float v) {
+  if (!(v > 0.0f) || !std::isfinite(v)) return 0.0f;
+  const float decade = std::pow(10.0f, std::floor(std::log10(v)));
+  for (float f : {1.0f, 2.0f, 5.0f, 10.0f}) {
+    // A relative slack, so that 0.2 computed as 2 * 0.1f stays 0.2.
+    if (v <= f * decade * (1.0f + 1e-6f)) return f * decade;
+  }
+  return 10.0f * decade;
 }
 
 std::string readout_text(const PlotBuffer& b, int i, int series, const std::string& name) {

@@ -24,6 +24,9 @@ class PlotBuffer {
   // The sample nearest in time to t [s] (the earlier of two as near); -1
   // when empty. Times increase with i (cleared on a reset).
   int nearest(double t) const;
+  // The largest finite |value| of a series over the samples at or after
+  // `since` [s]; 0 when there are none.
+  float max_abs(int series, double since) const;
 
  private:
   int index(int i) const { return (head_ + i) % capacity_; }
@@ -32,6 +35,10 @@ class PlotBuffer {
   std::vector<double> t_;
   std::array<std::vector<float>, kSeriesCount> v_;
 };
+
+// The smallest 1, 2 or 5 times a power of ten that is >= v, for a plot's
+// range that changes in steps a reader can follow; v <= 0 gives 0.
+float nice_ceil(float v);
 
 // "t = 1.234 s\nNAME = 3.21" for sample i of a value series, "t = 1.234 s\n
 // mode m" for kMode.

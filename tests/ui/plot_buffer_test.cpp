@@ -47,5 +47,32 @@ TEST(PlotBuffer, ReadoutNamesTheTimeAndTheValue) {
   EXPECT_EQ(readout_text(b, 0, kDFeas, "d"), "t = 0.000 s\nd = inf");
 }
 
+TEST(PlotBuffer, MaxAbsOverTheWindowSkipsOlderAndNonFinite) {
+  PlotBuffer b(8);
+  b.push(0.0, {0, 9.0f, NAN, -7.0f, 0, 0, 0});
+  b.push(1.0, {0, 2.0f, INFINITY, -3.0f, 0, 0, 0});
+  b.push(2.0, {0, -2.5f, 0.5f, 1.0f, 0, 0, 0});
+  EXPECT_FLOAT_EQ(b.max_abs(kJpinv, 0.0), 9.0f);
+  EXPECT_FLOAT_EQ(b.max_abs(kJpinv, 0.5), 2.5f);  // t = 0 is before the window
+  EXPECT_FLOAT_EQ(b.max_abs(kAlign, 1.0), 3.0f);
+  EXPECT_FLOAT_EQ(b.max_abs(kDFeas, 0.0), 0.5f);  // NaN and inf are left out
+  EXPECT_FLOAT_EQ(b.max_abs(kAlign, 5.0), 0.0f);
+  EXPECT_FLOAT_EQ(PlotBuffer(4).max_abs(kAlign, 0.0), 0.0f);
+}
+
+TEST(PlotBuffer, NiceCeilIsTheNextOneTwoOrFive) {
+  EXPECT_FLOAT_EQ(nice_ceil(0.48f), 0.5f);
+  EXPECT_FLOAT_EQ(nice_ceil(0.5f), 0.5f);
+  EXPECT_FLOAT_EQ(nice_ceil(0.51f), 1.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(1.07f), 2.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(2.0f), 2.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(6.0f), 10.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(0.012f), 0.02f);
+  EXPECT_FLOAT_EQ(nice_ceil(3.0f * 0.1f), 0.5f);
+  EXPECT_FLOAT_EQ(nice_ceil(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(-1.0f), 0.0f);
+  EXPECT_FLOAT_EQ(nice_ceil(NAN), 0.0f);
+}
+
 }  // namespace
 }  // namespace mm::ui
