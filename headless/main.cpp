@@ -36,12 +36,16 @@ const Command kCommands[] = {
      mm::cli::run_command},
     {"render", "write one PNG frame per 1/fps of simulated time (off-screen GL)",
      "[SCENARIO] --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
-     "[--panel [--print-item KEY]...] [--plot FILE.png] [--video FILE.mp4] [--resume] [--set KEY=VALUE]...",
+     "[--panel [--panel-sections LIST] [--print-item KEY]...] [--plot FILE.png] [--video FILE.mp4]\n"
+     "[--resume] [--set KEY=VALUE]...",
      "--frames DIR is created if missing (its parent must exist); frames.json lists\n"
-     "the frames. --panel draws the window's panel into each frame; --print-item KEY\n"
-     "prints where it draws field KEY (section.NAME: a header; panel.end: where its\n"
-     "content ends) in the first frame. --plot writes a Fig. 8-style plot; --video\n"
-     "pipes the frames to ffmpeg; --resume keeps the valid frames already in DIR.\n",
+     "the frames. --panel draws the window's panel into each frame (Switching and\n"
+     "Joints closed); --panel-sections LIST draws only those sections, open, from\n"
+     "simulation,robots,object,reference,switching,joints,conditions,plots,files.\n"
+     "--print-item KEY prints where it draws field KEY (section.NAME: a header;\n"
+     "panel.end: where its content ends) in the first frame. --plot writes a\n"
+     "Fig. 8-style plot; --video pipes the frames to ffmpeg; --resume keeps the\n"
+     "valid frames already in DIR.\n",
      mm::cli::render_command},
     {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"

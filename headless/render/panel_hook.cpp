@@ -21,7 +21,7 @@ namespace {
 // OpenGL 3 backend (built with a custom loader, so it runs on OSMesa).
 class HeadlessPanel {
  public:
-  HeadlessPanel(const Run& run, std::vector<std::string> print_items)
+  HeadlessPanel(const Run& run, std::vector<std::string> print_items, const std::vector<std::string>& sections)
       : sim_(run), print_items_(std::move(print_items)) {
     ctx_ = ImGui::CreateContext();
     ImGui::SetCurrentContext(ctx_);
@@ -30,6 +30,7 @@ class HeadlessPanel {
     ImGui::StyleColorsLight();
     render::add_notation_font(*io.Fonts, ui::kPanelFontPx, false);  // as the window's panel
     model_.interactive = false;
+    for (const std::string& name : sections) model_.offline_sections.push_back(ui::find_panel_section(name)->title);
   }
   ~HeadlessPanel() {
     ImGui::SetCurrentContext(ctx_);
@@ -60,7 +61,10 @@ class HeadlessPanel {
       model_.item_rects = nullptr;
       ImGui::Render();
     }
-    if (frames_ == 0) print_items(rects);
+    if (frames_ == 0) {
+      print_items(rects);
+      warn_if_cut(rects, height);
+    }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frames_;
   }
@@ -79,6 +83,16 @@ class HeadlessPanel {
     std::fflush(stdout);
   }
 
+  // A frame cannot scroll: say so when the panel's content runs past it.
+  static void warn_if_cut(const ui::ItemRects& rects, int height) {
+    const auto end = rects.find("panel.end");
+    if (end == rects.end() || end->second.y1 <= static_cast<float>(height)) return;
+    std::fprintf(stderr,
+                 "mmsim-headless: note: the panel's content ends at y = %.0f px, below the %d px frame, so its last "
+                 "rows are cut off; choose fewer sections with --panel-sections, or a taller --size\n",
+                 end->second.y1, height);
+  }
+
   const Run& sim_;  // the run drawn
   std::vector<std::string> print_items_;
   ui::PanelModel model_;
@@ -89,8 +103,9 @@ class HeadlessPanel {
 
 }  // namespace
 
-PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_items) {
-  auto panel = std::make_shared<HeadlessPanel>(run, print_items);
+PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_items,
+                          const std::vector<std::string>& sections) {
+  auto panel = std::make_shared<HeadlessPanel>(run, print_items, sections);
   return [panel](int width, int height) { panel->draw(width, height); };
 }
 

@@ -23,8 +23,11 @@ using PanelHook = std::function<void(int width, int height)>;
 // into this program (then --panel is refused before rendering).
 // In its first frame, the panel prints "mmsim-headless: item KEY at X0 Y0
 // X1 Y1" [px] (or "... not found in the panel") on stdout for each of
-// print_items, as the window's --print-item does.
-PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_items = {});
+// print_items, as the window's --print-item does. sections: the names of
+// the sections drawn (render --panel-sections, each in ui::kPanelSections),
+// empty for the default.
+PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_items = {},
+                          const std::vector<std::string>& sections = {});
 
 // The camera of a whole render, fitted to run (at t = 0): with the panel,
 // the scene is framed in the part of the picture that the panel leaves free.

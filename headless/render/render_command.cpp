@@ -1,5 +1,5 @@
 // mmsim-headless render [SCENARIO] --frames DIR [--fps 30] [--size 1280x720]
-//   [--duration S] [--panel] [--plot FILE.png] [--video FILE.mp4] [--resume]
+//   [--duration S] [--panel [--panel-sections LIST]] [--plot FILE.png] [--video FILE.mp4] [--resume]
 //   [--set KEY=VALUE]...
 //
 // Runs the simulation (with its Box2D world) and writes one PNG per 1/fps of
@@ -92,7 +92,9 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& s
   m.camera = camera;
   m.frames.reserve(static_cast<size_t>(opt.frame_count));
   m.complete = false;
-  m.render = render::RenderKey{opt.duration, opt.panel, offscreen::text_digest(run_to_toml(spec))};
+  std::string sections;
+  for (const std::string& name : opt.panel_sections) sections += (sections.empty() ? "" : ",") + name;
+  m.render = render::RenderKey{opt.duration, opt.panel, sections, offscreen::text_digest(run_to_toml(spec))};
   return m;
 }
 
@@ -133,7 +135,7 @@ int render_command(const std::vector<std::string>& argv) {
   Run run(spec);
   PanelHook panel;
   if (opt.panel) {
-    panel = make_panel_hook(run, opt.print_items);
+    panel = make_panel_hook(run, opt.print_items, opt.panel_sections);
     if (!panel) throw InputError("--panel", "option '--panel': the panel is not built in");
   }
   std::string ffmpeg;

@@ -1,9 +1,11 @@
 #include "headless/render/render_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include "core/util/input_error.hpp"
+#include "ui/panel.hpp"
 
 namespace mm::cli {
 
@@ -11,10 +13,35 @@ namespace {
 
 constexpr int kMinSide = 8, kMaxSide = 8192;  // [px]; OSMesa's limit is 16384
 
+// "switching,joints" -> the sections' names, each known and given once.
+std::vector<std::string> read_panel_sections(const std::string& list, bool panel) {
+  const auto refuse = [&](const std::string& rule) {
+    throw InputError("--panel-sections", "option '--panel-sections " + list + "': " + rule);
+  };
+  if (!panel) refuse("chooses the panel's sections, so it needs --panel");
+  std::string known;
+  for (const ui::PanelSection& s : ui::kPanelSections) known += std::string(known.empty() ? "" : ", ") + s.name;
+  std::vector<std::string> names;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', from);
+    const std::string name = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (!ui::find_panel_section(name)) {
+      refuse((name.empty() ? std::string("an empty section name") : "unknown section '" + name + "'") +
+             "; give a comma-separated list of " + known);
+    }
+    if (std::find(names.begin(), names.end(), name) != names.end()) refuse("section '" + name + "' is given twice");
+    names.push_back(name);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  return names;
+}
+
 }  // namespace
 
 const std::vector<std::string> kRenderValueOptions = {"frames", "fps",   "size",      "duration",
-                                                      "plot",   "video", "print-item"};
+                                                      "plot",   "video", "print-item", "panel-sections"};
 const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
 long RenderOptions::step_of(long k) const { return std::lround(static_cast<double>(k) * steps_per_frame); }
@@ -34,6 +61,7 @@ RenderOptions read_render_options(const Args& a, const SimParams& sim) {
     throw InputError("--print-item",
                      "option '--print-item " + o.print_items.front() + "': names a panel field, so it needs --panel");
   }
+  if (a.has("panel-sections")) o.panel_sections = read_panel_sections(a.get("panel-sections", ""), o.panel);
   o.plot_path = a.get("plot", "");
   o.video_path = a.get("video", "");
   if (a.has("plot") && o.plot_path.empty()) {

@@ -19,6 +19,9 @@ struct RenderOptions {
   // --print-item KEY: where the panel draws field KEY (or section.NAME, or
   // panel.end, where its content ends) in the first frame, on stdout.
   std::vector<std::string> print_items;
+  // --panel-sections a,b,...: the panel sections drawn, open, by name
+  // (ui/panel.hpp, kPanelSections), in the order given; empty: the default.
+  std::vector<std::string> panel_sections;
   std::string plot_path;   // "" without --plot
   std::string video_path;  // "" without --video
   bool resume = false;     // keep the valid frames already in frames_dir

@@ -89,16 +89,19 @@ long resumable_frames(const std::string& dir, const render::FramesManifest& expe
     const char* json_key;
     std::string now;
     const char* option;
+    const char* absent = nullptr;  // the value a file without this key had
   };
   const Check checks[] = {
       {"fps", shortest(expected.fps), "--fps"},
       {"size", "[" + std::to_string(expected.width) + ", " + std::to_string(expected.height) + "]", "--size"},
       {"duration", shortest(key.duration), "--duration"},
       {"panel", key.panel ? "true" : "false", "--panel"},
+      {"panel_sections", key.panel_sections, "--panel-sections", ""},  // older files: none chosen
       {"scenario_key", key.scenario_key, "SCENARIO and --set"},
   };
   for (const Check& c : checks) {
-    const std::optional<std::string> was = raw_value(json, c.json_key);
+    std::optional<std::string> was = raw_value(json, c.json_key);
+    if (!was && c.absent) was = c.absent;
     if (!was) {
       refuse(file, std::string("it has no \"") + c.json_key + "\" (not written by a render of this version)");
     }

@@ -1,7 +1,8 @@
 // render --resume: what a previous render of the same arguments left in the
 // frames directory, and where to continue. The previous frames.json must
-// exist and name the same fps, size, duration, --panel and scenario (the
-// parameters in force, --set included); the frames kept are the longest
+// exist and name the same fps, size, duration, --panel, --panel-sections
+// and scenario (the parameters in force, --set included); the frames kept
+// are the longest
 // run frame_000000.png, frame_000001.png, ... of files that decode as
 // complete PNGs of the right size. Everything from the first missing or
 // damaged frame on is rendered again.

@@ -86,6 +86,8 @@ std::string manifest_json(const FramesManifest& m) {
     number(out, m.render->duration);
     out += ", \"panel\": ";
     out += m.render->panel ? "true" : "false";
+    out += ", \"panel_sections\": ";
+    string(out, m.render->panel_sections);
     out += ", \"scenario_key\": ";
     string(out, m.render->scenario_key);
     out += "}";

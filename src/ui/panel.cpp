@@ -397,9 +397,15 @@ void mode_plot(const PanelModel& m) {
 // rendered offline (render --panel, not interactive) has no scroll bar, so
 // there the long editor sections start closed and the conditions and plots
 // fit in a 720-pixel frame.
-bool section(const char* name, const PanelModel& m, bool open_offline = true) {
-  if (!m.interactive) ImGui::SetNextItemOpen(open_offline, ImGuiCond_Always);
-  const bool open = ImGui::CollapsingHeader(name, ImGuiTreeNodeFlags_DefaultOpen);
+// With render --panel-sections, only the sections named are drawn, open.
+bool section(const char* name, const PanelModel& m, bool open_offline = true,
+             ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_DefaultOpen) {
+  if (!m.interactive) {
+    const std::vector<std::string>& chosen = m.offline_sections;
+    if (!chosen.empty() && std::find(chosen.begin(), chosen.end(), name) == chosen.end()) return false;
+    ImGui::SetNextItemOpen(open_offline || !chosen.empty(), ImGuiCond_Always);
+  }
+  const bool open = ImGui::CollapsingHeader(name, flags);
   note_item(m, ("section." + std::string(name)).c_str());  // the header, e.g. section.Plots
   return open;
 }
@@ -666,8 +672,10 @@ void scenario_picker(PanelModel& m, PanelRequests& r) {
 }
 
 void files_section(PanelModel& m, PanelRequests& r) {
-  const bool open = ImGui::CollapsingHeader("Scenario and recording");
-  note_item(m, "files.section");  // the header (section.NAME has no spaces)
+  // Closed when the window opens; its header is noted as files.section
+  // too (section.NAME has no spaces).
+  const bool open = section("Scenario and recording", m, false, ImGuiTreeNodeFlags_None);
+  note_item(m, "files.section");
   if (!open) return;
   if (m.interactive) {
     scenario_picker(m, r);
@@ -691,6 +699,13 @@ void files_section(PanelModel& m, PanelRequests& r) {
 }
 
 }  // namespace
+
+const PanelSection* find_panel_section(const std::string& name) {
+  for (const PanelSection& s : kPanelSections) {
+    if (name == s.name) return &s;
+  }
+  return nullptr;
+}
 
 const char* key_help() {
   return "F1 help  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";

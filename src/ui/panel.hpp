@@ -26,8 +26,27 @@ struct ItemRect {
 // src/app/item_probe.hpp).
 using ItemRects = std::map<std::string, ItemRect>;
 
+// The panel's sections in drawing order: the name render --panel-sections
+// knows each by, and its header. Robots and Object appear with several
+// robots and with a transport only.
+struct PanelSection {
+  const char* name;
+  const char* title;
+};
+inline constexpr PanelSection kPanelSections[] = {
+    {"simulation", "Simulation"}, {"robots", "Robots"},         {"object", "Object"},
+    {"reference", "Reference"},   {"switching", "Switching"},   {"joints", "Joints"},
+    {"conditions", "Conditions"}, {"plots", "Plots"},           {"files", "Scenario and recording"},
+};
+// The section called `name` (e.g. "joints"), or null.
+const PanelSection* find_panel_section(const std::string& name);
+
 struct PanelModel {
   bool interactive = true;  // false in headless frames: widgets show, nothing edits
+  // Offline only (render --panel-sections): the titles of the sections
+  // drawn, each open; empty: every section, with Switching, Joints and
+  // Scenario and recording closed so that the rest fits a 720-pixel frame.
+  std::vector<std::string> offline_sections;
   bool paused = false;
   double speed = 1.0;        // simulated seconds per wall second, 0.1 .. 10
   double frame_ms = 0.0;     // last frame's wall time [ms]

@@ -424,6 +424,57 @@ TEST_F(RenderCommandTest, PanelFramesContainThePanel) {
   EXPECT_GT(with_panel, 5 * plain);
 }
 
+// --panel-sections draws only the sections named, each open: Switching's
+// fields, closed by default, are drawn; Plots, not named, is not. A panel
+// longer than the frame is drawn, with a note that says so.
+TEST_F(RenderCommandTest, PanelSectionsDrawOnlyTheChosenOnesOpen) {
+  int runs = 0;
+  const auto items = [&](const std::vector<std::string>& extra) {
+    const fs::path dir = tmp_ / std::to_string(++runs);
+    std::vector<std::string> args = {"--frames", dir.string(), "--duration", "0.01", "--panel",
+                                     "--print-item", "controller.rho_switch", "--print-item", "section.Plots"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return render(args);
+  };
+  const RunResult plain = items({});
+  EXPECT_RUN(plain, 0);
+  EXPECT_NE(plain.out.find("item controller.rho_switch not found"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("item section.Plots at "), std::string::npos) << plain.out;
+  EXPECT_EQ(plain.err.find("cut off"), std::string::npos) << plain.err;
+
+  const RunResult chosen = items({"--panel-sections", "switching"});
+  EXPECT_RUN(chosen, 0);
+  EXPECT_NE(chosen.out.find("item controller.rho_switch at "), std::string::npos) << chosen.out;
+  EXPECT_NE(chosen.out.find("item section.Plots not found"), std::string::npos) << chosen.out;
+  EXPECT_EQ(chosen.err.find("cut off"), std::string::npos) << chosen.err;
+
+  const RunResult longer = items({"--panel-sections", "switching,joints,conditions,plots"});
+  EXPECT_RUN(longer, 0);
+  EXPECT_NE(longer.err.find("below the 720 px frame, so its last rows are cut off"), std::string::npos) << longer.err;
+}
+
+TEST_F(RenderCommandTest, BadPanelSectionsAreRefusedBeforeAnyFrame) {
+  const struct {
+    std::vector<std::string> args;
+    std::string says;
+  } cases[] = {
+      {{"--panel", "--panel-sections", "joints,foo"},
+       "option '--panel-sections joints,foo': unknown section 'foo'; give a comma-separated list of simulation, "},
+      {{"--panel", "--panel-sections", "joints,,plots"}, "'--panel-sections joints,,plots': an empty section name"},
+      {{"--panel", "--panel-sections", "plots,plots"}, "section 'plots' is given twice"},
+      {{"--panel-sections", "plots"}, "'--panel-sections plots': chooses the panel's sections, so it needs --panel"},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = tmp_ / "none";
+    std::vector<std::string> args = {"--frames", dir.string(), "--duration", "0.1"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const RunResult r = render(args);
+    EXPECT_RUN(r, 2);
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir));
+  }
+}
+
 // Without the font file (MMSIM_FONT_DIR names an empty directory) the
 // frames are drawn with ProggyClean and ASCII labels: one note, no crash.
 TEST_F(RenderCommandTest, WithoutTheFontFileLabelsAreAsciiWithOneNote) {

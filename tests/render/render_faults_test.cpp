@@ -247,6 +247,32 @@ TEST_F(RenderFaultsTest, ResumeWithThePanelMatchesAFullRun) {
   expect_same_files(dir, ref);
 }
 
+// The sections drawn are part of the picture: another --panel-sections is
+// refused, and a frames.json from before the option (no "panel_sections")
+// resumes as a render of every section.
+TEST_F(RenderFaultsTest, ResumeComparesThePanelSections) {
+  const std::vector<std::string> opts = {"--size", "640x360", "--fps", "10", "--duration", "0.3", "--panel"};
+  const fs::path dir = tmp_ / "dir";
+  ASSERT_EQ(mm::test::run_binary(kBin, render_args(dir, opts)).exit_code, 0);
+  std::vector<std::string> other = render_args(dir, opts);
+  other.insert(other.end(), {"--panel-sections", "plots", "--resume"});
+  const RunResult r = mm::test::run_binary(kBin, other);
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find("different --panel-sections (panel_sections  there, plots now)"), std::string::npos) << r.err;
+
+  std::string manifest = mm::test::read_file(dir / "frames.json");
+  const std::string key = "\"panel_sections\": \"\", ";
+  const std::size_t at = manifest.find(key);
+  ASSERT_NE(at, std::string::npos) << manifest;
+  manifest.erase(at, key.size());
+  std::ofstream(dir / "frames.json", std::ios::binary) << manifest;
+  std::vector<std::string> same = render_args(dir, opts);
+  same.push_back("--resume");
+  const RunResult ok = mm::test::run_binary(kBin, same);
+  EXPECT_EQ(ok.exit_code, 0) << describe(ok);
+  EXPECT_NE(ok.out.find("were already complete"), std::string::npos) << ok.out;
+}
+
 // A cooperative render resumes like a single robot's: the same loop.
 TEST_F(RenderFaultsTest, ResumeOfACooperativeRenderMatchesAFullRun) {
   const std::vector<std::string> opts = {"coop_bar", "--size", "160x100", "--fps", "10", "--duration", "1"};
