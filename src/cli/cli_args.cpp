@@ -36,7 +36,8 @@ Args parse_args(const std::vector<std::string>& argv, const std::vector<std::str
       name = name.substr(0, eq);
     }
     // --strict belongs to every command: warnings become refusals.
-    if ((name == "strict" || contains(flag_options, name)) && !inline_value) {
+    if (name == "strict" || contains(flag_options, name)) {
+      if (inline_value) throw InputError(arg, "option '--" + name + "' takes no value (given '" + arg + "')");
       a.flags.push_back(name);
       continue;
     }

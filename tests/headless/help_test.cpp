@@ -90,6 +90,11 @@ TEST(Help, EveryOptionInAUsageIsAccepted) {
           << c << " lists " << name << " but refuses it: " << r.err;
       if (flag) {
         EXPECT_NE(r.err.find("--zz-not-an-option"), std::string::npos) << c << " " << name << ": " << r.err;
+        // A flag given a value is refused as such, not as unknown.
+        const RunResult v = run_binary(kBin, {c, name + "=1"});
+        EXPECT_EQ(v.exit_code, 2) << c << " " << name << "=1";
+        EXPECT_NE(v.err.find("option '" + name + "' takes no value (given '" + name + "=1')"), std::string::npos)
+            << c << " " << name << "=1: " << v.err;
       } else {
         EXPECT_NE(r.err.find("needs a value"), std::string::npos) << c << " " << name << ": " << r.err;
       }
