@@ -3,6 +3,7 @@
 // scenario file as the Markdown of docs/scenario-format.md (with the
 // loader's key table, core/io/scenario_keys.hpp), which a test keeps in
 // step with the tables.
+#include <cctype>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -55,6 +56,31 @@ void section_markdown(std::ostringstream& o, const scenario_io::KeySection& sect
   }
 }
 
+// GitHub's anchor of a heading: lower case, spaces to '-', and everything
+// but ASCII letters, digits, '-' and '_' dropped ("p (19)–(22)" -> "p-1922").
+// The docs test resolves every anchor, so a heading it misses fails there.
+std::string heading_anchor(std::string_view heading) {
+  std::string out;
+  for (const char c : heading) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == ' ') {
+      out += '-';
+    } else if (std::isalnum(u) && u < 0x80) {
+      out += static_cast<char>(std::tolower(u));
+    } else if (c == '-' || c == '_') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// A row's meaning, and a link to the section of controller.md on it.
+std::string meaning_cell(const ParamInfo& p) {
+  std::string text = cell(p.meaning);
+  if (!p.doc.empty()) text += " See [" + std::string(p.doc) + "](controller.md#" + heading_anchor(p.doc) + ").";
+  return text;
+}
+
 // The rows of the parameter table in one section ("controller" or "sim"),
 // a table per group.
 void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view section) {
@@ -71,7 +97,7 @@ void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view 
     }
     // The notation of the panel, the overlay and the plots (εᵉ', not ε^e').
     o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | " << (p.unit.empty() ? "–" : std::string(p.unit)) << " | "
-      << default_text(p, s) << " | " << rule_text(p) << " | " << cell(p.meaning) << " |\n";
+      << default_text(p, s) << " | " << rule_text(p) << " | " << meaning_cell(p) << " |\n";
   }
 }
 

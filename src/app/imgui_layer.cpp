@@ -48,6 +48,8 @@ void ImGuiLayer::process(const SDL_Event& event) {
     pointer_x_ = static_cast<float>(event.motion.x);
     pointer_y_ = static_cast<float>(event.motion.y);
     have_pointer_ = true;
+  } else if (event.type == SDL_WINDOWEVENT && event.window.event == SDL_WINDOWEVENT_LEAVE) {
+    have_pointer_ = false;  // the backend then says the pointer is outside
   }
   if (event.type == SDL_KEYDOWN) {
     key_went_down_ = true;
@@ -75,14 +77,13 @@ void ImGuiLayer::forward(const SDL_Event& event) {
 void ImGuiLayer::new_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
-  // While a button is held the backend captures the mouse and reads SDL's
-  // global mouse state, which SDL refreshes only on raw input events; a
-  // warped pointer (xdotool, some remote desktops) sends none, and a drag
-  // field would not move. The window's own motion events have it.
+  // The backend reads SDL's global mouse state, which SDL refreshes only on
+  // raw input events; a warped pointer (xdotool, some remote desktops)
+  // sends none, so a drag field would not move and a tooltip would show one
+  // move late. The window's own motion events have the pointer: they come
+  // while it is inside the window, or outside with a button held (captured).
   ImGuiIO& io = ImGui::GetIO();
-  if (have_pointer_ && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2])) {
-    io.MousePos = ImVec2(pointer_x_, pointer_y_);
-  }
+  if (have_pointer_) io.MousePos = ImVec2(pointer_x_, pointer_y_);
   ImGui::NewFrame();
 }
 

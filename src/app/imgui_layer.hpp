@@ -46,7 +46,7 @@ class ImGuiLayer {
   std::vector<SDL_Event> held_;  // releases for the next frame
   // The pointer [window points] as the last motion event put it.
   float pointer_x_ = 0, pointer_y_ = 0;
-  bool have_pointer_ = false;
+  bool have_pointer_ = false;  // a motion event came since the pointer last left the window
 };
 
 }  // namespace mm::app

@@ -91,7 +91,7 @@ struct Spelling {
   std::string_view ascii, glyphs;
 };
 constexpr Spelling kSpellings[] = {
-    {"||J+||", "‖J⁺‖"},  {"F^c", "Fᶜ"},     {"eps^e'", "εᵉ'"},  {"eps_e'", "εᵉ'"},  {"eps^e", "εᵉ"},
+    {"||J+||", "‖J⁺‖"},  {"||", "‖"},        {"J^+", "J⁺"},     {"F^c", "Fᶜ"},     {"eps^e'", "εᵉ'"},  {"eps_e'", "εᵉ'"},  {"eps^e", "εᵉ"},
     {"eps_e", "εᵉ"},      {"eps^m'", "εᵐ'"},  {"eps_m'", "εᵐ'"},  {"eps^m", "εᵐ"},   {"eps_m", "εᵐ"},
     {"delta^m'", "δᵐ'"}, {"delta_m'", "δᵐ'"}, {"delta^p", "δᵖ"},  {"delta_p", "δᵖ"},  {"dtau^t", "Δτᵗ"},
     {"dtau_t", "Δτᵗ"},   {"rho'", "ρ'"},      {"rho", "ρ"},       {"<=", "≤"},        {">=", "≥"},
@@ -109,18 +109,19 @@ std::string in_notation(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {
     bool replaced = false;
-    // Only at the start of a word, so that a key's tail is never read as a symbol.
-    if (i == 0 || !name_char(text[i - 1])) {
-      for (const Spelling& s : kSpellings) {
-        if (text.substr(i, s.ascii.size()) != s.ascii) continue;
-        const std::size_t end = i + s.ascii.size();
-        const bool word = std::isalnum(static_cast<unsigned char>(s.ascii.back())) || s.ascii.back() == '\'';
-        if (word && end < text.size() && (name_char(text[end]) && text[end] != '.')) continue;
-        out += s.glyphs;
-        i = end;
-        replaced = true;
-        break;
-      }
+    // A name only at the start of a word, so that a key's tail is never
+    // read as a symbol; an operator (||, <=) anywhere.
+    const bool word_start = i == 0 || !name_char(text[i - 1]);
+    for (const Spelling& s : kSpellings) {
+      if (!word_start && name_char(s.ascii.front())) continue;
+      if (text.substr(i, s.ascii.size()) != s.ascii) continue;
+      const std::size_t end = i + s.ascii.size();
+      const bool word = std::isalnum(static_cast<unsigned char>(s.ascii.back())) || s.ascii.back() == '\'';
+      if (word && end < text.size() && (name_char(text[end]) && text[end] != '.')) continue;
+      out += s.glyphs;
+      i = end;
+      replaced = true;
+      break;
     }
     if (!replaced) out += text[i++];
   }

@@ -145,6 +145,21 @@ void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::st
   rejection(m, key.c_str());
 }
 
+}  // namespace
+
+std::string see_docs(std::string_view heading) {
+  return "See docs/controller.md, \"" + std::string(heading) + "\".";
+}
+
+std::string param_tooltip(const ParamInfo& row) {
+  const std::string symbol = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
+  return symbol + "  (" + row.key() + ")\n" + scene::in_notation(row.meaning) +
+         (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]") +
+         (row.doc.empty() ? "" : "\n" + see_docs(row.doc));
+}
+
+namespace {
+
 // One row of the parameter table (core/spec/param_table.hpp) as an
 // editor of the drafts.
 void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequests& r) {
@@ -152,8 +167,7 @@ void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequest
   // The symbol in the notation of the overlay and the plots (ρ', or rho'
   // without the font); a flag is named in words.
   const std::string key = row.key(), label = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
-  const std::string tooltip = label + "  (" + key + ")\n" + scene::in_notation(row.meaning) +
-                              (row.unit.empty() ? "" : " [" + std::string(row.unit) + "]");
+  const std::string tooltip = param_tooltip(row);
   if (row.type == ParamType::Number) {
     number_field(run, m, r, label, key, &(p.*row.controller_number), tooltip);
     return;
@@ -437,8 +451,13 @@ void reference_section(const Run& run, const Simulation& sim, PanelModel& m, Pan
     ImGui::TextWrapped("the robot's grasp point on the object's path (section Object)");
   } else if (path.kind == PathKind::SetPoint) {
     // Applied when the drag or the typing ends, as every other number.
-    bool changed = param(m, "x", "target.x", &m.draft_target.x(), "%.4g", "The set-point's x [m]");
-    changed |= param(m, "y", "target.y", &m.draft_target.y(), "%.4g", "The set-point's y [m]");
+    const auto target_tip = [](const char* axis) {
+      return std::string(axis) + "  (target." + axis + ")\nThe set-point's " + axis +
+             " in the world frame: the e law (13) drives the EE there [m]\n" + see_docs("e (13)");
+    };
+    const std::string x_tip = target_tip("x"), y_tip = target_tip("y");
+    bool changed = param(m, "x", "target.x", &m.draft_target.x(), "%.4g", x_tip.c_str());
+    changed |= param(m, "y", "target.y", &m.draft_target.y(), "%.4g", y_tip.c_str());
     if (changed) r.apply_target = std::isfinite(m.draft_target.x()) && std::isfinite(m.draft_target.y());
   } else {
     ImGui::Text("%s path, %.2f m/s, s = %.3f m", std::string(path_kind_name(path.kind)).c_str(), path.speed,
@@ -540,13 +559,22 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
     ImGui::Text("q%d %s  q = %+.4f %s", i + 1, prismatic ? "P" : "R", s.q[i], prismatic ? "m" : "rad");
     const std::string base = "joints." + std::to_string(i) + ".";
     const std::string unit = prismatic ? " [m]" : " [rad]";
+    std::string q = "q";  // built by appending: GCC 12 warns (-Wrestrict) at "q" + to_string
+    q += std::to_string(i + 1);
     number_field(run, m, r, "q*", base + "q_star", &m.draft.q_star[i],
-                 "The configuration m reconfigures the arm to (joints.q_star)" + unit);
+                 q + "*  (" + base + "q_star)\nThe configuration m (18) drives the arm to; m hands back to e within " +
+                     scene::in_notation("delta^m'") + " of it (16)" + unit + "\n" +
+                     see_docs("m (18), with the sign corrected"));
     if (j.has_min() && j.has_max()) {
       const double min0 = j.min;
-      const bool edited =
-          param(m, "min", (base + "min").c_str(), &j.min, "%.4g", ("Joint q" + std::to_string(i + 1) + "'s lower limit" + unit).c_str()) |
-          param(m, "max", (base + "max").c_str(), &j.max, "%.4g", ("Joint q" + std::to_string(i + 1) + "'s upper limit" + unit).c_str());
+      // (11): d(q, F^c) >= eps^e from these in every mode.
+      const auto limit_tip = [&](const char* end, const char* which) {
+        return q + " " + end + "  (" + base + end + ")\nJoint " + q + "'s " + which + " limit: the joint keeps " +
+               scene::in_notation("eps^e") + " from it in every mode (11)" + unit + "\n" + see_docs("Conventions");
+      };
+      const std::string min_tip = limit_tip("min", "lower"), max_tip = limit_tip("max", "upper");
+      const bool edited = param(m, "min", (base + "min").c_str(), &j.min, "%.4g", min_tip.c_str()) |
+                          param(m, "max", (base + "max").c_str(), &j.max, "%.4g", max_tip.c_str());
       if (edited) {
         // q* is kept inside narrowed limits (core/control/q_star_fit.hpp).
         const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);

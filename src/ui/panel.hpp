@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/control/conditions.hpp"
 #include "core/sim/run.hpp"
+#include "core/spec/param_table.hpp"
 #include "ui/plot_buffer.hpp"
 
 namespace mm::ui {
@@ -124,6 +126,13 @@ inline constexpr float kPanelFontPx = 13.0f;
 
 // The panel's width [px] in a frame width px wide: docked on the right.
 inline float panel_width_for(int width) { return std::min(440.0f, 0.36f * static_cast<float>(width)); }
+
+// The tooltip of a parameter's editor: its symbol and key, what it does
+// (with the paper's equation), its unit, and the section of
+// docs/controller.md that explains it.
+std::string param_tooltip(const ParamInfo& row);
+// "See docs/controller.md, \"HEADING\"."
+std::string see_docs(std::string_view heading);
 
 // One line of key help, shown in the panel; F1 in the window lists them all.
 const char* key_help();

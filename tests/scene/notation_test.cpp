@@ -14,6 +14,9 @@ TEST(InNotation, WritesTheCoresSpellingsAsTheirGlyphs) {
   EXPECT_EQ(in_notation("between eps_m and delta_p; eps_m' >= eps_m"), "between εᵐ and δᵖ; εᵐ' ≥ εᵐ");
   EXPECT_EQ(in_notation("delta^m' + (dtau^t/2 + dt) v_q"), "δᵐ' + (Δτᵗ/2 + dt) v_q");
   EXPECT_EQ(in_notation("(rho, eps_e')"), "(ρ, εᵉ')");
+  // The conditions' norms: ||J^+(q*)||, ||f(q*)||, ||U_q||.
+  EXPECT_EQ(in_notation("||J^+(q*)|| < rho'"), "‖J⁺(q*)‖ < ρ'");
+  EXPECT_EQ(in_notation("delta^p < ||f(q*)||; L_J ||U_q||"), "δᵖ < ‖f(q*)‖; L_J ‖U_q‖");
 }
 
 TEST(InNotation, LeavesNamesAndTheAsciiNotationAlone) {

@@ -12,22 +12,22 @@ using C = ControllerParams;
 using S = SimParams;
 
 ParamInfo number(std::string_view name, std::string_view symbol, std::string_view label, std::string_view unit,
-                 ParamGroup group, double C::*field, std::string_view meaning) {
-  ParamInfo p{"controller", name, symbol, label, unit, ParamType::Number, group, meaning};
+                 ParamGroup group, double C::*field, std::string_view doc, std::string_view meaning) {
+  ParamInfo p{"controller", name, symbol, label, unit, ParamType::Number, group, meaning, doc};
   p.controller_number = field;
   return p;
 }
 
-ParamInfo flag(std::string_view name, std::string_view label, ParamGroup group, bool C::*field,
+ParamInfo flag(std::string_view name, std::string_view label, ParamGroup group, bool C::*field, std::string_view doc,
                std::string_view meaning) {
-  ParamInfo p{"controller", name, name, label, "", ParamType::Flag, group, meaning};
+  ParamInfo p{"controller", name, name, label, "", ParamType::Flag, group, meaning, doc};
   p.controller_flag = field;
   return p;
 }
 
 ParamInfo sim(std::string_view name, std::string_view symbol, std::string_view unit, double S::*field,
-              std::string_view meaning) {
-  ParamInfo p{"sim", name, symbol, name, unit, ParamType::Number, ParamGroup::Sim, meaning};
+              std::string_view doc, std::string_view meaning) {
+  ParamInfo p{"sim", name, symbol, name, unit, ParamType::Number, ParamGroup::Sim, meaning, doc};
   p.sim_number = field;
   return p;
 }
@@ -41,7 +41,8 @@ ParamInfo joint_rates() {
               ParamType::JointNumbers,
               ParamGroup::Bounds,
               "Joint speed bounds (8): one number for every joint, or an array with one per joint. A joint's "
-              "own [[joints]] u_q_max wins over this."};
+              "own [[joints]] u_q_max wins over this.",
+              "Input bounds (8)"};
   p.joint_numbers = &C::u_q_max;
   return p;
 }
@@ -50,39 +51,44 @@ using G = ParamGroup;
 
 // Its size follows the rows: a new key is one more row (docs/adding-a-key.md).
 const auto kTable = std::to_array<ParamInfo>({
-    number("rho", "ρ", "rho", "", G::Switching, &C::rho,
+    number("rho", "ρ", "rho", "", G::Switching, &C::rho, "The e-law guard",
            "Bound (10): ||J+|| <= rho holds in e and in the first half of e -> t. Must exceed rho'."),
-    number("rho_switch", "ρ'", "rho'", "", G::Switching, &C::rho_switch,
+    number("rho_switch", "ρ'", "rho'", "", G::Switching, &C::rho_switch, "Switching",
            "Switch (12): e hands to m when ||J+|| reaches rho' (or is predicted to reach rho)."),
-    number("eps_e", "ε^e", "eps_e", "", G::Switching, &C::eps_e,
+    number("eps_e", "ε^e", "eps_e", "", G::Switching, &C::eps_e, "The e-law guard",
            "Bound (11): the distance d(q, F^c) to the joint limits stays >= eps_e in every mode."),
-    number("eps_e_switch", "ε^e'", "eps_e'", "", G::Switching, &C::eps_e_switch,
+    number("eps_e_switch", "ε^e'", "eps_e'", "", G::Switching, &C::eps_e_switch, "Switching",
            "Switch (12): e hands to m when d(q, F^c) falls to eps_e'. Must exceed eps_e."),
-    number("delta_m_switch", "δ^m'", "delta_m'", "", G::Switching, &C::delta_m_switch,
+    number("delta_m_switch", "δ^m'", "delta_m'", "", G::Switching, &C::delta_m_switch, "Switching",
            "Switch (16): m hands back to e when ||q - q*|| <= delta_m'."),
-    number("eps_m", "ε^m", "eps_m", "m", G::Switching, &C::eps_m,
+    number("eps_m", "ε^m", "eps_m", "m", G::Switching, &C::eps_m, "The m-law guard",
            "Bound: |align| >= eps_m in m, so the EE-holding platform commands stay bounded."),
-    number("eps_m_switch", "ε^m'", "eps_m'", "m", G::Switching, &C::eps_m_switch,
+    number("eps_m_switch", "ε^m'", "eps_m'", "m", G::Switching, &C::eps_m_switch, "Switching",
            "Switch (17): m hands to p when |align| falls to eps_m'. Between eps_m and delta_p."),
-    number("delta_p", "δ^p", "delta_p", "m", G::Switching, &C::delta_p,
+    number("delta_p", "δ^p", "delta_p", "m", G::Switching, &C::delta_p, "Switching",
            "Switch (21): p hands back to m when |align| reaches delta_p (or the most a folded arm can reach)."),
-    number("dtau_t", "Δτᵗ", "dtau_t", "s", G::Switching, &C::dtau_t,
+    number("dtau_t", "Δτᵗ", "dtau_t", "s", G::Switching, &C::dtau_t, "t (23)",
            "Half the length of a transition t, which blends one mode's controls into the next's."),
-    number("k_e", "k_e", "k_e", "1/s", G::Laws, &C::k_e, "Gain of the e law toward the reference point."),
-    number("v_e_max", "v_e", "v_e_max", "m/s", G::Laws, &C::v_e_max, "Bound on the EE speed the e law asks for."),
-    number("k_m", "k_m", "k_m", "1/s", G::Laws, &C::k_m, "Gain of the m law toward q*."),
-    number("w_p", "ω_p", "w_p", "rad/s", G::Laws, &C::w_p, "Platform turn rate in p."),
-    flag("platform_assist", "platform assist", G::Laws, &C::platform_assist,
+    number("k_e", "k_e", "k_e", "1/s", G::Laws, &C::k_e, "e (13)", "Gain of the e law toward the reference point."),
+    number("v_e_max", "v_e", "v_e_max", "m/s", G::Laws, &C::v_e_max, "e (13)",
+           "Bound on the EE speed the e law asks for."),
+    number("k_m", "k_m", "k_m", "1/s", G::Laws, &C::k_m, "m (18), with the sign corrected",
+           "Gain of the m law toward q*."),
+    number("w_p", "ω_p", "w_p", "rad/s", G::Laws, &C::w_p, "p (19)–(22)", "Platform turn rate in p."),
+    flag("platform_assist", "platform assist", G::Laws, &C::platform_assist, "e (13)",
          "In e, the platform moves too, carrying the arm toward the shape of q*: fewer switches."),
-    number("k_assist", "k_a", "k_assist", "1/s", G::Laws, &C::k_assist, "Gain of the platform-assist law in e."),
-    flag("predictive_switch", "predictive switch", G::Laws, &C::predictive_switch,
+    number("k_assist", "k_a", "k_assist", "1/s", G::Laws, &C::k_assist, "e (13)",
+           "Gain of the platform-assist law in e."),
+    flag("predictive_switch", "predictive switch", G::Laws, &C::predictive_switch, "Switching",
          "Also leave e (and m for p) when a bound is predicted to break within dtau_t at the measured rate."),
-    number("u_v_max", "U_v", "U_v", "m/s", G::Bounds, &C::u_v_max, "Bound (8) on the platform's speed |u_v|."),
-    number("u_w_max", "U_ω", "U_w", "rad/s", G::Bounds, &C::u_w_max, "Bound (8) on the platform's turn rate |u_w|."),
+    number("u_v_max", "U_v", "U_v", "m/s", G::Bounds, &C::u_v_max, "Input bounds (8)",
+           "Bound (8) on the platform's speed |u_v|."),
+    number("u_w_max", "U_ω", "U_w", "rad/s", G::Bounds, &C::u_w_max, "Input bounds (8)",
+           "Bound (8) on the platform's turn rate |u_w|."),
     joint_rates(),
-    sim("dt", "dt", "s", &S::dt, "The fixed simulation step."),
-    sim("duration", "T", "s", &S::duration, "Simulated time of a run."),
-    sim("tolerance", "tol", "m", &S::tolerance, "Converged: the EE is within this of the reference, in e."),
+    sim("dt", "dt", "s", &S::dt, "Integration", "The fixed simulation step."),
+    sim("duration", "T", "s", &S::duration, "", "Simulated time of a run."),
+    sim("tolerance", "tol", "m", &S::tolerance, "", "Converged: the EE is within this of the reference, in e."),
 });
 
 }  // namespace

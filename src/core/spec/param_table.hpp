@@ -35,6 +35,9 @@ struct ParamInfo {
   ParamType type;
   ParamGroup group;
   std::string_view meaning;  // one or two sentences: the panel's tooltip and the docs
+  // The heading of docs/controller.md that explains it, e.g. "Switching";
+  // "" for a run setting the controller does not read.
+  std::string_view doc;
   // Exactly one of these is set, by type (JointNumbers: joint_numbers).
   double ControllerParams::*controller_number = nullptr;
   double SimParams::*sim_number = nullptr;
