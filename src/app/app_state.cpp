@@ -4,13 +4,14 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/scenario_file.hpp"
 #include "core/io/scenario_loader.hpp"
 #include "scene/run_scene.hpp"
 
 namespace mm::app {
 
 AppState::AppState(const RunSpec& spec, const std::string& scenario_path)
-    : run_(std::make_unique<Run>(spec)), world_(std::make_unique<RunWorld>(spec)) {
+    : file_spec_(spec), run_(std::make_unique<Run>(spec)), world_(std::make_unique<RunWorld>(spec)) {
   panel.scenario_path = scenario_path.empty() ? spec.source : scenario_path;
   panel.scenario_names = scenario_names();  // the picker's list
   start_histories();
@@ -73,7 +74,16 @@ void AppState::reset() {
   if (trace_) trace_->write_row(*run_);  // the trace restarts at t = 0
 }
 
+void AppState::restart_with(const SimParams& sim) {
+  RunSpec spec = spec_in_force(*run_);
+  spec.sim = sim;
+  run_ = std::make_unique<Run>(spec);
+  world_ = std::make_unique<RunWorld>(spec);
+  reset();
+}
+
 void AppState::replace(const RunSpec& spec) {
+  file_spec_ = spec;
   run_ = std::make_unique<Run>(spec);
   world_ = std::make_unique<RunWorld>(spec);
   panel.plots.clear();

@@ -59,6 +59,13 @@ class AppState {
   void reset();
   // Starts over on another run (the window's Open), at its t = 0.
   void replace(const RunSpec& spec);
+  // Starts over at t = 0 on the run in force (every robot's parameters as
+  // edited) with another clock; the file, the chosen robot and the edit
+  // history stay.
+  void restart_with(const SimParams& sim);
+  // The run as its file gave it (Open, or the command line): what "reset
+  // to file" puts back.
+  const RunSpec& file_spec() const { return file_spec_; }
   // Moves the set-point of a single robot (a drag or double-click), keeping
   // the panel's draft in step.
   void set_target(const Vec2& target);
@@ -72,6 +79,7 @@ class AppState {
 
  private:
   void start_histories();
+  RunSpec file_spec_;
   std::unique_ptr<Run> run_;
   std::unique_ptr<RunWorld> world_;
   std::vector<scene::History> histories_;  // one per robot

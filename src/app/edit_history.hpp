@@ -3,7 +3,8 @@
 // edit. An entry is a robot's whole parameter set in force: its controller
 // parameters and its joint limits and linear constraints, so that undoing
 // puts back exactly what ran before, and each entry passed the panel's
-// validation when it was applied.
+// validation when it was applied. It also holds the run's [sim], so that a
+// clock edit (which restarts the run) is undone like any other.
 #pragma once
 
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "core/control/params.hpp"
 #include "core/model/robot.hpp"
+#include "core/spec/sim_params.hpp"
 
 namespace mm::app {
 
@@ -19,6 +21,7 @@ struct ParamSet {
   int robot = 0;  // 0-based
   ControllerParams params;
   Robot limits;   // the robot with the limits and constraints in force
+  SimParams sim;  // the run's clock, every robot's; a new one restarts the run
 };
 
 class EditHistory {

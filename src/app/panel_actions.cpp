@@ -87,19 +87,30 @@ void open_scenario(AppState& app) {
 
 ParamSet in_force(const Run& run, int robot) {
   const Simulation& sim = run.robot(robot);
-  return {robot, sim.controller().params(), sim.robot_spec().robot};
+  return {robot, sim.controller().params(), sim.robot_spec().robot, run.spec().sim};
 }
 
+struct Applied {
+  bool limits = false;     // the joint limits changed
+  bool restarted = false;  // a new [sim]: the run started over at t = 0
+};
+
 // Puts a parameter set in force on its robot: the limits, then the
-// controller parameters, then the transport's shared rate (sim/run.hpp).
-// Returns whether the limits changed.
-bool apply_set(AppState& app, const ParamSet& set) {
+// controller parameters, then the transport's shared rate (sim/run.hpp);
+// then, for a new clock, restarts the run on all of it (a step size cannot
+// change under a running integrator and its histories).
+Applied apply_set(AppState& app, const ParamSet& set) {
   Simulation& sim = app.run().robot(set.robot);
-  const bool limits = limits_edited(sim.robot_spec().robot, set.limits);
-  if (limits) sim.set_joint_limits(set.limits);
+  Applied a;
+  a.limits = limits_edited(sim.robot_spec().robot, set.limits);
+  if (a.limits) sim.set_joint_limits(set.limits);
   sim.set_controller_params(set.params);
   app.run().share_path_rate();
-  return limits;
+  if (!(set.sim == app.run().spec().sim)) {
+    app.restart_with(set.sim);
+    a.restarted = true;
+  }
+  return a;
 }
 
 // The same for a set the panel's drafts do not hold yet (undo, redo, reset
@@ -143,18 +154,25 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   }
   if (r.apply_params) {
     // The edits are the chosen robot's.
-    const Simulation& sim = app.run().robot(m.robot);
     app.edits.applied(in_force(app.run(), m.robot));
-    const bool limits = apply_set(app, {m.robot, m.draft, m.draft_robot});
-    char text[96];
-    if (app.run().num_robots() > 1) {
-      std::snprintf(text, sizeof text, "applied to robot %d at t = %.3f s", m.robot, sim.time());
+    const double t = app.run().robot(m.robot).time();
+    const Applied applied = apply_set(app, {m.robot, m.draft, m.draft_robot, m.draft_sim});
+    const bool limits = applied.limits;
+    char text[192];
+    if (applied.restarted) {
+      const SimParams& c = app.run().spec().sim;
+      std::snprintf(text, sizeof text,
+                    "applied at t = %.3f s: a new [sim] (dt %.4g s, duration %.4g s, tolerance %.4g m), so the run "
+                    "restarts at t = 0",
+                    t, c.dt, c.duration, c.tolerance);
+    } else if (app.run().num_robots() > 1) {
+      std::snprintf(text, sizeof text, "applied to robot %d at t = %.3f s", m.robot, t);
     } else {
-      std::snprintf(text, sizeof text, "applied at t = %.3f s", sim.time());
+      std::snprintf(text, sizeof text, "applied at t = %.3f s", t);
     }
     // Keep the q* message of the limit edit, if any, in front.
     m.status = (limits && m.status.rfind("kept q*", 0) == 0 ? m.status + "; " : "") + text;
-    if (limits && sim.kinematics().d_feas < 0.0) {
+    if (limits && app.run().robot(m.robot).kinematics().d_feas < 0.0) {  // the run in force (it may be new)
       m.status += "; q is outside the new limits: m brings it back";
     }
   }
@@ -164,9 +182,9 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
   if (r.reset_to_file) {
     // The chosen robot's parameters as its file gave them: one more edit,
     // so undo takes it back.
-    const RobotSpec& file = app.run().spec().robots[static_cast<std::size_t>(m.robot)];
+    const RobotSpec& file = app.file_spec().robots[static_cast<std::size_t>(m.robot)];
     app.edits.applied(in_force(app.run(), m.robot));
-    put_in_force(app, {m.robot, file.controller, file.robot});
+    put_in_force(app, {m.robot, file.controller, file.robot, app.file_spec().sim});
     m.status = "parameters as in the file";
   }
   if (r.save_scenario) save_scenario(app, overwrite);

@@ -85,7 +85,6 @@ int run_window(const AppArgs& args) {
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);
   const double dt = spec.sim.dt;
-  const long exit_steps = args.exit_after > 0 ? std::lround(args.exit_after / dt) : -1;
 
   Window window("mmsim - " + spec.name, args.width, args.height);
   ImGuiLayer gui(window);
@@ -125,6 +124,14 @@ int run_window(const AppArgs& args) {
       input.handle(event, gui, view, app);
       echo.event(event);
     }
+    // The run's step may change (Open, a [sim] edit): the clocks and the
+    // --exit-after count follow the run in force.
+    const double run_dt = app.run().spec().sim.dt;
+    if (clock.dt() != run_dt) {
+      clock.set_dt(run_dt);
+      props_clock.set_dt(run_dt);
+    }
+    const long exit_steps = args.exit_after > 0 ? std::lround(args.exit_after / run_dt) : -1;
     advance_sim(app, clock, props_clock, wall_dt, exit_steps);
     const bool finished = exit_steps >= 0 && app.run().step_count() >= exit_steps;
 

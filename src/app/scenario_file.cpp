@@ -32,15 +32,17 @@ SavePlan plan_save(const std::string& name) {
   return plan;
 }
 
-std::string text_in_force(const Run& run) {
+RunSpec spec_in_force(const Run& run) {
   RunSpec spec = run.spec();
   for (int i = 0; i < run.num_robots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     spec.robots[k] = run.robot(i).robot_spec();
     spec.references[k] = run.robot(i).path();
   }
-  return run_to_toml(spec);
+  return spec;
 }
+
+std::string text_in_force(const Run& run) { return run_to_toml(spec_in_force(run)); }
 
 void write_scenario_file(const std::string& text, const std::string& path) {
   AtomicFile file(path);

@@ -27,6 +27,9 @@ SavePlan plan_save(const std::string& name);
 // scenario_writer.hpp, run_to_toml): each robot's scenario as its
 // Simulation holds it, live edits included, not the panel's drafts.
 std::string text_in_force(const Run& run);
+// The same as a spec: run.spec() with each robot's scenario and reference
+// as its Simulation holds them.
+RunSpec spec_in_force(const Run& run);
 
 // text into path, atomically: the file appears complete or not at all.
 // Throws IoError naming path.

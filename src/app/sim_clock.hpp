@@ -31,6 +31,12 @@ class SimClock {
   bool lagging() const { return lagging_; }
   // Forget what is owed (pause, reset, single step).
   void clear() { owed_ = 0.0; }
+  double dt() const { return dt_; }
+  // Another run's step (Open, a [sim] edit): what was owed is forgotten.
+  void set_dt(double dt) {
+    dt_ = dt;
+    owed_ = 0.0;
+  }
 
   // One running frame: advance(), then steps until they are paid, the
   // budget is spent, or step() returns false (the sim halted); settle().

@@ -167,7 +167,7 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
     add_target(r.reference().p, out);
     // Each robot named beside its platform, in its mode's colour, as the
     // overlay, the panel and the trace (rI.) number it.
-    char name[16];
+    char name[24];  // "robot " and any int
     std::snprintf(name, sizeof name, "robot %d", i);
     const Vec2 at = r.kinematics().p_m + Vec2(-0.25, -0.5 * rs.body.chassis_width - 0.18);
     labels.add(name, {static_cast<float>(at.x()), static_cast<float>(at.y())}, false, kOverlayText,

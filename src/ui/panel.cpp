@@ -437,9 +437,18 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
     ImGui::SameLine();
     ImGui::Text("frame %.1f ms", m.frame_ms);
   }
-  // [sim] is fixed for a run (a new dt or duration takes a reload).
+  // [sim] is the run's clock: an applied edit restarts the run at t = 0
+  // (app/panel_actions.cpp). Offline, one line.
   const SimParams& sp = run.spec().sim;
-  ImGui::Text("dt %.4g s, duration %.4g s, tolerance %.3g m", sp.dt, sp.duration, sp.tolerance);
+  if (m.interactive) {
+    for (const ParamInfo& row : param_table()) {
+      if (row.section == "sim") {
+        number_field(run, m, r, scene::param_symbol(row), row.key(), &(m.draft_sim.*row.sim_number), param_tooltip(row));
+      }
+    }
+  } else {
+    ImGui::Text("dt %.4g s, duration %.4g s, tolerance %.3g m", sp.dt, sp.duration, sp.tolerance);
+  }
   if (m.sim_lagging) ImGui::TextColored(kRed, "the sim cannot keep up at x%.1f", m.speed);
 }
 
@@ -762,6 +771,7 @@ void sync_drafts(const Run& run, PanelModel& m) {
   m.draft = sim.controller().params();
   m.draft_robot = sim.robot_spec().robot;
   m.draft_target = sim.path().target;
+  m.draft_sim = run.spec().sim;
   validate_drafts(run, m);
 }
 
@@ -770,10 +780,22 @@ void validate_drafts(const Run& run, PanelModel& m) {
   // The loader's value rules first (a bad value makes the rules after it
   // meaningless), then the load-time conditions.
   m.conditions = check_param_values(m.draft, m.draft_robot.n);
+  if (m.conditions.empty()) m.conditions = check_sim_values(m.draft_sim);
   if (m.conditions.empty()) m.conditions = check_joint_limits(m.draft_robot);
   if (m.conditions.empty()) {
-    m.conditions =
-        check_conditions(m.draft_robot, m.draft, sim.state(), sim.sim_params().dt, sim.sim_params().duration);
+    const SimParams& c = m.draft_sim;
+    m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), c.dt, c.duration);
+    // A new clock is every robot's: the others' conditions under it too.
+    for (int i = 0; i < run.num_robots() && !(c == run.spec().sim); ++i) {
+      if (i == m.robot) continue;
+      const Simulation& other = run.robot(i);
+      for (Condition& oc : check_conditions(other.robot_spec().robot, other.controller().params(), other.state(),
+                                            c.dt, c.duration)) {
+        if (oc.ok) continue;
+        oc.rule = "robot " + std::to_string(i) + ": " + oc.rule;
+        m.conditions.push_back(std::move(oc));
+      }
+    }
   }
   m.draft_valid = true;
   for (const Condition& c : m.conditions) {

@@ -61,6 +61,7 @@ struct PanelModel {
   ControllerParams draft;
   Robot draft_robot;  // joint limits
   Vec2 draft_target = Vec2::Zero();
+  SimParams draft_sim;  // [sim], shared by every robot; a new one restarts the run
   bool draft_valid = true;
   std::vector<Condition> conditions;  // of the draft, evaluated live
   std::string status;                 // last message for the user (applied, rejected, saved, ...)

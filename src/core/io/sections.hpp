@@ -24,7 +24,6 @@ void read_ee(const TableReader& root, Scenario& out);
 void read_reference(const TableReader& root, Scenario& out);
 void read_controller(const TableReader& root, const JointRateLimits& joint_limits, Scenario& out);
 void read_sim(const TableReader& root, Scenario& out);
-inline constexpr double kMaxSteps = 1e10;  // longest run, in steps of dt
 // [[props]] and [[walls]] -> out.world (the body outline is read with the
 // platform and the joints).
 void read_world(const TableReader& root, Scenario& out);

@@ -67,11 +67,11 @@ std::vector<TraceColumn> trace_columns(const RunSpec& spec) {
   return out;
 }
 
-TraceWriter::TraceWriter(std::ostream& out, const RunSpec& spec) : out_(out), spec_(&spec) {}
+TraceWriter::TraceWriter(std::ostream& out, const RunSpec& spec) : out_(out), columns_(trace_columns(spec)) {}
 
 void TraceWriter::write_header() {
   bool first = true;
-  for (const TraceColumn& c : trace_columns(*spec_)) {
+  for (const TraceColumn& c : columns_) {
     if (!first) out_.put(',');
     first = false;
     out_ << c.name;

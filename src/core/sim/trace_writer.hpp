@@ -40,13 +40,15 @@ void visit_trace_row(const Run& run, Sink& sink);
 
 class TraceWriter {
  public:
+  // The columns are taken from spec now: the writer keeps no reference to
+  // it (the window replaces its run, same columns, while a trace is open).
   TraceWriter(std::ostream& out, const RunSpec& spec);
   void write_header();
   void write_row(const Run& run);
 
  private:
   std::ostream& out_;
-  const RunSpec* spec_;
+  std::vector<TraceColumn> columns_;
 };
 
 template <class Sink>

@@ -58,7 +58,9 @@ TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
       Kinematics k;
       compute_kinematics(s.robot, s.initial, k);
       EXPECT_LT((k.p_e - object_point(start, run.transport->grasps[r])).norm(), 1e-12) << i << " robot " << r;
-      if (i == 0) EXPECT_NE(s.initial.q, base.robots[r].initial.q);
+      if (i == 0) {
+        EXPECT_NE(s.initial.q, base.robots[r].initial.q);
+      }
     }
     const RunSpec again = load_run_text(run_to_toml(run), "drawn", {}, DryRun::Skip);
     for (std::size_t r = 0; r < run.robots.size(); ++r) {
