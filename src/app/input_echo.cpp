@@ -49,6 +49,15 @@ void InputEcho::status(const std::string& text) {
   if (!text.empty()) pending_ += "mmsim: status " + text + "\n";
 }
 
+void InputEcho::readout(const std::string& text) {
+  if (!enabled_ || text == last_readout_) return;
+  last_readout_ = text;
+  if (text.empty()) return;
+  std::string line = text;
+  for (std::size_t at = line.find('\n'); at != std::string::npos; at = line.find('\n', at)) line.replace(at, 1, "; ");
+  pending_ += "mmsim: readout " + line + "\n";
+}
+
 void InputEcho::flush() {
   if (!enabled_ || pending_.empty()) return;
   std::fputs(pending_.c_str(), stdout);

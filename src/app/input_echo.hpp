@@ -7,6 +7,7 @@
 //   mmsim: input motion X Y      (window points)
 //   mmsim: input drop            (a file dropped on the window)
 //   mmsim: status TEXT           (the panel's status line changed, e.g. a screenshot saved)
+//   mmsim: readout T; NAME = V   (the plot read-out under the pointer changed)
 #pragma once
 
 #include <SDL.h>
@@ -27,6 +28,9 @@ class InputEcho {
   void event(const SDL_Event& event);
   // The panel's status line as of this frame; echoed when it changes.
   void status(const std::string& text);
+  // The panel's plot read-out as of this frame (its lines joined by "; ");
+  // echoed when it changes to another non-empty text.
+  void readout(const std::string& text);
   // After the frame is swapped: prints what this frame took, and flushes.
   void flush();
 
@@ -34,6 +38,7 @@ class InputEcho {
   bool enabled_;
   std::string pending_;
   std::string last_status_;
+  std::string last_readout_;
 };
 
 }  // namespace mm::app

@@ -176,6 +176,7 @@ int run_window(const AppArgs& args) {
     }
     window.swap();
     echo.status(app.panel.status);
+    echo.readout(app.panel.readout);
     echo.flush();
 
     const Clock::time_point now = Clock::now();

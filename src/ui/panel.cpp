@@ -320,7 +320,8 @@ float window_max(const PanelModel& m, int series) {
 
 // Under the pointer (the window only): a vertical line at the sample
 // nearest to it in time, and the read-out of that sample as a tooltip.
-void hover_readout(const PanelModel& m, const PlotArea& a, const TimeWindow& w, int series, const char* name) {
+// The read-out is also kept in m.readout, for --echo-input.
+void hover_readout(PanelModel& m, const PlotArea& a, const TimeWindow& w, int series, const char* name) {
   if (!m.interactive || w.samples == nullptr || !ImGui::IsWindowHovered() ||
       !ImGui::IsMouseHoveringRect(a.p0, a.p1))
     return;
@@ -328,15 +329,37 @@ void hover_readout(const PanelModel& m, const PlotArea& a, const TimeWindow& w, 
   if (i < 0 || w.samples->time(i) < w.t0) return;
   const float x = w.x(w.samples->time(i));
   ImGui::GetWindowDrawList()->AddLine(ImVec2(x, a.p0.y), ImVec2(x, a.p1.y), IM_COL32(120, 120, 120, 200));
-  ImGui::SetTooltip("%s", readout_text(*w.samples, i, series, name).c_str());
+  m.readout = readout_text(*w.samples, i, series, name);
+  ImGui::SetTooltip("%s", m.readout.c_str());
+}
+
+// A plot's key for --print-item: plot.NAME, NAME its trace column.
+std::string plot_key(int series) {
+  switch (series) {
+    case kMode:
+      return "plot.mode";
+    case kJpinv:
+      return "plot.jpinv";
+    case kDFeas:
+      return "plot.d_feas";
+    case kAlign:
+      return "plot.align";
+    case kUv:
+      return "plot.u_v";
+    case kUw:
+      return "plot.u_w";
+    default:
+      return "plot." + std::to_string(series);
+  }
 }
 
 // The last window_s seconds of one series, with its legend, its
 // thresholds, the range's ends and every threshold numbered on the y axis.
-void plot(const std::string& name, const PanelModel& m, int series, float lo, float hi,
-          const std::vector<Threshold>& lines, float height = 70) {
+void plot(const std::string& name, PanelModel& m, int series, float lo, float hi, const std::vector<Threshold>& lines,
+          float height = 70) {
   legend(name, lines);
   const PlotArea a = plot_frame(lo, hi, height);
+  note_item(m, plot_key(series).c_str());
   // Numbers at the range's ends and at each line, none within 11 px of
   // another (the font is 13 px high).
   std::vector<float> labelled;
@@ -380,10 +403,11 @@ void plot(const std::string& name, const PanelModel& m, int series, float lo, fl
 
 // The mode over the window: one row per mode, labelled e m p t on the y
 // axis, each stretch drawn in its mode's colour (the mode table).
-void mode_plot(const PanelModel& m) {
+void mode_plot(PanelModel& m) {
   ImGui::SetCursorPosX(ImGui::GetCursorPosX() + kAxis);
   ImGui::TextUnformatted("mode");
   const PlotArea a = plot_frame(0.0f, 3.0f, 48.0f);
+  note_item(m, plot_key(kMode).c_str());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   for (const ModeInfo& mi : kModeTable) {
     const char text[2] = {mi.letter, 0};
@@ -825,6 +849,7 @@ void clear_plots(PanelModel& m) {
 
 PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float height) {
   PanelRequests r;
+  m.readout.clear();  // set again while a plot is hovered
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);

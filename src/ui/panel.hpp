@@ -76,6 +76,9 @@ struct PanelModel {
 
   std::vector<PlotBuffer> plots;  // one per robot (record_plots)
   float plot_window_s = 10.0f;
+  // The read-out of the plot sample under the pointer this frame, as its
+  // tooltip shows it ("t = 1.234 s\n‖J⁺‖ = 3.21"); "" when none.
+  std::string readout;
 
   // When set, every editor drawn notes its rectangle here (test hooks only).
   ItemRects* item_rects = nullptr;

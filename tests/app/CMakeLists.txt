@@ -46,6 +46,8 @@ add_test(NAME app.save_picker COMMAND ${MM_APP_TESTS}/save_picker_test.sh $<TARG
 set_tests_properties(app.save_picker PROPERTIES TIMEOUT 240)
 add_test(NAME app.sim_edit COMMAND ${MM_APP_TESTS}/sim_edit_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.sim_edit PROPERTIES TIMEOUT 240)
+add_test(NAME app.plot_hover COMMAND ${MM_APP_TESTS}/plot_hover_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.plot_hover PROPERTIES TIMEOUT 120)
 add_test(NAME app.undo COMMAND ${MM_APP_TESTS}/undo_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.undo PROPERTIES TIMEOUT 240)
 add_test(NAME app.coop_edit COMMAND ${MM_APP_TESTS}/coop_edit_test.sh $<TARGET_FILE:mmsim>)
