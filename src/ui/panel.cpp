@@ -710,7 +710,9 @@ void plots_section(const Simulation& sim, PanelModel& m) {
 // --print-item: scenarios.NAME, recent.I.
 void scenario_picker(PanelModel& m, PanelRequests& r) {
   ImGui::SetNextItemWidth(-1);
-  const bool open = ImGui::BeginCombo("##picker", "open a scenario or a recent file");
+  // As tall as the window allows: the shipped scenarios and the recent
+  // files (about 20 rows) show without scrolling the list.
+  const bool open = ImGui::BeginCombo("##picker", "open a scenario or a recent file", ImGuiComboFlags_HeightLargest);
   note_item(m, "files.picker");
   if (!open) return;
   const auto entry = [&](const std::string& label, const std::string& path, const std::string& key) {

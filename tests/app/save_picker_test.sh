@@ -2,11 +2,11 @@
 # End-to-end: the scenario picker and Save, clicked under Xvfb. mmsim starts
 # on the built-in paper_3r, paused, in the test's own directory, in a window
 # tall enough for "Scenario and recording" (1280x1400). The test opens that
-# section, picks linear_limits from the picker (one of its first entries, so
-# that it shows without scrolling the list; status "opened
-# .../linear_limits.toml"), types "mine" into the path field and clicks
+# section, picks props_walls from the picker (its last shipped scenario: the
+# list shows every entry without scrolling; status "opened
+# .../props_walls.toml"), types "mine" into the path field and clicks
 # Save: Save always writes NAME.toml, so mine.toml appears, with
-# linear_limits' [constraints]. The test then marks the file and clicks Save
+# props_walls' [[walls]]. The test then marks the file and clicks Save
 # again: the window must ask before it overwrites and leave the file alone
 # until the answer; Return answers yes, and the file is written again (the
 # mark is gone).
@@ -18,7 +18,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-keys="files.section files.picker scenarios.linear_limits files.path files.save"
+keys="files.section files.picker scenarios.props_walls files.path files.save"
 probe_args=()
 for k in $keys; do probe_args+=(--print-item "$k"); done
 cd "$WORK" || fail "no work directory"
@@ -65,14 +65,14 @@ xdotool windowfocus --sync "$wid" 2>/dev/null || true
 
 click files.section 'input button 1 up'
 click files.picker 'input button 1 up'
-click scenarios.linear_limits 'status opened .*/linear_limits\.toml'
+click scenarios.props_walls 'status opened .*/props_walls\.toml'
 into_view files.path
 read -r x y < <(where files.path)
 act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
 enter_text mine 'input key Return'
 click files.save 'status saved mine\.toml'
 [ -f "$WORK/mine.toml" ] || fail "Save did not write mine.toml: $(ls "$WORK")"
-grep -q '^\[constraints\]' "$WORK/mine.toml" || fail "mine.toml is not linear_limits (no [constraints]): $(head -5 "$WORK/mine.toml")"
+grep -q '^\[\[walls\]\]' "$WORK/mine.toml" || fail "mine.toml is not props_walls (no [[walls]]): $(head -5 "$WORK/mine.toml")"
 
 echo "# mark" >>"$WORK/mine.toml"
 click files.save 'status overwrite mine\.toml\?'
