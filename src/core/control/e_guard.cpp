@@ -1,6 +1,7 @@
 #include "core/control/e_guard.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mm {
@@ -33,6 +34,64 @@ GuardBounds guard_bounds(const ControllerParams& p) {
   g.sigma_sq = guard_sigma_sq_bound(p);
   g.eta_s = kGuardSoftening * (1.0 / (p.rho_switch * p.rho_switch) - 1.0 / (p.rho * p.rho));
   return g;
+}
+
+namespace {
+
+// sigma_sq_step_bound for n = N joints (N > 0: a constant, so that the two
+// loops unroll; N = 0: robot.n at run time).
+template <int N>
+double step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const VecQ& q_to) {
+  // Link i turns by at most phi_i = sum of |dq_j| over the revolute joints
+  // j <= i [rad], so its direction moves by at most phi_i (a chord is no
+  // longer than its arc), and its vector ext_i dir_i by at most
+  // |ext_i| phi_i + |d ext_i| [m]. Column j is S (p_e - p_j), the sum of
+  // those vectors for i >= j, or dir_j for a prismatic joint: d_col [m] is
+  // the sum of the column bounds, >= ||dJ||_F.
+  const int n = N > 0 ? N : robot.n;
+  std::array<double, kMaxJoints> phi{};
+  std::array<double, kMaxJoints> link_move{};
+  double turn = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[i];
+    const double dq = std::abs(q_to[i] - q[i]);
+    if (j.type == JointType::Revolute) {
+      turn += dq;
+      link_move[i] = std::abs(j.length) * turn;
+    } else {
+      link_move[i] = std::abs(j.length + q[i]) * turn + dq;
+    }
+    phi[i] = turn;
+  }
+  double tail = 0.0, d_col = 0.0;
+  for (int i = n - 1; i >= 0; --i) {
+    tail += link_move[i];
+    d_col += robot.joints[i].type == JointType::Revolute ? tail : phi[i];
+  }
+  // ||J' J'^T - J J^T|| <= ||dJ|| (2 ||J|| + ||dJ||) with ||J||_F^2 = tr(J J^T);
+  // by Weyl's inequality the smallest eigenvalue moves no more than that.
+  const double j_norm = std::sqrt(k.JJt(0, 0) + k.JJt(1, 1));
+  return d_col * (2.0 * j_norm + d_col);
+}
+
+}  // namespace
+
+double sigma_sq_step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const VecQ& q_to) {
+  static_assert(kMaxJoints == 8, "one case per joint count");
+  switch (robot.n) {
+    case 2:
+      return step_bound<2>(robot, k, q, q_to);
+    case 3:
+      return step_bound<3>(robot, k, q, q_to);
+    case 4:
+      return step_bound<4>(robot, k, q, q_to);
+    case 5:
+      return step_bound<5>(robot, k, q, q_to);
+    case 6:
+      return step_bound<6>(robot, k, q, q_to);
+    default:
+      return step_bound<0>(robot, k, q, q_to);
+  }
 }
 
 double e_guard_scale(const Robot& robot, const ControllerParams& p, const State& s, const Kinematics& k,
@@ -71,8 +130,21 @@ double e_guard_scale(const Robot& robot, const GuardBounds& g, const State& s, c
   ahead.theta = s.theta;
   ahead.q.resize(robot.n);
   for (int i = 0; i < robot.n; ++i) ahead.q[i] = s.q[i] + h * u_q[i];
+  const double margin = lambda - g.sigma_sq;
+  // When even the largest change of sigma_min^2 that the step ahead could
+  // make leaves the factor at 1, the point ahead is not evaluated: the
+  // factor is exactly 1 either way (sigma_sq_step_bound below).
+  if (!robot.tree.active && margin > 0.0) {
+    const double tr = k.JJt(0, 0) + k.JJt(1, 1);
+    // horizon * (-rate) = (horizon / h) (lambda - lambda_ahead), horizon / h
+    // = 100 to rounding; the relative 1e-6 and the 1e-9 tr [m^2] cover the
+    // rounding of both eigenvalues, of the bound itself and the drift of
+    // the carried headings, all orders of magnitude smaller.
+    const double worst = 100.0 * (1.0 + 1e-6) * (sigma_sq_step_bound(robot, k, s.q, ahead.q) + 1e-9 * tr);
+    if (worst <= margin) return scale;
+  }
   const double rate = (sigma_min_sq_near(robot, s, k, ahead) - lambda) / h;
-  scale = std::min(scale, barrier_factor(lambda - g.sigma_sq, rate, horizon, g.eta_s));
+  scale = std::min(scale, barrier_factor(margin, rate, horizon, g.eta_s));
   return scale;
 }
 

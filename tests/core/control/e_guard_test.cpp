@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include "core/io/scenario_loader.hpp"
 
 namespace mm {
@@ -85,6 +89,68 @@ TEST(EGuard, BarrierFactorIsContinuousAndKeepsAboveMinusEta) {
   for (int k = 0; k < static_cast<int>(4 * T / dt); ++k) h += dt * barrier_factor(h, -10.0, T, eta) * -10.0;
   EXPECT_GT(h, -4.0 * eta);
   EXPECT_LT(h, 0.05 * std::exp(-2.0)) << "the pull is not slowed to nothing";
+}
+
+// The bound on the change of sigma_min^2 over a joint step covers the
+// change itself, for revolute and prismatic chains and steps from tiny to
+// large (sigma_sq_step_bound: the guard skips its point ahead with it).
+TEST(EGuard, StepBoundCoversTheChangeOfSigmaMinSquared) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const char* name : {"paper_3r", "prismatic_4", "pr_arm", "linear_limits"}) {
+    const Scenario sc = load_scenario_arg(name);
+    for (int trial = 0; trial < 2000; ++trial) {
+      State s = sc.initial;
+      for (int i = 0; i < sc.robot.n; ++i) s.q[i] += unit(rng);
+      State to = s;
+      const double size = std::pow(10.0, -6.0 + 6.0 * (0.5 + 0.5 * unit(rng)));  // 1e-6 .. 1
+      for (int i = 0; i < sc.robot.n; ++i) to.q[i] += size * unit(rng);
+      Kinematics k, kt;
+      compute_kinematics(sc.robot, s, k);
+      compute_kinematics(sc.robot, to, kt);
+      EXPECT_LE(std::abs(kt.sigma_min_sq - k.sigma_min_sq), sigma_sq_step_bound(sc.robot, k, s.q, to.q))
+          << name << " trial " << trial;
+    }
+  }
+}
+
+// Without limit planes the guard's factor is the sigma_min^2 barrier's on
+// the secant alone, exactly, also where it skips the point ahead because
+// the bound leaves the factor at 1.
+TEST(EGuard, FactorIsTheSecantsWhetherOrNotThePointAheadIsSkipped) {
+  Scenario sc = load_scenario_arg("paper_3r");
+  for (int i = 0; i < sc.robot.n; ++i) {
+    sc.robot.joints[i].min = -std::numeric_limits<double>::infinity();
+    sc.robot.joints[i].max = std::numeric_limits<double>::infinity();
+  }
+  const GuardBounds g = guard_bounds(sc.controller);
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int skipped = 0, slowed = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    State s = sc.initial;
+    for (int i = 0; i < sc.robot.n; ++i) s.q[i] += 1.5 * unit(rng);
+    Kinematics k;
+    compute_kinematics(sc.robot, s, k);
+    VecQ u(sc.robot.n);
+    const double speed = std::pow(10.0, -5.0 + 6.0 * (0.5 + 0.5 * unit(rng)));  // 1e-5 .. 10 rad/s
+    for (int i = 0; i < sc.robot.n; ++i) u[i] = speed * unit(rng);
+    const double T = 0.026;
+    const double h = 1e-2 * T;
+    State ahead = s;
+    for (int i = 0; i < sc.robot.n; ++i) ahead.q[i] = s.q[i] + h * u[i];
+    const double lambda = min_eigenvalue_sym2(k.JJt);
+    const double rate = (sigma_min_sq_near(sc.robot, s, k, ahead) - lambda) / h;
+    const double want = std::min(1.0, barrier_factor(lambda - g.sigma_sq, rate, T, g.eta_s));
+    EXPECT_EQ(e_guard_scale(sc.robot, g, s, k, u, T), want) << trial;
+    const double margin = lambda - g.sigma_sq;
+    if (margin > 0.0 && 100.2 * (sigma_sq_step_bound(sc.robot, k, s.q, ahead.q) + 1e-9 * k.JJt.trace()) <= margin)
+      ++skipped;
+    if (want < 1.0) ++slowed;
+  }
+  // Both branches are exercised.
+  EXPECT_GT(skipped, 100);
+  EXPECT_GT(slowed, 100);
 }
 
 }  // namespace
