@@ -38,16 +38,16 @@ GuardBounds guard_bounds(const ControllerParams& p) {
 
 namespace {
 
-// sigma_sq_step_bound for n = N joints (N > 0: a constant, so that the two
+// sigma_sq_drop_bound for n = N joints (N > 0: a constant, so that the two
 // loops unroll; N = 0: robot.n at run time).
 template <int N>
-double step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const VecQ& q_to) {
+double drop_bound(const Robot& robot, const VecQ& q, const VecQ& q_to, double sigma_min_sq) {
   // Link i turns by at most phi_i = sum of |dq_j| over the revolute joints
   // j <= i [rad], so its direction moves by at most phi_i (a chord is no
   // longer than its arc), and its vector ext_i dir_i by at most
   // |ext_i| phi_i + |d ext_i| [m]. Column j is S (p_e - p_j), the sum of
-  // those vectors for i >= j, or dir_j for a prismatic joint: d_col [m] is
-  // the sum of the column bounds, >= ||dJ||_F.
+  // those vectors for i >= j, or dir_j for a prismatic joint; with each
+  // column's bound c_j, ||dJ||_2 <= ||dJ||_F <= sqrt(sum c_j^2) [m].
   const int n = N > 0 ? N : robot.n;
   std::array<double, kMaxJoints> phi{};
   std::array<double, kMaxJoints> link_move{};
@@ -63,34 +63,36 @@ double step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const 
     }
     phi[i] = turn;
   }
-  double tail = 0.0, d_col = 0.0;
+  double tail = 0.0, sum_sq = 0.0;
   for (int i = n - 1; i >= 0; --i) {
     tail += link_move[i];
-    d_col += robot.joints[i].type == JointType::Revolute ? tail : phi[i];
+    const double c = robot.joints[i].type == JointType::Revolute ? tail : phi[i];
+    sum_sq += c * c;
   }
-  // ||J' J'^T - J J^T|| <= ||dJ|| (2 ||J|| + ||dJ||) with ||J||_F^2 = tr(J J^T);
-  // by Weyl's inequality the smallest eigenvalue moves no more than that.
-  const double j_norm = std::sqrt(k.JJt(0, 0) + k.JJt(1, 1));
-  return d_col * (2.0 * j_norm + d_col);
+  // Weyl's inequality for singular values: sigma_min(J') >= sigma_min - d
+  // with d = ||dJ||_2, so sigma_min^2 - sigma_min'^2 <= 2 sigma_min d - d^2
+  // while d < sigma_min; past that the drop is at most sigma_min^2 <=
+  // sigma_min d. 2 sigma_min d covers both.
+  return 2.0 * std::sqrt(sigma_min_sq) * std::sqrt(sum_sq);
 }
 
 }  // namespace
 
-double sigma_sq_step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const VecQ& q_to) {
+double sigma_sq_drop_bound(const Robot& robot, const VecQ& q, const VecQ& q_to, double sigma_min_sq) {
   static_assert(kMaxJoints == 8, "one case per joint count");
   switch (robot.n) {
     case 2:
-      return step_bound<2>(robot, k, q, q_to);
+      return drop_bound<2>(robot, q, q_to, sigma_min_sq);
     case 3:
-      return step_bound<3>(robot, k, q, q_to);
+      return drop_bound<3>(robot, q, q_to, sigma_min_sq);
     case 4:
-      return step_bound<4>(robot, k, q, q_to);
+      return drop_bound<4>(robot, q, q_to, sigma_min_sq);
     case 5:
-      return step_bound<5>(robot, k, q, q_to);
+      return drop_bound<5>(robot, q, q_to, sigma_min_sq);
     case 6:
-      return step_bound<6>(robot, k, q, q_to);
+      return drop_bound<6>(robot, q, q_to, sigma_min_sq);
     default:
-      return step_bound<0>(robot, k, q, q_to);
+      return drop_bound<0>(robot, q, q_to, sigma_min_sq);
   }
 }
 
@@ -131,16 +133,16 @@ double e_guard_scale(const Robot& robot, const GuardBounds& g, const State& s, c
   ahead.q.resize(robot.n);
   for (int i = 0; i < robot.n; ++i) ahead.q[i] = s.q[i] + h * u_q[i];
   const double margin = lambda - g.sigma_sq;
-  // When even the largest change of sigma_min^2 that the step ahead could
+  // When even the largest drop of sigma_min^2 that the step ahead could
   // make leaves the factor at 1, the point ahead is not evaluated: the
-  // factor is exactly 1 either way (sigma_sq_step_bound below).
+  // factor is exactly 1 either way (sigma_sq_drop_bound, e_guard.hpp).
   if (!robot.tree.active && margin > 0.0) {
     const double tr = k.JJt(0, 0) + k.JJt(1, 1);
     // horizon * (-rate) = (horizon / h) (lambda - lambda_ahead), horizon / h
     // = 100 to rounding; the relative 1e-6 and the 1e-9 tr [m^2] cover the
     // rounding of both eigenvalues, of the bound itself and the drift of
     // the carried headings, all orders of magnitude smaller.
-    const double worst = 100.0 * (1.0 + 1e-6) * (sigma_sq_step_bound(robot, k, s.q, ahead.q) + 1e-9 * tr);
+    const double worst = 100.0 * (1.0 + 1e-6) * (sigma_sq_drop_bound(robot, s.q, ahead.q, lambda) + 1e-9 * tr);
     if (worst <= margin) return scale;
   }
   const double rate = (sigma_min_sq_near(robot, s, k, ahead) - lambda) / h;

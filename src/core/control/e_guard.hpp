@@ -53,11 +53,12 @@ struct GuardBounds {
 };
 GuardBounds guard_bounds(const ControllerParams& p);
 
-// An upper bound [m^2] on |sigma_min^2(q_to) - sigma_min^2(q)| for a serial
-// chain (robot.tree.active false) with the platform fixed, from the joint
-// steps |q_to - q| alone; k: kinematics at q (k.JJt set). The guard skips
-// its point ahead when this bound already leaves the factor at 1.
-double sigma_sq_step_bound(const Robot& robot, const Kinematics& k, const VecQ& q, const VecQ& q_to);
+// An upper bound [m^2] on how far sigma_min^2 can fall from q to q_to,
+// sigma_min_sq at q minus sigma_min^2 at q_to, for a serial chain
+// (robot.tree.active false) with the platform fixed, from the joint steps
+// |q_to - q| and sigma_min_sq alone. The guard skips its point ahead when
+// this bound already leaves the factor at 1.
+double sigma_sq_drop_bound(const Robot& robot, const VecQ& q, const VecQ& q_to, double sigma_min_sq);
 
 // The factor in [0, 1] for joint rates u_q at configuration q (kinematics
 // k at q; k.JJt must be set). horizon: T [s], > 0. The second form takes

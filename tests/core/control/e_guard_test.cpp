@@ -91,10 +91,10 @@ TEST(EGuard, BarrierFactorIsContinuousAndKeepsAboveMinusEta) {
   EXPECT_LT(h, 0.05 * std::exp(-2.0)) << "the pull is not slowed to nothing";
 }
 
-// The bound on the change of sigma_min^2 over a joint step covers the
-// change itself, for revolute and prismatic chains and steps from tiny to
-// large (sigma_sq_step_bound: the guard skips its point ahead with it).
-TEST(EGuard, StepBoundCoversTheChangeOfSigmaMinSquared) {
+// The bound on the drop of sigma_min^2 over a joint step covers the drop
+// itself, for revolute and prismatic chains and steps from tiny to large
+// (sigma_sq_drop_bound: the guard skips its point ahead with it).
+TEST(EGuard, DropBoundCoversTheFallOfSigmaMinSquared) {
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (const char* name : {"paper_3r", "prismatic_4", "pr_arm", "linear_limits"}) {
@@ -108,7 +108,7 @@ TEST(EGuard, StepBoundCoversTheChangeOfSigmaMinSquared) {
       Kinematics k, kt;
       compute_kinematics(sc.robot, s, k);
       compute_kinematics(sc.robot, to, kt);
-      EXPECT_LE(std::abs(kt.sigma_min_sq - k.sigma_min_sq), sigma_sq_step_bound(sc.robot, k, s.q, to.q))
+      EXPECT_LE(k.sigma_min_sq - kt.sigma_min_sq, sigma_sq_drop_bound(sc.robot, s.q, to.q, k.sigma_min_sq))
           << name << " trial " << trial;
     }
   }
@@ -144,7 +144,7 @@ TEST(EGuard, FactorIsTheSecantsWhetherOrNotThePointAheadIsSkipped) {
     const double want = std::min(1.0, barrier_factor(lambda - g.sigma_sq, rate, T, g.eta_s));
     EXPECT_EQ(e_guard_scale(sc.robot, g, s, k, u, T), want) << trial;
     const double margin = lambda - g.sigma_sq;
-    if (margin > 0.0 && 100.2 * (sigma_sq_step_bound(sc.robot, k, s.q, ahead.q) + 1e-9 * k.JJt.trace()) <= margin)
+    if (margin > 0.0 && 100.2 * (sigma_sq_drop_bound(sc.robot, s.q, ahead.q, lambda) + 1e-9 * k.JJt.trace()) <= margin)
       ++skipped;
     if (want < 1.0) ++slowed;
   }
