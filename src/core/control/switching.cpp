@@ -19,7 +19,16 @@ bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, con
 }
 
 bool reached_q_star(const VecQ& q, const ControllerParams& p) {
-  return joint_error_to_star(q, p.q_star).norm() <= p.delta_m_switch;
+  const VecQ e = joint_error_to_star(q, p.q_star);
+  // ||e|| >= |e_i|, and the computed norm (a sum of squares, then a square
+  // root) stays within a few roundings of that: one joint beyond the
+  // threshold by a relative 1e-12 settles it without the norm, as nearly
+  // every step of m does. NaN takes the norm, as before.
+  const double clear = p.delta_m_switch * (1.0 + 1e-12);
+  for (int i = 0; i < e.size(); ++i) {
+    if (std::abs(e[i]) > clear) return false;
+  }
+  return e.norm() <= p.delta_m_switch;
 }
 
 double effective_eps_m_switch(const Kinematics& k, const ControllerParams& p) {
