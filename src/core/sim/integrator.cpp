@@ -13,9 +13,7 @@ double sinc(double x) {
 }
 }  // namespace
 
-void integrate_zoh(State& s, const Controls& u, double dt, const Vec2& heading) { integrate_zoh(s, s, u, dt, heading); }
-
-void integrate_zoh(const State& from, State& to, const Controls& u, double dt, const Vec2& heading) {
+void integrate_zoh(State& s, const Controls& u, double dt, const Vec2& heading) {
   // With constant (u_v, u_w) the displacement is u_v dt along the chord
   // heading theta + u_w dt / 2, shortened by sinc(u_w dt / 2).
   const double half = 0.5 * u.u_w * dt;
@@ -24,16 +22,14 @@ void integrate_zoh(const State& from, State& to, const Controls& u, double dt, c
   if (std::abs(half) <= kSmallAngle) {
     mid = rotate_small(heading, half);
   } else {
-    ::sincos(from.theta + half, &mid.y(), &mid.x());
+    ::sincos(s.theta + half, &mid.y(), &mid.x());
   }
-  to.x = from.x + chord * mid.x();
-  to.y = from.y + chord * mid.y();
-  to.theta = from.theta + u.u_w * dt;
+  s.x += chord * mid.x();
+  s.y += chord * mid.y();
+  s.theta += u.u_w * dt;
   // Element by element: for a few joints Eigen's run-time-size loop
-  // (alignment peeling, packets) costs more than the additions, and a
-  // VecQ copy calls memmove.
-  const int n = static_cast<int>(from.q.size());
-  to.q.resize(n);
-  for (int i = 0; i < n; ++i) to.q[i] = from.q[i] + dt * u.u_q[i];
+  // (alignment peeling, packets) costs more than the additions.
+  for (int i = 0; i < s.q.size(); ++i) s.q[i] += dt * u.u_q[i];
 }
+
 }  // namespace mm

@@ -6,25 +6,22 @@
 
 namespace mm {
 
-Simulation::Simulation(const RobotSpec& robot, const Path& path, const SimParams& sim, const ReferenceSource* reference)
-    : spec_(robot),
-      path_(path),
-      sim_(sim),
-      reference_source_(reference),
-      controller_(spec_.robot, spec_.controller, sim_.dt) {
+Simulation::Simulation(const RobotSpec& robot, const Path& path, const SimParams& sim,
+                       const ReferenceSource* reference)
+    : spec_(robot), path_(path), sim_(sim), reference_source_(reference), controller_(spec_.robot, spec_.controller, sim_.dt) {
   path_.prepare();
   reset();
 }
 
 void Simulation::reset() {
-  st() = spec_.initial;
+  state_ = spec_.initial;
   step_count_ = 0;
   s_ = 0.0;
-  compute_kinematics(spec_.robot, st(), kin());
+  compute_kinematics(spec_.robot, state_, kin());
   ref_ = sample_reference(s_);
-  controller_.reset(st(), kin(), ref_, path_.speed);  // the first mode
+  controller_.reset(state_, kin(), ref_, path_.speed);  // the first mode
   // No previous step: predict the midpoint with the controls at t = 0.
-  compute_controls(controller_.compute(st(), kin(), ref_, path_.speed, 0.0));
+  compute_controls(controller_.compute(state_, kin(), ref_, path_.speed, 0.0));
 }
 
 // Midpoint rule with a zero-order hold: the controls for the step are
@@ -37,10 +34,10 @@ void Simulation::compute_controls(const Controls& predictor) {
   const double dt = sim_.dt;
   const double speed = path_.speed;
   ref_ = sample_reference(s_);
-  State mid;
-  integrate_zoh(st(), mid, predictor, 0.5 * dt, kin().heading);
+  State mid = state_;
+  integrate_zoh(mid, predictor, 0.5 * dt, kin().heading);
   Kinematics kmid;
-  compute_kinematics_near(spec_.robot, st(), kin(), mid, kmid, Scope::Laws);
+  compute_kinematics_near(spec_.robot, state_, kin(), mid, kmid, Scope::Laws);
   const RefSample ref_mid = sample_reference(s_ + 0.5 * dt * speed * controller_.path_rate());
   controls_ = controller_.compute(mid, kmid, ref_mid, speed, 0.5 * dt);
 }
@@ -58,20 +55,20 @@ void Simulation::advance() {
   const double dt = sim_.dt;
   // Remark 3: s advances only in e and the first half of e -> t.
   s_ += dt * path_.speed * controller_.path_rate();
-  const State& before = state_buf_[cur_];
+  const State before = state_;
   const Kinematics& at_before = kin_buf_[cur_];
   cur_ ^= 1;
-  integrate_zoh(before, st(), controls_, dt, at_before.heading);
+  integrate_zoh(state_, controls_, dt, at_before.heading);
   ++step_count_;
   // The headings are carried over from the last step by a short rotation
   // series, and recomputed from scratch every kFreshKinematicsEvery steps so
   // that rounding cannot accumulate (drift below 1e-13 m between refreshes).
   if (step_count_ % kFreshKinematicsEvery == 0) {
-    compute_kinematics(spec_.robot, st(), kin());
+    compute_kinematics(spec_.robot, state_, kin());
   } else {
-    compute_kinematics_near(spec_.robot, before, at_before, st(), kin());
+    compute_kinematics_near(spec_.robot, before, at_before, state_, kin());
   }
-  controller_.update_mode(st(), kin(), controls_);
+  controller_.update_mode(state_, kin(), controls_);
 }
 
 void Simulation::set_target(const Vec2& target) {
@@ -81,8 +78,7 @@ void Simulation::set_target(const Vec2& target) {
 }
 
 bool Simulation::finite() const {
-  const State& s = state();
-  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && s.q.allFinite() &&
+  return std::isfinite(state_.x) && std::isfinite(state_.y) && std::isfinite(state_.theta) && state_.q.allFinite() &&
          std::isfinite(controls_.u_v) && std::isfinite(controls_.u_w) && controls_.u_q.allFinite();
 }
 
@@ -103,7 +99,7 @@ void Simulation::set_joint_limits(const Robot& limits) {
   }
   spec_.robot.A = limits.A;
   spec_.robot.b = limits.b;
-  compute_kinematics(spec_.robot, st(), kin());  // d(q, F^c) under the new limits
+  compute_kinematics(spec_.robot, state_, kin());  // d(q, F^c) under the new limits
   compute_controls(controls_);
 }
 

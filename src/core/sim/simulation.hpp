@@ -43,7 +43,7 @@ class Simulation {
   const RobotSpec& robot_spec() const { return spec_; }
   const Path& path() const { return path_; }
   const SimParams& sim_params() const { return sim_; }
-  const State& state() const { return state_buf_[cur_]; }
+  const State& state() const { return state_; }
   const Kinematics& kinematics() const { return kin_buf_[cur_]; }
   const ModeState& mode() const { return controller_.mode(); }
   const Controller& controller() const { return controller_; }
@@ -88,13 +88,11 @@ class Simulation {
   SimParams sim_;
   const ReferenceSource* reference_source_ = nullptr;
   Controller controller_;
-  // Two buffers each, so that a step computes the new state and its
-  // kinematics from the last ones without copying them: st() is
-  // state_buf_[cur_], kin() is kin_buf_[cur_].
-  std::array<State, 2> state_buf_;
+  State state_;
+  // Two buffers, so that a step computes the new kinematics from the last
+  // ones without copying them: kin() is kin_buf_[cur_].
   std::array<Kinematics, 2> kin_buf_;
   int cur_ = 0;
-  State& st() { return state_buf_[cur_]; }
   Kinematics& kin() { return kin_buf_[cur_]; }
   Controls controls_;
   RefSample ref_;
