@@ -125,7 +125,8 @@ double e_guard_scale(const Robot& robot, const GuardBounds& g, const State& s, c
   // singular values cross, where the derivative is not. The point ahead
   // needs J J^T only (sigma_min_sq_near).
   const double lambda = min_eigenvalue_sym2(k.JJt);
-  const double h = 1e-2 * horizon;
+  constexpr double kSecant = 1e-2;  // the secant's step, as a fraction of the horizon
+  const double h = kSecant * horizon;
   State ahead;
   ahead.x = s.x;
   ahead.y = s.y;
@@ -139,10 +140,11 @@ double e_guard_scale(const Robot& robot, const GuardBounds& g, const State& s, c
   if (!robot.tree.active && margin > 0.0) {
     const double tr = k.JJt(0, 0) + k.JJt(1, 1);
     // horizon * (-rate) = (horizon / h) (lambda - lambda_ahead), horizon / h
-    // = 100 to rounding; the relative 1e-6 and the 1e-9 tr [m^2] cover the
-    // rounding of both eigenvalues, of the bound itself and the drift of
-    // the carried headings, all orders of magnitude smaller.
-    const double worst = 100.0 * (1.0 + 1e-6) * (sigma_sq_drop_bound(robot, s.q, ahead.q, lambda) + 1e-9 * tr);
+    // = 1 / kSecant to rounding; the relative 1e-6 and the 1e-9 tr [m^2]
+    // cover the rounding of both eigenvalues, of the bound itself and the
+    // drift of the carried headings, all orders of magnitude smaller.
+    const double worst =
+        (1.0 / kSecant) * (1.0 + 1e-6) * (sigma_sq_drop_bound(robot, s.q, ahead.q, lambda) + 1e-9 * tr);
     if (worst <= margin) return scale;
   }
   const double rate = (sigma_min_sq_near(robot, s, k, ahead) - lambda) / h;
