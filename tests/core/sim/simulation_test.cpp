@@ -159,7 +159,9 @@ TEST(EDesiredHook, TheBuiltInFormulaThroughTheHookGivesTheSameRun) {
     ASSERT_EQ(hooked.controls().u_q, plain.controls().u_q) << "step " << k;
     ASSERT_EQ(hooked.mode().mode, plain.mode().mode) << "step " << k;
     // In e the law was last evaluated at the midpoint of the coming step.
-    if (hooked.mode().mode == Mode::E) ASSERT_EQ(calls.last_t, hooked.time() + 0.5 * sc.sim.dt) << "step " << k;
+    if (hooked.mode().mode == Mode::E) {
+      ASSERT_EQ(calls.last_t, hooked.time() + 0.5 * sc.sim.dt) << "step " << k;
+    }
   }
   EXPECT_GT(calls.calls, 1000);
 }
