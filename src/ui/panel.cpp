@@ -812,7 +812,8 @@ void validate_drafts(const Run& run, PanelModel& m) {
     const SimParams& c = m.draft_sim;
     m.conditions = check_conditions(m.draft_robot, m.draft, sim.state(), c.dt, c.duration);
     // A new clock is every robot's: the others' conditions under it too.
-    for (int i = 0; i < run.num_robots() && !(c == run.spec().sim); ++i) {
+    const bool new_clock = !(c == run.spec().sim);
+    for (int i = 0; new_clock && i < run.num_robots(); ++i) {
       if (i == m.robot) continue;
       const Simulation& other = run.robot(i);
       for (Condition& oc : check_conditions(other.robot_spec().robot, other.controller().params(), other.state(),

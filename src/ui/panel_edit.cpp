@@ -5,28 +5,6 @@
 
 namespace mm::ui {
 
-std::vector<Condition> check_sim_values(const SimParams& sim) {
-  std::vector<Condition> out;
-  const auto bad = [&](std::string key, std::string rule, std::string detail) {
-    Condition c;
-    c.key = std::move(key);
-    c.rule = std::move(rule);
-    c.detail = std::move(detail);
-    c.ok = false;
-    out.push_back(std::move(c));
-  };
-  for (const ParamInfo& row : param_table()) {
-    if (row.section != "sim") continue;
-    const double v = sim.*row.sim_number;
-    if (!param_number_ok(v)) bad(row.key(), std::string(kParamNumberRule), "= " + number_text(v));
-  }
-  if (out.empty() && sim.duration / sim.dt > kMaxSteps) {
-    bad("sim.duration", "at most " + number_text(kMaxSteps) + " steps are supported",
-        "duration / dt = " + number_text(sim.duration / sim.dt));
-  }
-  return out;
-}
-
 std::vector<Condition> check_joint_limits(const Robot& robot) {
   std::vector<Condition> out;
   for (int i = 0; i < robot.n; ++i) {

@@ -16,10 +16,6 @@
 
 namespace mm::ui {
 
-// Every [sim] value > 0, and at most kMaxSteps steps in a run, worded as
-// the loader words them (core/io/read_sim.cpp).
-std::vector<Condition> check_sim_values(const SimParams& sim);
-
 // min < max for every joint with both limits, worded as the loader words it.
 std::vector<Condition> check_joint_limits(const Robot& robot);
 

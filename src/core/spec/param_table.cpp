@@ -49,6 +49,16 @@ ParamInfo joint_rates() {
 
 using G = ParamGroup;
 
+// A value rule that failed, as the panel shows it.
+Condition failed(std::string key, std::string rule, std::string detail) {
+  Condition c;
+  c.key = std::move(key);
+  c.rule = std::move(rule);
+  c.detail = std::move(detail);
+  c.ok = false;
+  return c;
+}
+
 // Its size follows the rows: a new key is one more row (docs/adding-a-key.md).
 const auto kTable = std::to_array<ParamInfo>({
     number("rho", "ρ", "rho", "", G::Switching, &C::rho, "The e-law guard",
@@ -107,13 +117,7 @@ const ParamInfo* find_param(std::string_view key) {
 std::vector<Condition> check_param_values(const ControllerParams& c, int n_joints) {
   std::vector<Condition> out;
   const auto check = [&](std::string key, double v) {
-    if (param_number_ok(v)) return;
-    Condition bad;
-    bad.key = std::move(key);
-    bad.rule = std::string(kParamNumberRule);
-    bad.detail = "= " + number_text(v);
-    bad.ok = false;
-    out.push_back(std::move(bad));
+    if (!param_number_ok(v)) out.push_back(failed(std::move(key), std::string(kParamNumberRule), "= " + number_text(v)));
   };
   for (const ParamInfo& p : kTable) {
     if (p.controller_number) check(p.key(), c.*p.controller_number);
@@ -121,6 +125,20 @@ std::vector<Condition> check_param_values(const ControllerParams& c, int n_joint
       const VecQ& v = c.*p.joint_numbers;
       for (int i = 0; i < n_joints && i < v.size(); ++i) check(p.key() + "." + std::to_string(i), v[i]);
     }
+  }
+  return out;
+}
+
+std::vector<Condition> check_sim_values(const SimParams& sim) {
+  std::vector<Condition> out;
+  for (const ParamInfo& row : kTable) {
+    if (row.section != "sim") continue;
+    const double v = sim.*row.sim_number;
+    if (!param_number_ok(v)) out.push_back(failed(row.key(), std::string(kParamNumberRule), "= " + number_text(v)));
+  }
+  if (out.empty() && sim.duration / sim.dt > kMaxSteps) {
+    out.push_back(failed("sim.duration", "at most " + number_text(kMaxSteps) + " steps are supported",
+                         "duration / dt = " + number_text(sim.duration / sim.dt)));
   }
   return out;
 }

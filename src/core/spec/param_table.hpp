@@ -64,6 +64,9 @@ inline bool param_number_ok(double v) { return v > 0.0 && v < 1e300; }  // false
 // The rows' value rules on live edits (the window's panel): one failed
 // Condition (key "controller.k_e", rule "must be > 0") per bad value.
 std::vector<Condition> check_param_values(const ControllerParams& c, int n_joints);
+// The same for [sim]: every value > 0, and at most kMaxSteps steps in a run
+// (the loader's rule, core/io/read_sim.cpp).
+std::vector<Condition> check_sim_values(const SimParams& sim);
 
 // u_q_max when a scenario gives none [rad/s or m/s].
 inline constexpr double kDefaultJointRate = 2.0;
