@@ -208,7 +208,11 @@ TableReader TableReader::child_or_empty(std::string_view key) const {
 }
 
 void TableReader::fail_value(std::string_view key, std::string_view rule) const {
-  fail_at(*get(key), key_path(key), source_, rule);
+  // A rule can fail on a default too (push.target_speed against a small
+  // controller.v_e_max): there is no node to point at, so say it was not given.
+  const toml::node* node = get(key);
+  if (node == nullptr) fail_key(key, "not given, so its default is in force: " + std::string(rule));
+  fail_at(*node, key_path(key), source_, rule);
 }
 
 void TableReader::fail_key(std::string_view key, std::string_view rule) const {

@@ -78,7 +78,8 @@ class TableReader {
   // The sub-table at key, or an empty one when absent so that defaults apply.
   TableReader child_or_empty(std::string_view key) const;
 
-  // Throws "LOC: key 'K' = V: rule" at the node of key, which must exist.
+  // Throws "LOC: key 'K' = V: rule" at the node of key; for an absent key
+  // (a default broke the rule), "LOC: key 'K': not given, ...: rule".
   [[noreturn]] void fail_value(std::string_view key, std::string_view rule) const;
   // Throws "LOC: key 'K': rule" at this table: for absent keys.
   [[noreturn]] void fail_key(std::string_view key, std::string_view rule) const;

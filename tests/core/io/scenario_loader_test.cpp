@@ -371,6 +371,12 @@ const BadCase kBadCases[] = {
     {"run_too_long", "duration = 10.0", "duration = 1e300", "sim.duration", "[sim]", "at most"},
     {"body_zero_width", "joint_offset = 0.1", "joint_offset = 0.1\nwidth = 0.0", "platform.width", "width = 0.0",
      "must be > 0"},
+    // A rule broken by a default: there is no value to point at, so the
+    // message says the key was not given (a fuzz find: it crashed before).
+    {"push_default_speed_too_fast", kTarget + kTail,
+     kTarget + "[[props]]\nname = \"box\"\nx = 1.0\ny = 1.0\n\n[push]\nprop = \"box\"\ngoal = [0.5, 1.0]\n\n" +
+         replaced(kTail, "rho = 5.0", "rho = 5.0\nv_e_max = 0.2"),
+     "push.target_speed", "[push]", "not given, so its default is in force: must be < controller.v_e_max = 0.2"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Malformed, BadScenario, testing::ValuesIn(kBadCases),
