@@ -11,7 +11,8 @@
 // frames change as in a real render.
 //
 //   BM_Draw/WHAT                     the draw alone (build and read-back not
-//                                    timed, glFinish timed), with all of the
+//                                    timed; one pixel read to wait for the
+//                                    rasterizer), with all of the
 //                                    scene or with one part switched off:
 //                                    what each part costs llvmpipe
 //   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
@@ -97,7 +98,13 @@ void BM_Draw(benchmark::State& state, mm::scene::SceneOptions options) {
     mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
     state.ResumeTiming();
     renderer.draw(scene, camera);
-    glFinish();  // llvmpipe rasterizes on its own threads: wait for them
+    // llvmpipe rasterizes on its own threads: wait for them by reading one
+    // pixel. Not glFinish: OSMesa copies the whole colour buffer into its
+    // client memory on every glFinish, 0.1-0.4 ms that a frame never pays
+    // (render reads back with glReadPixels and never calls glFinish).
+    std::uint8_t pixel[4];
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    benchmark::DoNotOptimize(pixel[0]);
   }
 }
 
