@@ -3,12 +3,16 @@
 #include <pybind11/stl.h>
 
 #include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "bindings.hpp"
 #include "core/util/input_error.hpp"
 #include "headless/render/panel_hook.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
+#include "ui/panel.hpp"
 #include "scene/run_scene.hpp"
 #include "world/run_world.hpp"
 
@@ -34,7 +38,8 @@ Gl& gl() {
 // Draws run (whose histories and world are given) into a width x height
 // frame: the camera fitted to the run at t = 0 (start), as render does.
 pyb::array draw(const Run& run, const Run& start, const std::vector<scene::History>& histories,
-                const WorldSnapshot* snapshot, const Pose2* object, int width, int height, bool panel) {
+                const WorldSnapshot* snapshot, const Pose2* object, int width, int height, bool panel,
+                const std::vector<std::string>& sections) {
   std::vector<std::uint8_t> rgba;
   {
     Gl& g = gl();
@@ -44,7 +49,7 @@ pyb::array draw(const Run& run, const Run& start, const std::vector<scene::Histo
     scene::build_run_scene(run, histories, snapshot, object, camera, scene::SceneOptions{}, frame);
     g.renderer.draw(frame, camera);
     if (panel) {
-      cli::PanelHook hook = cli::make_panel_hook(run);
+      cli::PanelHook hook = cli::make_panel_hook(run, {}, sections);
       if (!hook) throw InputError("panel", "render(panel=True): the panel is not built in");
       hook(width, height);
     }  // the panel's GL objects are freed here, with the context current
@@ -60,6 +65,20 @@ pyb::array draw(const Run& run, const Run& start, const std::vector<scene::Histo
   return out;
 }
 
+// panel_sections=None is the default panel; a list (or "a,b") names the
+// sections drawn, as render --panel-sections.
+std::vector<std::string> check_sections(const std::optional<std::vector<std::string>>& sections, bool panel) {
+  if (!sections) return {};
+  std::string given;
+  for (const std::string& name : *sections) given.append(given.empty() ? "'" : ", '").append(name).append("'");
+  const auto refuse = [&](const std::string& rule) {
+    throw InputError("panel_sections", "render(panel_sections=[" + given + "]): " + rule);
+  };
+  if (!panel) refuse("chooses the panel's sections, so it needs panel=True");
+  if (const std::string rule = ui::panel_sections_rule(*sections); !rule.empty()) refuse(rule);
+  return *sections;
+}
+
 void check_size(int width, int height) {
   if (width < kMinSide || width > kMaxSide || height < kMinSide || height > kMaxSide) {
     throw InputError("size", "size (" + std::to_string(width) + ", " + std::to_string(height) +
@@ -73,8 +92,10 @@ void check_size(int width, int height) {
 void bind_render(pyb::module_& m) {
   m.def(
       "_render_scenario",
-      [](const PyScenario& s, int width, int height, bool panel) {
+      [](const PyScenario& s, int width, int height, bool panel,
+         const std::optional<std::vector<std::string>>& panel_sections) {
         check_size(width, height);
+        const std::vector<std::string> sections = check_sections(panel_sections, panel);
         // The frame at t = 0, as render's first frame.
         Run run(s.spec);
         RunWorld world(s.spec);
@@ -86,13 +107,15 @@ void bind_render(pyb::module_& m) {
         const std::optional<WorldSnapshot> snapshot = world.snapshot();
         const std::optional<Pose2> object = world.object_pose();
         return draw(run, run, histories, snapshot ? &*snapshot : nullptr, object ? &*object : nullptr, width, height,
-                    panel);
+                    panel, sections);
       },
-      pyb::arg("scenario"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"));
+      pyb::arg("scenario"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"), pyb::arg("panel_sections"));
   m.def(
       "_render_simulation",
-      [](const PySimulation& s, int width, int height, bool panel) {
+      [](const PySimulation& s, int width, int height, bool panel,
+         const std::optional<std::vector<std::string>>& panel_sections) {
         check_size(width, height);
+        const std::vector<std::string> sections = check_sections(panel_sections, panel);
         const Run& run = s.monitored().run();
         const Run start(s.spec());
         // Without props and walls nothing in the world moves on its own, so
@@ -105,9 +128,9 @@ void bind_render(pyb::module_& m) {
           world = &*fresh;
         }
         const WorldSnapshot snapshot = world->snapshot();
-        return draw(run, start, s.histories(), &snapshot, nullptr, width, height, panel);
+        return draw(run, start, s.histories(), &snapshot, nullptr, width, height, panel, sections);
       },
-      pyb::arg("simulation"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"));
+      pyb::arg("simulation"), pyb::arg("width"), pyb::arg("height"), pyb::arg("panel"), pyb::arg("panel_sections"));
 }
 
 }  // namespace mm::py

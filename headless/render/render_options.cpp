@@ -19,22 +19,14 @@ std::vector<std::string> read_panel_sections(const std::string& list, bool panel
     throw InputError("--panel-sections", "option '--panel-sections " + list + "': " + rule);
   };
   if (!panel) refuse("chooses the panel's sections, so it needs --panel");
-  std::string known;
-  for (const ui::PanelSection& s : ui::kPanelSections) known += std::string(known.empty() ? "" : ", ") + s.name;
   std::vector<std::string> names;
-  std::size_t from = 0;
-  while (true) {
+  for (std::size_t from = 0;;) {
     const std::size_t comma = list.find(',', from);
-    const std::string name = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    if (!ui::find_panel_section(name)) {
-      refuse((name.empty() ? std::string("an empty section name") : "unknown section '" + name + "'") +
-             "; give a comma-separated list of " + known);
-    }
-    if (std::find(names.begin(), names.end(), name) != names.end()) refuse("section '" + name + "' is given twice");
-    names.push_back(name);
+    names.push_back(list.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
     if (comma == std::string::npos) break;
     from = comma + 1;
   }
+  if (const std::string rule = ui::panel_sections_rule(names); !rule.empty()) refuse(rule);
   return names;
 }
 

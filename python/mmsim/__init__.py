@@ -232,14 +232,20 @@ class Simulation(_Simulation):
         return self._trace_row()[0]
 
 
-def render(what, size=(1280, 720), panel=False):
+def render(what, size=(1280, 720), panel=False, panel_sections=None):
     """An H x W x 3 uint8 frame, as `mmsim-headless render` draws it: a
     Scenario at t = 0, or a Simulation now (its trail and ghosts included,
-    the camera fitted at t = 0). panel=True draws the window's panel too."""
+    the camera fitted at t = 0). panel=True draws the window's panel too;
+    panel_sections (a list of names, or "switching,joints") draws only
+    those sections, each open, as --panel-sections."""
     width, height = (int(v) for v in size)
+    if isinstance(panel_sections, str):
+        panel_sections = panel_sections.split(",")
+    if panel_sections is not None:
+        panel_sections = [str(s) for s in panel_sections]
     if isinstance(what, _Simulation):
-        return _core._render_simulation(what, width, height, bool(panel))
-    return _core._render_scenario(_core_of(what), width, height, bool(panel))
+        return _core._render_simulation(what, width, height, bool(panel), panel_sections)
+    return _core._render_scenario(_core_of(what), width, height, bool(panel), panel_sections)
 
 
 _SWEEP_TEXT = {"status", "reason"}

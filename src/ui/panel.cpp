@@ -770,6 +770,23 @@ const PanelSection* find_panel_section(const std::string& name) {
   return nullptr;
 }
 
+std::string panel_sections_rule(const std::vector<std::string>& names) {
+  std::string known;
+  for (const PanelSection& s : kPanelSections) known.append(known.empty() ? "" : ", ").append(s.name);
+  if (names.empty()) return "no section named; give a comma-separated list of " + known;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    if (!find_panel_section(name)) {
+      return (name.empty() ? std::string("an empty section name") : "unknown section '" + name + "'") +
+             "; give a comma-separated list of " + known;
+    }
+    if (std::find(names.begin(), names.begin() + static_cast<long>(i), name) != names.begin() + static_cast<long>(i)) {
+      return "section '" + name + "' is given twice";
+    }
+  }
+  return {};
+}
+
 const char* key_help() {
   return "F1 help  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";
 }

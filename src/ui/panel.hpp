@@ -42,6 +42,10 @@ inline constexpr PanelSection kPanelSections[] = {
 };
 // The section called `name` (e.g. "joints"), or null.
 const PanelSection* find_panel_section(const std::string& name);
+// Why names cannot be the sections to draw (one unknown, empty or given
+// twice, or none at all), with the known names; empty when they can. For
+// render --panel-sections and Python's render(panel_sections=...).
+std::string panel_sections_rule(const std::vector<std::string>& names);
 
 struct PanelModel {
   bool interactive = true;  // false in headless frames: widgets show, nothing edits

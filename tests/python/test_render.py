@@ -49,6 +49,29 @@ def test_panel_gives_the_cli_first_frame(cli, tmp_path):
     assert not np.array_equal(panel, mmsim.render(mmsim.load("paper_3r"), size=(960, 540)))
 
 
+def test_panel_sections_give_the_cli_first_frame(cli, tmp_path):
+    frames = cli_frames(cli, tmp_path, "paper_3r", "--size", "960x540", "--duration", "0.01", "--panel",
+                        "--panel-sections", "switching,joints")
+    scenario = mmsim.load("paper_3r")
+    chosen = mmsim.render(scenario, size=(960, 540), panel=True, panel_sections=["switching", "joints"])
+    assert np.array_equal(chosen, frames[0])
+    assert np.array_equal(mmsim.render(scenario, size=(960, 540), panel=True, panel_sections="switching,joints"),
+                          chosen)
+    assert not np.array_equal(chosen, mmsim.render(scenario, size=(960, 540), panel=True))
+
+
+@pytest.mark.parametrize("sections, panel, rule", [
+    (["switching", "jionts"], True, "unknown section 'jionts'; give a comma-separated list of simulation,"),
+    (["joints", "joints"], True, "section 'joints' is given twice"),
+    ([], True, "no section named"),
+    (["joints"], False, "needs panel=True"),
+])
+def test_bad_panel_sections_are_refused_with_the_rule(sections, panel, rule):
+    with pytest.raises(mmsim.InputError) as e:
+        mmsim.render(mmsim.load("paper_3r"), size=(320, 180), panel=panel, panel_sections=sections)
+    assert "panel_sections" in str(e.value) and rule in str(e.value), str(e.value)
+
+
 def test_overrides_change_the_picture_as_in_the_cli(cli, tmp_path):
     frames = cli_frames(cli, tmp_path, "paper_3r", "--size", "200x120", "--duration", "0.01", "--set",
                         "platform.theta=-2.0", "--set", "target.x=0.5")
