@@ -13,8 +13,9 @@
 //   BM_Draw/WHAT                     the draw alone (build and read-back not
 //                                    timed; one pixel read to wait for the
 //                                    rasterizer), with all of the
-//                                    scene or with one part switched off:
-//                                    what each part costs llvmpipe
+//                                    scene, with one part switched off
+//                                    (what each part costs llvmpipe), or
+//                                    with nothing (the fixed cost)
 //   BM_EncodePng/SETTINGS            one fixed frame (t = 1 s) encoded with
 //                                    libpng at several filters and deflate
 //                                    strategies, and with the frames' own
@@ -42,35 +43,54 @@ constexpr int kWidth = 1280, kHeight = 720;
 
 enum class Part { SceneRenderReadback, PngEncode, All };
 
-void BM_Frame(benchmark::State& state, Part part) {
+// The paper scenario drawn at 1280x720: its run, its GL context and
+// renderer, the history behind the trail and ghosts, the fitted camera.
+struct PaperFrame {
   const mm::Scenario scenario = mm::load_scenario_arg("");
-  mm::Simulation sim(scenario);
-  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
+  mm::Simulation sim{scenario};
+  mm::offscreen::OsMesaContext gl{kWidth, kHeight};
   mm::render::Renderer renderer;
-  renderer.init();
-  mm::scene::History history(scenario.sim.dt);
+  mm::scene::History history{scenario.sim.dt};
   const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
-  const mm::scene::SceneOptions options;
   mm::scene::Scene scene;
-  std::vector<std::uint8_t> pixels, png;
-  history.record(sim);
-  for (auto _ : state) {
-    state.PauseTiming();
-    for (int k = 0; k < 33; ++k) {
+
+  PaperFrame() {
+    renderer.init();
+    history.record(sim);
+  }
+  // steps more steps of the run (from the start again at its end).
+  void advance(int steps) {
+    for (int k = 0; k < steps; ++k) {
       if (sim.time() >= scenario.sim.duration) sim.reset();
       sim.step();
       history.record(sim);
     }
+  }
+  void build(const mm::scene::SceneOptions& options) {
+    mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+  }
+  void draw() { renderer.draw(scene, camera); }
+};
+
+constexpr int kStepsPerFrame = 33;  // about 1/30 s of the run at dt = 1 ms
+
+void BM_Frame(benchmark::State& state, Part part) {
+  PaperFrame f;
+  const mm::scene::SceneOptions options;
+  std::vector<std::uint8_t> pixels, png;
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.advance(kStepsPerFrame);
     if (part == Part::PngEncode) {
-      mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
-      renderer.draw(scene, camera);
-      renderer.read_pixels(pixels);
+      f.build(options);
+      f.draw();
+      f.renderer.read_pixels(pixels);
     }
     state.ResumeTiming();
     if (part != Part::PngEncode) {
-      mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
-      renderer.draw(scene, camera);
-      renderer.read_pixels(pixels);
+      f.build(options);
+      f.draw();
+      f.renderer.read_pixels(pixels);
     }
     if (part != Part::SceneRenderReadback) mm::render::encode_png(pixels.data(), kWidth, kHeight, png);
     benchmark::DoNotOptimize(png.data());
@@ -79,25 +99,13 @@ void BM_Frame(benchmark::State& state, Part part) {
 }
 
 void BM_Draw(benchmark::State& state, mm::scene::SceneOptions options) {
-  const mm::Scenario scenario = mm::load_scenario_arg("");
-  mm::Simulation sim(scenario);
-  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
-  mm::render::Renderer renderer;
-  renderer.init();
-  mm::scene::History history(scenario.sim.dt);
-  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
-  mm::scene::Scene scene;
-  history.record(sim);
+  PaperFrame f;
   for (auto _ : state) {
     state.PauseTiming();
-    for (int k = 0; k < 33; ++k) {
-      if (sim.time() >= scenario.sim.duration) sim.reset();
-      sim.step();
-      history.record(sim);
-    }
-    mm::scene::build_scene(sim, history, nullptr, camera, options, scene);
+    f.advance(kStepsPerFrame);
+    f.build(options);
     state.ResumeTiming();
-    renderer.draw(scene, camera);
+    f.draw();
     // llvmpipe rasterizes on its own threads: wait for them by reading one
     // pixel. Not glFinish: OSMesa copies the whole colour buffer into its
     // client memory on every glFinish, 0.1-0.4 ms that a frame never pays
@@ -120,25 +128,27 @@ mm::scene::SceneOptions without_text() {
   return o;
 }
 
+// Every part off: the frame's clear and llvmpipe's fixed cost.
+mm::scene::SceneOptions nothing() {
+  mm::scene::SceneOptions o;
+  for (bool mm::scene::SceneOptions::*part :
+       {&mm::scene::SceneOptions::grid, &mm::scene::SceneOptions::scale_bar, &mm::scene::SceneOptions::world,
+        &mm::scene::SceneOptions::path, &mm::scene::SceneOptions::target, &mm::scene::SceneOptions::trail,
+        &mm::scene::SceneOptions::ghosts, &mm::scene::SceneOptions::ranges, &mm::scene::SceneOptions::ellipse,
+        &mm::scene::SceneOptions::overlay, &mm::scene::SceneOptions::legend}) {
+    o.*part = false;
+  }
+  return o;
+}
+
 // The paper scenario's frame at t = 1 s, as read back (RGBA, bottom up).
 std::vector<std::uint8_t> frame_at_one_second() {
-  const mm::Scenario scenario = mm::load_scenario_arg("");
-  mm::Simulation sim(scenario);
-  mm::offscreen::OsMesaContext gl(kWidth, kHeight);
-  mm::render::Renderer renderer;
-  renderer.init();
-  mm::scene::History history(scenario.sim.dt);
-  const mm::scene::Camera camera = mm::scene::fit_camera(sim, kWidth, kHeight);
-  history.record(sim);
-  while (sim.time() < 1.0) {
-    sim.step();
-    history.record(sim);
-  }
-  mm::scene::Scene scene;
-  mm::scene::build_scene(sim, history, nullptr, camera, mm::scene::SceneOptions{}, scene);
-  renderer.draw(scene, camera);
+  PaperFrame f;
+  while (f.sim.time() < 1.0) f.advance(1);
+  f.build(mm::scene::SceneOptions{});
+  f.draw();
   std::vector<std::uint8_t> pixels;
-  renderer.read_pixels(pixels);
+  f.renderer.read_pixels(pixels);
   return pixels;
 }
 
@@ -159,6 +169,10 @@ using mm::render::PngSettings;
 
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_Draw, nothing, nothing())
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Draw, all, mm::scene::SceneOptions{})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
