@@ -163,16 +163,13 @@ void BM_EncodePng(benchmark::State& state, mm::render::PngSettings settings) {
 }
 
 using mm::render::DeflateStrategy;
-using mm::render::PngFilter;
 using mm::render::PngEncoder;
+using mm::render::PngFilter;
 using mm::render::PngSettings;
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Draw, nothing, nothing())
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Draw, nothing, nothing())->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_CAPTURE(BM_Draw, all, mm::scene::SceneOptions{})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()

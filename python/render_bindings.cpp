@@ -12,8 +12,8 @@
 #include "headless/render/panel_hook.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
-#include "ui/panel.hpp"
 #include "scene/run_scene.hpp"
+#include "ui/panel.hpp"
 #include "world/run_world.hpp"
 
 namespace mm::py {

@@ -32,7 +32,7 @@ std::vector<std::string> read_panel_sections(const std::string& list, bool panel
 
 }  // namespace
 
-const std::vector<std::string> kRenderValueOptions = {"frames", "fps",   "size",      "duration",
+const std::vector<std::string> kRenderValueOptions = {"frames", "fps",   "size",       "duration",
                                                       "plot",   "video", "print-item", "panel-sections"};
 const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 

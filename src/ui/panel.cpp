@@ -147,9 +147,7 @@ void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::st
 
 }  // namespace
 
-std::string see_docs(std::string_view heading) {
-  return "See docs/controller.md, \"" + std::string(heading) + "\".";
-}
+std::string see_docs(std::string_view heading) { return "See docs/controller.md, \"" + std::string(heading) + "\"."; }
 
 std::string param_tooltip(const ParamInfo& row) {
   const std::string symbol = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
@@ -166,7 +164,8 @@ void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequest
   ControllerParams& p = m.draft;
   // The symbol in the notation of the overlay and the plots (ρ', or rho'
   // without the font); a flag is named in words.
-  const std::string key = row.key(), label = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
+  const std::string key = row.key(),
+                    label = row.type == ParamType::Flag ? std::string(row.label) : scene::param_symbol(row);
   const std::string tooltip = param_tooltip(row);
   if (row.type == ParamType::Number) {
     number_field(run, m, r, label, key, &(p.*row.controller_number), tooltip);
@@ -322,8 +321,7 @@ float window_max(const PanelModel& m, int series) {
 // nearest to it in time, and the read-out of that sample as a tooltip.
 // The read-out is also kept in m.readout, for --echo-input.
 void hover_readout(PanelModel& m, const PlotArea& a, const TimeWindow& w, int series, const char* name) {
-  if (!m.interactive || w.samples == nullptr || !ImGui::IsWindowHovered() ||
-      !ImGui::IsMouseHoveringRect(a.p0, a.p1))
+  if (!m.interactive || w.samples == nullptr || !ImGui::IsWindowHovered() || !ImGui::IsMouseHoveringRect(a.p0, a.p1))
     return;
   const int i = w.samples->nearest(w.t(ImGui::GetIO().MousePos.x));
   if (i < 0 || w.samples->time(i) < w.t0) return;
@@ -467,7 +465,8 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (m.interactive) {
     for (const ParamInfo& row : param_table()) {
       if (row.section == "sim") {
-        number_field(run, m, r, scene::param_symbol(row), row.key(), &(m.draft_sim.*row.sim_number), param_tooltip(row));
+        number_field(run, m, r, scene::param_symbol(row), row.key(), &(m.draft_sim.*row.sim_number),
+                     param_tooltip(row));
       }
     }
   } else {
@@ -833,8 +832,8 @@ void validate_drafts(const Run& run, PanelModel& m) {
     for (int i = 0; new_clock && i < run.num_robots(); ++i) {
       if (i == m.robot) continue;
       const Simulation& other = run.robot(i);
-      for (Condition& oc : check_conditions(other.robot_spec().robot, other.controller().params(), other.state(),
-                                            c.dt, c.duration)) {
+      for (Condition& oc :
+           check_conditions(other.robot_spec().robot, other.controller().params(), other.state(), c.dt, c.duration)) {
         if (oc.ok) continue;
         oc.rule = "robot " + std::to_string(i) + ": " + oc.rule;
         m.conditions.push_back(std::move(oc));

@@ -36,9 +36,9 @@ struct PanelSection {
   const char* title;
 };
 inline constexpr PanelSection kPanelSections[] = {
-    {"simulation", "Simulation"}, {"robots", "Robots"},         {"object", "Object"},
-    {"reference", "Reference"},   {"switching", "Switching"},   {"joints", "Joints"},
-    {"conditions", "Conditions"}, {"plots", "Plots"},           {"files", "Scenario and recording"},
+    {"simulation", "Simulation"}, {"robots", "Robots"},       {"object", "Object"},
+    {"reference", "Reference"},   {"switching", "Switching"}, {"joints", "Joints"},
+    {"conditions", "Conditions"}, {"plots", "Plots"},         {"files", "Scenario and recording"},
 };
 // The section called `name` (e.g. "joints"), or null.
 const PanelSection* find_panel_section(const std::string& name);
@@ -107,7 +107,7 @@ struct PanelRequests {
   bool save_scenario = false;
   bool start_recording = false;
   bool stop_recording = false;
-  bool undo = false;           // the last applied edit
+  bool undo = false;  // the last applied edit
   bool redo = false;
   bool reset_to_file = false;  // the chosen robot's parameters as loaded
 };
