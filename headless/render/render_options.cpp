@@ -1,6 +1,5 @@
 #include "headless/render/render_options.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
