@@ -1,4 +1,4 @@
-# mmsim-headless: run, render, sweep, keys. The mains only; OSMesa is its GL
+# mmsim-headless: run, render, sweep, keys, results. The mains only; OSMesa is its GL
 # provider, and it never links SDL or libGL.
 # The panel drawn into a render's frames and the camera that frames them:
 # render's, and the Python module's render() (python/).
@@ -10,6 +10,7 @@ target_link_libraries(mm_headless_frame PUBLIC mm_ui mm_imgui_gl3 mm_render mm_s
 add_executable(mmsim-headless
   keys_command.cpp
   main.cpp
+  results_command.cpp
   run_command.cpp
   sample_replay.cpp
   sweep_args.cpp

@@ -17,5 +17,6 @@ int render_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int sweep_merge_command(const std::vector<std::string>& args);
 int keys_command(const std::vector<std::string>& args);
+int results_command(const std::vector<std::string>& args);
 
 }  // namespace mm::cli

@@ -59,6 +59,8 @@ const Command kCommands[] = {
     {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
     {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",
      "--markdown: every key of a scenario file, as docs/scenario-format.md\n", mm::cli::keys_command},
+    {"results", "list every field of a run's summary: unit, scope, outputs, meaning", "[--markdown]",
+     "--markdown: the results table, as docs/results.md\n", mm::cli::results_command},
 };
 
 // text with every line after the first indented by indent spaces.

@@ -59,7 +59,7 @@ void bind_sweep(pyb::module_& m) {
           };
           study::run_range(spec, base, {0, samples}, static_cast<int>(threads), hooks);
         }
-        return pyb::make_tuple(columns, rows);
+        return pyb::make_tuple(columns, study::csv_column_types(layout), rows);
       },
       pyb::arg("scenario"), pyb::arg("samples"), pyb::arg("seed"), pyb::arg("threads"), pyb::arg("duration"),
       pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"));

@@ -35,6 +35,7 @@ target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 
 mm_test(simulation_test core/sim/simulation_test.cpp)
 mm_test(robot_monitor_test core/sim/robot_monitor_test.cpp)
+mm_test(result_fields_test core/sim/result_fields_test.cpp)
 mm_test(interval_budget_test core/sim/interval_budget_test.cpp)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
@@ -95,6 +96,9 @@ mm_test(sweep_test core/study/sweep_test.cpp)
 mm_test(settle_detector_test core/study/settle_detector_test.cpp)
 mm_test(progress_test core/util/progress_test.cpp)
 mm_test(number_text_test core/util/number_text_test.cpp)
+mm_test(results_command_test headless/results_command_test.cpp)
+target_compile_definitions(results_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(results_command_test mmsim-headless)
 mm_test(keys_command_test headless/keys_command_test.cpp)
 target_compile_definitions(keys_command_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>" MMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(keys_command_test mmsim-headless)
@@ -110,6 +114,10 @@ add_test(NAME docs.links COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_
 add_test(NAME docs.commands COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/check_docs.py commands
          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mmsim-headless>)
 set_tests_properties(docs.commands PROPERTIES TIMEOUT 300)
+# The C++ examples of docs/adding-a-key.md compile (tests/docs/compile_examples.py).
+add_test(NAME docs.examples COMMAND ${MM_SYSTEM_PYTHON} ${MM_TESTS_DIR}/docs/compile_examples.py ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CXX_COMPILER} "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+         ${PROJECT_SOURCE_DIR}/docs/adding-a-key.md)
 
 mm_test(help_test headless/help_test.cpp)
 target_compile_definitions(help_test PRIVATE MMSIM_HEADLESS_BIN="$<TARGET_FILE:mmsim-headless>")

@@ -248,10 +248,6 @@ def render(what, size=(1280, 720), panel=False, panel_sections=None):
     return _core._render_scenario(_core_of(what), width, height, bool(panel), panel_sections)
 
 
-_SWEEP_TEXT = {"status", "reason"}
-_SWEEP_INT = {"index"}
-
-
 def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None,
           early_stop=True):
     """The rows of `mmsim-headless sweep` (samples, seed, --vary "KEY=LO:HI"
@@ -261,14 +257,15 @@ def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), mar
     sample runs to its end (only the steps column differs)."""
     if isinstance(vary, str):
         vary = [vary]
-    columns, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
+    columns, types, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
                                  margin, target_radius, bool(early_stop))
+    # Each column's type comes with it (core/study/sweep_csv.hpp, csv_column_types).
     fields = []
-    for i, name in enumerate(columns):
-        if name in _SWEEP_TEXT:
+    for i, (name, kind) in enumerate(zip(columns, types)):
+        if kind == "text":
             width = max([1] + [len(r[i]) for r in rows])
             fields.append((name, f"<U{width}"))
-        elif name in _SWEEP_INT:
+        elif kind == "int":
             fields.append((name, "<i8"))
         else:
             fields.append((name, "<f8"))

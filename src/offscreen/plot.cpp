@@ -36,20 +36,6 @@ std::string tick_text(double v, double step) {
 
 std::string number_text(double v) { return mm::number_text(v, NumberStyle::Digits6); }
 
-int level(Mode m) {  // bottom to top: e, m, p, t
-  switch (m) {
-    case Mode::E:
-      return 0;
-    case Mode::M:
-      return 1;
-    case Mode::P:
-      return 2;
-    case Mode::T:
-      return 3;
-  }
-  return 0;
-}
-
 struct Panel {
   float x0, y0, x1, y1;  // [px], y down
   float width() const { return x1 - x0; }
@@ -68,12 +54,12 @@ void time_grid(Canvas& cv, const Panel& p, double t_end, double step, bool label
 }
 
 void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_end) {
-  const auto level_y = [&](int lv) { return p.y1 - (static_cast<float>(lv) + 0.5f) * p.height() / 4; };
-  for (int lv = 0; lv < 4; ++lv) {
+  const auto level_y = [&](int lv) { return p.y1 - (static_cast<float>(lv) + 0.5f) * p.height() / kModeCount; };
+  for (int lv = 0; lv < kModeCount; ++lv) {
     cv.line(p.x0, level_y(lv), p.x1, level_y(lv), 1.0f, palette::grid_minor, Layer::Grid);
   }
   for (const ModeInfo& m : kModeTable) {
-    cv.text(std::string(1, m.letter), p.x0 - 8.0f, level_y(level(m.mode)), 1.0f, 0.5f, palette::ink);
+    cv.text(std::string(1, m.letter), p.x0 - 8.0f, level_y(mode_index(m.mode)), 1.0f, 0.5f, palette::ink);
   }
   if (series.size() == 0) return;
   const auto x_of = [&](double t) { return p.x0 + static_cast<float>(t / t_end) * p.width(); };
@@ -83,9 +69,10 @@ void mode_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_e
     const Mode m = series.mode(start);
     const float xa = x_of(series.t(start));
     const float xb = x_of(i < series.size() ? series.t(i) : series.t(i - 1));
-    cv.line(xa, level_y(level(m)), xb, level_y(level(m)), 2.5f, scene::mode_color(m), Layer::Robot);
+    cv.line(xa, level_y(mode_index(m)), xb, level_y(mode_index(m)), 2.5f, scene::mode_color(m), Layer::Robot);
     if (i < series.size()) {
-      cv.line(xb, level_y(level(m)), xb, level_y(level(series.mode(i))), 1.0f, palette::ink_muted, Layer::Path);
+      cv.line(xb, level_y(mode_index(m)), xb, level_y(mode_index(series.mode(i))), 1.0f, palette::ink_muted,
+              Layer::Path);
     }
     start = i;
   }
@@ -269,11 +256,10 @@ void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& inf
     // rho always in view with some room above; spikes past 2 rho are clipped.
     const auto jp = [&](size_t i) { return sr.jpinv(i); };
     const double jp_max = std::max(1.2 * c.rho, std::min(1.05 * peak_of(sr, 0.0, jp), 2.0 * c.rho));
-    value_panel(
-        cv, jpinv, sr, t_end, jp_max,
-        {{key_symbol("rho") + " = " + number_text(c.rho), c.rho, false},
-         {key_symbol("rho_switch") + " = " + number_text(c.rho_switch), c.rho_switch, true}},
-        jp);
+    value_panel(cv, jpinv, sr, t_end, jp_max,
+                {{key_symbol("rho") + " = " + number_text(c.rho), c.rho, false},
+                 {key_symbol("rho_switch") + " = " + number_text(c.rho_switch), c.rho_switch, true}},
+                jp);
     const auto df = [&](size_t i) { return sr.d_feas(i); };
     const double df_max = 1.05 * peak_of(sr, 1.5 * c.eps_e_switch, df);
     value_panel(cv, dfeas, sr, t_end, df_max,

@@ -7,6 +7,7 @@
 // of purple reads as "switching", which is what the overlay says too.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -30,12 +31,6 @@ inline Color with_alpha(Color c, float a) {
 }
 
 namespace palette {
-
-// The mode colours, from the mode table (core/control/mode.hpp).
-inline const Color mode_e = srgb(mode_info(Mode::E).srgb);
-inline const Color mode_m = srgb(mode_info(Mode::M).srgb);
-inline const Color mode_p = srgb(mode_info(Mode::P).srgb);
-inline const Color mode_t = srgb(mode_info(Mode::T).srgb);
 
 inline const Color grid_minor = srgb(0xDCDCDA);
 inline const Color grid_major = srgb(0xBDBDBA);
@@ -70,18 +65,12 @@ inline const Color grab = srgb(0xFFB000, 0.8f);
 
 }  // namespace palette
 
-inline const Color& mode_color(Mode m) {
-  switch (m) {
-    case Mode::E:
-      return palette::mode_e;
-    case Mode::M:
-      return palette::mode_m;
-    case Mode::P:
-      return palette::mode_p;
-    case Mode::T:
-      return palette::mode_t;
-  }
-  return palette::ink;
-}
+// The mode colours, from the mode table (core/control/mode.hpp), in its order.
+inline const std::array<Color, kModeCount> kModeColors = [] {
+  std::array<Color, kModeCount> c{};
+  for (const ModeInfo& m : kModeTable) c[static_cast<std::size_t>(mode_index(m.mode))] = srgb(m.srgb);
+  return c;
+}();
+inline const Color& mode_color(Mode m) { return kModeColors[static_cast<std::size_t>(mode_index(m))]; }
 
 }  // namespace mm::scene

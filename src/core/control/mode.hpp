@@ -20,14 +20,25 @@ struct ModeInfo {
   std::uint32_t srgb;  // 0xRRGGBB
 };
 
-inline constexpr ModeInfo kModeTable[4] = {
+inline constexpr int kModeCount = 4;
+inline constexpr ModeInfo kModeTable[kModeCount] = {
     {Mode::E, 'e', "end-effector task", "e  end-effector task", 0x0072B2},
     {Mode::M, 'm', "arm reconfigures", "m  arm reconfigures", 0xE69F00},
     {Mode::P, 'p', "platform turns", "p  platform turns", 0x009E73},
     {Mode::T, 't', "transition", "t  transition", 0xCC79A7},
 };
 
-inline const ModeInfo& mode_info(Mode m) { return kModeTable[static_cast<int>(m) & 3]; }
+// The table is indexed by Mode: a mode's row, its plot level (bottom to
+// top e, m, p, t) and its slot in per-mode counts are this index.
+inline constexpr int mode_index(Mode m) { return static_cast<int>(m) & 3; }
+inline const ModeInfo& mode_info(Mode m) { return kModeTable[mode_index(m)]; }
+constexpr bool mode_table_in_order() {
+  for (int i = 0; i < kModeCount; ++i) {
+    if (mode_index(kModeTable[i].mode) != i) return false;
+  }
+  return true;
+}
+static_assert(mode_table_in_order(), "kModeTable is indexed by Mode");
 inline char mode_char(Mode m) { return mode_info(m).letter; }
 
 // Where the controller is in its switching sequence.

@@ -8,6 +8,7 @@ add_library(mm_sim STATIC
   run.cpp
   run_monitor.cpp
   simulation.cpp
+  result_fields.cpp
   summary_format.cpp
   trace_writer.cpp
   transport.cpp)

@@ -15,26 +15,6 @@ bool ee_held(const ModeState& m) {
 }
 }  // namespace
 
-const char* guarantee_name(Guarantee g) {
-  switch (g) {
-    case Guarantee::Rho:
-      return "(10) ||J^+|| <= rho in e and the first half of e -> t";
-    case Guarantee::EpsE:
-      return "(11) d(q, F^c) >= eps^e in every mode";
-    case Guarantee::EeHold:
-      return "EE held still in m and p";
-    case Guarantee::Align:
-      return "|align| >= eps^m in m and the first half of m -> t -> p";
-    case Guarantee::Bounds:
-      return "input bounds (8)";
-    case Guarantee::Sequence:
-      return "allowed mode sequences only";
-    case Guarantee::Count:
-      break;
-  }
-  return "?";
-}
-
 void RobotMonitor::breach(Guarantee g, double t, double value, bool larger_is_worse) {
   Breach& b = sum_.broken[static_cast<int>(g)];
   if (b.steps++ == 0) {
@@ -51,7 +31,7 @@ void RobotMonitor::observe(const Simulation& sim) {
   const ControllerParams& p = sim.controller().params();
   const double t = sim.time();
   if (!started_ || m.mode != last_mode_) {
-    ++sum_.intervals[static_cast<int>(m.mode)];
+    ++sum_.intervals[static_cast<std::size_t>(mode_index(m.mode))];
     // The sequence: a t joins the mode before it to the one after it, by
     // an allowed pair (Fig. 3), and nothing else follows anything.
     if (started_) {

@@ -25,7 +25,35 @@ enum class Guarantee : int {
   Sequence,  // only e->t->m, m->t->e, m->t->p, p->t->m
   Count
 };
-const char* guarantee_name(Guarantee g);  // e.g. "(10) ||J^+|| <= rho in e"
+inline constexpr int kGuaranteeCount = static_cast<int>(Guarantee::Count);
+
+// The one table of the guarantees, indexed by Guarantee: the summaries'
+// names, and for those a sweep flags, the suffix of its CSV column
+// (viol_rho) and the sweep summary's words for a breach.
+struct GuaranteeInfo {
+  Guarantee guarantee;
+  const char* name;    // "(10) ||J^+|| <= rho in e and the first half of e -> t"
+  const char* column;  // "rho" (the column viol_rho); nullptr: no column
+  const char* breach;  // the sweep summary's "(10) ||J^+|| > rho"; with a column only
+  const char* tag;     // the sweep summary's short name, "(10)"; with a column only
+};
+inline constexpr GuaranteeInfo kGuaranteeTable[kGuaranteeCount] = {
+    {Guarantee::Rho, "(10) ||J^+|| <= rho in e and the first half of e -> t", "rho", "(10) ||J^+|| > rho", "(10)"},
+    {Guarantee::EpsE, "(11) d(q, F^c) >= eps^e in every mode", "eps_e", "(11) d(q, F^c) < eps_e", "(11)"},
+    // The tolerance is kEeHoldTolerance (robot_monitor_test checks the words).
+    {Guarantee::EeHold, "EE held still in m and p", "ee_hold", "EE hold > 1e-05 m", "EE hold"},
+    {Guarantee::Align, "|align| >= eps^m in m and the first half of m -> t -> p", nullptr, nullptr, nullptr},
+    {Guarantee::Bounds, "input bounds (8)", nullptr, nullptr, nullptr},
+    {Guarantee::Sequence, "allowed mode sequences only", nullptr, nullptr, nullptr},
+};
+constexpr bool guarantee_table_in_order() {
+  for (int g = 0; g < kGuaranteeCount; ++g) {
+    if (static_cast<int>(kGuaranteeTable[g].guarantee) != g) return false;
+  }
+  return true;
+}
+static_assert(guarantee_table_in_order(), "kGuaranteeTable is indexed by Guarantee");
+inline const char* guarantee_name(Guarantee g) { return kGuaranteeTable[static_cast<int>(g)].name; }
 
 // Where a guarantee was broken: the first time, the worst value, and the
 // number of observed states that broke it.
@@ -39,8 +67,8 @@ struct RobotSummary {
   bool converged = false;                                         // ends in e with ||p_e - p_ref|| <= tolerance
   double t_converged = std::numeric_limits<double>::quiet_NaN();  // start of the final converged stretch [s]
   double final_error = 0.0;                                       // ||p_e - p_ref|| at the end [m]
-  std::array<int, 4> intervals{};  // maximal intervals per mode, indexed by Mode (e, m, p, t)
-  double max_jpinv_e = 0.0;        // max ||J^+|| over e and first halves of t that left e
+  std::array<int, kModeCount> intervals{};  // maximal intervals per mode, indexed by Mode (e, m, p, t)
+  double max_jpinv_e = 0.0;                 // max ||J^+|| over e and first halves of t that left e
   double min_d_feas = std::numeric_limits<double>::infinity();  // min d(q, F^c) over the run
   double max_ee_drift_mp = 0.0;                                 // largest EE displacement within one m/p stretch [m]
   // Path tracking in e: ||p_e - p_ref|| over the observed states in mode e
@@ -57,7 +85,8 @@ struct RobotSummary {
   double push_distance = std::numeric_limits<double>::quiet_NaN();
   long wall_overlap_steps = 0;  // steps with a robot body inside a wall (Box2D world; caller fills)
   double wall_s = 0.0;          // filled by the caller
-  std::array<Breach, static_cast<int>(Guarantee::Count)> broken{};
+  std::array<Breach, kGuaranteeCount> broken{};
+  bool broke(Guarantee g) const { return broken[static_cast<int>(g)].steps > 0; }
   bool guarantees_kept() const {
     for (const Breach& b : broken) {
       if (b.steps > 0) return false;

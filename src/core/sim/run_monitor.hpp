@@ -36,6 +36,13 @@ struct RunSummary {
   double final_error = 0.0;                                       // largest robot final error [m]
   long steps = 0;
   double wall_s = 0.0;  // filled by the caller
+  // Whether any robot broke g.
+  bool broke(Guarantee g) const {
+    for (const RobotSummary& r : robots) {
+      if (r.broke(g)) return true;
+    }
+    return false;
+  }
   bool guarantees_kept() const {
     for (const RobotSummary& r : robots) {
       if (!r.guarantees_kept()) return false;

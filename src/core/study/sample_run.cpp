@@ -24,15 +24,6 @@ std::vector<RobotDraw> robot_draws(const RunSpec& run) {
   return draws;
 }
 
-bool broke(const RobotSummary& s, Guarantee g) { return s.broken[static_cast<int>(g)].steps > 0; }
-
-bool broke(const RunSummary& s, Guarantee g) {
-  for (const RobotSummary& r : s.robots) {
-    if (broke(r, g)) return true;
-  }
-  return false;
-}
-
 SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop) {
   SampleResult r;
   r.index = setup.index;

@@ -35,10 +35,6 @@ struct SampleResult {
 // The drawn values of a sample's run, robot by robot.
 std::vector<RobotDraw> robot_draws(const RunSpec& run);
 
-// Whether robot summary s broke guarantee g, or any robot of the run did.
-bool broke(const RobotSummary& s, Guarantee g);
-bool broke(const RunSummary& s, Guarantee g);
-
 // The run lasts `duration` [s] if given, else the run's sim.duration.
 // early_stop: stop once the run has settled (settle_detector.hpp); every
 // column of the sample's row but steps and wall_s is then the same as

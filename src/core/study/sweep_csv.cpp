@@ -1,9 +1,9 @@
 #include "core/study/sweep_csv.hpp"
+#include "core/sim/result_fields.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/number_text.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -23,34 +23,56 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-// One robot alone: its results. Every robot of a transport: the same, but
-// for converged, t_converged, final_error and steps, which are the run's.
-constexpr const char* kResultColumns[] = {
-    "converged",   "t_converged", "final_error",     "intervals_e", "intervals_m", "intervals_p",  "intervals_t",
-    "max_jpinv_e", "min_d_feas",  "max_ee_drift_mp", "viol_rho",    "viol_eps_e",  "viol_ee_hold", "steps"};
-constexpr const char* kRobotColumns[] = {"intervals_e", "intervals_m", "intervals_p",     "intervals_t",
-                                         "max_jpinv_e", "min_d_feas",  "max_ee_drift_mp", "viol_rho",
-                                         "viol_eps_e",  "viol_ee_hold"};
-constexpr Guarantee kFlagged[] = {Guarantee::Rho, Guarantee::EpsE, Guarantee::EeHold};
-
 // Appends ",field" (in place: GCC 12 warns falsely on "," + std::string).
 void add(std::string& row, const std::string& field) {
   row += ',';
   row += field;
 }
 
-std::string bit(bool v) { return v ? "1" : "0"; }
-
 // The column prefix of robot i in a transport, as in the trace: "r0.".
 std::string robot_prefix(std::size_t i) { return robot_column_prefix(static_cast<int>(i)); }
 
-// intervals_e .. viol_ee_hold of one robot.
-void add_robot_results(std::string& row, const RobotSummary& s) {
-  for (const int count : s.intervals) add(row, std::to_string(count));
-  add(row, num10(s.max_jpinv_e));
-  add(row, num10(s.min_d_feas));
-  add(row, num10(s.max_ee_drift_mp));
-  for (const Guarantee g : kFlagged) add(row, bit(broke(s, g)));
+// The result columns of the fields written to `output` (core/sim/result_fields.hpp).
+template <class S>
+void add_columns(std::string& h, std::span<const ResultField<S>> fields, unsigned output, const std::string& prefix) {
+  for (const ResultField<S>& f : fields) {
+    if (!(f.outputs & output)) continue;
+    for (const std::string& c : result_columns(f.name, f.kind)) add(h, prefix + c);
+  }
+}
+
+// A field's values in the CSV: flags 1 or 0, counts whole, reals with 10
+// significant digits.
+template <class S>
+void add_values(std::string& row, const ResultField<S>& f, const S& s) {
+  const auto one = [&](int slot) {
+    const double v = f.read(s, slot);
+    switch (f.kind) {
+      case ResultKind::Flag:
+      case ResultKind::PerGuarantee:
+        return std::string(v != 0 ? "1" : "0");
+      case ResultKind::Count:
+      case ResultKind::PerMode:
+        return std::to_string(static_cast<long>(v));
+      default:
+        return num10(v);
+    }
+  };
+  if (f.kind == ResultKind::PerMode) {
+    for (int m = 0; m < kModeCount; ++m) add(row, one(m));
+  } else if (f.kind == ResultKind::PerGuarantee) {
+    for (const GuaranteeInfo& g : kGuaranteeTable) {
+      if (g.column) add(row, one(static_cast<int>(g.guarantee)));
+    }
+  } else {
+    add(row, one(0));
+  }
+}
+
+void add_robot_values(std::string& row, const RobotSummary& s, unsigned output) {
+  for (const RobotResultField& f : robot_result_fields()) {
+    if (f.outputs & output) add_values(row, f, s);
+  }
 }
 
 std::size_t column_count(const CsvLayout& layout) { return split_csv(csv_header(layout)).size(); }
@@ -71,24 +93,34 @@ std::string csv_header(const CsvLayout& layout) {
   if (!layout.transport) {
     for (int i = 1; i <= layout.joints.front(); ++i) add(h, "q0_" + std::to_string(i));
     for (const char* c : {"theta0", "target_x", "target_y"}) add(h, c);
-    for (const char* c : kResultColumns) add(h, c);
+    add_columns(h, robot_result_fields(), kCsv, "");
   } else {
     for (std::size_t r = 0; r < layout.joints.size(); ++r) {
       const std::string p = robot_prefix(r);
       for (int i = 1; i <= layout.joints[r]; ++i) add(h, p + "q0_" + std::to_string(i));
       for (const char* c : {"theta0", "x0", "y0"}) add(h, p + c);
     }
-    for (const char* c : {"converged", "t_converged", "final_error"}) add(h, c);
-    for (std::size_t r = 0; r < layout.joints.size(); ++r) {
-      for (const char* c : kRobotColumns) add(h, robot_prefix(r) + c);
+    for (const RunResultField& f : run_result_fields()) {
+      if (!(f.outputs & kCsv)) continue;
+      if (f.kind != ResultKind::Robots) {
+        for (const std::string& c : result_columns(f.name, f.kind)) add(h, c);
+        continue;
+      }
+      for (std::size_t r = 0; r < layout.joints.size(); ++r) {
+        add_columns(h, robot_result_fields(), kCsvEach, robot_prefix(r));
+      }
     }
-    for (const char* c :
-         {"viol_rho", "viol_eps_e", "viol_ee_hold", "path_s", "max_grasp_stretch", "max_object_error", "steps"})
-      add(h, c);
   }
-  add(h, "wall_s");
   add(h, "reason");
   return h;
+}
+
+std::vector<std::string> csv_column_types(const CsvLayout& layout) {
+  std::vector<std::string> types;
+  for (const std::string& c : split_csv(csv_header(layout))) {
+    types.emplace_back(c == "index" ? "int" : c == "status" || c == "reason" ? "text" : "float");
+  }
+  return types;
 }
 
 std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
@@ -104,16 +136,13 @@ std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
   const RunSummary& s = r.summary;
   if (!layout.transport) {
     const RobotDraw& d = r.robots.front();
-    const RobotSummary& o = s.robots.front();
+    RobotSummary o = s.robots.front();
+    o.wall_s = s.wall_s;  // the sample's, as in a single robot's summary
     for (int i = 0; i < d.n; ++i) add(row, exact_number(d.q0[i]));
     add(row, exact_number(d.theta0));
     add(row, exact_number(d.target.x()));
     add(row, exact_number(d.target.y()));
-    add(row, bit(o.converged));
-    add(row, num10(o.t_converged));
-    add(row, num10(o.final_error));
-    add_robot_results(row, o);
-    add(row, std::to_string(o.steps));
+    add_robot_values(row, o, kCsv);
   } else {
     for (const RobotDraw& d : r.robots) {
       for (int i = 0; i < d.n; ++i) add(row, exact_number(d.q0[i]));
@@ -121,20 +150,15 @@ std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
       add(row, exact_number(d.platform.x()));
       add(row, exact_number(d.platform.y()));
     }
-    add(row, bit(s.converged));
-    add(row, num10(s.t_converged));
-    add(row, num10(s.final_error));
-    for (const RobotSummary& o : s.robots) add_robot_results(row, o);
-    for (const Guarantee g : kFlagged) add(row, bit(broke(s, g)));
-    const TransportSummary& t = *s.transport;
-    add(row, num10(t.path_s));
-    add(row, num10(t.max_grasp_stretch));
-    add(row, num10(t.max_object_error));
-    add(row, std::to_string(s.steps));
+    for (const RunResultField& f : run_result_fields()) {
+      if (!(f.outputs & kCsv)) continue;
+      if (f.kind != ResultKind::Robots) {
+        add_values(row, f, s);
+        continue;
+      }
+      for (const RobotSummary& o : s.robots) add_robot_values(row, o, kCsvEach);
+    }
   }
-  char wall[32];
-  std::snprintf(wall, sizeof wall, "%.6f", s.wall_s);
-  add(row, wall);
   add(row, "");
   return row;
 }
@@ -199,9 +223,10 @@ RowDigest digest_row(const std::vector<std::string>& header, const std::vector<s
   d.converged = number("converged") != 0;
   d.t_converged = number("t_converged");
   d.final_error = number("final_error");
-  d.viol_rho = number("viol_rho") != 0;
-  d.viol_eps_e = number("viol_eps_e") != 0;
-  d.viol_ee_hold = number("viol_ee_hold") != 0;
+  for (const GuaranteeInfo& g : kGuaranteeTable) {
+    if (g.column)
+      d.broke[static_cast<int>(g.guarantee)] = number((std::string(kViolationFlags) + "_" + g.column).c_str()) != 0;
+  }
   return d;
 }
 

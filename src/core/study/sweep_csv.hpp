@@ -3,6 +3,7 @@
 // docs/headless.md ("sweep").
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,10 @@ struct CsvLayout {
 CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base);
 
 std::string csv_header(const CsvLayout& layout);
+// What each column of csv_header holds, for readers that type them (the
+// Python module): "int" (index), "text" (status, reason) or "float" (every
+// other: drawn values and results, empty where a rejected row has none).
+std::vector<std::string> csv_column_types(const CsvLayout& layout);
 // One line without its '\n'. Drawn values read back exactly; results have
 // 10 significant digits; the reason is quoted.
 std::string csv_row(const SampleResult& r, const CsvLayout& layout);
@@ -43,7 +48,7 @@ struct RowDigest {
   std::string status;  // ok, rejected or nonfinite
   bool converged = false;
   double t_converged = 0.0, final_error = 0.0;
-  bool viol_rho = false, viol_eps_e = false, viol_ee_hold = false;
+  std::array<bool, kGuaranteeCount> broke{};  // by Guarantee; the flagged ones only (kGuaranteeTable's columns)
   std::string reason;
 };
 // Throws std::invalid_argument when a column is missing or a field is malformed.

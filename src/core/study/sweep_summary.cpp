@@ -1,6 +1,7 @@
 #include "core/study/sweep_summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -17,7 +18,8 @@ double percentile(const std::vector<double>& sorted, double p) {
 std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   std::vector<RowDigest> by_index = rows;
   std::sort(by_index.begin(), by_index.end(), [](const RowDigest& a, const RowDigest& b) { return a.index < b.index; });
-  long run = 0, converged = 0, rejected = 0, nonfinite = 0, v_rho = 0, v_eps = 0, v_hold = 0;
+  long run = 0, converged = 0, rejected = 0, nonfinite = 0;
+  std::array<long, kGuaranteeCount> broken{};  // samples that broke each guarantee
   std::vector<double> times;
   std::vector<const RowDigest*> failed, slow;
   for (const RowDigest& r : by_index) {
@@ -27,9 +29,8 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
     }
     ++run;
     nonfinite += r.status == "nonfinite";
-    v_rho += r.viol_rho;
-    v_eps += r.viol_eps_e;
-    v_hold += r.viol_ee_hold;
+    for (int g = 0; g < kGuaranteeCount; ++g)
+      broken[static_cast<std::size_t>(g)] += r.broke[static_cast<std::size_t>(g)];
     if (r.converged) {
       ++converged;
       times.push_back(r.t_converged);
@@ -60,8 +61,11 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
     o << "time to target   p50 " << percentile(times, 50) << " s, p90 " << percentile(times, 90) << " s, p99 "
       << percentile(times, 99) << " s, max " << times.back() << " s\n";
   }
-  o << "violations       (10) ||J^+|| > rho: " << v_rho << ", (11) d(q, F^c) < eps_e: " << v_eps << ", EE hold > "
-    << kEeHoldTolerance << " m: " << v_hold << ", non-finite: " << nonfinite << "\n";
+  o << "violations      ";
+  for (const GuaranteeInfo& g : kGuaranteeTable) {
+    if (g.column) o << " " << g.breach << ": " << broken[static_cast<std::size_t>(g.guarantee)] << ",";
+  }
+  o << " non-finite: " << nonfinite << "\n";
   const auto list = [&](const char* title, const std::vector<const RowDigest*>& items, auto&& what) {
     if (items.empty()) return;
     o << title;
@@ -87,14 +91,14 @@ std::string sweep_summary_text(const std::vector<RowDigest>& rows, int worst) {
   for (const RowDigest& r : by_index) {
     if (r.status == "rejected")
       refused.push_back(&r);
-    else if (r.viol_rho || r.viol_eps_e || r.viol_ee_hold || r.status == "nonfinite")
+    else if (!std::none_of(r.broke.begin(), r.broke.end(), [](bool b) { return b; }) || r.status == "nonfinite")
       broke.push_back(&r);
   }
   list("violating       ", broke, [](const RowDigest& r) {
     std::string w;
-    if (r.viol_rho) w += "(10) ";
-    if (r.viol_eps_e) w += "(11) ";
-    if (r.viol_ee_hold) w += "EE hold ";
+    for (const GuaranteeInfo& g : kGuaranteeTable) {
+      if (g.column && r.broke[static_cast<std::size_t>(g.guarantee)]) w += std::string(g.tag) + " ";
+    }
     if (r.status == "nonfinite") w += "non-finite ";
     w.pop_back();
     return w;

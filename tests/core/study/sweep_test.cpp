@@ -177,7 +177,7 @@ TEST(SweepSummary, CountsAndNamesTheWorst) {
   };
   row(3, "ok", true, 12.0, 1e-4);
   row(1, "ok", true, 30.0, 1e-4);
-  row(0, "ok", false, 0, 0.5)->viol_rho = true;
+  row(0, "ok", false, 0, 0.5)->broke[static_cast<int>(Guarantee::Rho)] = true;
   row(2, "ok", false, 0, 2.0);
   row(4, "rejected", false, 0, 0)->reason = "key 'controller.rho_switch': rho' < rho";
   const std::string text = sweep_summary_text(rows);
