@@ -11,14 +11,11 @@
 #include "core/io/scenario_loader.hpp"
 #include "fuzz/scenario_invariants.hpp"
 
-// DryRun::Skip: the chattering rule's dry run is a simulation as long as
-// the run itself (up to 60 s of model time), not input handling; with it,
-// one input could take longer than the fuzzer's per-input limit.
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   mm::Scenario scenario;
   try {
-    scenario = mm::load_scenario_text(text, "fuzz.toml", {}, mm::DryRun::Skip);
+    scenario = mm::load_scenario_text(text, "fuzz.toml", {});
   } catch (const mm::InputError& e) {
     if (std::string_view(e.what()).empty()) mm::fuzz::report_bug("InputError without a message");
     return 0;

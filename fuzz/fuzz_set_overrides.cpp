@@ -18,9 +18,6 @@ constexpr std::size_t kMaxOverrides = 16;  // more adds nothing but time
 
 }  // namespace
 
-// DryRun::Skip: the chattering rule's dry run is a simulation as long as
-// the run itself (up to 60 s of model time), not input handling; with it,
-// one input could take longer than the fuzzer's per-input limit.
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view rest(reinterpret_cast<const char*>(data), size);
   mm::Scenario scenario;
@@ -32,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
       overrides.push_back(mm::parse_override(line));
     }
-    scenario = mm::load_scenario_text(mm::default_scenario_text(), "<built-in paper_3r>", overrides, mm::DryRun::Skip);
+    scenario = mm::load_scenario_text(mm::default_scenario_text(), "<built-in paper_3r>", overrides);
   } catch (const mm::InputError& e) {
     if (std::string_view(e.what()).empty()) mm::fuzz::report_bug("InputError without a message");
     return 0;

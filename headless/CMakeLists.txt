@@ -1,4 +1,4 @@
-# mmsim-headless: run, render, sweep, keys, results. The mains only; OSMesa is its GL
+# mmsim-headless: run, render, sweep, keys, results, check. The mains only; OSMesa is its GL
 # provider, and it never links SDL or libGL.
 # The panel drawn into a render's frames and the camera that frames them:
 # render's, and the Python module's render() (python/).
@@ -8,6 +8,7 @@ target_include_directories(mm_headless_frame PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mm_headless_frame PUBLIC mm_ui mm_imgui_gl3 mm_render mm_scene mm_core PkgConfig::OSMESA)
 
 add_executable(mmsim-headless
+  check_command.cpp
   keys_command.cpp
   main.cpp
   results_command.cpp

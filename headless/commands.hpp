@@ -18,5 +18,6 @@ int sweep_command(const std::vector<std::string>& args);
 int sweep_merge_command(const std::vector<std::string>& args);
 int keys_command(const std::vector<std::string>& args);
 int results_command(const std::vector<std::string>& args);
+int check_command(const std::vector<std::string>& args);
 
 }  // namespace mm::cli

@@ -96,8 +96,9 @@ void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view 
         << "| --- | --- | --- | --- | --- | --- |\n";
     }
     // The notation of the panel, the overlay and the plots (εᵉ', not ε^e').
-    o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | " << (p.unit.empty() ? "–" : std::string(p.unit)) << " | "
-      << default_text(p, s) << " | " << rule_text(p) << " | " << meaning_cell(p) << " |\n";
+    o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | "
+      << (p.unit.empty() ? "–" : std::string(p.unit)) << " | " << default_text(p, s) << " | " << rule_text(p) << " | "
+      << meaning_cell(p) << " |\n";
   }
 }
 
@@ -148,7 +149,7 @@ std::string plain(const Scenario& s) {
 int keys_command(const std::vector<std::string>& args) {
   const Args a = parse_args(args, {}, {"markdown"});
   if (!a.scenario.empty()) throw InputError(a.scenario, "keys takes no scenario: '" + a.scenario + "'");
-  const Scenario s = load_scenario_arg("", {}, DryRun::Skip);
+  const Scenario s = load_scenario_arg("", {});
   std::cout << (a.has("markdown") ? markdown(s) : plain(s));
   std::cout.flush();
   if (!std::cout) throw IoError("writing the keys to standard output failed");

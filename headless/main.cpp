@@ -59,6 +59,13 @@ const Command kCommands[] = {
     {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
     {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",
      "--markdown: every key of a scenario file, as docs/scenario-format.md\n", mm::cli::keys_command},
+    {"check", "list every load-time condition, and the values that would pass a failed one",
+     "[SCENARIO] [--fix OUT.toml] [--set KEY=VALUE]...",
+     "Exit 0 when the scenario is accepted, 2 when it is not. --fix OUT.toml writes\n"
+     "the nearest accepted scenario, changing only controller keys and q*, and\n"
+     "prints the change as --set lines; when only q0, a limit or the geometry can\n"
+     "fix it, it writes nothing, names those changes, and exits 2.\n",
+     mm::cli::check_command},
     {"results", "list every field of a run's summary: unit, scope, outputs, meaning", "[--markdown]",
      "--markdown: the results table, as docs/results.md\n", mm::cli::results_command},
 };

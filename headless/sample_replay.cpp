@@ -29,14 +29,6 @@ std::optional<SampleReplay> sample_replay(const Args& a) {
   r.spec = sweep_spec_from(a, samples);
   const RunSpec base = study::load_sweep_base(r.spec);
   r.setup = study::build_sample(r.spec, base, static_cast<long>(index));
-  // The sweep also rejects a sample whose own run chatters
-  // (core/study/sample_run.cpp): the same run finds it here, at the cost of
-  // running the sample twice.
-  if (r.setup.run) {
-    const study::SampleResult swept = study::run_sample(r.setup, r.spec.duration);
-    if (swept.rejected) r.setup.reason = swept.reason;
-    if (swept.rejected) r.setup.run.reset();
-  }
   if (!r.setup.run) {
     throw InputError("--sample", "sample " + std::to_string(index) + " is rejected by the sweep: " + r.setup.reason);
   }

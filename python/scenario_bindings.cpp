@@ -7,7 +7,9 @@
 #include "bindings.hpp"
 #include "core/io/closest_key.hpp"
 #include "core/io/run_loader.hpp"
+#include "core/spec/condition_fixes.hpp"
 #include "core/spec/param_table.hpp"
+#include "core/util/input_error.hpp"
 #include "core/util/number_text.hpp"
 
 namespace mm::py {
@@ -90,9 +92,9 @@ std::size_t robot_of(const PyScenario& s, std::string& key) {
     return 0;
   }
   const std::size_t dot = key.find('.', prefix.size());
-  const std::string index = key.substr(prefix.size(), dot == std::string::npos ? std::string::npos : dot - prefix.size());
-  const bool digits = !index.empty() && index.size() < 4 &&
-                      index.find_first_not_of("0123456789") == std::string::npos;
+  const std::string index =
+      key.substr(prefix.size(), dot == std::string::npos ? std::string::npos : dot - prefix.size());
+  const bool digits = !index.empty() && index.size() < 4 && index.find_first_not_of("0123456789") == std::string::npos;
   if (!s.spec.cooperative() || !digits || dot == std::string::npos ||
       std::stoul(index) >= static_cast<std::size_t>(s.spec.num_robots())) {
     throw pyb::key_error("'" + key + "': robots.I. keys name a robot of a cooperative scenario, I from 0 to " +
@@ -132,8 +134,7 @@ void bind_scenario(pyb::module_& m) {
       .def_property_readonly("num_robots", [](const PyScenario& s) { return s.spec.num_robots(); })
       .def_property_readonly("cooperative", [](const PyScenario& s) { return s.spec.cooperative(); })
       .def_property_readonly("n_joints", [](const PyScenario& s) { return s.spec.robots.front().robot.n; })
-      .def_property_readonly("warnings",
-                             [](const PyScenario& s) { return s.spec.warnings; })
+      .def_property_readonly("warnings", [](const PyScenario& s) { return s.spec.warnings; })
       .def_property_readonly("overrides",
                              [](const PyScenario& s) {
                                pyb::dict d;
@@ -155,6 +156,70 @@ void bind_scenario(pyb::module_& m) {
 
   m.def(
       "_load", [](const std::string& arg, const pyb::object& sets) { return load_scenario(arg, overrides_from(sets)); },
+      pyb::arg("name_or_path") = "", pyb::arg("set") = pyb::none());
+  // mmsim.check: every load-time condition of each robot, as check prints it.
+  m.def(
+      "_check",
+      [](const std::string& arg, const pyb::object& sets) {
+        const RunSpec run = load_run_arg(arg, overrides_from(sets), LoadFor::Check);
+        pyb::list out;
+        for (std::size_t i = 0; i < run.robots.size(); ++i) {
+          const RobotSpec& r = run.robots[i];
+          const ConditionInputs in{r.robot, r.controller, r.initial, run.sim};
+          const std::string prefix = run.cooperative() ? "robots." + std::to_string(i) + "." : "";
+          for (const Condition& c : in.evaluate()) {
+            pyb::dict d;
+            d["robot"] = static_cast<int>(i);
+            d["id"] = c.id;
+            d["ok"] = c.ok;
+            d["severity"] = c.severity == Severity::Error ? "error" : "warning";
+            d["about"] = c.about;
+            d["rule"] = c.rule;
+            d["detail"] = c.detail;
+            d["meaning"] = c.meaning;
+            d["value"] = c.value;
+            d["bound"] = c.bound;
+            d["margin"] = c.margin;
+            std::vector<std::string> keys = {prefix + c.key};
+            for (const std::string& k : c.related) keys.push_back(prefix + k);
+            d["keys"] = keys;
+            pyb::list fixes;
+            if (!c.ok && c.severity == Severity::Error) {
+              for (const Fix& f : suggest_fixes(in, c)) {
+                pyb::dict fd;
+                fd["key"] = (f.key.rfind("sim.", 0) == 0 ? "" : prefix) + f.key;
+                fd["from"] = f.flag ? pyb::object(pyb::bool_(f.from != 0.0)) : pyb::object(pyb::float_(f.from));
+                fd["to"] = f.flag ? pyb::object(pyb::bool_(f.to != 0.0)) : pyb::object(pyb::float_(f.to));
+                fd["text"] = fix_text(f, true, prefix);
+                fixes.append(fd);
+              }
+            }
+            d["fixes"] = fixes;
+            out.append(d);
+          }
+        }
+        return out;
+      },
+      pyb::arg("name_or_path") = "", pyb::arg("set") = pyb::none());
+  // mmsim.fix: check --fix's plan, as --set values on top of the scenario's.
+  m.def(
+      "_fix",
+      [](const std::string& arg, const pyb::object& sets) {
+        const RunSpec run = load_run_arg(arg, overrides_from(sets), LoadFor::Check);
+        if (run.robots.size() != 1) {
+          throw InputError("", "fix takes a single-robot scenario; " + run.source + " has " +
+                                   std::to_string(run.robots.size()) + " robots (check lists each one's fixes)");
+        }
+        const RobotSpec& r = run.robots.front();
+        const FixPlan plan = plan_fix({r.robot, r.controller, r.initial, run.sim});
+        std::vector<std::pair<std::string, std::string>> changes;
+        for (const Fix& f : plan.changes) {
+          changes.emplace_back(f.key, f.flag ? (f.to != 0.0 ? "true" : "false") : number_text(f.to));
+        }
+        std::vector<std::string> elsewhere;
+        for (const Fix& f : plan.elsewhere) elsewhere.push_back(fix_text(f, true));
+        return pyb::make_tuple(plan.fixed, changes, elsewhere);
+      },
       pyb::arg("name_or_path") = "", pyb::arg("set") = pyb::none());
   m.def("_toml_value", [](const pyb::object& v) { return toml_value_text(v); });
   m.def("_param_keys", [] {

@@ -26,7 +26,7 @@ mm_test(scenario_loader_test core/io/scenario_loader_test.cpp)
 mm_test(scenario_arg_test core/io/scenario_arg_test.cpp)
 mm_test(scenario_keys_test core/io/scenario_keys_test.cpp)
 
-add_library(mm_test_support STATIC support/guarantee_checker.cpp support/sampling.cpp)
+add_library(mm_test_support STATIC support/edge_draw.cpp support/guarantee_checker.cpp support/sampling.cpp)
 target_link_libraries(mm_test_support PUBLIC mm_core)
 target_include_directories(mm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -36,7 +36,8 @@ target_link_libraries(convergence_study_test PRIVATE mm_test_support)
 mm_test(simulation_test core/sim/simulation_test.cpp)
 mm_test(robot_monitor_test core/sim/robot_monitor_test.cpp)
 mm_test(result_fields_test core/sim/result_fields_test.cpp)
-mm_test(interval_budget_test core/sim/interval_budget_test.cpp)
+mm_test(condition_fixes_test core/spec/condition_fixes_test.cpp)
+target_link_libraries(condition_fixes_test PRIVATE mm_test_support)
 target_link_libraries(simulation_test PRIVATE mm_test_support)
 
 mm_test(path_following_test core/sim/path_following_test.cpp)

@@ -41,7 +41,7 @@ if not _os.environ.get("MMSIM_SCENARIO_DIR") and _scenario_dir():
 from . import _core  # noqa: E402
 from ._core import InputError, IoError, LawState, Simulation as _Simulation  # noqa: E402
 
-__all__ = ["load", "run", "Simulation", "render", "sweep", "keys", "Scenario", "Result", "InputError",
+__all__ = ["load", "check", "fix", "run", "Simulation", "render", "sweep", "keys", "Scenario", "Result", "InputError",
            "ScenarioWarning"]
 
 
@@ -167,6 +167,44 @@ def load(name_or_path="", set=None):
     scenario = Scenario(_core._load(str(name_or_path), set))
     _warn(scenario.warnings)
     return scenario
+
+
+def _arg_and_sets(scenario, set):
+    """The name or path, and the --set values, of a scenario given as a name
+    (with set) or as an mmsim.Scenario (its own overrides, then set)."""
+    if isinstance(scenario, Scenario):
+        sets = dict(scenario.overrides)
+        sets.update(set or {})
+        return scenario._core.arg, sets
+    return str(scenario), set
+
+
+def check(scenario="", set=None):
+    """Every load-time condition of a scenario (a name, a path or an
+    mmsim.Scenario; set: {key: value} as --set), as `mmsim-headless check`
+    lists them: one dict per condition and robot with id, ok, severity,
+    about, rule, detail, meaning, value, bound, margin, keys, and for a failed
+    error its fixes ({key, from, to, text}, each passing alone). Works on a
+    scenario the loader refuses, which load() cannot return."""
+    arg, sets = _arg_and_sets(scenario, set)
+    return _core._check(arg, sets)
+
+
+def fix(scenario="", set=None):
+    """The nearest accepted scenario (check --fix): only controller keys and
+    q* change. Returns (Scenario, {key: value} of the changes). Raises
+    InputError naming the changes of q0, a limit or the geometry that would
+    fix it when no such change does."""
+    arg, sets = _arg_and_sets(scenario, set)
+    fixed, changes, elsewhere = _core._fix(arg, sets)
+    if not fixed:
+        hint = ("; changes of q0, a limit or the geometry that would (each alone): " + ", ".join(elsewhere)
+                if elsewhere else "")
+        raise InputError(f"no change of the controller keys or q* alone makes {arg or 'the built-in paper_3r'} pass"
+                         + hint)
+    merged = dict(sets or {})
+    merged.update(dict(changes))
+    return load(arg, merged), dict(changes)
 
 
 def _core_of(scenario):

@@ -54,7 +54,7 @@ overlay=300x220+0+0  # the text overlay and the mode legend, top left
 # in the picture is brown. The bar covers about
 # 1000 px at this zoom.
 object=$(count "$scene" '#8B5A2B' 10)
-# Mode e's colour (palette::mode_e), which the overlay also uses for its text
+# Mode e's colour (mode_color(Mode::E), from the mode table), which the overlay also uses for its text
 # and legend: count it outside the overlay, where only links are drawn.
 e_scene=$(count "$scene" '#0072B2' 6)
 e_overlay=$(count "$overlay" '#0072B2' 6)

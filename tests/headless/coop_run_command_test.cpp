@@ -140,18 +140,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadSetup{"bad_object", {"object.mass=-1"}, {"key 'object.mass' = -1", "must be > 0"}}),
     [](const ::testing::TestParamInfo<BadSetup>& info) { return std::string(info.param.name); });
 
-// The chattering rule's dry run, per robot (docs/controller.md,
-// "Chattering"): coop_bar with robot 0's q2 held to 1.5 +- 0.3 rad makes 35
-// e, m and p intervals in 60 s; +- 0.35 rad makes 25 and runs.
-TEST(CoopRun, AChatteringRobotIsRefusedAtLoad) {
-  const auto r =
-      run_binary(kBin, {"run", "coop_bar", "--set", "robots.0.joints.1.min=1.2", "--set", "robots.0.joints.1.max=1.8"});
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  for (const char* e : {"(with --set robots.0.joints.1.min=1.2", "robots.0: the run chatters", "more than 30"})
-    EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
-  const auto ok = run_binary(kBin, {"run", "coop_bar", "--duration", "1", "--set", "robots.0.joints.1.min=1.15",
-                                    "--set", "robots.0.joints.1.max=1.85"});
-  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+// coop_bar with robot 0's q2 held to 1.5 +- 0.3 rad, which an earlier
+// interval budget refused: it runs, and each robot's e-m cycles are counted.
+TEST(CoopRun, ARobotWithTightLimitsRuns) {
+  const auto r = run_binary(kBin, {"run", "coop_bar", "--summary", "json", "--duration", "20", "--set",
+                                   "robots.0.joints.1.min=1.2", "--set", "robots.0.joints.1.max=1.8"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t robots = r.out.find("\"robots\": [");
+  ASSERT_NE(robots, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"cycles\": ", robots), std::string::npos) << r.out;
 }
 
 TEST(CoopRun, FileErrorsNameTheLineOfTheRobotEntry) {

@@ -504,11 +504,12 @@ std::vector<BadInput> bad_inputs() {
       bad_args("set_without_equals", {"run", "--set", "controller.rho"}, {"--set", "controller.rho"}),
       bad_args("set_unknown_key", {"run", "--set", "controller.rhoo=3"}, {"controller.rhoo"}),
       bad_args("set_not_a_number", {"run", "--set", "controller.rho=abc"}, {"controller.rho", "abc"}),
-      // The chattering rule's dry run (docs/controller.md, "Chattering").
-      bad_args("chattering_run",
-               {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set", "target.x=-4", "--set",
-                "target.y=3", "--set", "sim.duration=60"},
-               {"<built-in paper_3r> (with --set joints.1.min=1.2", "the run chatters", "more than 30"}),
+      // An e interval after m as short as 7 ms: the predicted distance rule
+      // can end e almost at once (docs/controller.md, "Dwell time in e").
+      bad_args("dwell_by_the_predicted_distance_rule",
+               {"run", "--set", "joints.1.min=1.05", "--set", "joints.1.max=1.95", "--set", "controller.dtau_t=0.2",
+                "--set", "target.x=-4", "--set", "target.y=3", "--set", "sim.duration=4", "--duration", "40"},
+               {"controller.dtau_t", "dwell time in e", "max(eps^e', eps^e + dtau^t U_i)"}),
       // Options.
       bad_args("duration_negative", {"run", "--duration", "-3"}, {"--duration", "-3"}),
       bad_args("duration_not_a_number", {"run", "--duration", "abc"}, {"--duration", "abc"}),
@@ -632,6 +633,18 @@ TEST_F(RunCommandTest, HelpListsRun) {
   const RunResult r = run(args);
   EXPECT_EQ(r.exit_code, 0) << describe(args, r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"((^|\n)\s+run\s)"))) << describe(args, r);
+}
+
+// A far target with q2 held to 1.5 +- 0.3 rad, which an earlier interval
+// budget refused: it runs, converges in e-m cycles, and says so.
+TEST(RunCommand, AnInchwormRunsAndSaysSo) {
+  const auto r = mm::test::run_binary(kBin, {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set",
+                                             "target.x=-4", "--set", "target.y=3", "--set", "sim.duration=60"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* e : {"result           ok: converged", "inchworm         ", " e-m cycles, ", " m per cycle",
+                        "controller.platform_assist = true would carry the arm instead", "shortest e       "}) {
+    EXPECT_NE(r.out.find(e), std::string::npos) << "missing '" << e << "' in: " << r.out;
+  }
 }
 
 }  // namespace

@@ -122,3 +122,35 @@ def test_a_cooperative_scenario_reads_and_writes_each_robots_controller():
         single["robots.0.controller.rho"]
     # The sim keys are shared: no prefix.
     assert coop.sim.dt == coop["sim.dt"]
+
+
+REFUSED = {"joints.1.min": 1.05, "joints.1.max": 1.95, "controller.dtau_t": 0.2}
+
+
+def test_check_lists_every_condition_and_the_fixes_of_a_refused_one(cli):
+    rows = mmsim.check("paper_3r", set=REFUSED)
+    failed = [r for r in rows if not r["ok"] and r["severity"] == "error"]
+    assert [r["id"] for r in failed] == ["dwell_distance"]
+    row = failed[0]
+    assert row["about"] == "joint 2 (revolute, joints.1)"
+    assert row["margin"] < 0
+    assert row["fixes"]
+    # The CLI's check names the same fixes.
+    r = cli("check", "paper_3r", *[a for k, v in REFUSED.items() for a in ("--set", f"{k}={v}")], ok=(2,))
+    for f in row["fixes"]:
+        assert "passes alone: " + f["text"] in r.stdout
+        # Each passes alone: the scenario then loads.
+        mmsim.load("paper_3r", set={**REFUSED, f["key"]: f["to"]})
+    with pytest.raises(mmsim.InputError):
+        mmsim.load("paper_3r", set=REFUSED)
+
+
+def test_fix_returns_a_scenario_that_loads_and_runs():
+    scenario, changes = mmsim.fix("paper_3r", set=REFUSED)
+    assert changes and all(k.startswith("controller.") or k.endswith(".q_star") for k in changes)
+    for k, v in REFUSED.items():
+        assert scenario.overrides[k] == mmsim._core._toml_value(v)
+    result = mmsim.run(scenario, duration=2.0, trace=False)
+    assert result.summary["guarantees_kept"]
+    # An accepted scenario needs no change.
+    assert mmsim.fix("paper_3r")[1] == {}

@@ -139,7 +139,7 @@ TEST(Links, TakeTheTransitionColourAndTheOverlaySaysWhich) {
   expect_links_at_fk(run);
   const Scene s = run.build();
   const Kinematics& k = run.sim.kinematics();
-  EXPECT_TRUE(same(find_capsule(s, Layer::Robot, k.points[0], k.points[1])->color, palette::mode_t));
+  EXPECT_TRUE(same(find_capsule(s, Layer::Robot, k.points[0], k.points[1])->color, mode_color(Mode::T)));
   EXPECT_NE(find_label(s, "mode: t (e -> m)"), nullptr);
 }
 
@@ -681,9 +681,11 @@ TEST(Overlay, LegendListsTheFourModesAndMarksTheCurrentOne) {
     EXPECT_TRUE(same(l->color, m[0] == 'e' ? palette::ink : palette::ink_muted)) << m;
   }
   EXPECT_NE(find_label(s, ">"), nullptr);
-  for (const Color& c : {palette::mode_e, palette::mode_m, palette::mode_p, palette::mode_t}) {
-    EXPECT_TRUE(std::any_of(s.screen_rects.begin(), s.screen_rects.end(),
-                            [&](const ScreenRect& r) { return same(r.color, c); }));
+  for (const ModeInfo& mi : kModeTable) {
+    const Color& c = mode_color(mi.mode);
+    EXPECT_TRUE(std::any_of(s.screen_rects.begin(), s.screen_rects.end(), [&](const ScreenRect& r) {
+      return same(r.color, c);
+    })) << mi.letter;
   }
 }
 

@@ -137,6 +137,47 @@ void GuaranteeChecker::observe(const Simulation& sim) {
       fail(t, "controls jumped by " + num(jump) + " in one step in " + mode_char(ms.mode) + " (" + mode_char(ms.from) +
                   "->" + mode_char(ms.to) + ", t_step " + std::to_string(ms.t_step) + ", align " + num(k.align) + ")");
   }
+  // Dwell in e, derived here from the model alone: m hands over within
+  // delta^m' of q* and moves toward it; the second half of m -> t -> e
+  // ramps the e law up (g rises from 0 to 1: an integral of h/2). So tau
+  // into e every plane distance satisfies d_i >= d_i(q*) - delta^m' - (h/2
+  // + tau) U_i. Checked at every state of an e interval after m; it is
+  // the premise of the dwell bound T_min (docs/controller.md).
+  if (!first_ && ms.mode != last_mode_) {
+    if (ms.mode == Mode::T) before_t_ = last_mode_;
+    if (ms.mode == Mode::E) {
+      e_after_m_ = last_mode_ == Mode::T && before_t_ == Mode::M;
+      e_start_ = t;
+    } else if (last_mode_ == Mode::E && e_after_m_) {
+      shortest_e_after_m = std::min(shortest_e_after_m, t - e_start_);
+    }
+  }
+  if (ms.mode == Mode::E && e_after_m_) {
+    const double tau = t - e_start_;
+    const Robot& r = robot_.robot;
+    const auto plane = [&](double now, double at_star, double speed) {
+      const double margin = now - (at_star - p.delta_m_switch - (0.5 * half_t + tau) * speed);
+      min_dwell_margin = std::min(min_dwell_margin, margin);
+      if (margin < -1e-9) fail(t, "dwell: a limit plane fell faster than its speed bound allows after m");
+    };
+    for (int i = 0; i < r.n; ++i) {
+      const double q = sim.state().q[i], qs = p.q_star[i];
+      if (r.joints[i].has_min()) plane(q - r.joints[i].min, qs - r.joints[i].min, p.u_q_max[i]);
+      if (r.joints[i].has_max()) plane(r.joints[i].max - q, r.joints[i].max - qs, p.u_q_max[i]);
+    }
+    for (int k = 0; k < r.num_constraints(); ++k) {
+      double dot = 0.0, dot_star = 0.0, norm = 0.0, speed = 0.0;
+      for (int j = 0; j < r.n; ++j) {
+        dot += r.A(k, j) * sim.state().q[j];
+        dot_star += r.A(k, j) * p.q_star[j];
+        norm += r.A(k, j) * r.A(k, j);
+        speed += std::abs(r.A(k, j)) * p.u_q_max[j];
+      }
+      norm = std::sqrt(norm);
+      plane((r.b[k] - dot) / norm, (r.b[k] - dot_star) / norm, speed / norm);
+    }
+  }
+
   last_u_ = u;
   last_mode_ = ms.mode;
   first_ = false;

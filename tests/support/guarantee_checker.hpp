@@ -38,6 +38,11 @@ class GuaranteeChecker {
   double max_jump = 0.0;              // largest |u(k+1) - u(k)| component
   double max_transition_error = 0.0;  // | duration of t - 2 dtau | [s]
   std::vector<char> sequence;         // modes in order of their intervals
+  // The shortest e interval after m -> t -> e that ended [s] (1e300: none),
+  // and the smallest margin of the checker's own dwell bound at the states
+  // of such intervals (below).
+  double shortest_e_after_m = 1e300;
+  double min_dwell_margin = 1e300;
 
  private:
   void fail(double t, std::string what);
@@ -54,6 +59,10 @@ class GuaranteeChecker {
   Vec2 still_origin_ = Vec2::Zero();
   Controls last_u_;
   double last_s_ = 0.0;
+  // Dwell in e: whether the e under way began after m -> t -> e, and when.
+  bool e_after_m_ = false;
+  double e_start_ = 0.0;
+  Mode before_t_ = Mode::E;
 };
 
 }  // namespace mm::testing

@@ -32,6 +32,7 @@ void Controller::set_params(const ControllerParams& params) {
 
 void Controller::reset(const State& s, const Kinematics& k, const RefSample& ref, double path_speed) {
   ms_ = ModeState{};
+  e_exit_ = EExit::None;
   steps_ = 0;
   // No step has been taken yet: measure the rates along the e command
   // instead, over one step (||J^+|| and d(q, F^c) depend on q only).
@@ -83,7 +84,8 @@ void Controller::update_mode(const State& s, const Kinematics& k, const Controls
       if (++ms_.t_step >= 2 * half_steps_) ms_.mode = ms_.from = ms_.to;
       break;
     case Mode::E:
-      if (should_leave_e(*robot_, s, k, params_, rates_, dtau())) begin_transition(Mode::E, Mode::M, s, k);
+      e_exit_ = e_exit_rule(*robot_, s, k, params_, rates_, dtau());
+      if (e_exit_ != EExit::None) begin_transition(Mode::E, Mode::M, s, k);
       break;
     case Mode::M:
       if (reached_q_star(s.q, params_)) {

@@ -47,6 +47,8 @@ class Controller {
   const EDesiredHook& e_desired() const { return e_desired_; }
 
   const ModeState& mode() const { return ms_; }
+  // The rule of (12) that ended the last e interval (None before any).
+  EExit last_e_exit() const { return e_exit_; }
   const ControllerParams& params() const { return params_; }
   int half_steps() const { return half_steps_; }     // steps in one half of t
   double dtau() const { return half_steps_ * dt_; }  // effective dtau^t [s]
@@ -75,6 +77,7 @@ class Controller {
   int half_steps_ = 1;
   Vec2 r_star_ = Vec2::Zero();  // body-frame p_em at q* [m]
   ModeState ms_;
+  EExit e_exit_ = EExit::None;
   SwitchRates rates_;
   double prev_sigma_min_sq_ = 0.0;
   double prev_abs_align_ = 0.0;  // |align| at the last step [m]

@@ -7,15 +7,27 @@
 
 namespace mm {
 
-bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
-                    const SwitchRates& rates, double horizon) {
+const char* e_exit_name(EExit e) {
+  constexpr const char* kNames[kEExitCount] = {"", "||J^+|| >= rho'", "d(q, F^c) <= eps^e'", "predicted ||J^+|| >= rho",
+                                               "predicted d(q, F^c) <= eps^e"};
+  return kNames[static_cast<int>(e)];
+}
+
+const char* e_exit_key(EExit e) {
+  constexpr const char* kKeys[kEExitCount] = {"", "sigma", "distance", "sigma_ahead", "distance_ahead"};
+  return kKeys[static_cast<int>(e)];
+}
+
+EExit e_exit_rule(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
+                  const SwitchRates& rates, double horizon) {
   // ||J^+|| >= rho'  <=>  sigma_min^2 <= 1 / rho'^2
-  if (k.sigma_min_sq * p.rho_switch * p.rho_switch <= 1.0 || k.d_feas <= p.eps_e_switch) return true;
-  if (!p.predictive_switch || !rates.valid) return false;
+  if (k.sigma_min_sq * p.rho_switch * p.rho_switch <= 1.0) return EExit::Sigma;
+  if (k.d_feas <= p.eps_e_switch) return EExit::Distance;
+  if (!p.predictive_switch || !rates.valid) return EExit::None;
   // Only approaching motion counts: a rate that moves away is not extrapolated.
   const double lambda_pred = k.sigma_min_sq + std::min(0.0, rates.sigma_min_sq) * horizon;
-  if (lambda_pred * p.rho * p.rho <= 1.0) return true;
-  return feasible_distance_ahead(robot, s.q, rates.qdot, horizon) <= p.eps_e;
+  if (lambda_pred * p.rho * p.rho <= 1.0) return EExit::SigmaAhead;
+  return feasible_distance_ahead(robot, s.q, rates.qdot, horizon) <= p.eps_e ? EExit::DistanceAhead : EExit::None;
 }
 
 bool reached_q_star(const VecQ& q, const ControllerParams& p) {

@@ -1,6 +1,8 @@
 // The switching conditions of section IV, one small function each.
 #pragma once
 
+#include <cstdint>
+
 #include "core/control/params.hpp"
 #include "core/model/kinematics.hpp"
 
@@ -18,8 +20,25 @@ struct SwitchRates {
 // rate, or the distance to a constraint plane, at the joint rates, would
 // reach the hard bounds of (10)/(11) within horizon [s] (docs/controller.md, "Where mmsim departs": predictive
 // switching): the transition's first half still runs the e law.
-bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
-                    const SwitchRates& rates, double horizon);
+// The rule that fires, in this order; None: e goes on.
+enum class EExit : std::uint8_t {
+  None,
+  Sigma,          // ||J^+|| >= rho'
+  Distance,       // d(q, F^c) <= eps^e'
+  SigmaAhead,     // predicted: ||J^+|| would reach rho within horizon
+  DistanceAhead,  // predicted: d(q, F^c) would fall to eps^e within horizon
+};
+inline constexpr int kEExitCount = 5;
+// A rule's name for people, "||J^+|| >= rho'", and for files (JSON, CSV:
+// no commas or quotes), "sigma"; "" for None.
+const char* e_exit_name(EExit e);
+const char* e_exit_key(EExit e);
+EExit e_exit_rule(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
+                  const SwitchRates& rates, double horizon);
+inline bool should_leave_e(const Robot& robot, const State& s, const Kinematics& k, const ControllerParams& p,
+                           const SwitchRates& rates, double horizon) {
+  return e_exit_rule(robot, s, k, p, rates, horizon) != EExit::None;
+}
 
 // (16): q within delta^m' of q* (q1 wrapped).
 bool reached_q_star(const VecQ& q, const ControllerParams& p);

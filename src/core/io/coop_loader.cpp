@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "core/control/conditions.hpp"
+#include "core/spec/condition_fixes.hpp"
 #include "core/sim/run.hpp"
-#include "core/sim/interval_budget.hpp"
 #include "core/io/coop_sections.hpp"
 #include "core/model/kinematics.hpp"
 #include "core/util/input_error.hpp"
@@ -64,8 +64,15 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
     if (c.ok) continue;
     const std::string named = reported_key(c, own);
     const std::string key = named.rfind("sim.", 0) == 0 ? named : prefix + named;
-    const std::string rule = c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
-    if (c.severity == Severity::Error) fail_near(doc, s.source, key, rule);
+    std::string rule = c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
+    if (c.severity == Severity::Error) {
+      const auto written = [&](const std::string& k) {
+        return scenario_io::find_exact(doc, k.rfind("sim.", 0) == 0 ? k : prefix + k) != nullptr;
+      };
+      ConditionInputs in{s.robot, s.controller, s.initial, sim};
+      rule += ". " + condition_advice(c, suggest_fixes(in, c), written, prefix);
+      fail_near(doc, s.source, key, rule);
+    }
     s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" + key +
                          "': " + rule);
   }
@@ -73,7 +80,7 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
 
 // One [[robots]] entry: its scenario, and its grasp point into grasp.
 Scenario read_robot(const toml::table& doc, const TableReader& root, std::size_t i, const RunSpec& c,
-                    const std::vector<Override>& overrides, Vec2& grasp) {
+                    const std::vector<Override>& overrides, LoadFor load_for, Vec2& grasp) {
   const toml::array& robots = *root.optional_array("robots");
   const std::string prefix = robot_key(i);
   const toml::table* table = robots.get(i)->as_table();
@@ -101,7 +108,7 @@ Scenario read_robot(const toml::table& doc, const TableReader& root, std::size_t
   scenario_io::read_controller(r, rates, s);
   if (!r.has("grasp")) r.fail_key("grasp", "missing; required: the grasp point [x, y] in the object frame");
   grasp = scenario_io::to_vec2(*r.get("grasp"), r.key_path("grasp"), c.source);
-  check_robot_conditions(doc, s, prefix + ".", c.sim, overrides);
+  if (load_for != LoadFor::Check) check_robot_conditions(doc, s, prefix + ".", c.sim, overrides);
   return s;
 }
 
@@ -165,7 +172,7 @@ void check_start(const toml::table& doc, const RunSpec& c) {
 }
 
 RunSpec build_coop(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides,
-                   DryRun dry_run) {
+                   LoadFor load_for) {
   const TableReader root(doc, "", source);
   root.check_keys(scenario_io::section_keys("coop.top"));
   RunSpec c;
@@ -183,7 +190,7 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
   }
   t.grasps.resize(robots->size());
   for (std::size_t i = 0; i < robots->size(); ++i) {
-    Scenario robot = read_robot(doc, root, i, c, overrides, t.grasps[i]);
+    Scenario robot = read_robot(doc, root, i, c, overrides, load_for, t.grasps[i]);
     c.warnings.insert(c.warnings.end(), robot.warnings.begin(), robot.warnings.end());
     c.robots.push_back(std::move(robot));
   }
@@ -195,9 +202,9 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
   t.object_path.heading_scale = radius;
   t.object_path.prepare();
   check_path(doc, c);
-  // The sweep (DryRun::Skip) places every robot on its grasp point itself
+  // The sweep (LoadFor::Sweep) places every robot on its grasp point itself
   // (study/sample_draw.hpp), whatever the file's platforms say.
-  if (dry_run == DryRun::Check) check_start(doc, c);
+  if (load_for == LoadFor::Run) check_start(doc, c);
   c.references.resize(c.robots.size());
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     // Only the speed of the placeholder path is used: the reference is the
@@ -212,38 +219,9 @@ RunSpec build_coop(const toml::table& doc, const std::string& source, const std:
 
 }  // namespace
 
-namespace {
-
-// The chattering rule (sim/interval_budget.hpp) for each robot of the
-// cooperative run, by one dry run of the whole run (the robots share the
-// object path's rate, so none can be run alone).
-void check_coop_interval_budget(const RunSpec& c, const std::vector<Override>& overrides) {
-  Run sim(c);
-  std::vector<IntervalCounter> counters;
-  for (int i = 0; i < sim.num_robots(); ++i) counters.emplace_back(sim.robot(i).mode().mode, c.sim.duration, c.sim.dt);
-  const long steps = std::lround(std::min(c.sim.duration, kIntervalWindow) / c.sim.dt);
-  for (long k = 1; k <= steps; ++k) {
-    sim.step();
-    for (int i = 0; i < sim.num_robots(); ++i)
-      counters[static_cast<std::size_t>(i)].observe(k, sim.robot(i).mode().mode);
-    if ((k & 255) == 0 && !sim.finite()) break;  // the run itself reports it
-  }
-  for (int i = 0; i < sim.num_robots(); ++i) {
-    const IntervalCount& n = counters[static_cast<std::size_t>(i)].count();
-    if (!n.over()) continue;
-    throw InputError(robot_key(static_cast<std::size_t>(i)),
-                     source_with_sets(c.source, overrides) + ": " + robot_key(static_cast<std::size_t>(i)) + ": " +
-                         chatter_message(n) + ", found by a dry run at load (docs/controller.md, \"Chattering\")");
-  }
-}
-
-}  // namespace
-
 RunSpec coop_io::load_coop_document(const toml::table& doc, const std::string& source,
-                                    const std::vector<Override>& overrides, DryRun dry_run) {
-  RunSpec c = build_coop(doc, source, overrides, dry_run);
-  if (dry_run == DryRun::Check) check_coop_interval_budget(c, overrides);
-  return c;
+                                    const std::vector<Override>& overrides, LoadFor load_for) {
+  return build_coop(doc, source, overrides, load_for);
 }
 
 }  // namespace mm

@@ -17,13 +17,10 @@
 
 namespace mm::coop_io {
 
-// doc: the parsed file with the overrides applied. DryRun::Skip leaves out
-// the chattering rule's dry run, for a caller that applies the rule to its
-// own run of the whole transport (the sweep, study/sample_run.cpp): the
-// robots share one rate, so no robot's run stands alone. It also leaves out
+// doc: the parsed file with the overrides applied. LoadFor::Sweep leaves out
 // the start rule (each EE on its grasp point at t = 0): the sweep places the
 // robots there itself (study/sample_draw.hpp).
 RunSpec load_coop_document(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides,
-                           DryRun dry_run = DryRun::Check);
+                           LoadFor load_for = LoadFor::Run);
 
 }  // namespace mm::coop_io

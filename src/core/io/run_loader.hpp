@@ -15,9 +15,9 @@ namespace mm {
 
 // text: a TOML document; source: the name in messages.
 RunSpec load_run_text(std::string_view text, const std::string& source, const std::vector<Override>& overrides = {},
-                      DryRun dry_run = DryRun::Check);
+                      LoadFor load_for = LoadFor::Run);
 // The CLI scenario argument, resolved as load_scenario_arg does.
 RunSpec load_run_arg(const std::string& arg, const std::vector<Override>& overrides = {},
-                     DryRun dry_run = DryRun::Check);
+                     LoadFor load_for = LoadFor::Run);
 
 }  // namespace mm

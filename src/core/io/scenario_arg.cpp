@@ -102,10 +102,10 @@ std::string resolve_scenario_path(const std::string& arg) {
                            "': no such file, and no built-in scenario of that name (known: " + known_names(dirs) + ")");
 }
 
-Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides, DryRun dry_run) {
+Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides, LoadFor load_for) {
   const std::string path = resolve_scenario_path(arg);
-  if (path.empty()) return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides, dry_run);
-  return load_scenario_file(path, overrides, dry_run);
+  if (path.empty()) return load_scenario_text(default_scenario_text(), "<built-in paper_3r>", overrides, load_for);
+  return load_scenario_file(path, overrides, load_for);
 }
 
 }  // namespace mm

@@ -13,6 +13,6 @@ namespace mm::scenario_io {
 
 // doc: the parsed file with the overrides applied.
 Scenario load_scenario_document(const toml::table& doc, const std::string& source,
-                                const std::vector<Override>& overrides, DryRun dry_run);
+                                const std::vector<Override>& overrides, LoadFor load_for);
 
 }  // namespace mm::scenario_io

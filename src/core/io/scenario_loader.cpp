@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "core/control/conditions.hpp"
+#include "core/spec/condition_fixes.hpp"
 #include "core/util/input_error.hpp"
 #include "core/io/scenario_keys.hpp"
 #include "core/io/sections.hpp"
@@ -17,7 +18,6 @@
 #include "core/io/toml_path.hpp"
 #include "core/io/toml_reader.hpp"
 #include "core/io/toml_text_check.hpp"
-#include "core/sim/interval_budget.hpp"
 
 namespace mm {
 
@@ -70,7 +70,12 @@ void check_paper_conditions(const toml::table& doc, const std::vector<Override>&
     const toml::node* where = scenario_io::find_nearest(doc, key);
     std::string message = scenario_io::node_location(where, s.source) + ": key '" + key + "': " + c.rule;
     if (!c.detail.empty()) message += " (" + c.detail + ")";
-    if (c.severity == Severity::Error) throw InputError(key, message);
+    if (c.severity == Severity::Error) {
+      // For people: what it is about, and each key's value that passes.
+      const auto written = [&](const std::string& k) { return scenario_io::find_exact(doc, k) != nullptr; };
+      message += ". " + condition_advice(c, suggest_fixes(condition_inputs(s), c), written);
+      throw InputError(key, message);
+    }
     s.warnings.push_back(message);
   }
 }
@@ -86,27 +91,8 @@ void check_path_speed(const toml::table& doc, const Scenario& s) {
                        " (the EE could not keep up with the path)");
 }
 
-// The chattering rule (sim/interval_budget.hpp), checked by a dry run once
-// every other rule holds. Not for [push]: its target follows a Box2D prop.
-void check_interval_budget(const std::vector<Override>& overrides, const Scenario& s) {
-  if (s.world.push.enabled) return;
-  const IntervalCount n = count_mode_intervals(s);
-  // No one key breaks this rule, so the message names every --set instead.
-  const std::string where = source_with_sets(s.source, overrides);
-  if (!n.finite) {
-    throw InputError("", where +
-                             ": the state became non-finite in the load-time dry run; "
-                             "please report this scenario as a bug");
-  }
-  if (!n.over()) return;
-  throw InputError("", where + ": " + chatter_message(n) +
-                           ", found by a dry run at load (docs/controller.md, \"Chattering\"). Wider joint "
-                           "ranges around joints.q_star, a nearer target or controller.platform_assist = true "
-                           "make fewer switches");
-}
-
 Scenario build_scenario(const toml::table& doc, const std::string& source, const std::vector<Override>& overrides,
-                        DryRun dry_run) {
+                        LoadFor load_for) {
   const TableReader root(doc, "", source);
   // A cooperative file (core/io/coop_loader.hpp) is not one robot's.
   if (root.has("robots")) {
@@ -129,27 +115,26 @@ Scenario build_scenario(const toml::table& doc, const std::string& source, const
   scenario_io::read_world(root, s);
   scenario_io::read_push(root, s);
   check_path_speed(doc, s);
-  check_paper_conditions(doc, overrides, s);
-  if (dry_run == DryRun::Check) check_interval_budget(overrides, s);
+  if (load_for != LoadFor::Check) check_paper_conditions(doc, overrides, s);
   return s;
 }
 
 }  // namespace
 
 Scenario scenario_io::load_scenario_document(const toml::table& doc, const std::string& source,
-                                             const std::vector<Override>& overrides, DryRun dry_run) {
-  return build_scenario(doc, source, overrides, dry_run);
+                                             const std::vector<Override>& overrides, LoadFor load_for) {
+  return build_scenario(doc, source, overrides, load_for);
 }
 
 Scenario load_scenario_text(std::string_view text, const std::string& source, const std::vector<Override>& overrides,
-                            DryRun dry_run) {
+                            LoadFor load_for) {
   toml::table doc = scenario_io::parse_document(text, source);
   scenario_io::apply_overrides(doc, overrides);
-  return build_scenario(doc, source, overrides, dry_run);
+  return build_scenario(doc, source, overrides, load_for);
 }
 
-Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides, DryRun dry_run) {
-  return load_scenario_text(scenario_io::read_text_file(path), path, overrides, dry_run);
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides, LoadFor load_for) {
+  return load_scenario_text(scenario_io::read_text_file(path), path, overrides, load_for);
 }
 
 }  // namespace mm

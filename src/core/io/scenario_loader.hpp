@@ -21,16 +21,19 @@ struct Override {
 // Parses "KEY=VALUE"; throws InputError on a malformed argument.
 Override parse_override(std::string_view arg);
 
-// Whether the load ends with the chattering rule's dry run
-// (sim/interval_budget.hpp). A sweep skips it: it draws q0 and the target
-// per sample after the load, and applies the rule to each sample's own run.
-enum class DryRun { Check, Skip };
+// What a run is loaded for. A sweep draws each sample's start itself
+// (study/sample_draw.hpp), so the rules on the file's start that a draw
+// replaces (each EE of a transport on its grasp point) are left out. A
+// check (mmsim-headless check, a suggested fix) evaluates the load-time
+// conditions itself (control/conditions.hpp), so the load refuses none
+// of them; every other rule of the file still holds.
+enum class LoadFor { Run, Sweep, Check };
 
 // text: TOML document; source: name used in messages (a path or "<built-in paper_3r>").
 Scenario load_scenario_text(std::string_view text, const std::string& source,
-                            const std::vector<Override>& overrides = {}, DryRun dry_run = DryRun::Check);
+                            const std::vector<Override>& overrides = {}, LoadFor load_for = LoadFor::Run);
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {},
-                            DryRun dry_run = DryRun::Check);
+                            LoadFor load_for = LoadFor::Run);
 
 // The key a failed condition is reported against: the override (--set)
 // that sets one of the keys the rule reads, if any (the last such), else
@@ -38,7 +41,7 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 std::string reported_key(const Condition& c, const std::vector<Override>& overrides);
 
 // "FILE (with --set A=1 --set B=2)": where a rule that no one key breaks
-// (the chattering rule) was broken; just FILE without overrides.
+// was broken; just FILE without overrides.
 std::string source_with_sets(const std::string& source, const std::vector<Override>& overrides);
 
 // The compiled-in text of assets/scenarios/paper_3r.toml.
@@ -57,6 +60,6 @@ std::vector<std::string> scenario_names();
 // Resolves a CLI scenario argument: an existing path, or a name in
 // assets/scenarios/ ("paper_3r"). Empty -> the built-in default.
 Scenario load_scenario_arg(const std::string& arg, const std::vector<Override>& overrides = {},
-                           DryRun dry_run = DryRun::Check);
+                           LoadFor load_for = LoadFor::Run);
 
 }  // namespace mm

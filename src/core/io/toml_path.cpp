@@ -45,4 +45,13 @@ const toml::node* find_nearest(const toml::table& root, std::string_view dotted)
   return found;
 }
 
+const toml::node* find_exact(const toml::table& root, std::string_view dotted) {
+  const toml::node* node = &root;
+  for (const std::string& component : split_key(dotted)) {
+    node = child(*node, component);
+    if (node == nullptr) return nullptr;
+  }
+  return node;
+}
+
 }  // namespace mm::scenario_io

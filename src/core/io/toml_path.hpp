@@ -22,5 +22,7 @@ std::optional<std::size_t> parse_index(std::string_view component);
 // other than the root; nullptr when there is neither. Used to point messages
 // about defaulted keys at the table they would go in.
 const toml::node* find_nearest(const toml::table& root, std::string_view dotted);
+// The node at dotted; nullptr when the document does not give it.
+const toml::node* find_exact(const toml::table& root, std::string_view dotted);
 
 }  // namespace mm::scenario_io

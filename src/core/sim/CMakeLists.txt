@@ -3,7 +3,6 @@
 # (scripts/check_layers.py checks that no include runs up a layer).
 add_library(mm_sim STATIC
   integrator.cpp
-  interval_budget.cpp
   robot_monitor.cpp
   run.cpp
   run_monitor.cpp

@@ -67,9 +67,45 @@ const auto kRobotFields = std::to_array<RobotResultField>({
      [](const R& s, int) { return s.max_ee_drift_mp; }},
     {kViolationFlags, "",
      "1 when the run broke the guarantee (one column per flagged guarantee: viol_rho (10), viol_eps_e (11), "
-     "viol_ee_hold, the EE hold beyond 1e-5 m).",
+     "viol_ee_hold, the EE hold beyond 1e-5 m, viol_dwell, an e interval shorter than its T_min).",
      Scope::Robot, K::PerGuarantee, kCsv | kCsvEach, nullptr, nullptr,
      [](const R& s, int g) { return s.broke(static_cast<Guarantee>(g)) ? 1.0 : 0.0; }},
+    {"cycles", "", "e -> t -> m switches: how often e ran into a bound and m brought the arm back to q*.", Scope::Robot,
+     K::Count, kJson | kCsv | kCsvEach, "e-m cycles       {}", "  e-m cycles     {}",
+     [](const R& s, int) { return static_cast<double>(s.cycles); }},
+    {"progress_per_e", "m",
+     "Mean decrease of ||p_e - p_ref|| over the e intervals that ended (each e-m cycle); NaN without one.",
+     Scope::Robot, K::Number, kJson | kCsv | kCsvEach, nullptr, nullptr,
+     [](const R& s, int) { return s.progress_per_e; },
+     [](const R& s) {
+       // Three cycles or more: the far-target gait of the paper's controller.
+       if (s.cycles < 3) return std::string();
+       return "inchworm         " + std::to_string(s.cycles) + " e-m cycles, " + text6(s.progress_per_e) +
+              " m per cycle" +
+              (s.assist_possible ? "; controller.platform_assist = true would carry the arm instead" : "") + "\n";
+     }},
+    {"shortest_e", "s",
+     "Shortest e interval that began after m and ended (the first, from q0, and a last one that does not end are "
+     "left out); NaN without one.",
+     Scope::Robot, K::Number, kJson | kCsv | kCsvEach, nullptr, nullptr, [](const R& s, int) { return s.shortest_e; },
+     [](const R& s) {
+       if (std::isnan(s.shortest_e)) return std::string();
+       return "shortest e       " + text6(s.shortest_e) + " s, ended by " + e_exit_name(s.shortest_e_rule) +
+              (std::isnan(s.shortest_e_bound) ? std::string(" (no dwell bound holds for it)")
+                                              : " (T_min " + text6(s.shortest_e_bound) + " s)") +
+              "\n";
+     }},
+    {"shortest_e_rule", "",
+     "The rule of (12) that ended it: sigma (||J^+|| >= rho'), distance (d(q, F^c) <= eps^e'), sigma_ahead or "
+     "distance_ahead (predicted); empty without one.",
+     Scope::Robot, K::Label, kJson | kCsv | kCsvEach, nullptr, nullptr,
+     [](const R& s, int) { return static_cast<double>(s.shortest_e_rule); }, nullptr,
+     [](int v) { return v >= 0 && v < kEExitCount ? e_exit_key(static_cast<EExit>(v)) : ""; }},
+    {"shortest_e_bound", "s",
+     "The T_min that rule's accepted dwell condition promises for it; NaN when its condition failed (the sigma "
+     "rules' is a warning).",
+     Scope::Robot, K::Number, kJson | kCsv | kCsvEach, nullptr, nullptr,
+     [](const R& s, int) { return s.shortest_e_bound; }},
     {"track_max_e", "m",
      "Largest ||p_e - p_ref|| in e while the reference moves, once the EE has reached it; NaN without a path.",
      Scope::Robot, K::Number, kJson, nullptr, nullptr, [](const R& s, int) { return s.track_max_e; },
@@ -113,8 +149,8 @@ const auto kRunFields = std::to_array<RunResultField>({
      }},
     {"robots", "", "Each robot's fields, as a single robot's (the CSV's r0. ... columns).", Scope::Run, K::Robots,
      kJson | kCsv, nullptr, nullptr, nullptr},
-    {kViolationFlags, "", "1 when any robot broke the guarantee (viol_rho, viol_eps_e, viol_ee_hold).", Scope::Run,
-     K::PerGuarantee, kCsv, nullptr, nullptr,
+    {kViolationFlags, "", "1 when any robot broke the guarantee (viol_rho, viol_eps_e, viol_ee_hold, viol_dwell).",
+     Scope::Run, K::PerGuarantee, kCsv, nullptr, nullptr,
      [](const U& s, int g) { return s.broke(static_cast<Guarantee>(g)) ? 1.0 : 0.0; }},
     {"path_finished", "", "1 when the object's path parameter reached the end of its path.", Scope::Transport, K::Flag,
      kJson, nullptr, nullptr, [](const U& s, int) { return s.transport->path_finished ? 1.0 : 0.0; }},
@@ -168,6 +204,7 @@ std::vector<std::string> result_columns(const char* name, ResultKind kind) {
     case K::Flag:
     case K::Count:
     case K::Number:
+    case K::Label:
       out.emplace_back(name);
       break;
   }

@@ -20,6 +20,7 @@ enum class ResultKind : std::uint8_t {
   Flag,          // true/false in JSON, 1/0 in CSV, yes/no in text
   Count,         // a whole number
   Number,        // a real: 10 significant digits in JSON and CSV, 6 in text; NaN is null in JSON
+  Label,         // one of a few names, read as its number: a string in JSON, text in CSV
   PerMode,       // one count per mode of kModeTable: {"e": N, ...} in JSON, NAME_e .. NAME_t in CSV
   PerGuarantee,  // one flag per guarantee with a column (kGuaranteeTable): NAME_rho, ... in CSV
   Breaches,      // the broken guarantees: an array in JSON, "broken" lines in text
@@ -60,6 +61,8 @@ struct ResultField {
   // A text line of its own shape, written instead of `text`, with its
   // '\n'; "" writes nothing (a field that is there only sometimes).
   std::string (*line)(const Summary& s) = nullptr;
+  // Label only: the name of a value read.
+  const char* (*label)(int value) = nullptr;
 };
 
 // The name of the per-guarantee flags (viol_rho, ...), in the robot and run tables.
@@ -79,5 +82,11 @@ std::span<const RunResultField> run_result_fields();
 // The CSV column names of a row (PerMode and PerGuarantee expand; Robots
 // and Breaches have none of their own).
 std::vector<std::string> result_columns(const char* name, ResultKind kind);
+
+// The text of a Label field's value: its name, "" when its read is out of range.
+template <class Summary>
+std::string label_text(const ResultField<Summary>& f, const Summary& s) {
+  return f.label ? f.label(static_cast<int>(f.read(s, 0))) : "";
+}
 
 }  // namespace mm

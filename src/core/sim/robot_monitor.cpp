@@ -25,11 +25,61 @@ void RobotMonitor::breach(Guarantee g, double t, double value, bool larger_is_wo
   }
 }
 
+void RobotMonitor::dwell_edge(const Simulation& sim, Mode from, const ModeState& m) {
+  const double t = sim.time();
+  const double err = sim.tracking_error();
+  const double dt = sim.sim_params().dt;
+  if (m.mode == Mode::E) {
+    // e begins; after m -> t -> e its length is bounded (conditions.hpp).
+    e_start_t_ = t;
+    e_start_err_ = err;
+    e_after_m_ = from == Mode::T && before_t_ == Mode::M;
+    if (e_after_m_) dwell_ = dwell_bound(sim.robot_spec().robot, sim.controller().params(), dt);
+    return;
+  }
+  if (m.mode == Mode::T) before_t_ = from;
+  if (from != Mode::E) return;
+  // e ended (it hands to m through t).
+  ++sum_.cycles;
+  progress_sum_ += e_start_err_ - err;
+  sum_.progress_per_e = progress_sum_ / sum_.cycles;
+  if (!e_after_m_) return;
+  const double length = t - e_start_t_;
+  const EExit rule = sim.controller().last_e_exit();
+  const bool by_distance = rule == EExit::Distance || rule == EExit::DistanceAhead;
+  // A live edit during the interval voids the promise made at its start.
+  const DwellBound now = dwell_bound(sim.robot_spec().robot, sim.controller().params(), dt);
+  const bool same =
+      now.distance == dwell_.distance && now.sigma == dwell_.sigma && now.sigma_ahead == dwell_.sigma_ahead;
+  const double bound = by_distance ? dwell_.distance : rule == EExit::Sigma ? dwell_.sigma : dwell_.sigma_ahead;
+  // A bound of one step or less is one the loader refuses (distance) or
+  // warns about (sigma): it promises nothing.
+  const bool promised = same && bound > dt;
+  if (promised && length < bound - 1e-9 * std::max(1.0, bound)) breach(Guarantee::Dwell, t, length, false);
+  if (std::isnan(sum_.shortest_e) || length < sum_.shortest_e) {
+    sum_.shortest_e = length;
+    sum_.shortest_e_rule = rule;
+    sum_.shortest_e_bound = promised ? bound : std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
 void RobotMonitor::observe(const Simulation& sim) {
   const ModeState& m = sim.mode();
   const Kinematics& k = sim.kinematics();
   const ControllerParams& p = sim.controller().params();
   const double t = sim.time();
+  if (!started_) {
+    // The platform-assist condition (conditions.cpp): |align(q*)| > eps^m'.
+    State home;
+    home.q = p.q_star;
+    Kinematics at_star;
+    compute_kinematics(sim.robot_spec().robot, home, at_star);
+    sum_.assist_possible = !p.platform_assist && std::abs(at_star.align) > p.eps_m_switch;
+    e_start_t_ = t;  // the first interval, from q0 (not bounded)
+    e_start_err_ = sim.tracking_error();
+    before_t_ = m.mode;
+  }
+  if (started_ && m.mode != last_mode_) dwell_edge(sim, last_mode_, m);
   if (!started_ || m.mode != last_mode_) {
     ++sum_.intervals[static_cast<std::size_t>(mode_index(m.mode))];
     // The sequence: a t joins the mode before it to the one after it, by

@@ -5,6 +5,8 @@
 #include <array>
 #include <limits>
 
+#include "core/control/conditions.hpp"
+#include "core/control/switching.hpp"
 #include "core/sim/simulation.hpp"
 
 namespace mm {
@@ -23,6 +25,7 @@ enum class Guarantee : int {
   Align,     // |align| >= eps^m in m and the first half of m -> t -> p
   Bounds,    // the input bounds (8)
   Sequence,  // only e->t->m, m->t->e, m->t->p, p->t->m
+  Dwell,     // an e interval after m lasts at least the T_min of the rule that ended it (conditions.hpp)
   Count
 };
 inline constexpr int kGuaranteeCount = static_cast<int>(Guarantee::Count);
@@ -45,6 +48,8 @@ inline constexpr GuaranteeInfo kGuaranteeTable[kGuaranteeCount] = {
     {Guarantee::Align, "|align| >= eps^m in m and the first half of m -> t -> p", nullptr, nullptr, nullptr},
     {Guarantee::Bounds, "input bounds (8)", nullptr, nullptr, nullptr},
     {Guarantee::Sequence, "allowed mode sequences only", nullptr, nullptr, nullptr},
+    {Guarantee::Dwell, "dwell time in e: an e interval after m lasts at least its T_min", "dwell", "dwell < T_min",
+     "dwell"},
 };
 constexpr bool guarantee_table_in_order() {
   for (int g = 0; g < kGuaranteeCount; ++g) {
@@ -71,6 +76,19 @@ struct RobotSummary {
   double max_jpinv_e = 0.0;                 // max ||J^+|| over e and first halves of t that left e
   double min_d_feas = std::numeric_limits<double>::infinity();  // min d(q, F^c) over the run
   double max_ee_drift_mp = 0.0;                                 // largest EE displacement within one m/p stretch [m]
+  // The inchworm: e -> t -> m switches (cycles), and the mean decrease of
+  // ||p_e - p_ref|| over the e intervals that ended (NaN without one) [m].
+  int cycles = 0;
+  double progress_per_e = std::numeric_limits<double>::quiet_NaN();
+  // The shortest e interval that began after m and ended [s], the rule that
+  // ended it, and the T_min that rule's accepted condition promises (NaN:
+  // none, the condition failed). NaN and None without such an interval.
+  double shortest_e = std::numeric_limits<double>::quiet_NaN();
+  EExit shortest_e_rule = EExit::None;
+  double shortest_e_bound = std::numeric_limits<double>::quiet_NaN();
+  // With platform_assist off, whether its condition (|align(q*)| > eps^m')
+  // holds, so that the text summary may suggest it for an inchworm.
+  bool assist_possible = false;
   // Path tracking in e: ||p_e - p_ref|| over the observed states in mode e
   // (not t) while the reference still moves, from the first such state at
   // which the EE was within sim.tolerance of it (it reached the path) on.
@@ -107,6 +125,8 @@ class RobotMonitor {
   const RobotSummary& summary() const { return sum_; }
 
  private:
+  // At a change of mode, from `from` to m: the e intervals' lengths, rules and progress.
+  void dwell_edge(const Simulation& sim, Mode from, const ModeState& m);
   RobotSummary sum_;
   bool started_ = false;
   Mode last_mode_ = Mode::E;
@@ -116,6 +136,14 @@ class RobotMonitor {
   bool converged_now_ = false;
   bool on_path_ = false;       // the EE has reached the moving reference in e
   double track_sum_sq_ = 0.0;  // [m^2]
+  // The e interval under way: its start [s], the error there [m], and
+  // whether it began after m (then bounded, by dwell_ at its start).
+  double e_start_t_ = 0.0;
+  double e_start_err_ = 0.0;
+  bool e_after_m_ = false;
+  DwellBound dwell_;
+  Mode before_t_ = Mode::E;    // the mode before the current or last t
+  double progress_sum_ = 0.0;  // [m]
 };
 
 }  // namespace mm

@@ -67,6 +67,11 @@ std::string json_value(const ResultField<S>& f, const S& s) {
       return f.read(s, 0) != 0 ? "true" : "false";
     case ResultKind::Count:
       return count_text(f.read(s, 0));
+    case ResultKind::Label: {
+      std::string o(1, '"');  // the names hold no '"' or '\\' (appended: GCC 12 warns falsely on "x" + string)
+      o += label_text(f, s);
+      return o += '"';
+    }
     case ResultKind::PerMode: {
       std::string o = "{";
       for (int m = 0; m < kModeCount; ++m) {
@@ -87,6 +92,8 @@ std::string text_value(const ResultField<S>& f, const S& s) {
       return f.read(s, 0) != 0 ? "yes" : "no";
     case ResultKind::Count:
       return count_text(f.read(s, 0));
+    case ResultKind::Label:
+      return label_text(f, s);
     case ResultKind::PerMode: {
       std::string o;
       for (int m = 0; m < kModeCount; ++m) {

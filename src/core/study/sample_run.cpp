@@ -4,7 +4,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/sim/interval_budget.hpp"
 #include "core/study/settle_detector.hpp"
 
 namespace mm::study {
@@ -42,36 +41,20 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
   monitor.observe(run);
   const double run_s = duration.value_or(spec.sim.duration);
   const long steps = std::lround(run_s / spec.sim.dt);
-  // The chattering rule (sim/interval_budget.hpp) on each robot of the
-  // sample's own run: the loader's dry run would have refused it, so the
-  // sweep rejects it.
-  std::vector<IntervalCounter> chatter;
-  for (int i = 0; i < run.num_robots(); ++i) chatter.emplace_back(run.robot(i).mode().mode, run_s, spec.sim.dt);
   SettleDetector settle(run);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a
   // fraction of the cost of a check per step.
   for (long k = 1; k <= steps && r.finite; ++k) {
     run.step();
     monitor.observe(run);
-    for (int i = 0; i < run.num_robots(); ++i)
-      chatter[static_cast<std::size_t>(i)].observe(k, run.robot(i).mode().mode);
-    // Settled: the steps left would repeat this one exactly, so neither the
-    // monitor nor the chattering count could change (docs/headless.md,
-    // "Early stop").
+    // Settled: the steps left would repeat this one exactly, so the monitor
+    // could not change (docs/headless.md, "Early stop").
     const bool stop = early_stop && settle.observe(run);
     if ((k & 255) == 0 || k == steps || stop) r.finite = run.finite();
     if (stop) break;
   }
   r.summary = monitor.summary();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (spec.world.push.enabled) return r;
-  for (std::size_t i = 0; i < chatter.size(); ++i) {
-    if (!chatter[i].count().over()) continue;
-    r.rejected = true;
-    r.reason = (spec.cooperative() ? "robots." + std::to_string(i) + ": " : std::string()) +
-               chatter_message(chatter[i].count());
-    return r;
-  }
   return r;
 }
 

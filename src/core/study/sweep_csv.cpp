@@ -32,12 +32,21 @@ void add(std::string& row, const std::string& field) {
 // The column prefix of robot i in a transport, as in the trace: "r0.".
 std::string robot_prefix(std::size_t i) { return robot_column_prefix(static_cast<int>(i)); }
 
+// A column's name and what it holds (csv_column_types).
+struct Column {
+  std::string name;
+  const char* type;  // "int", "text" or "float"
+};
+using Columns = std::vector<Column>;
+
 // The result columns of the fields written to `output` (core/sim/result_fields.hpp).
 template <class S>
-void add_columns(std::string& h, std::span<const ResultField<S>> fields, unsigned output, const std::string& prefix) {
+void add_columns(Columns& h, std::span<const ResultField<S>> fields, unsigned output, const std::string& prefix) {
   for (const ResultField<S>& f : fields) {
     if (!(f.outputs & output)) continue;
-    for (const std::string& c : result_columns(f.name, f.kind)) add(h, prefix + c);
+    for (const std::string& c : result_columns(f.name, f.kind)) {
+      h.push_back({prefix + c, f.kind == ResultKind::Label ? "text" : "float"});
+    }
   }
 }
 
@@ -54,6 +63,8 @@ void add_values(std::string& row, const ResultField<S>& f, const S& s) {
       case ResultKind::Count:
       case ResultKind::PerMode:
         return std::to_string(static_cast<long>(v));
+      case ResultKind::Label:
+        return label_text(f, s);
       default:
         return num10(v);
     }
@@ -75,8 +86,6 @@ void add_robot_values(std::string& row, const RobotSummary& s, unsigned output) 
   }
 }
 
-std::size_t column_count(const CsvLayout& layout) { return split_csv(csv_header(layout)).size(); }
-
 }  // namespace
 
 CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base) {
@@ -87,23 +96,27 @@ CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& b
   return layout;
 }
 
-std::string csv_header(const CsvLayout& layout) {
-  std::string h = "index,status";
-  for (const std::string& k : layout.vary_keys) add(h, k);
+namespace {
+
+// Every column of a sweep's results, in order (docs/headless.md, "Columns").
+Columns csv_columns(const CsvLayout& layout) {
+  Columns h = {{"index", "int"}, {"status", "text"}};
+  const auto drawn = [&](const std::string& name) { h.push_back({name, "float"}); };
+  for (const std::string& k : layout.vary_keys) drawn(k);
   if (!layout.transport) {
-    for (int i = 1; i <= layout.joints.front(); ++i) add(h, "q0_" + std::to_string(i));
-    for (const char* c : {"theta0", "target_x", "target_y"}) add(h, c);
+    for (int i = 1; i <= layout.joints.front(); ++i) drawn("q0_" + std::to_string(i));
+    for (const char* c : {"theta0", "target_x", "target_y"}) drawn(c);
     add_columns(h, robot_result_fields(), kCsv, "");
   } else {
     for (std::size_t r = 0; r < layout.joints.size(); ++r) {
       const std::string p = robot_prefix(r);
-      for (int i = 1; i <= layout.joints[r]; ++i) add(h, p + "q0_" + std::to_string(i));
-      for (const char* c : {"theta0", "x0", "y0"}) add(h, p + c);
+      for (int i = 1; i <= layout.joints[r]; ++i) drawn(p + "q0_" + std::to_string(i));
+      for (const char* c : {"theta0", "x0", "y0"}) drawn(p + c);
     }
     for (const RunResultField& f : run_result_fields()) {
       if (!(f.outputs & kCsv)) continue;
       if (f.kind != ResultKind::Robots) {
-        for (const std::string& c : result_columns(f.name, f.kind)) add(h, c);
+        add_columns(h, std::span<const RunResultField>(&f, 1), kCsv, "");
         continue;
       }
       for (std::size_t r = 0; r < layout.joints.size(); ++r) {
@@ -111,15 +124,24 @@ std::string csv_header(const CsvLayout& layout) {
       }
     }
   }
-  add(h, "reason");
+  h.push_back({"reason", "text"});
+  return h;
+}
+
+}  // namespace
+
+std::string csv_header(const CsvLayout& layout) {
+  std::string h;
+  for (const Column& c : csv_columns(layout)) {
+    if (!h.empty()) h += ',';
+    h += c.name;
+  }
   return h;
 }
 
 std::vector<std::string> csv_column_types(const CsvLayout& layout) {
   std::vector<std::string> types;
-  for (const std::string& c : split_csv(csv_header(layout))) {
-    types.emplace_back(c == "index" ? "int" : c == "status" || c == "reason" ? "text" : "float");
-  }
+  for (const Column& c : csv_columns(layout)) types.emplace_back(c.type);
   return types;
 }
 
@@ -129,7 +151,7 @@ std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
   for (std::size_t i = 0; i < layout.vary_keys.size(); ++i) add(row, exact_number(r.vary_values[i]));
   if (r.rejected) {
     // Nothing was run: the drawn state and the results stay empty.
-    row.append(column_count(layout) - 3 - layout.vary_keys.size(), ',');
+    row.append(csv_columns(layout).size() - 3 - layout.vary_keys.size(), ',');
     add(row, quoted(r.reason));
     return row;
   }

@@ -28,8 +28,9 @@ CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& b
 
 std::string csv_header(const CsvLayout& layout);
 // What each column of csv_header holds, for readers that type them (the
-// Python module): "int" (index), "text" (status, reason) or "float" (every
-// other: drawn values and results, empty where a rejected row has none).
+// Python module): "int" (index), "text" (status, reason, and the results
+// table's Label fields) or "float" (every other: drawn values and results,
+// empty where a rejected row has none).
 std::vector<std::string> csv_column_types(const CsvLayout& layout);
 // One line without its '\n'. Drawn values read back exactly; results have
 // 10 significant digits; the reason is quoted.

@@ -38,7 +38,7 @@ RunSpec load_sweep_base(const SweepSpec& spec) {
                                   "each robot's joints, heading and platform) itself, so this key would be ignored");
     }
   }
-  RunSpec base = load_run_arg(spec.scenario_arg, spec.sets, DryRun::Skip);
+  RunSpec base = load_run_arg(spec.scenario_arg, spec.sets, LoadFor::Sweep);
   if (base.world.push.enabled) {
     throw InputError("push", base.source +
                                  ": [push]: a sweep draws each sample's target and runs without the "
@@ -68,7 +68,7 @@ RunSpec load_sweep_base(const SweepSpec& spec) {
     std::vector<double> mid;
     for (const VaryRange& r : spec.varies) mid.push_back(0.5 * (r.lo + r.hi));
     try {
-      (void)load_run_arg(spec.scenario_arg, with_vary(spec, mid), DryRun::Skip);
+      (void)load_run_arg(spec.scenario_arg, with_vary(spec, mid), LoadFor::Sweep);
     } catch (const InputError& e) {
       std::string ranges;
       for (const VaryRange& r : spec.varies) ranges += " --vary " + r.text;
@@ -85,7 +85,7 @@ SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index)
   RunSpec run = base;
   if (!spec.varies.empty()) {
     try {
-      run = load_run_arg(spec.scenario_arg, with_vary(spec, out.vary_values), DryRun::Skip);
+      run = load_run_arg(spec.scenario_arg, with_vary(spec, out.vary_values), LoadFor::Sweep);
     } catch (const InputError& e) {
       // The loader names the override "--set"; here it came from --vary.
       out.reason = e.what();
@@ -97,8 +97,9 @@ SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index)
     }
   }
   const std::uint64_t i = static_cast<std::uint64_t>(index);
-  const bool drawn = run.cooperative() ? draw_grasping_starts(run, spec.seed, i, spec.draw)
-                                       : draw_initial(run.robots.front(), run.references.front(), spec.seed, i, spec.draw);
+  const bool drawn = run.cooperative()
+                         ? draw_grasping_starts(run, spec.seed, i, spec.draw)
+                         : draw_initial(run.robots.front(), run.references.front(), spec.seed, i, spec.draw);
   if (!drawn) {
     out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;

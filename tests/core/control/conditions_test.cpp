@@ -9,10 +9,13 @@
 
 #include <numbers>
 #include <random>
+#include <set>
 
 #include "core/model/kinematics.hpp"
 #include "core/util/input_error.hpp"
 #include "core/io/scenario_loader.hpp"
+#include "core/spec/condition_fixes.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm {
 namespace {
@@ -41,6 +44,11 @@ struct Broken {
   const char* key;       // reported key
   const char* rule_has;  // a piece of the rule that fails
   Severity severity;
+  const char* id = "";     // the condition's id (control/conditions.hpp)
+  const char* about = "";  // the part of the robot the refusal names
+  // Another error that cannot hold while this one fails (q* on its limit
+  // leaves no room to dwell either); "" for none.
+  const char* also = "";
 };
 
 class BrokenAlone : public ::testing::TestWithParam<Broken> {};
@@ -61,40 +69,146 @@ TEST_P(BrokenAlone, FailsAloneWithItsKeyAndSeverity) {
     ASSERT_EQ(b.severity, Severity::Error) << b.name << ": refused a warning: " << e.what();
     EXPECT_EQ(e.key(), b.key) << e.what();
     EXPECT_NE(std::string(e.what()).find(b.rule_has), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::string(b.about) + ": "), std::string::npos) << e.what();
+  }
+  if (b.severity != Severity::Error) return;
+  // The refusal's fixes: each, applied alone on top of the same sets, loads.
+  const Scenario draft = load_scenario_arg("paper_3r", sets, LoadFor::Check);
+  const ConditionInputs in = condition_inputs(draft);
+  const Condition* failed_one = nullptr;
+  std::vector<Condition> all = in.evaluate();
+  for (const Condition& c : all) {
+    if (c.ok || c.severity != Severity::Error || c.id == b.also) continue;
+    EXPECT_EQ(failed_one, nullptr) << b.name << ": more than one error fails: " << c.id;
+    failed_one = &c;
+  }
+  ASSERT_NE(failed_one, nullptr);
+  EXPECT_EQ(failed_one->id, b.id);
+  EXPECT_EQ(failed_one->about, b.about);
+  const std::vector<Fix> fixes = suggest_fixes(in, *failed_one);
+  EXPECT_FALSE(fixes.empty()) << b.name;
+  for (const Fix& f : fixes) {
+    std::vector<Override> with = sets;
+    with.push_back({f.key, f.flag ? (f.to != 0.0 ? "true" : "false") : number_text(f.to)});
+    if (*b.also == '\0') {
+      EXPECT_NO_THROW((void)load_scenario_arg("paper_3r", with)) << b.name << ": " << fix_text(f, true);
+    } else {
+      for (const Condition& c : condition_inputs(load_scenario_arg("paper_3r", with, LoadFor::Check)).evaluate()) {
+        EXPECT_TRUE(c.id != b.id || c.ok) << b.name << ": " << fix_text(f, true);
+      }
+    }
+    // Strictly inside: the edge itself (from the other side) fails.
+    EXPECT_TRUE(f.flag || f.to != f.from) << f.key;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Rules, BrokenAlone,
     ::testing::Values(
-        Broken{"rho_order", {{"controller.rho_switch", "5.0"}}, "controller.rho_switch", "rho' < rho", Severity::Error},
-        Broken{"rho_order_named", {{"controller.rho", "3.9"}}, "controller.rho", "rho' < rho", Severity::Error},
-        Broken{"eps_e_order", {{"controller.eps_e", "0.2"}}, "controller.eps_e", "eps^e < eps^e'", Severity::Error},
-        Broken{"eps_m_order", {{"controller.eps_m", "0.2"}}, "controller.eps_m", "eps^m < eps^m'", Severity::Error},
-        Broken{"dtau_dt", {{"sim.dt", "0.2"}}, "sim.dt", "dtau^t >= dt", Severity::Error},
+        Broken{"rho_order",
+               {{"controller.rho_switch", "5.0"}},
+               "controller.rho_switch",
+               "rho' < rho",
+               Severity::Error,
+               "rho_order",
+               "the thresholds"},
+        Broken{"rho_order_named",
+               {{"controller.rho", "3.9"}},
+               "controller.rho",
+               "rho' < rho",
+               Severity::Error,
+               "rho_order",
+               "the thresholds"},
+        Broken{"eps_e_order",
+               {{"controller.eps_e", "0.2"}},
+               "controller.eps_e",
+               "eps^e < eps^e'",
+               Severity::Error,
+               "eps_e_order",
+               "the thresholds"},
+        Broken{"eps_m_order",
+               {{"controller.eps_m", "0.2"}},
+               "controller.eps_m",
+               "eps^m < eps^m'",
+               Severity::Error,
+               "eps_m_order",
+               "the thresholds"},
+        Broken{"dtau_dt",
+               {{"sim.dt", "0.06"}, {"controller.predictive_switch", "false"}},
+               "sim.dt",
+               "dtau^t >= dt",
+               Severity::Error,
+               "dtau_dt",
+               "the transition"},
         Broken{"dtau_10s",
-               {{"controller.dtau_t", "6"}, {"sim.duration", "100"}},
+               // Slow joints: the e law's ramp in t's second half (3 s)
+               // would reach the limits otherwise.
+               {{"controller.dtau_t", "6"},
+                {"sim.duration", "100"},
+                {"controller.predictive_switch", "false"},
+                {"controller.u_q_max", "0.01"}},
                "controller.dtau_t",
                "at most 10 s",
-               Severity::Error},
-        Broken{"dtau_run", {{"sim.duration", "0.09"}}, "sim.duration", "fits in the run", Severity::Error},
+               Severity::Error,
+               "dtau_max",
+               "the transition"},
+        Broken{"dtau_run",
+               {{"sim.duration", "0.09"}},
+               "sim.duration",
+               "fits in the run",
+               Severity::Error,
+               "dtau_run",
+               "the transition"},
         Broken{"q_star_singular",
                {{"joints.1.q_star", "0.0"}, {"joints.2.q_star", "0.0"}},
                "joints.2.q_star",
                "||J^+(q*)|| < rho'",
-               Severity::Error},
-        Broken{"q_star_limit", {{"joints.1.q_star", "2.0"}}, "joints.1.q_star", "d(q*, F^c) > eps^e'", Severity::Error},
+               Severity::Error,
+               "q_star_jpinv",
+               "q*"},
+        Broken{"q_star_limit",
+               {{"joints.1.q_star", "2.0"}},
+               "joints.1.q_star",
+               "d(q*, F^c) > eps^e'",
+               Severity::Error,
+               "q_star_limits",
+               "joint 2 (revolute, joints.1)",
+               "dwell_distance"},
         // The ball about q* clears eps^e' by less than the e-law travel:
         // d(q*) = 0.25, 0.25 - 0.05 - 0.026 * 2 = 0.148 <= 0.15.
-        Broken{"dwell_d", {{"joints.1.min", "1.25"}}, "joints.1.min", "dwell time in e", Severity::Error},
+        Broken{"dwell_d",
+               {{"joints.1.min", "1.25"}},
+               "joints.1.min",
+               "dwell time in e",
+               Severity::Error,
+               "dwell_distance",
+               "joint 2 (revolute, joints.1)"},
         // 0.594 - 0.05 - 0.026 * 20 = 0.024 <= 0.15.
         Broken{"dwell_d_speed",
                {{"controller.u_q_max", "20.0"}},
                "controller.u_q_max",
                "dwell time in e",
-               Severity::Error},
+               Severity::Error,
+               "dwell_distance",
+               "joint 2 (revolute, joints.1)"},
         Broken{"delta_p", {{"controller.delta_p", "5"}}, "controller.delta_p", "p exit reachable", Severity::Warning},
-        Broken{"q0_eps", {{"joints.1.q0", "2.06"}}, "joints.1.q0", "(11) holds from t = 0", Severity::Error}),
+        Broken{"q0_eps",
+               {{"joints.1.q0", "2.06"}},
+               "joints.1.q0",
+               "(11) holds from t = 0",
+               Severity::Error,
+               "q0_eps_e",
+               "joint 2 (revolute, joints.1)"},
+        // The predicted distance rule ends e at d = eps^e + dtau^t U = 0.45,
+        // q*'s distance on both sides: an e interval of 7 ms ran before
+        // it was an error (docs/controller.md, "Dwell time in e").
+        Broken{"dwell_predicted",
+               {{"joints.1.min", "1.05"}, {"joints.1.max", "1.95"}, {"controller.dtau_t", "0.2"}},
+               "controller.dtau_t",
+               "max(eps^e', eps^e + dtau^t U_i)",
+               Severity::Error,
+               "dwell_distance",
+               "joint 2 (revolute, joints.1)"}),
     [](const ::testing::TestParamInfo<Broken>& i) { return std::string(i.param.name); });
 
 // Each limit plane travels at its own joint's bound: a fast q1, which has
@@ -186,6 +300,92 @@ TEST(Conditions, LipschitzConstantCountsPrismaticColumnsAtOnePerRadian) {
     }
   }
   EXPECT_GE(sigma_min_lipschitz(r), 1.0);
+}
+
+// The conditions the loader cannot reach alone (its readers refuse a
+// delta^m' <= 0 and a q0 outside the limits first, each naming its key),
+// and the platform-assist one, broken on the inputs directly: exactly it
+// fails, about the right part, and each fix passes it.
+void expect_fails_alone(const ConditionInputs& in, const std::string& id, const std::string& about) {
+  const Condition* failed_one = nullptr;
+  const std::vector<Condition> all = in.evaluate();
+  for (const Condition& c : all) {
+    if (c.ok || c.severity != Severity::Error) continue;
+    EXPECT_EQ(c.id, id) << "another error fails: " << c.id;
+    failed_one = &c;
+  }
+  ASSERT_NE(failed_one, nullptr) << id;
+  EXPECT_EQ(failed_one->about, about);
+  const std::vector<Fix> fixes = suggest_fixes(in, *failed_one);
+  EXPECT_FALSE(fixes.empty()) << id;
+  for (const Fix& f : fixes) {
+    ConditionInputs t = in;
+    ASSERT_TRUE(set_key_value(t, f.key, f.to)) << f.key;
+    EXPECT_TRUE(errors_pass(t.evaluate())) << id << ": " << fix_text(f, true);
+  }
+}
+
+TEST(Conditions, DeltaMAtZeroFailsAloneAndItsFixPasses) {
+  ConditionInputs in = condition_inputs(load_scenario_arg("paper_3r"));
+  in.params.delta_m_switch = 0.0;
+  expect_fails_alone(in, "delta_m_positive", "the thresholds");
+}
+
+TEST(Conditions, AStartOutsideTheLimitsFailsAloneAndItsFixPasses) {
+  ConditionInputs in = condition_inputs(load_scenario_arg("paper_3r"));
+  in.initial.q[1] = in.robot.joints[1].max + 0.01;
+  in.params.eps_e = 1e-3;  // so that only "q0 in F" fails, not (11) at t = 0 too
+  in.params.eps_e_switch = 0.15;
+  const std::vector<Condition> all = in.evaluate();
+  int errors = 0;
+  for (const Condition& c : all) errors += !c.ok && c.severity == Severity::Error && c.id != "q0_eps_e";
+  EXPECT_EQ(errors, 1);
+  for (const Condition& c : all) {
+    if (c.id == "q0_inside") {
+      EXPECT_FALSE(c.ok);
+      EXPECT_EQ(c.about, "joint 2 (revolute, joints.1)");
+      for (const Fix& f : suggest_fixes(in, c)) {
+        ConditionInputs t = in;
+        set_key_value(t, f.key, f.to);
+        for (const Condition& again : t.evaluate()) {
+          EXPECT_TRUE(again.id != "q0_inside" || again.ok) << fix_text(f, true);
+        }
+      }
+    }
+  }
+}
+
+TEST(Conditions, AnAssistPointOnTheAxleFailsAloneAndItsFixPasses) {
+  // Turn q1* until the EE at q* lies across the heading (|align| small).
+  ConditionInputs in = condition_inputs(load_scenario_arg("paper_3r"));
+  in.params.platform_assist = true;
+  bool found = false;
+  for (double q1 = -3.1; q1 < 3.1 && !found; q1 += 0.01) {
+    in.params.q_star[0] = q1;
+    const std::vector<Condition> all = in.evaluate();
+    int failing = 0;
+    bool assist = false;
+    for (const Condition& c : all) {
+      if (c.ok || c.severity != Severity::Error) continue;
+      ++failing;
+      assist = assist || c.id == "assist_align";
+    }
+    found = assist && failing == 1;
+  }
+  ASSERT_TRUE(found) << "no q1* puts the EE on the axle line";
+  expect_fails_alone(in, "assist_align", "q*");
+}
+
+// Every condition has a test above that breaks it alone: a new one fails
+// here until it gets one.
+TEST(Conditions, EveryConditionHasATestThatBreaksIt) {
+  const std::set<std::string> covered = {"rho_order",      "eps_e_order", "eps_m_order",   "delta_m_positive",
+                                         "dtau_dt",        "dtau_max",    "dtau_run",      "q_star_jpinv",
+                                         "q_star_limits",  "q_star_f",    "delta_p_reach", "assist_align",
+                                         "dwell_distance", "dwell_sigma", "q0_inside",     "q0_eps_e"};
+  ConditionInputs in = condition_inputs(load_scenario_arg("paper_3r"));
+  in.params.platform_assist = true;  // its condition is listed only then
+  for (const Condition& c : in.evaluate()) EXPECT_TRUE(covered.count(c.id)) << c.id << " has no test";
 }
 
 }  // namespace

@@ -39,13 +39,13 @@ TEST(ParamTable, KeysAreUniqueAndFoundByName) {
 // again, it keeps its value. A row wired to the wrong member, or missing
 // from the reader or the writer, fails here.
 TEST(ParamTable, EveryNumberRowIsReadByTheLoaderAndWrittenBySave) {
-  const Scenario base = load_scenario_arg("paper_3r", {}, DryRun::Skip);
+  const Scenario base = load_scenario_arg("paper_3r", {});
   for (const ParamInfo& p : param_table()) {
     if (p.type != ParamType::Number) continue;
     const double before = p.value(base.controller, base.sim);
     Scenario s;
     try {
-      s = load_scenario_arg("paper_3r", {{p.key(), scaled(before)}}, DryRun::Skip);
+      s = load_scenario_arg("paper_3r", {{p.key(), scaled(before)}});
     } catch (const InputError& e) {
       // A few values break an ordering rule at 1.5x (rho' above rho): then
       // the message must name this key.
@@ -60,21 +60,21 @@ TEST(ParamTable, EveryNumberRowIsReadByTheLoaderAndWrittenBySave) {
             << p.key() << " moved " << q.key();
       }
     }
-    const Scenario again = load_scenario_text(scenario_to_toml(s), "<saved>", {}, DryRun::Skip);
+    const Scenario again = load_scenario_text(scenario_to_toml(s), "<saved>", {});
     EXPECT_DOUBLE_EQ(p.value(again.controller, again.sim), 1.5 * before) << p.key();
   }
 }
 
 TEST(ParamTable, EveryFlagRowIsReadAndWritten) {
-  const Scenario base = load_scenario_arg("paper_3r", {}, DryRun::Skip);
+  const Scenario base = load_scenario_arg("paper_3r", {});
   int flags = 0;
   for (const ParamInfo& p : param_table()) {
     if (p.type != ParamType::Flag) continue;
     ++flags;
     const bool before = base.controller.*p.controller_flag;
-    const Scenario s = load_scenario_arg("paper_3r", {{p.key(), before ? "false" : "true"}}, DryRun::Skip);
+    const Scenario s = load_scenario_arg("paper_3r", {{p.key(), before ? "false" : "true"}});
     EXPECT_EQ(s.controller.*p.controller_flag, !before) << p.key();
-    const Scenario again = load_scenario_text(scenario_to_toml(s), "<saved>", {}, DryRun::Skip);
+    const Scenario again = load_scenario_text(scenario_to_toml(s), "<saved>", {});
     EXPECT_EQ(again.controller.*p.controller_flag, !before) << p.key();
   }
   EXPECT_EQ(flags, 2);
@@ -84,7 +84,7 @@ TEST(ParamTable, EveryNumberRowRefusesZeroAtLoadNamingItsKey) {
   for (const ParamInfo& p : param_table()) {
     if (p.type == ParamType::Flag) continue;
     try {
-      (void)load_scenario_arg("paper_3r", {{p.key(), "0"}}, DryRun::Skip);
+      (void)load_scenario_arg("paper_3r", {{p.key(), "0"}});
       ADD_FAILURE() << p.key() << " = 0 was accepted";
     } catch (const InputError& e) {
       const std::string what = e.what();
@@ -95,7 +95,7 @@ TEST(ParamTable, EveryNumberRowRefusesZeroAtLoadNamingItsKey) {
 }
 
 TEST(ParamTable, LiveValuesAreCheckedByTheLoadersRule) {
-  ControllerParams c = load_scenario_arg("paper_3r", {}, DryRun::Skip).controller;
+  ControllerParams c = load_scenario_arg("paper_3r", {}).controller;
   EXPECT_TRUE(check_param_values(c, 3).empty());
   c.k_e = -1.0;
   c.u_q_max[1] = 0.0;
@@ -113,7 +113,7 @@ TEST(ParamTable, LiveValuesAreCheckedByTheLoadersRule) {
 
 TEST(ParamTable, UnknownControllerKeysAreRefusedWithTheClosestRow) {
   try {
-    (void)load_scenario_arg("paper_3r", {{"controller.k_asist", "0.3"}}, DryRun::Skip);
+    (void)load_scenario_arg("paper_3r", {{"controller.k_asist", "0.3"}});
     FAIL() << "a misspelt key was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("k_assist"), std::string::npos) << e.what();

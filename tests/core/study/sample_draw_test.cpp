@@ -44,7 +44,7 @@ TEST(SampleDraw, SampleDependsOnlyOnSeedAndIndex) {
 // (core/io/coop_loader.cpp, check_start) then accepts the drawn run as a
 // file, and reads back the same start.
 TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
-  const RunSpec base = load_run_arg("coop_triangle", {}, DryRun::Skip);
+  const RunSpec base = load_run_arg("coop_triangle", {});
   ASSERT_TRUE(base.cooperative());
   const SampleSpec spec;
   for (std::uint64_t i = 0; i < 50; ++i) {
@@ -62,7 +62,7 @@ TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
         EXPECT_NE(s.initial.q, base.robots[r].initial.q);
       }
     }
-    const RunSpec again = load_run_text(run_to_toml(run), "drawn", {}, DryRun::Skip);
+    const RunSpec again = load_run_text(run_to_toml(run), "drawn", {});
     for (std::size_t r = 0; r < run.robots.size(); ++r) {
       EXPECT_NEAR(again.robots[r].initial.x, run.robots[r].initial.x, 1e-9);
       EXPECT_NEAR(again.robots[r].initial.q[0], run.robots[r].initial.q[0], 1e-12);
