@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: build python run test test-app-slow mutate bench clean format san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
+.PHONY: build python run test test-app-slow mutate bench clean format format-check san-configure san-build test-asan test-asan-core fuzz-build fuzz fuzz-ci
 
 build:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -106,8 +106,12 @@ fuzz-ci: fuzz-build
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) build-mutate
 
-# The C++ style of .clang-format on every source (clang-format, Debian's
-# clang-format package).
+# The C++ style of .clang-format on every tracked C++ source (clang-format,
+# Debian's clang-format package); format-check changes nothing and fails on
+# the first file that differs (CI runs it: .ci/run).
+CXX_SOURCES = $$(git ls-files '*.cpp' '*.hpp' '*.h')
 format:
-	clang-format --style=file -i $$(git ls-files 'src/*.cpp' 'src/*.hpp' 'headless/*.cpp' 'headless/*.hpp' \
-	  'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'fuzz/*.cpp' 'fuzz/*.hpp')
+	clang-format --style=file -i $(CXX_SOURCES)
+
+format-check:
+	clang-format --style=file --dry-run --Werror $(CXX_SOURCES)

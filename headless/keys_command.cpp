@@ -22,12 +22,28 @@ namespace mm::cli {
 
 namespace {
 
-// The default as the built-in scenario has it (paper_3r's file sets some
-// keys; the rest are ControllerParams' and SimParams' own defaults).
-std::string default_text(const ParamInfo& p, const Scenario& s) {
+// A row's value in scenario s: "true", "1.2", "2 per joint".
+std::string value_text(const ParamInfo& p, const Scenario& s) {
   if (p.type == ParamType::Flag) return s.controller.*p.controller_flag ? "true" : "false";
-  if (p.type == ParamType::JointNumbers) return scenario_io::number_text(kDefaultJointRate) + " per joint";
+  if (p.type == ParamType::JointNumbers) {
+    const VecQ& v = s.controller.*p.joint_numbers;
+    const bool same = v.size() > 0 && v.maxCoeff() == v.minCoeff();
+    return same ? scenario_io::number_text(v[0]) + " per joint" : "per joint";
+  }
   return scenario_io::number_text(p.value(s.controller, s.sim));
+}
+
+// The built-in paper_3r without its [controller] and [sim] tables: what the
+// loader gives a file that leaves every one of those keys out.
+Scenario left_out_scenario() {
+  std::string text;
+  bool skipping = false;
+  std::istringstream in{std::string(default_scenario_text())};
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.front() == '[') skipping = line == "[controller]" || line == "[sim]";
+    if (!skipping) text += line + "\n";
+  }
+  return load_scenario_text(text, "<paper_3r without [controller] and [sim]>", {}, LoadFor::Check);
 }
 
 std::string rule_text(const ParamInfo& p) {
@@ -83,7 +99,7 @@ std::string meaning_cell(const ParamInfo& p) {
 
 // The rows of the parameter table in one section ("controller" or "sim"),
 // a table per group.
-void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view section) {
+void params_markdown(std::ostringstream& o, const Scenario& s, const Scenario& left_out, std::string_view section) {
   ParamGroup group = ParamGroup::Sim;
   bool first = true;
   for (const ParamInfo& p : param_table()) {
@@ -92,19 +108,20 @@ void params_markdown(std::ostringstream& o, const Scenario& s, std::string_view 
       group = p.group;
       first = false;
       o << "\n### " << group_name(group) << "\n\n"
-        << "| key | symbol | unit | default | rule | meaning |\n"
-        << "| --- | --- | --- | --- | --- | --- |\n";
+        << "| key | symbol | unit | if left out | in paper_3r | rule | meaning |\n"
+        << "| --- | --- | --- | --- | --- | --- | --- |\n";
     }
     // The notation of the panel, the overlay and the plots (εᵉ', not ε^e').
     o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | "
-      << (p.unit.empty() ? "–" : std::string(p.unit)) << " | " << default_text(p, s) << " | " << rule_text(p) << " | "
+      << (p.unit.empty() ? "–" : std::string(p.unit)) << " | " << value_text(p, left_out) << " | " << value_text(p, s)
+      << " | " << rule_text(p) << " | "
       << meaning_cell(p) << " |\n";
   }
 }
 
 // docs/scenario-format.md: every key of a scenario file, the structural
 // tables in the loader's order with [controller] and [sim] after [path].
-std::string markdown(const Scenario& s) {
+std::string markdown(const Scenario& s, const Scenario& left_out) {
   std::ostringstream o;
   o << "# Scenario file keys\n\n"
     << "Every key a scenario file takes. Written by `mmsim-headless keys --markdown`\n"
@@ -121,25 +138,27 @@ std::string markdown(const Scenario& s) {
     if (section.id == "path.polyline") {
       o << "\n## [controller]\n\n"
         << "The controller's parameters, from the parameter table; in a cooperative file\n"
-        << "each robot's, under `robots.I.controller`. Defaults are those of the built-in\n"
-        << "`paper_3r`. Each is edited live in the window's panel, where the tooltip\n"
-        << "shows the meaning below. The load-time rules between keys (`rho' < rho`\n"
-        << "and the others) are in [controller.md](controller.md#load-time-conditions).\n";
-      params_markdown(o, s, "controller");
+        << "each robot's, under `robots.I.controller`. \"If left out\" is what the loader\n"
+        << "gives a file without the key; \"in paper_3r\" is the built-in scenario's. Each\n"
+        << "is edited live in the window's panel, where the tooltip shows the meaning\n"
+        << "below. The load-time rules between keys (`rho' < rho` and the others) are in\n"
+        << "[controller.md](controller.md#load-time-conditions).\n";
+      params_markdown(o, s, left_out, "controller");
       o << "\n## [sim]\n\n"
         << "The run: its step, its length and when it counts as converged; shared by every\n"
         << "robot of a cooperative file.\n";
-      params_markdown(o, s, "sim");
+      params_markdown(o, s, left_out, "sim");
     }
   }
   return o.str();
 }
 
-std::string plain(const Scenario& s) {
+std::string plain(const Scenario& s, const Scenario& left_out) {
   std::ostringstream o;
   for (const ParamInfo& p : param_table()) {
     o << p.key() << " (" << p.label << (p.unit.empty() ? "" : ", " + std::string(p.unit))
-      << ") = " << default_text(p, s) << ", " << rule_text(p) << ": " << p.meaning << "\n";
+      << ") = " << value_text(p, left_out) << " if left out (" << value_text(p, s) << " in paper_3r), " << rule_text(p)
+      << ": " << p.meaning << "\n";
   }
   return o.str();
 }
@@ -150,7 +169,8 @@ int keys_command(const std::vector<std::string>& args) {
   const Args a = parse_args(args, {}, {"markdown"});
   if (!a.scenario.empty()) throw InputError(a.scenario, "keys takes no scenario: '" + a.scenario + "'");
   const Scenario s = load_scenario_arg("", {});
-  std::cout << (a.has("markdown") ? markdown(s) : plain(s));
+  const Scenario left_out = left_out_scenario();
+  std::cout << (a.has("markdown") ? markdown(s, left_out) : plain(s, left_out));
   std::cout.flush();
   if (!std::cout) throw IoError("writing the keys to standard output failed");
   return 0;

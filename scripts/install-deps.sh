@@ -5,9 +5,10 @@ set -eu
 need="make cmake g++ pkg-config libeigen3-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev libbox2d-dev libosmesa6-dev libpng-dev libimgui-dev libsdl2-dev fonts-dejavu-core"
 if [ "${1:-build}" = test ]; then
   # slurmctld, slurmd and slurm-client are what slurm-wlm pulls in; munge and
-  # parallel for the cluster tests (tests/cluster/). python3-*, pybind11-dev:
+  # parallel for the cluster tests (tests/cluster/); clang-format for CI's
+  # make format-check. python3-*, pybind11-dev:
   # the Python module and its tests (docs/python.md).
-  need="$need git python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas python3-pil"
+  need="$need git clang-format python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas python3-pil"
 fi
 missing=""
 for p in $need; do

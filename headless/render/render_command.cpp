@@ -46,6 +46,7 @@
 #include "scene/camera_fit.hpp"
 #include "scene/history.hpp"
 #include "scene/run_scene.hpp"
+#include "core/sim/stepper.hpp"
 #include "world/run_world.hpp"
 
 namespace mm::cli {
@@ -132,7 +133,10 @@ int render_command(const std::vector<std::string>& argv) {
   show_warnings(spec.warnings, a.has("strict"), "mmsim-headless");
   const RenderOptions opt = read_render_options(a, spec.sim);
 
-  Run run(spec);
+  // The one loop body (core/sim/stepper.hpp), with the Box2D world plugged in.
+  RunWorld world(spec);
+  Stepper stepper(spec, &world);
+  Run& run = stepper.run();
   PanelHook panel;
   if (opt.panel) {
     panel = make_panel_hook(run, opt.print_items, opt.panel_sections);
@@ -171,7 +175,6 @@ int render_command(const std::vector<std::string>& argv) {
   render::Renderer renderer;
   renderer.init();
 
-  RunWorld world(spec);
   std::vector<scene::History> histories;
   std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
   for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
@@ -201,8 +204,7 @@ int render_command(const std::vector<std::string>& argv) {
     const long target = opt.step_of(k);
     const double sim0 = thread_cpu_seconds();
     while (run.step_count() < target) {
-      run.step();
-      world.advance(run);
+      stepper.step();
       record();
       if (!run.finite()) {
         std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time() << " s\n";

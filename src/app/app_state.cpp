@@ -11,27 +11,34 @@
 namespace mm::app {
 
 AppState::AppState(const RunSpec& spec, const std::string& scenario_path)
-    : file_spec_(spec), run_(std::make_unique<Run>(spec)), world_(std::make_unique<RunWorld>(spec)) {
+    : file_spec_(spec) {
+  start_run(spec);
   panel.scenario_path = scenario_path.empty() ? spec.source : scenario_path;
   panel.scenario_names = scenario_names();  // the picker's list
   start_histories();
-  ui::sync_drafts(*run_, panel);
-  ui::record_plots(*run_, panel);
+  ui::sync_drafts(run(), panel);
+  ui::record_plots(run(), panel);
+}
+
+void AppState::start_run(const RunSpec& spec) {
+  stepper_.reset();  // it points to the world
+  world_ = std::make_unique<RunWorld>(spec);
+  stepper_ = std::make_unique<Stepper>(spec, world_.get());
 }
 
 void AppState::start_histories() {
   histories_.clear();
-  for (int i = 0; i < run_->num_robots(); ++i) {
-    histories_.emplace_back(run_->spec().sim.dt);
-    histories_.back().record(run_->robot(i));
+  for (int i = 0; i < run().num_robots(); ++i) {
+    histories_.emplace_back(run().spec().sim.dt);
+    histories_.back().record(run().robot(i));
   }
 }
 
 void AppState::open_trace(const std::string& path) {
   trace_file_ = std::make_unique<AtomicFile>(path);
-  trace_ = std::make_unique<TraceWriter>(trace_file_->stream(), run_->spec());
+  trace_ = std::make_unique<TraceWriter>(trace_file_->stream(), run().spec());
   trace_->write_header();
-  trace_->write_row(*run_);
+  trace_->write_row(run());
 }
 
 void AppState::commit_trace() {
@@ -43,49 +50,46 @@ void AppState::commit_trace() {
 
 void AppState::step() {
   if (halted) return;
-  run_->step();
-  if (!run_->finite()) {
+  stepper_->step();
+  Run& run = stepper_->run();
+  if (!run.finite()) {
     // Never expected (the controller's laws are bounded); stop rather than
     // draw or trace garbage.
     halted = true;
     panel.paused = true;
     panel.status = "internal error: the state became non-finite; press R to reset";
-    std::cerr << "mmsim: internal error: the state became non-finite at t = " << run_->time() << " s\n";
+    std::cerr << "mmsim: internal error: the state became non-finite at t = " << run.time() << " s\n";
     return;
   }
-  world_->advance(*run_);
-  for (int i = 0; i < run_->num_robots(); ++i) histories_[static_cast<std::size_t>(i)].record(run_->robot(i));
+  for (int i = 0; i < run.num_robots(); ++i) histories_[static_cast<std::size_t>(i)].record(run.robot(i));
   if (++steps_since_plot_ >= kPlotEvery) {
     steps_since_plot_ = 0;
-    ui::record_plots(*run_, panel);
+    ui::record_plots(run, panel);
   }
-  if (trace_) trace_->write_row(*run_);
+  if (trace_) trace_->write_row(run);
 }
 
 void AppState::reset() {
-  run_->reset();
-  world_->reset(*run_);
+  stepper_->reset();  // the world with it
   start_histories();
   ui::clear_plots(panel);
-  ui::record_plots(*run_, panel);
+  ui::record_plots(run(), panel);
   steps_since_plot_ = 0;
   halted = false;
-  ui::sync_drafts(*run_, panel);
-  if (trace_) trace_->write_row(*run_);  // the trace restarts at t = 0
+  ui::sync_drafts(run(), panel);
+  if (trace_) trace_->write_row(run());  // the trace restarts at t = 0
 }
 
 void AppState::restart_with(const SimParams& sim) {
-  RunSpec spec = spec_in_force(*run_);
+  RunSpec spec = spec_in_force(run());
   spec.sim = sim;
-  run_ = std::make_unique<Run>(spec);
-  world_ = std::make_unique<RunWorld>(spec);
+  start_run(spec);
   reset();
 }
 
 void AppState::replace(const RunSpec& spec) {
   file_spec_ = spec;
-  run_ = std::make_unique<Run>(spec);
-  world_ = std::make_unique<RunWorld>(spec);
+  start_run(spec);
   panel.plots.clear();
   panel.robot = 0;
   edits.clear();
@@ -94,7 +98,7 @@ void AppState::replace(const RunSpec& spec) {
 
 void AppState::set_target(const Vec2& target) {
   if (!single_robot() || !std::isfinite(target.x()) || !std::isfinite(target.y())) return;
-  run_->robot(0).set_target(target);
+  run().robot(0).set_target(target);
   panel.draft_target = target;
 }
 
@@ -102,7 +106,7 @@ void AppState::set_speed(double speed) { panel.speed = std::clamp(speed, kMinSpe
 
 void AppState::fit_camera(int width, int height, double panel_px) {
   const int free_w = std::max(64, width - static_cast<int>(std::lround(panel_px)));
-  camera = scene::fit_run_camera(*run_, free_w, height);
+  camera = scene::fit_run_camera(run(), free_w, height);
   // Same picture over the full width: shift the centre right by half the
   // covered band so the content stays in the uncovered part.
   camera.center.x() += 0.5 * (width - free_w) / camera.pixels_per_meter;
@@ -113,7 +117,7 @@ void AppState::fit_camera(int width, int height, double panel_px) {
 
 void AppState::track_robot(double panel_px) {
   const std::optional<Pose2> object = world_->object_pose();
-  const Vec2 centre = object ? object->p : run_->robot(0).kinematics().p_m;
+  const Vec2 centre = object ? object->p : run().robot(0).kinematics().p_m;
   camera.center = centre + Vec2(0.5 * panel_px / camera.pixels_per_meter, 0.0);
 }
 

@@ -16,6 +16,7 @@
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
 #include "ui/panel.hpp"
+#include "core/sim/stepper.hpp"
 #include "world/run_world.hpp"
 
 namespace mm::app {
@@ -29,13 +30,15 @@ class AppState {
  public:
   AppState(const RunSpec& spec, const std::string& scenario_path);
 
-  Run& run() { return *run_; }
-  const Run& run() const { return *run_; }
+  Run& run() { return stepper_->run(); }
+  const Run& run() const { return stepper_->run(); }
   RunWorld& world() { return *world_; }
   const RunWorld& world() const { return *world_; }
+  // The run monitor (the panel's cycles and progress, live).
+  const RunMonitor& monitor() const { return stepper_->monitor(); }
   const std::vector<scene::History>& histories() const { return histories_; }
   // The robot a single-robot run has; a transport has no draggable target.
-  bool single_robot() const { return run_->transport() == nullptr; }
+  bool single_robot() const { return run().transport() == nullptr; }
 
   ui::PanelModel panel;
   EditHistory edits;           // applied parameter edits, for undo and redo
@@ -80,8 +83,10 @@ class AppState {
  private:
   void start_histories();
   RunSpec file_spec_;
-  std::unique_ptr<Run> run_;
+  // The world before the stepper, which points to it (core/sim/stepper.hpp).
   std::unique_ptr<RunWorld> world_;
+  std::unique_ptr<Stepper> stepper_;
+  void start_run(const RunSpec& spec);
   std::vector<scene::History> histories_;  // one per robot
   long steps_since_plot_ = 0;
   std::unique_ptr<AtomicFile> trace_file_;

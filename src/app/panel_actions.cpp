@@ -6,6 +6,8 @@
 
 #include "app/scenario_file.hpp"
 #include "core/io/run_loader.hpp"
+#include "core/spec/condition_fixes.hpp"
+#include "core/util/number_text.hpp"
 
 namespace mm::app {
 
@@ -67,11 +69,31 @@ void save_scenario(AppState& app, OverwriteDialog& overwrite) {
   }
 }
 
-// Open: load and validate the file named in the panel, then start over on it.
-void open_scenario(AppState& app) {
-  ui::PanelModel& m = app.panel;
+// A file the load-time conditions refused: when the plan of check --fix
+// makes it pass (one robot), offer it beside Open as --set values.
+void offer_open_fix(ui::PanelModel& m) {
   try {
-    const RunSpec s = load_run_arg(m.scenario_path);
+    const RunSpec spec = load_run_arg(m.scenario_path, {}, LoadFor::Check);
+    if (spec.robots.size() != 1) return;
+    const RobotSpec& r = spec.robots.front();
+    const FixPlan plan = plan_fix({r.robot, r.controller, r.initial, spec.sim});
+    if (!plan.fixed || plan.changes.empty()) return;
+    m.open_fix_path = m.scenario_path;
+    for (const Fix& f : plan.changes) {
+      m.open_fix_sets.push_back({f.key, f.flag ? (f.to != 0.0 ? "true" : "false") : number_text(f.to)});
+    }
+  } catch (const std::exception&) {
+    // Refused by another rule too: nothing to offer.
+  }
+}
+
+// Open: load and validate the file named in the panel, then start over on it.
+void open_scenario(AppState& app, const std::vector<Override>& sets = {}) {
+  ui::PanelModel& m = app.panel;
+  m.open_fix_path.clear();
+  m.open_fix_sets.clear();
+  try {
+    const RunSpec s = load_run_arg(m.scenario_path, sets);
     if (app.tracing() && !same_columns(s, app.run().spec())) {
       m.status = "not opened: the trace being written has the columns of " + columns_text(app.run().spec()) +
                  ", this scenario " + columns_text(s);
@@ -80,8 +102,10 @@ void open_scenario(AppState& app) {
     app.replace(s);
     remember_recent(m.recent_files, s.source);
     m.status = "opened " + s.source;
+    for (const Override& o : sets) m.status += " --set " + o.key + "=" + o.value;
   } catch (const std::exception& e) {
     m.status = std::string("not opened: ") + e.what();
+    offer_open_fix(m);
   }
 }
 
@@ -186,6 +210,22 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     app.edits.applied(in_force(app.run(), m.robot));
     put_in_force(app, {m.robot, file.controller, file.robot, app.file_spec().sim});
     m.status = "parameters as in the file";
+  }
+  if (r.apply_fix) {
+    // The suggested fix of the refused edit, now in the drafts: an edit
+    // like any other, so undo takes it back.
+    app.edits.applied(in_force(app.run(), m.robot));
+    apply_set(app, {m.robot, m.draft, m.draft_robot, m.draft_sim});
+    m.status = "applied the suggested fix: " + m.fix_text;
+    m.rejected_key.clear();
+    m.rejected_message.clear();
+    m.fix_offered = false;
+    ui::sync_drafts(app.run(), m);
+  }
+  if (r.open_with_fix) {
+    m.scenario_path = m.open_fix_path;
+    const std::vector<Override> sets = m.open_fix_sets;
+    open_scenario(app, sets);
   }
   if (r.save_scenario) save_scenario(app, overwrite);
   if (r.open_scenario) open_scenario(app);

@@ -1,5 +1,7 @@
 #include "app/run_window.hpp"
 
+#include "core/sim/summary_format.hpp"
+
 #include <SDL.h>
 #include <imgui.h>
 
@@ -154,6 +156,7 @@ int run_window(const AppArgs& args) {
       const ImGuiIO& io = ImGui::GetIO();
       dock.update(io.DisplaySize.x, io.DisplaySize.y);
       ui::validate_drafts(app.run(), app.panel);
+      app.panel.progress = progress_text(app.monitor().robot(app.panel.robot).summary());
       app.panel.item_rects = probe.rects();
       const ui::PanelRequests requests =
           ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)), io.DisplaySize.y);

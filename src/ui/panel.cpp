@@ -53,20 +53,32 @@ void text_wrapped(const std::string& text) {
   ImGui::EndGroup();
 }
 
-// The rule a rejected edit of this field broke, in red under it.
-void rejection(const PanelModel& m, const char* key) {
-  if (m.rejected_key == key) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kRed);
-    text_wrapped(scene::in_notation(m.rejected_message));
-    ImGui::PopStyleColor();
-  }
-}
-
 // Notes where the item just drawn is, under `key`, if the model asks.
 void note_item(const PanelModel& m, const char* key) {
   if (m.item_rects == nullptr) return;
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   (*m.item_rects)[key] = ui::ItemRect{a.x, a.y, b.x, b.y};
+}
+
+// The rule a rejected edit of this field broke, in red under it, and the
+// nearest set that passes as a button (its change in the tooltip).
+void rejection(PanelModel& m, PanelRequests& r, const char* key) {
+  if (m.rejected_key != key) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+  text_wrapped(scene::in_notation(m.rejected_message));
+  ImGui::PopStyleColor();
+  if (!m.fix_offered || !m.interactive) return;
+  ImGui::PushID(key);
+  if (ImGui::Button("Apply the suggested fix")) {
+    m.draft = m.fix_params;
+    m.draft_robot = m.fix_robot;
+    r.apply_fix = true;
+  }
+  note_item(m, (std::string("fix.") + key).c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.fix_text.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", m.fix_text.c_str());
+  ImGui::PopID();
 }
 
 // How the editor of a field was used this frame.
@@ -142,7 +154,7 @@ void number_field(const Run& run, PanelModel& m, PanelRequests& r, const std::st
   if (param(m, label, key.c_str(), v, "%.4g", tooltip.empty() ? nullptr : tooltip.c_str())) {
     commit(run, m, r, key, number_text(*v));
   }
-  rejection(m, key.c_str());
+  rejection(m, r, key.c_str());
 }
 
 }  // namespace
@@ -183,7 +195,7 @@ void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequest
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip.c_str());
     ImGui::PopID();
     if (changed) commit(run, m, r, key, value ? "true" : "false");
-    rejection(m, key.c_str());
+    rejection(m, r, key.c_str());
     return;
   }
   // JointNumbers: one editor per joint, keyed as --set would name it.
@@ -459,6 +471,7 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
     ImGui::SameLine();
     ImGui::Text("frame %.1f ms", m.frame_ms);
   }
+  if (!m.progress.empty()) ImGui::TextUnformatted(m.progress.c_str());
   // [sim] is the run's clock: an applied edit restarts the run at t = 0
   // (app/panel_actions.cpp). Offline, one line.
   const SimParams& sp = run.spec().sim;
@@ -615,8 +628,8 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
         commit(run, m, r, key, number_text(min_edited ? j.min : j.max));
         if (!fitted.empty() && m.rejected_key.empty()) m.status = fitted;
       }
-      rejection(m, (base + "min").c_str());
-      rejection(m, (base + "max").c_str());
+      rejection(m, r, (base + "min").c_str());
+      rejection(m, r, (base + "max").c_str());
       // Margin to the nearer limit, as a fraction of the half range.
       const double margin = std::min(s.q[i] - j.min, j.max - s.q[i]);
       const float frac = static_cast<float>(std::clamp(margin / (0.5 * (j.max - j.min)), 0.0, 1.0));
@@ -753,6 +766,15 @@ void files_section(PanelModel& m, PanelRequests& r) {
     ImGui::SameLine();
     if (ImGui::Button("Save")) r.save_scenario = true;
     note_item(m, "files.save");
+    if (!m.open_fix_path.empty()) {
+      // A refused file that the plan fixes (app/panel_actions.cpp).
+      if (ImGui::Button("Apply the suggested fix")) r.open_with_fix = true;
+      note_item(m, "files.fix");
+      std::string sets;
+      for (const Override& o : m.open_fix_sets) sets += (sets.empty() ? "" : " ") + ("--set " + o.key + "=" + o.value);
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", sets.c_str());
+    }
     if (ImGui::Button(m.recording ? "Stop recording" : "Record PNGs")) {
       (m.recording ? r.stop_recording : r.start_recording) = true;
     }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/control/conditions.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/sim/run.hpp"
 #include "core/spec/param_table.hpp"
 #include "ui/plot_buffer.hpp"
@@ -57,6 +58,9 @@ struct PanelModel {
   double speed = 1.0;        // simulated seconds per wall second, 0.1 .. 10
   double frame_ms = 0.0;     // last frame's wall time [ms]
   bool sim_lagging = false;  // the sim cannot keep up at this speed
+  // The run monitor's account of the robot shown so far, as
+  // core/sim/summary_format.hpp's progress_text; "" when there is none.
+  std::string progress;
 
   // The robot (0-based) whose parameters the editors show and edit.
   int robot = 0;
@@ -73,6 +77,18 @@ struct PanelModel {
   // rule it broke, shown in red under that field until the next edit.
   std::string rejected_key;
   std::string rejected_message;
+  // The nearest accepted set to the last refused edit (check --fix's plan,
+  // core/spec/condition_fixes.hpp), offered as "Apply the suggested fix"
+  // under it: the rejected drafts with the plan's controller keys and q*.
+  // fix_text: the change, as --set lines. Cleared with the rejection.
+  bool fix_offered = false;
+  ControllerParams fix_params;
+  Robot fix_robot;
+  std::string fix_text;
+  // A refused Open that the plan fixes: the file, and the --set values that
+  // make it load (the button beside Open); empty when none.
+  std::string open_fix_path;
+  std::vector<Override> open_fix_sets;
   // The field being dragged or typed into (its key), and its value in
   // force when the edit started (ui/panel.cpp, number_editor).
   std::string edit_key;
@@ -110,6 +126,8 @@ struct PanelRequests {
   bool undo = false;  // the last applied edit
   bool redo = false;
   bool reset_to_file = false;  // the chosen robot's parameters as loaded
+  bool apply_fix = false;      // the suggested fix of the last refused edit (drafts hold it)
+  bool open_with_fix = false;  // Open model.open_fix_path with model.open_fix_sets
 };
 
 // Copies the chosen robot's current parameters into the drafts.

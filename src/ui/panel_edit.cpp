@@ -1,5 +1,6 @@
 #include "ui/panel_edit.hpp"
 
+#include "core/spec/condition_fixes.hpp"
 #include "core/spec/param_table.hpp"
 #include "core/util/number_text.hpp"
 
@@ -33,6 +34,7 @@ bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const st
   if (m.draft_valid) {
     m.rejected_key.clear();
     m.rejected_message.clear();
+    m.fix_offered = false;
     return true;
   }
   const Condition* broken = nullptr;
@@ -45,6 +47,26 @@ bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const st
   m.rejected_key = key;
   m.rejected_message = key + " = " + shown + " not applied: " + (broken ? broken->rule : std::string("a rule failed"));
   if (broken && !broken->detail.empty()) m.rejected_message += " (" + broken->detail + ")";
+  // What it means and what would pass, as the loader words it; and the
+  // nearest set that passes, offered as a button under the field.
+  m.fix_offered = false;
+  if (broken && !broken->id.empty()) {
+    const ConditionInputs in{m.draft_robot, m.draft, run.robot(m.robot).state(), m.draft_sim};
+    m.rejected_message += ". " + condition_advice(*broken, suggest_fixes(in, *broken), [](const std::string&) {
+      return true;
+    });
+    const FixPlan plan = plan_fix(in, {key});  // keeps the value the user asked for
+    if (plan.fixed && !plan.changes.empty()) {
+      m.fix_offered = true;
+      m.fix_params = plan.result.params;
+      m.fix_robot = m.draft_robot;  // the user's limits, as refused
+      m.fix_text.clear();
+      for (const Fix& f : plan.changes) {
+        m.fix_text += (m.fix_text.empty() ? "" : ", ") + f.key + " = " +
+                      (f.flag ? std::string(f.to != 0.0 ? "true" : "false") : number_text(f.to));
+      }
+    }
+  }
   // Back to what runs, and its conditions.
   sync_drafts(run, m);
   return false;

@@ -4,49 +4,22 @@ namespace mm {
 
 namespace {
 
-bool has_world(const RunSpec& spec) {
-  return !spec.cooperative() && (!spec.world.props.empty() || !spec.world.walls.empty());
+std::optional<RunWorld> world_for(const RunSpec& spec) {
+  if (!RunWorld::changes_results(spec)) return std::nullopt;
+  return std::optional<RunWorld>(std::in_place, spec);
 }
 
 }  // namespace
 
-MonitoredRun::MonitoredRun(const RunSpec& spec) : run_(spec) { start(); }
+MonitoredRun::MonitoredRun(const RunSpec& spec) : world_(world_for(spec)), stepper_(spec, world_ ? &*world_ : nullptr) {}
 
 void MonitoredRun::reset() {
-  // A [push] task or set_target() moved robot 0's set-point in its own copy
-  // of the path: the run starts over from the spec's.
-  if (!run_.spec().cooperative()) run_.robot(0).replace(run_.spec().robots.front(), run_.spec().references.front());
-  run_.reset();
-  start();
-}
-
-void MonitoredRun::start() {
-  world_.reset();
-  push_.reset();
-  if (has_world(run_.spec())) {
-    world_.emplace(run_.spec().robots.front(), run_.spec().world);
-    // [push] moves the target from the prop's pose (it has a prop, so a world).
-    push_ = PushTask::from(run_.spec().world);
-  }
-  monitor_.emplace(run_);
-  monitor_->observe(run_);
-}
-
-void MonitoredRun::step() {
-  run_.step();
-  if (world_) world_->advance(run_.robot(0));
-  if (push_) push_->update(run_.robot(0), *world_);
-  monitor_->observe(run_);
-}
-
-RunSummary MonitoredRun::summary() const {
-  RunSummary summary = monitor_->summary();
-  if (world_) summary.robots.front().wall_overlap_steps = world_->snapshot().overlap_steps;
-  if (push_) {
-    push_->report(*world_, summary.robots.front());  // clears converged unless the prop got to its goal
-    summary.converged = summary.robots.front().converged;
-  }
-  return summary;
+  Run& run = stepper_.run();
+  if (!run.spec().cooperative()) run.robot(0).replace(run.spec().robots.front(), run.spec().references.front());
+  stepper_.reset();
+  // A fresh world, as at the start (Box2D's contact state included), in
+  // the same place: the stepper's pointer to it stays valid.
+  if (world_) world_.emplace(run.spec());
 }
 
 }  // namespace mm

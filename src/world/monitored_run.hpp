@@ -1,16 +1,13 @@
-// A run stepped as `mmsim-headless run` steps it, for every front end that
-// sums a run up (run, the Python module): the Run, the Box2D world of a
-// single robot that has props or walls (it changes the run only through a
-// [push] task, and counts robot-wall overlaps for the summary), the [push]
-// task, and the run monitor.
+// A run stepped as `mmsim-headless run` steps it, for the front ends that
+// sum a run up (run, the Python module): the stepper (core/sim/stepper.hpp)
+// with the Box2D world plugged in where it changes the results (a single
+// robot with props or walls: RunWorld::changes_results).
 #pragma once
 
 #include <optional>
 
-#include "core/sim/run.hpp"
-#include "core/sim/run_monitor.hpp"
-#include "world/push_task.hpp"
-#include "world/world.hpp"
+#include "core/sim/stepper.hpp"
+#include "world/run_world.hpp"
 
 namespace mm {
 
@@ -21,25 +18,21 @@ class MonitoredRun {
   MonitoredRun(const MonitoredRun&) = delete;
   MonitoredRun& operator=(const MonitoredRun&) = delete;
 
-  // One step: the run, the world, the push task, then the monitor.
-  void step();
-  // Back to t = 0, the world and the monitor with it.
+  void step() { stepper_.step(); }
+  // Back to t = 0, robot 0's set-point from the spec again (a [push] task or
+  // set_target() moved it), the world and the monitor with it.
   void reset();
 
-  Run& run() { return run_; }
-  const Run& run() const { return run_; }
+  Run& run() { return stepper_.run(); }
+  const Run& run() const { return stepper_.run(); }
   // The single robot's world, or null (no props or walls, or a transport).
-  const World* world() const { return world_ ? &*world_ : nullptr; }
-  // The monitor's summary, with the world's overlap count and the push
-  // task's result (wall_s is left for the caller).
-  RunSummary summary() const;
+  const World* world() const { return world_ ? world_->single() : nullptr; }
+  // The monitor's summary with the world's results (wall_s is the caller's).
+  RunSummary summary() const { return stepper_.summary(); }
 
  private:
-  void start();  // the world, the push task and the monitor at the run's t = 0
-  Run run_;
-  std::optional<World> world_;
-  std::optional<PushTask> push_;
-  std::optional<RunMonitor> monitor_;
+  std::optional<RunWorld> world_;  // before stepper_, which points to it
+  Stepper stepper_;
 };
 
 }  // namespace mm

@@ -29,6 +29,19 @@ void RunWorld::reset(const Run& run) {
   push_ = PushTask::from(run.spec().world);
 }
 
+bool RunWorld::changes_results(const RunSpec& spec) {
+  return !spec.cooperative() && (!spec.world.props.empty() || !spec.world.walls.empty());
+}
+
+void RunWorld::add_results(RunSummary& summary) const {
+  if (!single_) return;
+  summary.robots.front().wall_overlap_steps = single_->snapshot().overlap_steps;
+  if (push_) {
+    push_->report(*single_, summary.robots.front());  // clears converged unless the prop got to its goal
+    summary.converged = summary.robots.front().converged;
+  }
+}
+
 std::optional<WorldSnapshot> RunWorld::snapshot() const {
   if (!single_) return std::nullopt;
   return single_->snapshot();

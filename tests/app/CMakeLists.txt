@@ -60,6 +60,8 @@ set_tests_properties(app.push PROPERTIES TIMEOUT 60)
 add_test(NAME app.dump_params
          COMMAND ${MM_APP_TESTS}/dump_params_test.sh $<TARGET_FILE:mmsim> $<TARGET_FILE:mmsim-headless>)
 set_tests_properties(app.dump_params PROPERTIES TIMEOUT 150)
+add_test(NAME app.own_robot COMMAND ${MM_APP_TESTS}/own_robot_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.own_robot PROPERTIES TIMEOUT 240)
 add_test(NAME app.help_overlay COMMAND ${MM_APP_TESTS}/help_overlay_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.help_overlay PROPERTIES TIMEOUT 120)
 # Drag and drop needs an XDND source; xdotool has none, so a small one is

@@ -4,11 +4,13 @@
 // fails here; and every key it lists is one --set accepts.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "core/io/scenario_keys.hpp"
+#include "core/io/scenario_loader.hpp"
 #include "core/spec/param_table.hpp"
 #include "support/read_file.hpp"
 #include "support/run_binary.hpp"
@@ -65,6 +67,45 @@ TEST(KeysCommand, TheReferenceListsEveryKeyOfEverySection) {
   }
 }
 
+// The "if left out" column is what the loader gives a file without the
+// key: paper_3r with that one line removed, loaded, read back.
+TEST(KeysCommand, IfLeftOutIsTheLoadersValueForAFileWithoutTheKey) {
+  const RunResult r = run_binary(kBin, {"keys", "--markdown"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string base(default_scenario_text());
+  for (const ParamInfo& p : param_table()) {
+    // The file without the key's line in its section.
+    std::istringstream in(base);
+    std::string text, section;
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line.front() == '[') section = line.substr(1, line.find(']') - 1);
+      const bool the_key = section == p.section && line.rfind(std::string(p.name) + " ", 0) == 0;
+      if (!the_key) text += line + "\n";
+    }
+    const Scenario s = load_scenario_text(text, "<left out>", {}, LoadFor::Check);
+    double expected = 0.0;
+    if (p.type == ParamType::Flag) {
+      expected = s.controller.*p.controller_flag ? 1.0 : 0.0;
+    } else if (p.type == ParamType::JointNumbers) {
+      expected = (s.controller.*p.joint_numbers)[0];
+    } else {
+      expected = p.value(s.controller, s.sim);
+    }
+    // The row: | `key` | symbol | unit | if left out | in paper_3r | rule | meaning |
+    const std::size_t at = r.out.find("| `" + p.key() + "` |");
+    ASSERT_NE(at, std::string::npos) << p.key();
+    const std::string row = r.out.substr(at, r.out.find('\n', at) - at);
+    std::vector<std::string> cells;
+    for (std::size_t from = 1, bar; (bar = row.find(" | ", from)) != std::string::npos; from = bar + 3) {
+      cells.push_back(row.substr(from, bar - from));
+    }
+    ASSERT_GE(cells.size(), 5u) << row;
+    const std::string& cell = cells[3];
+    const double shown = cell == "true" ? 1.0 : cell == "false" ? 0.0 : std::strtod(cell.c_str(), nullptr);
+    EXPECT_DOUBLE_EQ(shown, expected) << p.key() << ": '" << cell << "' in " << row;
+  }
+}
+
 TEST(KeysCommand, RefusesAScenarioAndUnknownOptions) {
   EXPECT_EQ(run_binary(kBin, {"keys", "paper_3r"}).exit_code, 2);
   const RunResult r = run_binary(kBin, {"keys", "--markdwon"});
@@ -75,7 +116,7 @@ TEST(KeysCommand, RefusesAScenarioAndUnknownOptions) {
 TEST(KeysCommand, HelpListsEveryCommand) {
   const RunResult r = run_binary(kBin, {"--help"});
   ASSERT_EQ(r.exit_code, 0);
-  for (const char* c : {"  run ", "  render ", "  sweep ", "  sweep-merge ", "  keys "}) {
+  for (const char* c : {"  run ", "  render ", "  sweep ", "  sweep-merge ", "  check ", "  keys ", "  results "}) {
     EXPECT_NE(r.out.find(c), std::string::npos) << c;
   }
 }

@@ -6,6 +6,8 @@ add_library(mm_sim STATIC
   robot_monitor.cpp
   run.cpp
   run_monitor.cpp
+  settle_detector.cpp
+  stepper.cpp
   simulation.cpp
   result_fields.cpp
   summary_format.cpp

@@ -170,6 +170,13 @@ RobotSummary only_robot(const RunSummary& s) {
 }  // namespace
 
 // (Appended in place: GCC 12 warns falsely on "{" + std::string.)
+std::string progress_text(const RobotSummary& s) {
+  std::string o = "e-m cycles " + std::to_string(s.cycles);
+  if (s.cycles > 0) o += ", " + text6(s.progress_per_e) + " m per cycle";
+  if (s.cycles >= 3) o += s.assist_possible ? " (inchworm: platform assist would carry the arm)" : " (inchworm)";
+  return o;
+}
+
 std::string robot_summary_json(const RobotSummary& s) {
   std::string o(1, '{');
   o += json_fields(s, robot_result_fields());

@@ -18,6 +18,10 @@ std::string summary_text(const RunSummary& s);
 std::string robot_summary_json(const RobotSummary& s);
 std::string robot_summary_text(const RobotSummary& s);
 
+// The run so far in one line, as the window's panel shows it live:
+// "e-m cycles 21, 0.13 m per cycle (inchworm)".
+std::string progress_text(const RobotSummary& s);
+
 // A number for JSON, 10 significant digits; null for inf and NaN, which
 // JSON cannot hold.
 std::string json_number(double v);

@@ -252,14 +252,15 @@ namespace {
 // tight about q*, say), the step that widens its margin the most per unit
 // of relative change, a quarter of the way at a time, without failing
 // another error; the next round may then fix it with one key.
-std::optional<Fix> partial_step(const ConditionInputs& in, const std::vector<Condition>& all) {
+std::optional<Fix> partial_step(const ConditionInputs& in, const std::vector<Condition>& all,
+                                const std::vector<std::string>& keep) {
   const std::vector<std::string> before = failed_errors(all);
   std::optional<Fix> best;
   double best_gain = 0.0;
   for (const Condition& c : all) {
     if (c.ok || c.severity != Severity::Error || std::isnan(c.margin)) continue;
     for (const std::string& key : condition_keys(c, in)) {
-      if (!fixable_key(key)) continue;
+      if (!fixable_key(key) || std::find(keep.begin(), keep.end(), key) != keep.end()) continue;
       const double from = *key_value(in, key);
       std::vector<std::pair<double, double>> tries;  // value, relative change
       if (is_flag(key)) {
@@ -292,7 +293,7 @@ std::optional<Fix> partial_step(const ConditionInputs& in, const std::vector<Con
 
 }  // namespace
 
-FixPlan plan_fix(const ConditionInputs& in) {
+FixPlan plan_fix(const ConditionInputs& in, const std::vector<std::string>& keep) {
   FixPlan plan;
   plan.result = in;
   // One key at a time, the smallest relative change first, preferring the
@@ -309,7 +310,7 @@ FixPlan plan_fix(const ConditionInputs& in) {
     for (const Condition& c : all) {
       if (c.ok || c.severity != Severity::Error) continue;
       for (Fix f : suggest_fixes(plan.result, c)) {
-        if (!fixable_key(f.key)) continue;
+        if (!fixable_key(f.key) || std::find(keep.begin(), keep.end(), f.key) != keep.end()) continue;
         if (!f.flag) {
           // The safety margin, then 3 digits inward; kept only if it passes.
           const double wider = round_away(f.to + 0.01 * (f.to - f.from), f.from, 3);
@@ -329,7 +330,7 @@ FixPlan plan_fix(const ConditionInputs& in) {
         }
       }
     }
-    if (!best) best = partial_step(plan.result, all);
+    if (!best) best = partial_step(plan.result, all, keep);
     if (!best) break;
     set_key_value(plan.result, best->key, best->to);
     plan.changes.push_back(*best);

@@ -69,7 +69,9 @@ struct FixPlan {
   std::vector<Fix> elsewhere;  // not fixed: the other changes that would pass a remaining error
   ConditionInputs result;      // in with `changes` applied
 };
-FixPlan plan_fix(const ConditionInputs& in);
+// keep: keys the plan must not change (a refused edit's own key: the fix
+// keeps what the user asked for and changes the rest).
+FixPlan plan_fix(const ConditionInputs& in, const std::vector<std::string>& keep = {});
 // Whether plan_fix may change key: controller keys and joints.N.q_star.
 bool fixable_key(const std::string& key);
 

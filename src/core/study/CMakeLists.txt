@@ -4,7 +4,6 @@
 add_library(mm_study STATIC
   sample_draw.cpp
   sample_run.cpp
-  settle_detector.cpp
   sweep_csv.cpp
   sweep_runner.cpp
   sweep_spec.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/study/settle_detector.hpp"
+#include "core/sim/stepper.hpp"
 
 namespace mm::study {
 
@@ -36,24 +36,20 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
   r.robots = robot_draws(spec);
 
   const auto wall0 = std::chrono::steady_clock::now();
-  Run run(spec);
-  RunMonitor monitor(run);
-  monitor.observe(run);
+  Stepper stepper(spec, nullptr, early_stop);
   const double run_s = duration.value_or(spec.sim.duration);
   const long steps = std::lround(run_s / spec.sim.dt);
-  SettleDetector settle(run);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a
   // fraction of the cost of a check per step.
   for (long k = 1; k <= steps && r.finite; ++k) {
-    run.step();
-    monitor.observe(run);
+    stepper.step();
     // Settled: the steps left would repeat this one exactly, so the monitor
     // could not change (docs/headless.md, "Early stop").
-    const bool stop = early_stop && settle.observe(run);
-    if ((k & 255) == 0 || k == steps || stop) r.finite = run.finite();
+    const bool stop = stepper.settled();
+    if ((k & 255) == 0 || k == steps || stop) r.finite = stepper.finite();
     if (stop) break;
   }
-  r.summary = monitor.summary();
+  r.summary = stepper.summary();
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/study/settle_detector.hpp"
+#include "core/sim/settle_detector.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "support/sanitizer.hpp"

@@ -18,7 +18,7 @@
 
 #include "core/sim/run.hpp"
 
-namespace mm::study {
+namespace mm {
 
 class SettleDetector {
  public:
@@ -49,4 +49,4 @@ class SettleDetector {
   long unchanged_ = 0;
 };
 
-}  // namespace mm::study
+}  // namespace mm

@@ -1,9 +1,9 @@
-#include "core/study/settle_detector.hpp"
+#include "core/sim/settle_detector.hpp"
 
 #include <bit>
 #include <cstdint>
 
-namespace mm::study {
+namespace mm {
 
 namespace {
 
@@ -98,4 +98,4 @@ bool SettleDetector::observe(const Run& run) {
   return unchanged_ >= kHoldSteps;
 }
 
-}  // namespace mm::study
+}  // namespace mm
