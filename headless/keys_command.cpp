@@ -114,8 +114,7 @@ void params_markdown(std::ostringstream& o, const Scenario& s, const Scenario& l
     // The notation of the panel, the overlay and the plots (εᵉ', not ε^e').
     o << "| `" << p.key() << "` | " << scene::superscripted(p.symbol) << " | "
       << (p.unit.empty() ? "–" : std::string(p.unit)) << " | " << value_text(p, left_out) << " | " << value_text(p, s)
-      << " | " << rule_text(p) << " | "
-      << meaning_cell(p) << " |\n";
+      << " | " << rule_text(p) << " | " << meaning_cell(p) << " |\n";
   }
 }
 

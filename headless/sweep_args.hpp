@@ -21,5 +21,4 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples);
 // A non-negative whole number (e.g. --seed, --sample); InputError naming the option.
 std::uint64_t get_index(const Args& a, const std::string& name, std::uint64_t fallback);
 
-
 }  // namespace mm::cli

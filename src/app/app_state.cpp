@@ -10,8 +10,7 @@
 
 namespace mm::app {
 
-AppState::AppState(const RunSpec& spec, const std::string& scenario_path)
-    : file_spec_(spec) {
+AppState::AppState(const RunSpec& spec, const std::string& scenario_path) : file_spec_(spec) {
   start_run(spec);
   panel.scenario_path = scenario_path.empty() ? spec.source : scenario_path;
   panel.scenario_names = scenario_names();  // the picker's list

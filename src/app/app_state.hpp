@@ -41,7 +41,7 @@ class AppState {
   bool single_robot() const { return run().transport() == nullptr; }
 
   ui::PanelModel panel;
-  EditHistory edits;           // applied parameter edits, for undo and redo
+  EditHistory edits;  // applied parameter edits, for undo and redo
   scene::Camera camera;
   bool follow = false;      // the camera tracks p_m (one robot) or the object
   bool view_moved = false;  // panned or zoomed by the user: a resize keeps the camera

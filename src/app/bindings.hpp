@@ -27,10 +27,10 @@ enum class KeyAction {
 
 struct KeyBinding {
   KeyAction action;
-  const char* keys;  // as shown to the user: "Space", "Esc / Q"
-  const char* what;  // what it does, a few words
-  int codes[3];      // SDL_Keycode values; 0 ends the list
-  unsigned mods = 0; // kCtrl and kShift that must be held (Ctrl+Z)
+  const char* keys;   // as shown to the user: "Space", "Esc / Q"
+  const char* what;   // what it does, a few words
+  int codes[3];       // SDL_Keycode values; 0 ends the list
+  unsigned mods = 0;  // kCtrl and kShift that must be held (Ctrl+Z)
 };
 
 // Modifier bits for KeyBinding::mods and action_for_key.

@@ -122,8 +122,8 @@ void Input::release(AppState& app) {
 
 void Input::key(const SDL_Event& event, const View& view, AppState& app) {
   const bool repeat = event.key.repeat != 0;
-  const unsigned mods = ((event.key.keysym.mod & KMOD_CTRL) ? kCtrl : 0u) |
-                        ((event.key.keysym.mod & KMOD_SHIFT) ? kShift : 0u);
+  const unsigned mods =
+      ((event.key.keysym.mod & KMOD_CTRL) ? kCtrl : 0u) | ((event.key.keysym.mod & KMOD_SHIFT) ? kShift : 0u);
   switch (action_for_key(event.key.keysym.sym, mods)) {
     case KeyAction::RunPause:
       if (!repeat) app.panel.paused = !app.panel.paused;

@@ -25,7 +25,7 @@ struct RenderKey {
   double duration = 0.0;  // [s]
   bool panel = false;
   std::string panel_sections;  // --panel-sections as given, "" without it
-  std::string scenario_key;  // digest of the scenario in force (--set applied)
+  std::string scenario_key;    // digest of the scenario in force (--set applied)
 };
 
 struct FramesManifest {

@@ -139,8 +139,8 @@ void encode_runs(const std::uint8_t* rgba, int width, int height, std::vector<st
   std::memcpy(chunk + 4, "IHDR", 4);
   put_u32(chunk + 8, static_cast<std::uint32_t>(width));
   put_u32(chunk + 12, static_cast<std::uint32_t>(height));
-  chunk[16] = 8;  // bits per sample
-  chunk[17] = 2;  // truecolour: RGB
+  chunk[16] = 8;                          // bits per sample
+  chunk[17] = 2;                          // truecolour: RGB
   chunk[18] = chunk[19] = chunk[20] = 0;  // deflate, adaptive filters, not interlaced
   chunk += close_chunk(chunk, 13);
 

@@ -162,8 +162,7 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
       add_trail(h.trail(), r.kinematics().p_e, r.time(), h.options().trail_seconds, out);
     }
     add_robot(rs.robot, rs.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
-    add_joints(rs.robot, rs.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{},
-               out);
+    add_joints(rs.robot, rs.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{}, out);
     add_target(r.reference().p, out);
     // Each robot named beside its platform, in its mode's colour, as the
     // overlay, the panel and the trace (rI.) number it.

@@ -65,12 +65,23 @@ std::string superscripted(std::string_view symbol) {
     if (symbol[i] == '^' && i + 1 < symbol.size()) {
       const char* sup = nullptr;
       switch (symbol[i + 1]) {
-        case 'e': sup = "ᵉ"; break;
-        case 'm': sup = "ᵐ"; break;
-        case 'p': sup = "ᵖ"; break;
-        case 't': sup = "ᵗ"; break;
-        case 'c': sup = "ᶜ"; break;
-        default: break;
+        case 'e':
+          sup = "ᵉ";
+          break;
+        case 'm':
+          sup = "ᵐ";
+          break;
+        case 'p':
+          sup = "ᵖ";
+          break;
+        case 't':
+          sup = "ᵗ";
+          break;
+        case 'c':
+          sup = "ᶜ";
+          break;
+        default:
+          break;
       }
       if (sup) {
         out += sup;
@@ -91,10 +102,11 @@ struct Spelling {
   std::string_view ascii, glyphs;
 };
 constexpr Spelling kSpellings[] = {
-    {"||J+||", "‖J⁺‖"},  {"||", "‖"},        {"J^+", "J⁺"},     {"F^c", "Fᶜ"},     {"eps^e'", "εᵉ'"},  {"eps_e'", "εᵉ'"},  {"eps^e", "εᵉ"},
-    {"eps_e", "εᵉ"},      {"eps^m'", "εᵐ'"},  {"eps_m'", "εᵐ'"},  {"eps^m", "εᵐ"},   {"eps_m", "εᵐ"},
-    {"delta^m'", "δᵐ'"}, {"delta_m'", "δᵐ'"}, {"delta^p", "δᵖ"},  {"delta_p", "δᵖ"},  {"dtau^t", "Δτᵗ"},
-    {"dtau_t", "Δτᵗ"},   {"rho'", "ρ'"},      {"rho", "ρ"},       {"<=", "≤"},        {">=", "≥"},
+    {"||J+||", "‖J⁺‖"}, {"||", "‖"},       {"J^+", "J⁺"},       {"F^c", "Fᶜ"},       {"eps^e'", "εᵉ'"},
+    {"eps_e'", "εᵉ'"},  {"eps^e", "εᵉ"},   {"eps_e", "εᵉ"},     {"eps^m'", "εᵐ'"},   {"eps_m'", "εᵐ'"},
+    {"eps^m", "εᵐ"},    {"eps_m", "εᵐ"},   {"delta^m'", "δᵐ'"}, {"delta_m'", "δᵐ'"}, {"delta^p", "δᵖ"},
+    {"delta_p", "δᵖ"},  {"dtau^t", "Δτᵗ"}, {"dtau_t", "Δτᵗ"},   {"rho'", "ρ'"},      {"rho", "ρ"},
+    {"<=", "≤"},        {">=", "≥"},
 };
 
 // Part of a name: a key (controller.rho_switch) or a longer word (rhos).

@@ -50,8 +50,8 @@ std::string param_symbol(const ParamInfo& row);
 
 // Symbols that are not parameters of the table, in the current notation.
 enum class Sym {
-  Jpinv,  // ‖J⁺‖, ||J+||
-  DFeas,  // d(q, Fᶜ), d(q,F^c)
+  Jpinv,      // ‖J⁺‖, ||J+||
+  DFeas,      // d(q, Fᶜ), d(q,F^c)
   PlusMinus,  // ±, +-
 };
 const char* sym(Sym s);

@@ -64,13 +64,12 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   // (scene/notation.hpp); each symbol fits a std::string's own buffer, so
   // this allocates nothing.
   const std::string rho = key_symbol("rho"), rho_s = key_symbol("rho_switch"), eps = key_symbol("eps_e"),
-                           eps_s = key_symbol("eps_e_switch"), em_s = key_symbol("eps_m_switch"),
-                           dp = key_symbol("delta_p");
+                    eps_s = key_symbol("eps_e_switch"), em_s = key_symbol("eps_m_switch"), dp = key_symbol("delta_p");
   std::snprintf(L.next(jp >= c.rho_switch), 96, "%s = %s  (%s %g, %s %g)", sym(Sym::Jpinv), v, rho_s.c_str(),
                 c.rho_switch, rho.c_str(), c.rho);
   fmt_value(v, sizeof v, k.d_feas);
-  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "%s = %s  (%s %g, %s %g)", sym(Sym::DFeas), v,
-                eps_s.c_str(), c.eps_e_switch, eps.c_str(), c.eps_e);
+  std::snprintf(L.next(k.d_feas <= c.eps_e_switch), 96, "%s = %s  (%s %g, %s %g)", sym(Sym::DFeas), v, eps_s.c_str(),
+                c.eps_e_switch, eps.c_str(), c.eps_e);
   std::snprintf(L.next(std::abs(k.align) <= c.eps_m_switch), 96, "align = %.2f m  (%s %g, %s %g)", k.align,
                 em_s.c_str(), c.eps_m_switch, dp.c_str(), c.delta_p);
   if (!compact) std::snprintf(L.next(false), 96, "error = %.4f m", sim.tracking_error());

@@ -15,7 +15,8 @@ void build_run_scene(const Run& run, const std::vector<History>& histories, cons
 }
 
 Camera fit_run_camera(const Run& run, int width, int height) {
-  return run.transport() ? fit_coop_camera(run, width, height) : fit_camera(run.robot(0), width, height, &run.spec().world);
+  return run.transport() ? fit_coop_camera(run, width, height)
+                         : fit_camera(run.robot(0), width, height, &run.spec().world);
 }
 
 }  // namespace mm::scene

@@ -52,9 +52,8 @@ bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const st
   m.fix_offered = false;
   if (broken && !broken->id.empty()) {
     const ConditionInputs in{m.draft_robot, m.draft, run.robot(m.robot).state(), m.draft_sim};
-    m.rejected_message += ". " + condition_advice(*broken, suggest_fixes(in, *broken), [](const std::string&) {
-      return true;
-    });
+    m.rejected_message +=
+        ". " + condition_advice(*broken, suggest_fixes(in, *broken), [](const std::string&) { return true; });
     const FixPlan plan = plan_fix(in, {key});  // keeps the value the user asked for
     if (plan.fixed && !plan.changes.empty()) {
       m.fix_offered = true;

@@ -11,7 +11,8 @@ std::optional<RunWorld> world_for(const RunSpec& spec) {
 
 }  // namespace
 
-MonitoredRun::MonitoredRun(const RunSpec& spec) : world_(world_for(spec)), stepper_(spec, world_ ? &*world_ : nullptr) {}
+MonitoredRun::MonitoredRun(const RunSpec& spec)
+    : world_(world_for(spec)), stepper_(spec, world_ ? &*world_ : nullptr) {}
 
 void MonitoredRun::reset() {
   Run& run = stepper_.run();

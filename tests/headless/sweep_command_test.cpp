@@ -358,9 +358,9 @@ TEST_F(SweepCommandTest, ACooperativeSweepRowIsReplayedByRunSample) {
   EXPECT_NE(study::split_csv(rows[3])[2], study::split_csv(rows[4])[2]);
   // A grasp point or the object's start can be varied: the draw puts every
   // EE on its grasp point, so the file's own platforms do not matter.
-  const RunResult g = run_binary(kBin, {"sweep", "coop_bar", "--samples", "3", "--duration", "0.5", "--vary",
-                                        "robots.0.grasp.0=-0.65:-0.55", "--set", "object_path.poses.0.0=0.05", "--out",
-                                        path("g.csv")});
+  const RunResult g =
+      run_binary(kBin, {"sweep", "coop_bar", "--samples", "3", "--duration", "0.5", "--vary",
+                        "robots.0.grasp.0=-0.65:-0.55", "--set", "object_path.poses.0.0=0.05", "--out", path("g.csv")});
   ASSERT_EQ(g.exit_code, 0) << g.err;
   for (const std::string& row : without_wall(read_file(path("g.csv")))) {
     EXPECT_EQ(row.find("rejected"), std::string::npos) << row;

@@ -14,8 +14,9 @@ namespace pyb = pybind11;
 PYBIND11_MODULE(mmsim_checker, m) {
   pyb::module_::import("mmsim._core");
   pyb::class_<mm::testing::GuaranteeChecker>(m, "GuaranteeChecker")
-      .def(pyb::init(
-               [](const mm::py::PySimulation& s) { return new mm::testing::GuaranteeChecker(s.sim().robot_spec(), s.sim().sim_params()); }),
+      .def(pyb::init([](const mm::py::PySimulation& s) {
+             return new mm::testing::GuaranteeChecker(s.sim().robot_spec(), s.sim().sim_params());
+           }),
            pyb::arg("simulation"))
       .def(
           "observe", [](mm::testing::GuaranteeChecker& c, const mm::py::PySimulation& s) { c.observe(s.sim()); },

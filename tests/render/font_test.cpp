@@ -18,9 +18,9 @@ TEST(Font, HasTheNotationsGlyphsFromDejaVu) {
   scene::set_notation(scene::Notation::Unicode);
   const Font font;
   ASSERT_EQ(scene::notation(), scene::Notation::Unicode) << "fonts-dejavu-core is a build dependency";
-  for (unsigned cp : {0x3C1u /* ρ */, 0x3B5u /* ε */, 0x3B4u /* δ */, 0x394u /* Δ */, 0x1D49u /* ᵉ */,
-                      0x1D50u /* ᵐ */, 0x1D56u /* ᵖ */, 0x1D57u /* ᵗ */, 0x1D9Cu /* ᶜ */, 0x2016u /* ‖ */,
-                      0x207Au /* ⁺ */, 0x2713u /* ✓ */, 0x2717u /* ✗ */}) {
+  for (unsigned cp : {0x3C1u /* ρ */, 0x3B5u /* ε */, 0x3B4u /* δ */, 0x394u /* Δ */, 0x1D49u /* ᵉ */, 0x1D50u /* ᵐ */,
+                      0x1D56u /* ᵖ */, 0x1D57u /* ᵗ */, 0x1D9Cu /* ᶜ */, 0x2016u /* ‖ */, 0x207Au /* ⁺ */,
+                      0x2713u /* ✓ */, 0x2717u /* ✗ */}) {
     EXPECT_TRUE(font.has_glyph(cp)) << std::hex << cp;
   }
   // Monospaced at 7 px per 13 px, as the scene sizes its boxes.

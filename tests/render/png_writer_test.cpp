@@ -93,8 +93,8 @@ TEST_F(PngWriterTest, FlatAndRepeatedRowsRoundTripAtManyWidths) {
       for (int x = 0; x < w; ++x) {
         const std::uint8_t* want = &rgba[static_cast<size_t>(((h - 1 - y) * w + x) * 4)];
         const std::uint8_t* got = img.at(x, y);
-        ASSERT_EQ(std::vector<int>(got, got + 4), std::vector<int>(want, want + 4)) << "width " << w << " at " << x
-                                                                                    << ", " << y;
+        ASSERT_EQ(std::vector<int>(got, got + 4), std::vector<int>(want, want + 4))
+            << "width " << w << " at " << x << ", " << y;
       }
     }
   }

@@ -431,8 +431,9 @@ TEST_F(RenderCommandTest, PanelSectionsDrawOnlyTheChosenOnesOpen) {
   int runs = 0;
   const auto items = [&](const std::vector<std::string>& extra) {
     const fs::path dir = tmp_ / std::to_string(++runs);
-    std::vector<std::string> args = {"--frames", dir.string(), "--duration", "0.01", "--panel",
-                                     "--print-item", "controller.rho_switch", "--print-item", "section.Plots"};
+    std::vector<std::string> args = {
+        "--frames",     dir.string(),   "--duration", "0.01", "--panel", "--print-item", "controller.rho_switch",
+        "--print-item", "section.Plots"};
     args.insert(args.end(), extra.begin(), extra.end());
     return render(args);
   };
@@ -511,8 +512,7 @@ TEST_F(RenderCommandTest, WithoutTheFontFileLabelsAreAsciiWithOneNote) {
 TEST_F(RenderCommandTest, PanelRendersAreByteIdentical) {
   const fs::path a = tmp_ / "a", b = tmp_ / "b";
   for (const fs::path& d : {a, b}) {
-    EXPECT_RUN(render({"--frames", d.string(), "--size", "640x360", "--duration", "0.1", "--fps", "10", "--panel"}),
-               0);
+    EXPECT_RUN(render({"--frames", d.string(), "--size", "640x360", "--duration", "0.1", "--fps", "10", "--panel"}), 0);
   }
   const std::vector<std::string> names = files_in(a);
   ASSERT_EQ(names, files_in(b));

@@ -9,9 +9,9 @@ namespace mm {
 
 Run::Run(const RunSpec& spec) : spec_(spec) {
   if (spec_.robots.empty() || spec_.references.size() != spec_.robots.size()) {
-    throw std::invalid_argument("a run needs one reference per robot and at least one robot: " +
-                                std::to_string(spec_.robots.size()) + " robots, " +
-                                std::to_string(spec_.references.size()) + " references");
+    throw std::invalid_argument(
+        "a run needs one reference per robot and at least one robot: " + std::to_string(spec_.robots.size()) +
+        " robots, " + std::to_string(spec_.references.size()) + " references");
   }
   if (spec_.transport) {
     spec_.transport->object_path.prepare();

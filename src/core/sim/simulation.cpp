@@ -6,9 +6,12 @@
 
 namespace mm {
 
-Simulation::Simulation(const RobotSpec& robot, const Path& path, const SimParams& sim,
-                       const ReferenceSource* reference)
-    : spec_(robot), path_(path), sim_(sim), reference_source_(reference), controller_(spec_.robot, spec_.controller, sim_.dt) {
+Simulation::Simulation(const RobotSpec& robot, const Path& path, const SimParams& sim, const ReferenceSource* reference)
+    : spec_(robot),
+      path_(path),
+      sim_(sim),
+      reference_source_(reference),
+      controller_(spec_.robot, spec_.controller, sim_.dt) {
   path_.prepare();
   reset();
 }

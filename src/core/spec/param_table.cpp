@@ -117,7 +117,8 @@ const ParamInfo* find_param(std::string_view key) {
 std::vector<Condition> check_param_values(const ControllerParams& c, int n_joints) {
   std::vector<Condition> out;
   const auto check = [&](std::string key, double v) {
-    if (!param_number_ok(v)) out.push_back(failed(std::move(key), std::string(kParamNumberRule), "= " + number_text(v)));
+    if (!param_number_ok(v))
+      out.push_back(failed(std::move(key), std::string(kParamNumberRule), "= " + number_text(v)));
   };
   for (const ParamInfo& p : kTable) {
     if (p.controller_number) check(p.key(), c.*p.controller_number);

@@ -22,8 +22,8 @@ struct BodySpec {
 };
 
 struct RobotSpec {
-  Robot robot;     // joints, link lengths, limits, linear constraints, EE tips
-  State initial;   // platform pose (world frame) and q0 at t = 0
+  Robot robot;    // joints, link lengths, limits, linear constraints, EE tips
+  State initial;  // platform pose (world frame) and q0 at t = 0
   ControllerParams controller;
   BodySpec body;
 };

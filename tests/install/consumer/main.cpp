@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
     mm::Run run(mm::load_run_arg(argc > 1 ? argv[1] : "paper_3r"));
     const long steps = argc > 2 ? std::atol(argv[2]) : 1000;
     for (long i = 0; i < steps; ++i) run.step();
-    std::printf("source %s\nsteps %ld t %.3f mode %c\n", run.spec().source.c_str(), run.step_count(),
-                run.time(), mm::mode_char(run.headline_mode()));
+    std::printf("source %s\nsteps %ld t %.3f mode %c\n", run.spec().source.c_str(), run.step_count(), run.time(),
+                mm::mode_char(run.headline_mode()));
     return 0;
   } catch (const mm::InputError& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
