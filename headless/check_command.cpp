@@ -18,7 +18,7 @@
 #include "core/util/input_error.hpp"
 #include "core/util/number_text.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -110,4 +110,4 @@ int check_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

@@ -5,7 +5,16 @@
 #include <string>
 #include <vector>
 
-namespace mm::cli {
+#include "cli/cli_args.hpp"
+
+namespace mm::headless {
+
+// The shared command-line reader (src/cli/cli_args.hpp), which every
+// command uses.
+using cli::Args;
+using cli::parse_args;
+using cli::parse_size;
+using cli::show_warnings;
 
 // `run` exits with this when the run broke one of the paper's guarantees
 // (the summary lists which, when and by how much); 0 when it kept them
@@ -20,4 +29,4 @@ int keys_command(const std::vector<std::string>& args);
 int results_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 
-}  // namespace mm::cli
+}  // namespace mm::headless

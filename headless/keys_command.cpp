@@ -18,7 +18,7 @@
 #include "core/util/atomic_file.hpp"
 #include "scene/notation.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -175,4 +175,4 @@ int keys_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

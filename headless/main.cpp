@@ -33,7 +33,7 @@ const Command kCommands[] = {
      "(the first and last states always); --summary picks the summary's format.\n"
      "--sample I: sample I of the sweep with the same arguments (see sweep --help);\n"
      "--summary csv (with --sample) prints its row.\n",
-     mm::cli::run_command},
+     mm::headless::run_command},
     {"render", "write one PNG frame per 1/fps of simulated time (off-screen GL)",
      "[SCENARIO] --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
      "[--panel [--panel-sections LIST] [--print-item KEY]...] [--plot FILE.png] [--video FILE.mp4]\n"
@@ -46,7 +46,7 @@ const Command kCommands[] = {
      "panel.end: where its content ends) in the first frame. --plot writes a\n"
      "Fig. 8-style plot; --video pipes the frames to ffmpeg; --resume keeps the\n"
      "valid frames already in DIR.\n",
-     mm::cli::render_command},
+     mm::headless::render_command},
     {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
      "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
@@ -55,19 +55,19 @@ const Command kCommands[] = {
      "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n"
      "A sample stops once its run has settled (only steps and wall_s change);\n"
      "--no-early-stop runs every sample to its end.\n",
-     mm::cli::sweep_command},
-    {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::cli::sweep_merge_command},
+     mm::headless::sweep_command},
+    {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::headless::sweep_merge_command},
     {"keys", "list every [controller] and [sim] key: symbol, unit, default, rule, meaning", "[--markdown]",
-     "--markdown: every key of a scenario file, as docs/scenario-format.md\n", mm::cli::keys_command},
+     "--markdown: every key of a scenario file, as docs/scenario-format.md\n", mm::headless::keys_command},
     {"check", "list every load-time condition, and the values that would pass a failed one",
      "[SCENARIO] [--fix OUT.toml] [--set KEY=VALUE]...",
      "Exit 0 when the scenario is accepted, 2 when it is not. --fix OUT.toml writes\n"
      "the nearest accepted scenario, changing only controller keys and q*, and\n"
      "prints the change as --set lines; when only q0, a limit or the geometry can\n"
      "fix it, it writes nothing, names those changes, and exits 2.\n",
-     mm::cli::check_command},
+     mm::headless::check_command},
     {"results", "list every field of a run's summary: unit, scope, outputs, meaning", "[--markdown]",
-     "--markdown: the results table, as docs/results.md\n", mm::cli::results_command},
+     "--markdown: the results table, as docs/results.md\n", mm::headless::results_command},
 };
 
 // text with every line after the first indented by indent spaces.

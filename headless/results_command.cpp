@@ -12,7 +12,7 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/input_error.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -114,4 +114,4 @@ int results_command(const std::vector<std::string>& args) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

@@ -20,7 +20,7 @@
 #include "sample_replay.hpp"
 #include "world/monitored_run.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 int run_command(const std::vector<std::string>& argv) {
   std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample", "samples"};
@@ -84,4 +84,4 @@ int run_command(const std::vector<std::string>& argv) {
   return summary.guarantees_kept() ? 0 : kExitGuaranteeBroken;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

@@ -6,7 +6,7 @@
 #include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 std::optional<SampleReplay> sample_replay(const Args& a) {
   if (!a.values.count("sample")) {
@@ -72,4 +72,4 @@ std::string sample_text(const SampleReplay& r) {
   return o.str();
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

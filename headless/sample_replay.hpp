@@ -7,11 +7,12 @@
 #include <string>
 
 #include "cli/cli_args.hpp"
+#include "commands.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "core/study/sample_run.hpp"
 #include "sweep_args.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 struct SampleReplay {
   study::SweepSpec spec;
@@ -29,4 +30,4 @@ std::string sample_csv(const SampleReplay& r, const RunSummary& summary);
 // for the text summary.
 std::string sample_text(const SampleReplay& r);
 
-}  // namespace mm::cli
+}  // namespace mm::headless

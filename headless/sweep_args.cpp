@@ -7,7 +7,7 @@
 
 #include "core/util/input_error.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 const std::vector<std::string>& sample_options() {
   static const std::vector<std::string> names = {"seed", "vary", "duration", "margin", "target-radius"};
@@ -48,4 +48,4 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples) {
   return spec;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

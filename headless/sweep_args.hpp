@@ -8,9 +8,10 @@
 #include <vector>
 
 #include "cli/cli_args.hpp"
+#include "commands.hpp"
 #include "core/study/sweep_spec.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 // The value options above, without "--" (add them to the command's own).
 const std::vector<std::string>& sample_options();
@@ -21,4 +22,4 @@ study::SweepSpec sweep_spec_from(const Args& a, long samples);
 // A non-negative whole number (e.g. --seed, --sample); InputError naming the option.
 std::uint64_t get_index(const Args& a, const std::string& name, std::uint64_t fallback);
 
-}  // namespace mm::cli
+}  // namespace mm::headless

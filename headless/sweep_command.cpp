@@ -21,7 +21,7 @@
 #include "sweep_args.hpp"
 #include "sweep_results_file.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -114,4 +114,4 @@ int sweep_command(const std::vector<std::string>& argv) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

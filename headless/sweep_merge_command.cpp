@@ -16,7 +16,7 @@
 #include "core/study/sweep_summary.hpp"
 #include "core/util/atomic_file.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -142,4 +142,4 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

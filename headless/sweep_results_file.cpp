@@ -14,7 +14,7 @@
 #include "core/study/sweep_csv.hpp"
 #include "core/util/atomic_file.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -134,4 +134,4 @@ void SweepResultsFile::commit() {
   }
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

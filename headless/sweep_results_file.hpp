@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace mm::cli {
+namespace mm::headless {
 
 class SweepResultsFile {
  public:
@@ -41,4 +41,4 @@ class SweepResultsFile {
   std::vector<std::string> kept_;
 };
 
-}  // namespace mm::cli
+}  // namespace mm::headless

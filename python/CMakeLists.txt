@@ -9,8 +9,8 @@ pybind11_add_module(mmsim_python MODULE
   simulation_bindings.cpp
   sweep_bindings.cpp)
 target_include_directories(mmsim_python PRIVATE ${PROJECT_SOURCE_DIR})
-# mm_headless_frame (the panel, with mm_ui) before mm_imgui_gl3 and libimgui.
-target_link_libraries(mmsim_python PRIVATE mm_headless_frame mm_core mm_world mm_scene mm_offscreen mm_render mm_ui
+# mm_frame (the panel, with mm_ui) before mm_imgui_gl3 and libimgui.
+target_link_libraries(mmsim_python PRIVATE mm_frame mm_core mm_world mm_scene mm_offscreen mm_render mm_ui
                       mm_imgui_gl3)
 set(MM_PY_PACKAGE ${PROJECT_BINARY_DIR}/python/mmsim)
 set_target_properties(mmsim_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${MM_PY_PACKAGE})

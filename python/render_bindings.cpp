@@ -9,7 +9,7 @@
 
 #include "bindings.hpp"
 #include "core/util/input_error.hpp"
-#include "headless/render/panel_hook.hpp"
+#include "frame/panel_hook.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/run_scene.hpp"
@@ -44,12 +44,12 @@ pyb::array draw(const Run& run, const Run& start, const std::vector<scene::Histo
   {
     Gl& g = gl();
     g.context.resize(width, height);
-    const scene::Camera camera = cli::frame_camera(start, width, height, panel);
+    const scene::Camera camera = frame::frame_camera(start, width, height, panel);
     scene::Scene frame;
     scene::build_run_scene(run, histories, snapshot, object, camera, scene::SceneOptions{}, frame);
     g.renderer.draw(frame, camera);
     if (panel) {
-      cli::PanelHook hook = cli::make_panel_hook(run, {}, sections);
+      frame::PanelHook hook = frame::make_panel_hook(run, {}, sections);
       if (!hook) throw InputError("panel", "render(panel=True): the panel is not built in");
       hook(width, height);
     }  // the panel's GL objects are freed here, with the context current

@@ -6,12 +6,12 @@
 The layers, from the bottom up (docs/architecture.md):
   src/core/util < model < path < control < spec < sim < io < study
   src/world, src/cli                    on the core
-  src/scene                             on the core, and world/world_snapshot.hpp (plain data)
+  src/scene                             on the core, and core/spec/world_snapshot.hpp (plain data)
   src/render, src/ui                    on the core and the scene
   src/offscreen                         on the core, the scene and the renderer
+  src/frame (a render's panel, camera)  on the core, the scene, the renderer and the panel
   src/app (the window), headless/       on any of the above, not on each other
-  python/ (the Python module)           on any of the above but the window, and
-                                        headless/render/panel_hook.hpp (the render's panel and camera)
+  python/ (the Python module)           on any of the above but the window
 
 Prints one line per include that breaks a rule (file:line, the include,
 the rule) and exits 1 if there is any; exits 0 otherwise.
@@ -25,13 +25,14 @@ CORE = ["util", "model", "path", "control", "spec", "sim", "io", "study"]
 OUTER = {
     "world": set(),
     "cli": set(),
-    "scene": {"world/world_snapshot.hpp"},
+    "scene": {"core/spec/world_snapshot.hpp"},
     "render": {"scene"},
     "ui": {"scene", "render"},
     "offscreen": {"scene", "render"},
+    "frame": {"scene", "render", "ui"},
     "app": {"world", "scene", "render", "ui", "cli", "offscreen"},
-    "headless": {"world", "scene", "render", "ui", "cli", "offscreen"},
-    "python": {"world", "scene", "render", "ui", "cli", "offscreen", "headless/render/panel_hook.hpp"},
+    "headless": {"world", "scene", "render", "ui", "cli", "offscreen", "frame"},
+    "python": {"world", "scene", "render", "ui", "cli", "offscreen", "frame"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

@@ -42,25 +42,12 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
     out.version = true;
     return out;
   }
-  // --print-item may repeat; the shared reader keeps one value per option,
-  // so its values are taken out here, in order.
-  std::vector<std::string> rest;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& arg = argv[i];
-    if (arg.rfind("--print-item=", 0) == 0) {
-      out.print_item.push_back(arg.substr(arg.find('=') + 1));
-    } else if (arg == "--print-item") {
-      if (i + 1 >= argv.size()) throw InputError(arg, "option '--print-item' needs a value");
-      out.print_item.push_back(argv[++i]);
-    } else {
-      rest.push_back(arg);
-    }
-  }
-  const cli::Args a =
-      cli::parse_args(rest, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit"},
-                      {"paused", "print-target-pixel", "echo-input"});
+  const cli::Args a = cli::parse_args(
+      argv, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit", "print-item"},
+      {"paused", "print-target-pixel", "echo-input"});
   out.scenario = a.scenario;
   out.sets = a.sets;
+  out.print_item = a.print_items;  // --print-item repeats: the shared reader keeps them in order
   out.exit_after = a.get_positive("exit-after", -1.0);
   // An output option with an empty value would silently write nothing.
   for (const char* option : {"trace", "screenshot-on-exit", "record", "dump-params-on-exit"}) {

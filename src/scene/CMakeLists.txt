@@ -1,5 +1,5 @@
 # mm_scene: the plain draw list built from a run (no GL, no Box2D; it reads
-# the world only through the plain-data world/world_snapshot.hpp).
+# the world only through the plain-data core/spec/world_snapshot.hpp).
 add_library(mm_scene STATIC
   camera_fit.cpp
   coop_scene.cpp

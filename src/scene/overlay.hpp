@@ -7,7 +7,7 @@
 #include "core/sim/simulation.hpp"
 #include "scene/label_writer.hpp"
 #include "scene/scene.hpp"
-#include "world/world_snapshot.hpp"
+#include "core/spec/world_snapshot.hpp"
 
 namespace mm::scene {
 

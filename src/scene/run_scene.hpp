@@ -10,7 +10,7 @@
 #include "scene/history.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_builder.hpp"
-#include "world/world_snapshot.hpp"
+#include "core/spec/world_snapshot.hpp"
 
 namespace mm::scene {
 

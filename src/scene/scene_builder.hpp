@@ -7,7 +7,7 @@
 #include "scene/camera.hpp"
 #include "scene/history.hpp"
 #include "scene/scene.hpp"
-#include "world/world_snapshot.hpp"
+#include "core/spec/world_snapshot.hpp"
 
 namespace mm::scene {
 

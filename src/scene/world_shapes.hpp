@@ -3,7 +3,7 @@
 #pragma once
 
 #include "scene/scene.hpp"
-#include "world/world_snapshot.hpp"
+#include "core/spec/world_snapshot.hpp"
 
 namespace mm::scene {
 

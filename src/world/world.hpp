@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "core/sim/simulation.hpp"
-#include "world/world_snapshot.hpp"
+#include "core/spec/world_snapshot.hpp"
 
 namespace mm {
 

@@ -1,4 +1,4 @@
-#include "headless/render/render_options.hpp"
+#include "render_options.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include "core/util/input_error.hpp"
 #include "ui/panel.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 namespace {
 
@@ -83,4 +83,4 @@ RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   return o;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

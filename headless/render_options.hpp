@@ -7,8 +7,9 @@
 
 #include "core/spec/scenario.hpp"
 #include "cli/cli_args.hpp"
+#include "commands.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
 
 struct RenderOptions {
   std::string frames_dir;
@@ -38,4 +39,4 @@ extern const std::vector<std::string> kRenderFlagOptions;
 
 RenderOptions read_render_options(const Args& a, const SimParams& sim);
 
-}  // namespace mm::cli
+}  // namespace mm::headless

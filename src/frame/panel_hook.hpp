@@ -1,7 +1,7 @@
 // --panel: the Dear ImGui panel drawn over every frame, after the scene and
 // before the pixels are read, into the same GL context and framebuffer; and
 // the camera a render frames its run with. A library of their own
-// (mm_headless_frame), for render and the Python module's render().
+// (mm_frame), for render and the Python module's render().
 #pragma once
 
 #include <functional>
@@ -14,7 +14,7 @@ namespace mm {
 class Run;
 }
 
-namespace mm::cli {
+namespace mm::frame {
 
 // Draws the panel over a width x height [px] frame.
 using PanelHook = std::function<void(int width, int height)>;
@@ -33,4 +33,4 @@ PanelHook make_panel_hook(const Run& run, const std::vector<std::string>& print_
 // the scene is framed in the part of the picture that the panel leaves free.
 scene::Camera frame_camera(const Run& run, int width, int height, bool panel);
 
-}  // namespace mm::cli
+}  // namespace mm::frame

@@ -35,11 +35,11 @@
 #include "render/frames_manifest.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "core/util/output_dir.hpp"
-#include "headless/render/panel_hook.hpp"
+#include "frame/panel_hook.hpp"
 #include "ui/panel.hpp"
 #include "offscreen/plot.hpp"
 #include "render/png_encoder.hpp"
-#include "headless/render/render_options.hpp"
+#include "render_options.hpp"
 #include "offscreen/resume.hpp"
 #include "offscreen/video_pipe.hpp"
 #include "render/gl_renderer.hpp"
@@ -49,7 +49,11 @@
 #include "core/sim/stepper.hpp"
 #include "world/run_world.hpp"
 
-namespace mm::cli {
+namespace mm::headless {
+
+using frame::frame_camera;
+using frame::make_panel_hook;
+using frame::PanelHook;
 
 namespace {
 
@@ -250,4 +254,4 @@ int render_command(const std::vector<std::string>& argv) {
   return 0;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::headless

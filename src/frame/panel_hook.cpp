@@ -1,4 +1,4 @@
-#include "headless/render/panel_hook.hpp"
+#include "frame/panel_hook.hpp"
 
 #include <GL/osmesa.h>
 #include <imgui.h>
@@ -13,7 +13,7 @@
 #include "scene/run_scene.hpp"
 #include "ui/panel.hpp"
 
-namespace mm::cli {
+namespace mm::frame {
 
 namespace {
 
@@ -118,4 +118,4 @@ scene::Camera frame_camera(const Run& run, int width, int height, bool panel) {
   return cam;
 }
 
-}  // namespace mm::cli
+}  // namespace mm::frame
