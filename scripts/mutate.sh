@@ -16,8 +16,8 @@ src="$work/src-copy"
 list="$root/tests/mutants/mutants.txt"
 # The core tests: the controller, its conditions, the simulation, the monitor
 # and the studies (the sweep's draws and samples).
-tests='^(conditions_test|switching_test|e_guard_test|robot_monitor_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test|sample_draw_test|sweep_test|settle_detector_test)\.'
-targets="conditions_test switching_test e_guard_test robot_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test sample_draw_test sweep_test settle_detector_test"
+tests='^(conditions_test|condition_fixes_test|result_fields_test|switching_test|e_guard_test|robot_monitor_test|parameter_edge_test|convergence_study_test|controller_test|mode_laws_test|simulation_test|kinematics_test|tree_kinematics_test|path_following_test|paper_robots_test|sample_draw_test|sweep_test|settle_detector_test)\.'
+targets="conditions_test condition_fixes_test result_fields_test switching_test e_guard_test robot_monitor_test parameter_edge_test convergence_study_test controller_test mode_laws_test simulation_test kinematics_test tree_kinematics_test path_following_test paper_robots_test sample_draw_test sweep_test settle_detector_test"
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # The tracked files as they are now (uncommitted edits included). Only the

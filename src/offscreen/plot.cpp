@@ -8,6 +8,7 @@
 #include "offscreen/plot_canvas.hpp"
 #include "scene/notation.hpp"
 #include "scene/palette.hpp"
+#include "scene/switching_plots.hpp"
 #include "core/util/number_text.hpp"
 
 namespace mm::offscreen {
@@ -33,8 +34,6 @@ std::string tick_text(double v, double step) {
   std::snprintf(text, sizeof text, "%.*f", decimals, std::abs(v) < 0.5 * step ? 0.0 : v);
   return text;
 }
-
-std::string number_text(double v) { return mm::number_text(v, NumberStyle::Digits6); }
 
 struct Panel {
   float x0, y0, x1, y1;  // [px], y down
@@ -117,44 +116,41 @@ void series_line(Canvas& cv, const Panel& p, const PlotSeries& series, double t_
   }
 }
 
-// A threshold drawn across a value panel, labelled at its right end.
-struct Threshold {
-  std::string label;  // e.g. "rho' = 4"
-  double value;
-  bool dashed;  // a switching threshold; solid: a bound the run must keep
-};
-
-// y axis from 0 to y_max with ticks, the thresholds, then the series.
+// y axis from 0 to y_max with ticks, the thresholds (each labelled at its
+// right end: scene/switching_plots.hpp), then the series.
 template <class Value>
 void value_panel(Canvas& cv, const Panel& p, const PlotSeries& series, double t_end, double y_max,
-                 const std::vector<Threshold>& lines, Value value) {
+                 const std::vector<scene::PlotLine>& lines, Value value) {
   const double step = nice_step(y_max, 4);
   for (double v = 0.0; v <= y_max * (1.0 + 1e-9); v += step) {
     const float y = p.y1 - static_cast<float>(v / y_max) * p.height();
     cv.line(p.x0, y, p.x1, y, 1.0f, palette::grid_minor, Layer::Grid);
     cv.text(tick_text(v, step), p.x0 - 8.0f, y, 1.0f, 0.5f, palette::ink);
   }
-  float label_y[2] = {0, 0};  // two thresholds per panel
-  for (size_t k = 0; k < lines.size() && k < 2; ++k) {
-    const Threshold& th = lines[k];
+  std::vector<float> label_y(lines.size());
+  for (size_t k = 0; k < lines.size(); ++k) {
+    const scene::PlotLine& th = lines[k];
+    const scene::Color& col = th.reference ? palette::ink_muted : palette::alarm;
     const float y = p.y1 - static_cast<float>(std::min(th.value, y_max) / y_max) * p.height();
     if (th.dashed) {
-      cv.dashed(p.x0, p.x1, y, kLine, palette::alarm, Layer::Path);
+      cv.dashed(p.x0, p.x1, y, kLine, col, Layer::Path);
     } else {
-      cv.line(p.x0, y, p.x1, y, kLine, palette::alarm, Layer::Path);
+      cv.line(p.x0, y, p.x1, y, kLine, col, Layer::Path);
     }
     label_y[k] = y;
   }
-  // Labels of close lines are pushed apart to one text line each.
+  // Labels of close lines are pushed apart to one text line each, from the
+  // bottom up, in the order of their lines.
   constexpr float kLabelGap = Canvas::kText + 1.0f;
-  if (lines.size() == 2 && std::abs(label_y[0] - label_y[1]) < kLabelGap) {
-    const float mid = 0.5f * (label_y[0] + label_y[1]);
-    const float half = (label_y[0] <= label_y[1] ? -0.5f : 0.5f) * kLabelGap;
-    label_y[0] = mid + half;
-    label_y[1] = mid - half;
+  std::vector<size_t> order(lines.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return label_y[a] > label_y[b]; });
+  for (size_t k = 1; k < order.size(); ++k) {
+    label_y[order[k]] = std::min(label_y[order[k]], label_y[order[k - 1]] - kLabelGap);
   }
-  for (size_t k = 0; k < lines.size() && k < 2; ++k) {
-    cv.text(lines[k].label, p.x1 + 8.0f, label_y[k], 0.0f, 0.5f, palette::alarm);
+  for (size_t k = 0; k < lines.size(); ++k) {
+    cv.text(lines[k].label, p.x1 + 8.0f, label_y[k], 0.0f, 0.5f,
+            lines[k].reference ? palette::ink_muted : palette::alarm);
   }
   series_line(cv, p, series, t_end, y_max, value);
 }
@@ -243,35 +239,32 @@ void build_plot_scene(const std::vector<PlotSeries>& series, const PlotInfo& inf
     const Panel dfeas{kLeft, jpinv.y1 + kGap, x1, jpinv.y1 + kGap + kValueH};
     const Panel align{kLeft, dfeas.y1 + kGap, x1, dfeas.y1 + kGap + kValueH};
     cv.text(who + "mode", kLeft, modes.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
-    // The panel's and the overlay's notation (scene/notation.hpp).
-    using scene::key_symbol;
-    cv.text(who + scene::sym(scene::Sym::Jpinv) + " [1/m]", kLeft, jpinv.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
-    cv.text(who + scene::sym(scene::Sym::DFeas) + " [rad or m]", kLeft, dfeas.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
-    cv.text(who + "|align| [m]", kLeft, align.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
+    // The lines and ranges of the switching plots come from their one
+    // table (scene/switching_plots.hpp), which the window's panel draws too.
+    const std::vector<scene::SwitchingPlot> plots = scene::switching_plots(c);
+    const Panel* value_panels[3] = {&jpinv, &dfeas, &align};
     const bool last = r + 1 == series.size();
     for (const Panel* p : {&modes, &jpinv, &dfeas, &align}) {
       time_grid(cv, *p, t_end, t_step, last && p == &align);
     }
     mode_panel(cv, modes, sr, t_end);
-    // rho always in view with some room above; spikes past 2 rho are clipped.
-    const auto jp = [&](size_t i) { return sr.jpinv(i); };
-    const double jp_max = std::max(1.2 * c.rho, std::min(1.05 * peak_of(sr, 0.0, jp), 2.0 * c.rho));
-    value_panel(cv, jpinv, sr, t_end, jp_max,
-                {{key_symbol("rho") + " = " + number_text(c.rho), c.rho, false},
-                 {key_symbol("rho_switch") + " = " + number_text(c.rho_switch), c.rho_switch, true}},
-                jp);
-    const auto df = [&](size_t i) { return sr.d_feas(i); };
-    const double df_max = 1.05 * peak_of(sr, 1.5 * c.eps_e_switch, df);
-    value_panel(cv, dfeas, sr, t_end, df_max,
-                {{key_symbol("eps_e") + " = " + number_text(c.eps_e), c.eps_e, false},
-                 {key_symbol("eps_e_switch") + " = " + number_text(c.eps_e_switch), c.eps_e_switch, true}},
-                df);
-    const auto al = [&](size_t i) { return sr.abs_align(i); };
-    const double al_max = 1.05 * peak_of(sr, 1.2 * std::max(c.delta_p, c.eps_m_switch), al);
-    value_panel(cv, align, sr, t_end, al_max,
-                {{key_symbol("eps_m_switch") + " = " + number_text(c.eps_m_switch), c.eps_m_switch, true},
-                 {key_symbol("delta_p") + " = " + number_text(c.delta_p), c.delta_p, true}},
-                al);
+    for (size_t k = 0; k < plots.size() && k < 3; ++k) {
+      const scene::SwitchingPlot& sp = plots[k];
+      const Panel& panel = *value_panels[k];
+      cv.text(who + sp.title, kLeft, panel.y0 - 8.0f, 0.0f, 1.0f, palette::ink);
+      const auto value = [&](size_t i) {
+        switch (sp.quantity) {
+          case scene::PlotQuantity::Jpinv:
+            return sr.jpinv(i);
+          case scene::PlotQuantity::DFeas:
+            return sr.d_feas(i);
+          case scene::PlotQuantity::AbsAlign:
+            break;
+        }
+        return sr.abs_align(i);
+      };
+      value_panel(cv, panel, sr, t_end, sp.top(peak_of(sr, 0.0, value)), sp.lines, value);
+    }
     for (const Panel* p : {&modes, &jpinv, &dfeas, &align}) {
       cv.frame(p->x0, p->y0, p->x1, p->y1, palette::ink_muted);
     }

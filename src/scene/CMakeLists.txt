@@ -8,6 +8,7 @@ add_library(mm_scene STATIC
   manipulability.cpp
   markers.cpp
   notation.cpp
+  switching_plots.cpp
   overlay.cpp
   robot_shapes.cpp
   run_scene.cpp

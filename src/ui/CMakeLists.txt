@@ -12,6 +12,9 @@ target_compile_options(mm_imgui_gl3 PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(mm_ui STATIC
   mode_badge.cpp
   panel.cpp
+  panel_plots.cpp
+  panel_sections.cpp
+  panel_widgets.cpp
   panel_edit.cpp
   plot_buffer.cpp
   run_controls.cpp

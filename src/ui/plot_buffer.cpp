@@ -52,22 +52,12 @@ float PlotBuffer::max_abs(int series, double since) const {
   return m;
 }
 
-float nice_ceil(float v) {
-  if (!(v > 0.0f) || !std::isfinite(v)) return 0.0f;
-  const float decade = std::pow(10.0f, std::floor(std::log10(v)));
-  for (float f : {1.0f, 2.0f, 5.0f, 10.0f}) {
-    // A relative slack, so that 0.2 computed as 2 * 0.1f stays 0.2.
-    if (v <= f * decade * (1.0f + 1e-6f)) return f * decade;
-  }
-  return 10.0f * decade;
-}
-
 std::string readout_text(const PlotBuffer& b, int i, int series, const std::string& name) {
   char text[96];
   const float v = b.value(series, i);
   if (series == kMode) {
     const int mode = static_cast<int>(v);
-    const char letter = mode >= 0 && mode < 4 ? mode_char(static_cast<Mode>(mode)) : '?';
+    const char letter = mode >= 0 && mode < kModeCount ? mode_char(static_cast<Mode>(mode)) : '?';
     std::snprintf(text, sizeof text, "t = %.3f s\nmode %c", b.time(i), letter);
   } else if (std::isfinite(v)) {
     std::snprintf(text, sizeof text, "t = %.3f s\n%s = %.4g", b.time(i), name.c_str(), v);

@@ -36,10 +36,6 @@ class PlotBuffer {
   std::array<std::vector<float>, kSeriesCount> v_;
 };
 
-// The smallest 1, 2 or 5 times a power of ten that is >= v, for a plot's
-// range that changes in steps a reader can follow; v <= 0 gives 0.
-float nice_ceil(float v);
-
 // "t = 1.234 s\nNAME = 3.21" for sample i of a value series, "t = 1.234 s\n
 // mode m" for kMode.
 std::string readout_text(const PlotBuffer& b, int i, int series, const std::string& name);

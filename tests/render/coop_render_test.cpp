@@ -162,8 +162,9 @@ TEST_F(CoopRender, PlotHasABlockPerRobot) {
   // lower half, has a long e line of its own.
   EXPECT_GT(count_in(b, 0, 0, b.width, b.height / 2, 0x00, 0x72, 0xB2), 400);
   EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0x00, 0x72, 0xB2), 400);
-  // The threshold lines: rho, rho', eps^e, eps^e', eps^m', delta^p per robot.
-  EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0xD6, 0x27, 0x28), 6 * 500);
+  // The red threshold lines of robot 1's block: rho, rho', eps^e, eps^e',
+  // eps^m, eps^m' (scene/switching_plots.hpp), as in render_command_test.
+  EXPECT_GT(count_in(b, 0, b.height / 2, b.width, b.height, 0xD6, 0x27, 0x28), 5 * 500);
 }
 
 // The section headers of --panel (Dear ImGui's light style: 0xBAD4F3 over

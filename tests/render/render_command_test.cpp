@@ -305,9 +305,10 @@ TEST_F(RenderCommandTest, PlotIsAChartPng) {
     }
   }
   EXPECT_GT(e_pixels, 200);
-  // rho, rho', eps^e, eps^e', eps^m', delta^p across a 920 px panel; all
-  // but two dashed.
-  EXPECT_GT(rho_pixels, 6 * 500);
+  // rho, rho', eps^e, eps^e', eps^m, eps^m' in red across a 920 px panel,
+  // three of them dashed (scene/switching_plots.hpp; delta^p is grey); the
+  // two solid lines near 0 run along the axis, so count five half lines.
+  EXPECT_GT(rho_pixels, 5 * 500);
   EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"f", "plot.png"}));
 }
 

@@ -60,19 +60,5 @@ TEST(PlotBuffer, MaxAbsOverTheWindowSkipsOlderAndNonFinite) {
   EXPECT_FLOAT_EQ(PlotBuffer(4).max_abs(kAlign, 0.0), 0.0f);
 }
 
-TEST(PlotBuffer, NiceCeilIsTheNextOneTwoOrFive) {
-  EXPECT_FLOAT_EQ(nice_ceil(0.48f), 0.5f);
-  EXPECT_FLOAT_EQ(nice_ceil(0.5f), 0.5f);
-  EXPECT_FLOAT_EQ(nice_ceil(0.51f), 1.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(1.07f), 2.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(2.0f), 2.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(6.0f), 10.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(0.012f), 0.02f);
-  EXPECT_FLOAT_EQ(nice_ceil(3.0f * 0.1f), 0.5f);
-  EXPECT_FLOAT_EQ(nice_ceil(0.0f), 0.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(-1.0f), 0.0f);
-  EXPECT_FLOAT_EQ(nice_ceil(NAN), 0.0f);
-}
-
 }  // namespace
 }  // namespace mm::ui
