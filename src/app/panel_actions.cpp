@@ -100,6 +100,10 @@ void open_scenario(AppState& app, const std::vector<Override>& sets = {}) {
       return;
     }
     app.replace(s);
+    // A refusal of the last scenario's edits no longer applies.
+    m.rejected_key.clear();
+    m.rejected_message.clear();
+    m.fix_offered = false;
     remember_recent(m.recent_files, s.source);
     m.status = "opened " + s.source;
     for (const Override& o : sets) m.status += " --set " + o.key + "=" + o.value;
@@ -144,6 +148,7 @@ void put_in_force(AppState& app, const ParamSet& set) {
   app.panel.robot = set.robot;
   app.panel.rejected_key.clear();
   app.panel.rejected_message.clear();
+  app.panel.fix_offered = false;
   ui::sync_drafts(app.run(), app.panel);
 }
 

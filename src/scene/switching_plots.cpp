@@ -28,11 +28,12 @@ std::vector<SwitchingPlot> switching_plots(const ControllerParams& p) {
   // (10) and (12) act, with room above to see a value cross them. (The
   // window once capped at 2.5 rho and render at 2 rho: 2.5 only squeezed the
   // lines that matter.)
-  out.push_back({PlotQuantity::Jpinv,
-                 std::string(sym(Sym::Jpinv)) + " [1/m]",
-                 {{p.rho, false, false, named("rho", p.rho)}, {p.rho_switch, true, false, named("rho_switch", p.rho_switch)}},
-                 1.2 * p.rho,
-                 2.0 * p.rho});
+  out.push_back(
+      {PlotQuantity::Jpinv,
+       std::string(sym(Sym::Jpinv)) + " [1/m]",
+       {{p.rho, false, false, named("rho", p.rho)}, {p.rho_switch, true, false, named("rho_switch", p.rho_switch)}},
+       1.2 * p.rho,
+       2.0 * p.rho});
   out.push_back({PlotQuantity::DFeas,
                  std::string(sym(Sym::DFeas)) + " [rad or m]",
                  {{p.eps_e, false, false, named("eps_e", p.eps_e)},

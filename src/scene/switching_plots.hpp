@@ -25,7 +25,7 @@ struct SwitchingPlot {
   PlotQuantity quantity;
   std::string title;  // "‖J⁺‖ [1/m]"
   std::vector<PlotLine> lines;
-  double floor = 0.0;                                   // the range's top holds every line with room
+  double floor = 0.0;                                    // the range's top holds every line with room
   double cap = std::numeric_limits<double>::infinity();  // and never exceeds this
   // The top of the range [0, top] for the largest sample `peak` in view:
   // 1-2-5 steps that hold the peak, at least the floor, at most the cap.

@@ -22,7 +22,6 @@ namespace mm::ui {
 
 namespace {
 
-
 // The plots' colours: a hard bound solid red, a switching threshold dashed
 // red (as in render --plot), a reference line grey, the series ink.
 const ImU32 kBoundCol = IM_COL32(214, 39, 40, 255);
@@ -261,7 +260,6 @@ void mode_plot(PanelModel& m) {
 }
 
 }  // namespace
-
 
 void plots_section(const Simulation& sim, PanelModel& m) {
   if (!section("Plots", m)) return;

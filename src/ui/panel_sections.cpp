@@ -19,7 +19,6 @@
 
 namespace mm::ui {
 
-
 void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (!section("Simulation", m)) return;
   if (m.interactive) {

@@ -21,7 +21,6 @@ namespace mm::ui {
 const ImVec4 kRed{0.85f, 0.15f, 0.15f, 1};
 const ImVec4 kGreen{0.15f, 0.6f, 0.25f, 1};
 
-
 // A check mark or a cross drawn in the text line (the default font has no
 // such glyphs).
 void verdict(bool ok) {
@@ -109,8 +108,7 @@ Edit number_editor(PanelModel& m, const char* key, double* v, const char* fmt) {
 
 // A number of one parameter: its editor (or, offline, its value), then its
 // symbol and key, with the tooltip on both. Returns true when an edit ended.
-bool param(PanelModel& m, const std::string& symbol, const char* key, double* v, const char* fmt,
-           const char* tooltip) {
+bool param(PanelModel& m, const std::string& symbol, const char* key, double* v, const char* fmt, const char* tooltip) {
   ImGui::PushID(key);
   bool ended = false;
   const float x = ImGui::GetCursorPosX();

@@ -59,13 +59,13 @@ TEST(SwitchingPlots, TheRangeGrowsInStepsAndJpinvStopsAtTwoRho) {
   ControllerParams p;  // rho = 5, eps^e' = 0.15
   const std::vector<SwitchingPlot> plots = switching_plots(p);
   const SwitchingPlot& jp = plots[0];
-  EXPECT_DOUBLE_EQ(jp.top(0.0), 10.0);   // nice_ceil(1.2 rho = 6)
+  EXPECT_DOUBLE_EQ(jp.top(0.0), 10.0);  // nice_ceil(1.2 rho = 6)
   EXPECT_DOUBLE_EQ(jp.top(9.0), 10.0);
-  EXPECT_DOUBLE_EQ(jp.top(1e6), 10.0);   // capped at 2 rho
+  EXPECT_DOUBLE_EQ(jp.top(1e6), 10.0);  // capped at 2 rho
   const SwitchingPlot& d = plots[1];
-  EXPECT_DOUBLE_EQ(d.top(0.0), 0.5);     // nice_ceil(2 eps^e' = 0.3)
+  EXPECT_DOUBLE_EQ(d.top(0.0), 0.5);  // nice_ceil(2 eps^e' = 0.3)
   EXPECT_DOUBLE_EQ(d.top(0.7), 1.0);
-  EXPECT_DOUBLE_EQ(d.top(3.0), 5.0);     // no cap
+  EXPECT_DOUBLE_EQ(d.top(3.0), 5.0);  // no cap
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <set>
@@ -99,6 +101,13 @@ TEST_P(BrokenAlone, FailsAloneWithItsKeyAndSeverity) {
     }
     // Strictly inside: the edge itself (from the other side) fails.
     EXPECT_TRUE(f.flag || f.to != f.from) << f.key;
+    // Rounded inward to 3 significant digits: the rule's edge is far from
+    // every other rule's in these cases.
+    if (!f.flag) {
+      char three[32];
+      std::snprintf(three, sizeof three, "%.3g", f.to);
+      EXPECT_EQ(std::strtod(three, nullptr), f.to) << b.name << ": " << fix_text(f, true) << " has more digits";
+    }
   }
 }
 

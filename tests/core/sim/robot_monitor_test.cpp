@@ -140,5 +140,24 @@ TEST(RobotMonitor, AnEIntervalShorterThanItsBoundIsABreach) {
   EXPECT_NE(robot_summary_json(m.summary()).find("\"guarantee\": \"dwell time in e"), std::string::npos);
 }
 
+// The first e interval starts from q0, not from the ball about q* that
+// the dwell bound assumes: q2 starts 0.151 from its limit and heads for
+// it, so e ends at once, within its first steps, and that is no breach.
+TEST(RobotMonitor, TheFirstEIntervalFromQ0IsExemptFromTheDwellBound) {
+  Simulation sim(load_scenario_arg("paper_3r", {{"joints.1.q0", "1.943"}, {"joints.1.max", "2.0944"}}));
+  RobotMonitor m;
+  m.observe(sim);
+  double first_e_end = -1.0;
+  for (long k = 0; k < 5000; ++k) {
+    sim.step();
+    m.observe(sim);
+    if (first_e_end < 0 && sim.mode().mode != Mode::E) first_e_end = sim.time();
+  }
+  ASSERT_GT(first_e_end, 0.0) << "the run should leave e";
+  const DwellBound b = dwell_bound(sim.robot_spec().robot, sim.controller().params(), 0.001);
+  ASSERT_LT(first_e_end, b.distance) << "the first e interval should be shorter than T_min, or it tests nothing";
+  EXPECT_TRUE(m.summary().guarantees_kept()) << robot_summary_text(m.summary());
+}
+
 }  // namespace
 }  // namespace mm
