@@ -316,7 +316,8 @@ FixPlan plan_fix(const ConditionInputs& in, const std::vector<std::string>& keep
           const double wider = round_away(f.to + 0.01 * (f.to - f.from), f.from, 3);
           ConditionInputs t = plan.result;
           set_key_value(t, f.key, wider);
-          const Condition* again = find_id(t.evaluate(), c.id);
+          const std::vector<Condition> after = t.evaluate();  // find_id points into it
+          const Condition* again = find_id(after, c.id);
           if (again == nullptr || again->ok) f.to = wider;
         }
         ConditionInputs t = plan.result;
