@@ -49,6 +49,8 @@ const Condition* find_id(const std::vector<Condition>& all, const std::string& i
   }
   return nullptr;
 }
+// The result points into `all`: never into a temporary.
+const Condition* find_id(std::vector<Condition>&& all, const std::string& id) = delete;
 
 // The ids of the failed errors.
 std::vector<std::string> failed_errors(const std::vector<Condition>& all) {
