@@ -52,9 +52,7 @@ int print_table(std::ostream& o, const ConditionInputs& in, const std::string& p
   return errors;
 }
 
-std::string set_line(const Fix& f) {
-  return "--set " + f.key + "=" + (f.flag ? std::string(f.to != 0.0 ? "true" : "false") : number_text(f.to));
-}
+std::string set_line(const Fix& f) { return "--set " + f.key + "=" + fix_value_text(f); }
 
 }  // namespace
 
@@ -78,7 +76,7 @@ int check_command(const std::vector<std::string>& args) {
   std::vector<ConditionInputs> inputs;
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
     const RobotSpec& r = run.robots[i];
-    inputs.push_back({r.robot, r.controller, r.initial, run.sim});
+    inputs.push_back(condition_inputs(r, run.sim));
     const std::string prefix = run.cooperative() ? "robots." + std::to_string(i) + "." : "";
     if (run.robots.size() > 1) std::cout << "robot " << i << ":\n";
     errors += print_table(std::cout, inputs.back(), prefix);

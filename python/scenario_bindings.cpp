@@ -165,7 +165,7 @@ void bind_scenario(pyb::module_& m) {
         pyb::list out;
         for (std::size_t i = 0; i < run.robots.size(); ++i) {
           const RobotSpec& r = run.robots[i];
-          const ConditionInputs in{r.robot, r.controller, r.initial, run.sim};
+          const ConditionInputs in = condition_inputs(r, run.sim);
           const std::string prefix = run.cooperative() ? "robots." + std::to_string(i) + "." : "";
           for (const Condition& c : in.evaluate()) {
             pyb::dict d;
@@ -211,10 +211,10 @@ void bind_scenario(pyb::module_& m) {
                                    std::to_string(run.robots.size()) + " robots (check lists each one's fixes)");
         }
         const RobotSpec& r = run.robots.front();
-        const FixPlan plan = plan_fix({r.robot, r.controller, r.initial, run.sim});
+        const FixPlan plan = plan_fix(condition_inputs(r, run.sim));
         std::vector<std::pair<std::string, std::string>> changes;
         for (const Fix& f : plan.changes) {
-          changes.emplace_back(f.key, f.flag ? (f.to != 0.0 ? "true" : "false") : number_text(f.to));
+          changes.emplace_back(f.key, fix_value_text(f));
         }
         std::vector<std::string> elsewhere;
         for (const Fix& f : plan.elsewhere) elsewhere.push_back(fix_text(f, true));

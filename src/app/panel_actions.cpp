@@ -76,11 +76,11 @@ void offer_open_fix(ui::PanelModel& m) {
     const RunSpec spec = load_run_arg(m.scenario_path, {}, LoadFor::Check);
     if (spec.robots.size() != 1) return;
     const RobotSpec& r = spec.robots.front();
-    const FixPlan plan = plan_fix({r.robot, r.controller, r.initial, spec.sim});
+    const FixPlan plan = plan_fix(condition_inputs(r, spec.sim));
     if (!plan.fixed || plan.changes.empty()) return;
     m.open_fix_path = m.scenario_path;
     for (const Fix& f : plan.changes) {
-      m.open_fix_sets.push_back({f.key, f.flag ? (f.to != 0.0 ? "true" : "false") : number_text(f.to)});
+      m.open_fix_sets.push_back({f.key, fix_value_text(f)});
     }
   } catch (const std::exception&) {
     // Refused by another rule too: nothing to offer.

@@ -61,8 +61,7 @@ bool accept_edit(const Run& run, PanelModel& m, const std::string& key, const st
       m.fix_robot = m.draft_robot;  // the user's limits, as refused
       m.fix_text.clear();
       for (const Fix& f : plan.changes) {
-        m.fix_text += (m.fix_text.empty() ? "" : ", ") + f.key + " = " +
-                      (f.flag ? std::string(f.to != 0.0 ? "true" : "false") : number_text(f.to));
+        m.fix_text += (m.fix_text.empty() ? "" : ", ") + f.key + " = " + fix_value_text(f);
       }
     }
   }

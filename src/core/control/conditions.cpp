@@ -161,6 +161,9 @@ DwellBound dwell_bound(const Robot& robot, const ControllerParams& p, double dt)
   const double h = transition_half_steps(p.dtau_t, dt) * dt;  // effective dtau^t, also the predictive horizon
   DwellBound out;
   out.distance = std::numeric_limits<double>::infinity();
+  out.plane_distance = std::numeric_limits<double>::infinity();  // no plane at all
+  out.plane_speed = p.u_q_max.maxCoeff();
+  out.plane_threshold = p.predictive_switch ? std::max(p.eps_e_switch, p.eps_e + h * out.plane_speed) : p.eps_e_switch;
   // Each limit plane's distance is affine in q (1-Lipschitz) and falls at
   // most at its speed bound U_i: it reaches the rule's threshold, eps^e'
   // or (predicted at most h U_i ahead) eps^e + h U_i, no sooner than this.
@@ -172,6 +175,9 @@ DwellBound dwell_bound(const Robot& robot, const ControllerParams& p, double dt)
       out.joint = joint;
       out.at_max = at_max;
       out.constraint = row;
+      out.plane_distance = dist;
+      out.plane_speed = speed;
+      out.plane_threshold = threshold;
     }
   };
   for (int i = 0; i < robot.n; ++i) {
@@ -336,12 +342,8 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
     } else {
       plane = star;
     }
-    const double dist = plane.joint >= 0
-                            ? (plane.at_max ? plane.bound - p.q_star[plane.joint] : p.q_star[plane.joint] - plane.bound)
-                            : d_star;
-    const double speed = plane.joint >= 0 ? p.u_q_max[plane.joint] : p.u_q_max.maxCoeff();
-    const double threshold = p.predictive_switch ? std::max(p.eps_e_switch, p.eps_e + half * speed) : p.eps_e_switch;
-    const double need = p.delta_m_switch + threshold + t_in * speed;  // the room e needs to outlast one step
+    // The room e needs there to outlast one step.
+    const double need = p.delta_m_switch + dwell.plane_threshold + t_in * dwell.plane_speed;
     said(measured(c.add("dwell_distance", "controller.delta_m_switch",
                         joined({plane.key, "controller.eps_e_switch", "controller.eps_e", "controller.dtau_t",
                                 "controller.u_q_max", "controller.predictive_switch", "sim.dt"},
@@ -353,10 +355,11 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
                             " s, one step dt = " + fmt(dt) + " s"),
                   dwell.distance, dt, false),
          plane.joint >= 0 ? limit_name(robot, plane) : "q*",
-         "q* is " + fmt(dist) + " from its limit " + fmt(plane.bound) + ", and e needs more than " + fmt(need) +
+         "q* is " + fmt(dwell.plane_distance) + " from its limit " + fmt(plane.bound) + ", and e needs more than " +
+             fmt(need) +
              " there to last beyond its first step after m (dwell in e): m hands over within delta^m' of q*, the "
              "joint then runs at up to U_q, and e stops " +
-             fmt(threshold) + " from the limit.");
+             fmt(dwell.plane_threshold) + " from the limit.");
   }
   // The same for sigma_min, which is L_J-Lipschitz. Only sufficient: L_J
   // holds over the whole range and is several times the slope near a good

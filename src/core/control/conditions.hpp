@@ -76,6 +76,11 @@ struct DwellBound {
   int joint = -1;
   bool at_max = false;
   int constraint = -1;
+  // That plane at q*: its distance [rad or m], its speed bound U_i and the
+  // distance at which the distance rules fire there [rad or m].
+  double plane_distance = 0.0;
+  double plane_speed = 0.0;
+  double plane_threshold = 0.0;
   // ||J^+|| >= rho': sufficient only (L_J holds over the whole range).
   double sigma = 0.0;
   // With predictive_switch, the predicted ||J^+|| >= rho (its rate bounded

@@ -69,8 +69,7 @@ void check_robot_conditions(const toml::table& doc, Scenario& s, const std::stri
       const auto written = [&](const std::string& k) {
         return scenario_io::find_exact(doc, k.rfind("sim.", 0) == 0 ? k : prefix + k) != nullptr;
       };
-      ConditionInputs in{s.robot, s.controller, s.initial, sim};
-      rule += ". " + condition_advice(c, suggest_fixes(in, c), written, prefix);
+      rule += ". " + condition_advice(c, suggest_fixes(condition_inputs(s, sim), c), written, prefix);
       fail_near(doc, s.source, key, rule);
     }
     s.warnings.push_back(scenario_io::node_location(scenario_io::find_nearest(doc, key), s.source) + ": key '" + key +

@@ -48,8 +48,8 @@ class Stepper {
   // With early_stop: the steps left would repeat the last exactly, so no
   // column of the summary but steps could change (docs/headless.md, "Early stop").
   bool settled() const { return settled_; }
-  // Whether the state is finite: checked every 256 steps and on demand
-  // (NaN spreads, so a check per step is not needed to catch it).
+  // Whether the state is finite, checked now: a caller checks it every few
+  // hundred steps (NaN spreads, so a check per step is not needed).
   bool finite() const { return run_.finite(); }
 
  private:

@@ -14,7 +14,14 @@ std::vector<Condition> ConditionInputs::evaluate() const {
   return check_conditions(robot, params, initial, sim.dt, sim.duration);
 }
 
-ConditionInputs condition_inputs(const Scenario& s) { return {s.robot, s.controller, s.initial, s.sim}; }
+ConditionInputs condition_inputs(const Scenario& s) { return condition_inputs(s, s.sim); }
+ConditionInputs condition_inputs(const RobotSpec& robot, const SimParams& sim) {
+  return {robot.robot, robot.controller, robot.initial, sim};
+}
+
+std::string fix_value_text(const Fix& f) {
+  return f.flag ? std::string(f.to != 0.0 ? "true" : "false") : number_text(f.to);
+}
 
 namespace {
 

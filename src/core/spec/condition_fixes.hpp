@@ -25,6 +25,8 @@ struct ConditionInputs {
   std::vector<Condition> evaluate() const;
 };
 ConditionInputs condition_inputs(const Scenario& s);
+// One robot of a run, on the run's clock.
+ConditionInputs condition_inputs(const RobotSpec& robot, const SimParams& sim);
 
 // A numeric or true/false key's value in `in` ("controller.rho_switch",
 // "controller.u_q_max" when every joint has the same, "joints.1.max",
@@ -53,6 +55,8 @@ std::vector<Fix> suggest_fixes(const ConditionInputs& in, const Condition& faile
 // goes before each key ("robots.0." in a cooperative file).
 std::string condition_advice(const Condition& c, const std::vector<Fix>& fixes,
                              const std::function<bool(const std::string&)>& written, const std::string& prefix = "");
+// The value a fix sets, as --set takes it: "0.047", "false".
+std::string fix_value_text(const Fix& f);
 // "controller.delta_m_switch <= 0.047 (default 0.05)", as above.
 std::string fix_text(const Fix& f, bool written, const std::string& prefix = "");
 
