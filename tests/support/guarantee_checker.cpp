@@ -107,11 +107,9 @@ void GuaranteeChecker::observe(const Simulation& sim) {
   min_d_feas = std::min(min_d_feas, d);
   if (!(d >= p.eps_e)) fail(t, "(11): d(q, F^c) = " + num(d) + " < eps_e");
 
-  // EE still through every stretch of m, p and the transitions between them.
-  // Where ||f|| < eps^m the EE is released on purpose (docs/controller.md,
-  // "f = 0"): a stretch there starts afresh.
-  const bool still = (ms.mode == Mode::T ? joint_space(ms.from) && joint_space(ms.to) : joint_space(ms.mode)) &&
-                     (k.p_e - k.p_j).norm() >= p.eps_m;
+  // EE still through every stretch of m, p and the transitions between them,
+  // the folded arm (||f|| < eps^m) included.
+  const bool still = ms.mode == Mode::T ? joint_space(ms.from) && joint_space(ms.to) : joint_space(ms.mode);
   if (still) {
     if (!still_) still_origin_ = k.p_e;
     const double drift = (k.p_e - still_origin_).norm();

@@ -43,8 +43,17 @@ Controls e_law(const LawInput& in, const RefSample& ref, double path_speed, doub
 // u_q> / align. s(align) = min(1, (align / eps^m')^2) keeps u_v, u_w bounded and continuous through align = 0
 // (docs/controller.md, "m (18)") and the EE exactly still. It is 1 wherever m itself runs (|align| > eps^m', else m
 // hands over to p); below eps^m' (transitions only) it ramps the law down with a slope of at most 1 / eps^m'^2, which
-// keeps the controls' rate of change moderate.
+// keeps the controls' rate of change moderate. Below ||f|| = eps^m, where p cannot raise |align|, it blends into the
+// folded-arm law (docs/controller.md, "f = 0"), which turns the platform and unfolds the arm with the EE held.
 Controls m_law(const LawInput& in);
+
+// The folded-arm law's two constants (docs/controller.md, "f = 0").
+// kFoldTurnAngle [rad]: below this angle between the arm's unfolding velocity
+// and the heading (modulo pi) the platform's turn slows in proportion.
+inline constexpr double kFoldTurnAngle = 0.1;
+// kFoldSlip [m/s]: the cross-heading EE speed the law allows itself so that
+// it can leave f = 0 at all; the EE's speed in m stays below 1.21 kFoldSlip.
+inline constexpr double kFoldSlip = 1e-9;
 
 // p (19)-(22): u_w = dir * w_p, u_v = d u_w keeps p_j still, u_q1 = -u_w keeps
 // the arm fixed in the world, the other joints hold.

@@ -27,6 +27,23 @@ void finish_scalars(const Robot& robot, const VecQ& q, double a, double b, doubl
     return;
   }
   k.sigma_min_sq = min_eigenvalue_sym2(k.JJt);
+  // Within a factor 1e-6 of a singularity a c - b^2 has lost most of its
+  // digits to cancellation (at sigma_min^2 / lambda_max ~ 1e-16 all of
+  // them: ||J^+|| came out as 2^28 for an arm on f = 0). det J J^T is also
+  // the sum of the squared 2x2 minors of J (Cauchy-Binet), which does not
+  // cancel. Only near-singular states take this branch, which e never
+  // reaches (||J^+|| <= rho there).
+  if (k.sigma_min_sq < 1e-6 * (a + c)) {
+    double det = 0.0;
+    for (int i = 0; i < k.J.cols(); ++i) {
+      for (int j = i + 1; j < k.J.cols(); ++j) {
+        const double minor = k.J(0, i) * k.J(1, j) - k.J(1, i) * k.J(0, j);
+        det += minor * minor;
+      }
+    }
+    const double lmax = a + c - k.sigma_min_sq;
+    k.sigma_min_sq = lmax > 0.0 ? det / lmax : 0.0;
+  }
   k.d_feas = feasible_distance(robot, q);
 }
 

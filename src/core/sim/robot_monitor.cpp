@@ -104,7 +104,8 @@ void RobotMonitor::observe(const Simulation& sim) {
 
   // |align| >= eps^m where the m law divides by align: in m and in the
   // first half of m -> t -> p. The bound shrinks with eps^m' for a folded
-  // arm (switching.hpp); below ||f|| = eps^m m does not hold the EE.
+  // arm (switching.hpp); below ||f|| = eps^m the folded-arm law, which
+  // does not divide by align, takes over (docs/controller.md, "f = 0").
   const bool m_law_to_p = m.mode == Mode::M || (m.mode == Mode::T && m.from == Mode::M && m.to == Mode::P &&
                                                 m.t_step < sim.controller().half_steps());
   if (m_law_to_p && ee_hold_weight(k, p) >= 1.0) {
@@ -129,7 +130,7 @@ void RobotMonitor::observe(const Simulation& sim) {
     if (excess > 1.0 + 1e-9) breach(Guarantee::Bounds, t, excess, true);
   }
 
-  if (ee_held(m) && ee_hold_weight(k, p) >= 1.0) {
+  if (ee_held(m)) {
     if (!in_still_) still_start_ = k.p_e;
     in_still_ = true;
     const double drift = (k.p_e - still_start_).norm();

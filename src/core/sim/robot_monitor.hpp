@@ -21,7 +21,7 @@ inline constexpr double kEeHoldTolerance = 1e-5;
 enum class Guarantee : int {
   Rho,       // (10) ||J^+|| <= rho in e and the first half of e -> t
   EpsE,      // (11) d(q, F^c) >= eps^e in every mode
-  EeHold,    // the EE still in m, p and t between them (while ||f|| >= eps^m)
+  EeHold,    // the EE still in m, p and t between them
   Align,     // |align| >= eps^m in m and the first half of m -> t -> p
   Bounds,    // the input bounds (8)
   Sequence,  // only e->t->m, m->t->e, m->t->p, p->t->m

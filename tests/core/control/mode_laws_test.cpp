@@ -157,6 +157,134 @@ TEST_P(LawTest, EveryLawRespectsTheInputBounds) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, LawTest, ::testing::Values("paper_3r", "prismatic_4"));
 
+// The folded-arm law (docs/controller.md, "f = 0"), on the two arms whose EE
+// can sit on the first joint's axis: a 2R arm of equal links (f = 0 at
+// q2 = pi) and the PR arm with its slide allowed below 0 (f = 0 at q2 = 0).
+constexpr const char* kFolded2R = R"(
+name = "2R, equal links"
+[platform]
+x = 0.0
+y = 0.0
+theta = 0.0
+[[joints]]
+type = "revolute"
+length = 0.7
+q0 = 0.0
+q_star = 0.0
+[[joints]]
+type = "revolute"
+length = 0.7
+q0 = 3.141592653589793
+q_star = 1.5
+[target]
+x = 1.5
+y = 0.8
+)";
+
+Scenario folded_robot(bool prismatic) {
+  return prismatic ? load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}})
+                   : load_scenario_text(kFolded2R, "folded_2r");
+}
+
+// A state of `sc` with ||f|| < eps^m: q2 within `spread` of its fold.
+State folded_state(const Scenario& sc, bool prismatic, std::mt19937& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s = sc.initial;
+  s.theta = std::numbers::pi * u(rng);
+  s.q[0] = std::numbers::pi * u(rng);
+  s.q[1] = (prismatic ? 0.0 : std::numbers::pi) + spread * u(rng);
+  return s;
+}
+
+TEST(FoldedArmLaw, HoldsTheEndEffectorWithinItsSlip) {
+  for (bool prismatic : {false, true}) {
+    const Scenario sc = folded_robot(prismatic);
+    std::mt19937 rng(23);
+    int moving = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      // ||f|| up to 0.049 m < eps^m on both arms (2R: 1.4 sin(0.035)), and
+      // some states at f = 0 to rounding.
+      const double spread = prismatic ? 0.049 : 0.07;
+      const State s = folded_state(sc, prismatic, rng, trial % 10 == 0 ? 1e-12 : spread);
+      Kinematics k;
+      compute_kinematics(sc.robot, s, k);
+      ASSERT_LT(k.f_norm(), sc.controller.eps_m);
+      const Controls u = m_law({sc.robot, sc.controller, s, k});
+      ASSERT_TRUE(u.u_q.allFinite() && std::isfinite(u.u_v) && std::isfinite(u.u_w));
+      EXPECT_LE(ee_velocity(k, u).norm(), 1.21 * kFoldSlip + 1e-15)
+          << (prismatic ? "PR" : "2R") << " ||f|| " << k.f_norm() << " align " << k.align;
+      moving += std::abs(u.u_w) > 1e-3 || std::abs(u.u_q[1]) > 1e-3;
+    }
+    EXPECT_GT(moving, 1500) << "the law must turn or unfold in most folded states";
+  }
+}
+
+TEST(FoldedArmLaw, TurnsTheUnfoldingOntoTheHeadingThenUnfolds) {
+  // The PR arm at f = 0 with its slide at 30 degrees to the heading: q2's EE
+  // velocity lies across the heading, so the law turns the platform (about
+  // p_j, the arm fixed in the world) toward the slide and barely unfolds.
+  const Scenario sc = folded_robot(true);
+  const ControllerParams& p = sc.controller;
+  State s = sc.initial;
+  s.theta = 0.0;
+  s.q[0] = 0.5;
+  Kinematics k;
+  compute_kinematics(sc.robot, s, k);
+  ASSERT_LT(k.f_norm(), 1e-12);
+  const Controls turning = m_law({sc.robot, p, s, k});
+  EXPECT_GT(turning.u_w, 0.0) << "turn toward the slide (theta up to q1)";
+  EXPECT_NEAR(turning.u_q[0], -turning.u_w, 1e-12) << "the arm keeps its world heading";
+  EXPECT_LT(std::abs(turning.u_q[1]), 1e-6) << "no unfolding across the heading at f = 0";
+  // Once the slide lies along the heading, q2 unfolds and the platform backs
+  // off at the same speed, holding the EE: at f = 0 slowly (|align| grows
+  // at most at (|align| + mu) / dtau^t), at ||f|| = 0.045 m at the full
+  // k_m (q2* - q2). q1 = q1* = 0 here, so the arm does not turn.
+  ControllerParams along = p;
+  along.q_star[0] = 0.0;
+  s.theta = 0.2;
+  s.q[0] = 0.0;
+  s.q[1] = 0.0;
+  compute_kinematics(sc.robot, s, k);
+  const Controls starting = m_law({sc.robot, along, s, k});
+  EXPECT_GT(starting.u_q[1], 0.0);
+  EXPECT_LT(starting.u_q[1], 1e-6);
+  s.q[1] = 0.045;
+  compute_kinematics(sc.robot, s, k);
+  const Controls unfolding = m_law({sc.robot, along, s, k});
+  EXPECT_NEAR(unfolding.u_q[1], p.k_m * (p.q_star[1] - s.q[1]), 1e-12);
+  EXPECT_NEAR(unfolding.u_v, -unfolding.u_q[1], 1e-12);
+  EXPECT_NEAR(unfolding.u_w, 0.0, 1e-9);
+  EXPECT_NEAR(unfolding.u_q[0], 0.0, 1e-9);
+}
+
+TEST(FoldedArmLaw, IsContinuousAtTheEdgeOfTheRegion) {
+  // ||f|| = eps^m, where (18) takes over: the 2R arm at q2 with
+  // 2 l cos(q2 / 2) = eps^m, and the PR arm at q2 = eps^m, approached from
+  // both sides, at headings where |align| is small and large.
+  for (bool prismatic : {false, true}) {
+    const Scenario sc = folded_robot(prismatic);
+    const double e = sc.controller.eps_m;
+    const double edge = prismatic ? e : 2.0 * std::acos(e / 1.4);
+    for (double theta : {0.0, 0.7, 1.5, 2.9}) {
+      State s = sc.initial;
+      s.theta = theta;
+      s.q[0] = 0.2;
+      Kinematics k_in, k_out;
+      s.q[1] = edge + (prismatic ? -1e-9 : 1e-9);
+      compute_kinematics(sc.robot, s, k_in);
+      const Controls in = m_law({sc.robot, sc.controller, s, k_in});
+      s.q[1] = edge + (prismatic ? 1e-9 : -1e-9);
+      compute_kinematics(sc.robot, s, k_out);
+      const Controls out = m_law({sc.robot, sc.controller, s, k_out});
+      ASSERT_LT(k_in.f_norm(), e);
+      ASSERT_GT(k_out.f_norm(), e);
+      EXPECT_NEAR(in.u_v, out.u_v, 1e-6) << theta;
+      EXPECT_NEAR(in.u_w, out.u_w, 1e-6) << theta;
+      EXPECT_LT((in.u_q - out.u_q).cwiseAbs().maxCoeff(), 1e-6) << theta;
+    }
+  }
+}
+
 TEST(JointError, OnlyTheFirstJointWraps) {
   VecQ q(3), star(3);
   q << 3.0, 2.0, -2.0;

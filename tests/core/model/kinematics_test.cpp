@@ -173,6 +173,32 @@ TEST(Kinematics, ThreeRStretchedIsSingular) {
   EXPECT_NEAR(k.align, 1.2, 1e-12);
 }
 
+TEST(Kinematics, NearSingularNormKeepsItsDigits) {
+  // The PR arm with no fixed lengths: J = [q2 S u, u], so ||J^+|| = 1 / q2
+  // exactly for q2 < 1, down to q2 = 1e-12 where a c - b^2 has cancelled
+  // away every digit of sigma_min^2 = q2^2. And a 3R arm near its straight
+  // singularity, against an SVD.
+  Robot pr = make_robot({JointType::Revolute, JointType::Prismatic}, 0.0);
+  pr.joints[0].length = pr.joints[1].length = 0.0;
+  State s;
+  s.theta = 0.4;
+  s.q = VecQ::Zero(2);
+  Kinematics k;
+  for (double q2 : {1e-3, 1e-6, 1e-9, 1e-12, -1e-9}) {
+    s.q << 0.7, q2;
+    compute_kinematics(pr, s, k);
+    EXPECT_NEAR(k.jpinv() * std::abs(q2), 1.0, 1e-9) << "q2 = " << q2;
+  }
+  Robot three = make_robot({JointType::Revolute, JointType::Revolute, JointType::Revolute}, 0.0);
+  s.q = VecQ::Zero(3);
+  for (double q3 : {1e-4, 1e-6}) {
+    s.q << 0.2, 0.0, q3;
+    compute_kinematics(three, s, k);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(k.J));
+    EXPECT_NEAR(k.jpinv() * svd.singularValues()(1), 1.0, 1e-6) << "q3 = " << q3;
+  }
+}
+
 TEST(Kinematics, AxleOffsetPlacesFirstJointSideways) {
   Robot robot = make_robot({JointType::Revolute}, 0.5);
   State s;

@@ -12,6 +12,7 @@
 #include "core/control/conditions.hpp"
 #include "core/control/q_star_fit.hpp"
 #include "core/io/scenario_loader.hpp"
+#include "core/sim/robot_monitor.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "support/guarantee_checker.hpp"
 
@@ -344,31 +345,69 @@ TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
 namespace mm {
 namespace {
 
-// f = 0 at t = 0 (docs/controller.md, "f = 0"): the PR arm starts with its
-// slide at 0, the EE on the first joint's axis, where align = 0 at every
-// heading. m moves the arm off it with the platform held; the run stays
-// finite, never enters p, keeps every other guarantee and converges.
-TEST(FZero, StartOnTheFirstJointsAxisLeavesItByMovingTheArm) {
-  const Scenario sc = load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}});
+// f = 0 at t = 0 (docs/controller.md, "f = 0"), on the two arms whose EE
+// can sit on the first joint's axis: the PR arm with its slide at 0 (and
+// allowed below it), and a 2R arm of equal links folded at q2 = pi. m turns
+// the platform until the arm's unfolding lies along the heading, then
+// unfolds with the platform backing off: the EE moves less than 1e-6 m in
+// m and p, with no exemption, the run monitor and the independent checker
+// agree, and the run converges.
+constexpr const char* kFolded2R = R"(
+name = "2R folded at q2 = pi"
+[platform]
+x = 0.0
+y = 0.0
+theta = 0.0
+[[joints]]
+type = "revolute"
+length = 0.7
+q0 = 0.0
+q_star = 0.0
+[[joints]]
+type = "revolute"
+length = 0.7
+q0 = 3.141592653589793
+q_star = 1.5
+[target]
+x = 1.5
+y = 0.8
+[sim]
+duration = 60.0
+)";
+
+class FZero : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FZero, FoldedStartUnfoldsWithTheEndEffectorHeld) {
+  const bool prismatic = GetParam();
+  const Scenario sc = prismatic ? load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}})
+                                : load_scenario_text(kFolded2R, "folded_2r");
   Simulation sim(sc);
   ASSERT_LT(sim.kinematics().f_norm(), 1e-12);
   testing::GuaranteeChecker check(sc);
+  RobotMonitor monitor;
   check.observe(sim);
-  bool entered_p = false;
-  double f_after_1s = 0.0;
-  for (int k = 0; k < 20000; ++k) {
+  monitor.observe(sim);
+  int folded_m_steps = 0;
+  const long steps = std::lround(sc.sim.duration / sc.sim.dt);
+  for (long k = 0; k < steps; ++k) {
     sim.step();
     check.observe(sim);
+    monitor.observe(sim);
     ASSERT_TRUE(sim.finite()) << "t = " << sim.time();
-    entered_p = entered_p || sim.mode().mode == Mode::P;
-    if (k == 999) f_after_1s = sim.kinematics().f_norm();
+    folded_m_steps += sim.mode().mode == Mode::M && sim.kinematics().f_norm() < sc.controller.eps_m;
   }
-  EXPECT_FALSE(entered_p);
-  EXPECT_GT(f_after_1s, sc.controller.eps_m);
+  EXPECT_GT(folded_m_steps, 100) << "the run must spend time in m with ||f|| < eps^m";
   EXPECT_TRUE(check.violations().empty()) << check.report();
+  EXPECT_LT(check.max_drift_mp, 1e-6);
+  const RobotSummary& sum = monitor.summary();
+  EXPECT_LT(sum.max_ee_drift_mp, 1e-6);
+  EXPECT_TRUE(sum.guarantees_kept());
   EXPECT_EQ(sim.mode().mode, Mode::E);
   EXPECT_LT(sim.tracking_error(), sc.sim.tolerance);
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, FZero, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "PrArmSlideAtZero" : "TwoRFoldedAtPi"; });
 
 }  // namespace
 }  // namespace mm
