@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/control/params.hpp"
@@ -23,6 +24,11 @@ struct ParamSet {
   Robot limits;   // the robot with the limits and constraints in force
   SimParams sim;  // the run's clock, every robot's; a new one restarts the run
 };
+
+// What putting `to` in force in place of `from` changes, for the status
+// line of undo and redo: "rho' 3.5 -> 4, q2 min -2.094 -> -1.5", at most
+// three changes and then "and N more"; "nothing" when they are equal.
+std::string describe_change(const ParamSet& from, const ParamSet& to);
 
 class EditHistory {
  public:

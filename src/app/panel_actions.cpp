@@ -159,10 +159,11 @@ void undo_or_redo(AppState& app, bool undo) {
     app.panel.status = undo ? "nothing to undo" : "nothing to redo";
     return;
   }
+  const ParamSet before = now(set->robot);
   put_in_force(app, *set);
-  char text[96];
-  std::snprintf(text, sizeof text, "%s at t = %.3f s", undo ? "undone" : "redone", app.run().time());
-  app.panel.status = text;
+  char when[48];
+  std::snprintf(when, sizeof when, " (at t = %.3f s)", app.run().time());
+  app.panel.status = std::string(undo ? "undone: " : "redone: ") + describe_change(before, *set) + when;
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ endif()
 mm_test(app_logic_test app_logic_test.cpp ${CMAKE_SOURCE_DIR}/src/app/sim_clock.cpp
         ${CMAKE_SOURCE_DIR}/src/app/app_args.cpp ${CMAKE_SOURCE_DIR}/src/app/bindings.cpp
         ${CMAKE_SOURCE_DIR}/src/app/scenario_file.cpp ${CMAKE_SOURCE_DIR}/src/app/edit_history.cpp)
-target_link_libraries(app_logic_test PRIVATE mm_cli)
+target_link_libraries(app_logic_test PRIVATE mm_cli mm_scene)
 target_include_directories(app_logic_test PRIVATE ${CMAKE_SOURCE_DIR})
 # The key codes of the bindings table (SDL_keycode.h); nothing of SDL runs.
 target_link_libraries(app_logic_test PRIVATE ${MM_SDL2_LIB})

@@ -20,7 +20,9 @@
 #include "core/io/scenario_loader.hpp"
 #include "core/io/scenario_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/spec/param_table.hpp"
 #include "core/util/input_error.hpp"
+#include "scene/notation.hpp"
 
 namespace mm::app {
 namespace {
@@ -310,6 +312,30 @@ TEST(EditHistory, UndoAndRedoWalkTheAppliedSets) {
   EXPECT_FALSE(h.redo(now).has_value());
   h.clear();
   EXPECT_FALSE(h.can_undo());
+}
+
+// Undo and redo say what they changed: each parameter by its panel symbol,
+// the limits by joint (counted from 1), at most three and then a count.
+TEST(EditHistory, DescribeChangeNamesWhatChanged) {
+  const Scenario sc = load_scenario_arg("");
+  ParamSet a;
+  a.params = sc.controller;
+  a.limits = sc.robot;
+  a.sim = sc.sim;
+  EXPECT_EQ(describe_change(a, a), "nothing");
+  ParamSet b = a;
+  b.params.rho_switch = 3.5;
+  EXPECT_EQ(describe_change(a, b), scene::param_symbol(*find_param("controller.rho_switch")) + " 4 -> 3.5");
+  b.limits.joints[1].min = -1.5;
+  b.params.platform_assist = true;
+  EXPECT_EQ(describe_change(a, b), scene::param_symbol(*find_param("controller.rho_switch")) + " 4 -> 3.5, " +
+                                       scene::param_symbol(*find_param("controller.platform_assist")) +
+                                       " on, q2 min -2.094 -> -1.5");
+  b.sim.duration = 30.0;
+  b.params.q_star[2] = 0.25;
+  const std::string five = describe_change(a, b);
+  EXPECT_NE(five.find(" and 2 more"), std::string::npos) << five;
+  EXPECT_EQ(describe_change(b, a).find(scene::param_symbol(*find_param("controller.rho_switch")) + " 3.5 -> 4"), 0u);
 }
 
 TEST(Bindings, CtrlZUndoesAndCtrlShiftZRedoes) {

@@ -2,7 +2,8 @@
 # Undo and redo of a live edit, under Xvfb. mmsim starts paused on the
 # built-in paper_3r; the test types rho' = 3 into its field (found by
 # --print-item) and applies it, then presses Ctrl+Z (undone), Ctrl+Shift+Z
-# (redone) and Ctrl+Z again, each acknowledged on the status line, and runs.
+# (redone) and Ctrl+Z again, each acknowledged on the status line with what
+# it changed ("undone: rho' 3 -> 4"), and runs.
 # rho' must be back at the file's 4: the trace's first e -> t -> m comes at
 # ||J+|| near 4 (3.86 at t = 1.219 s, as with no edit at all), not near 3,
 # and the dump of the parameters in force says rho_switch = 4.
@@ -22,9 +23,10 @@ point_at_item controller.rho_switch "the rho' field"
 enter_text 3.0 'status applied at t = 0\.000 s'
 # Off the panel, so the keys go to the window.
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
-act 'status undone at t = 0\.000 s' xdotool key ctrl+z
-act 'status redone at t = 0\.000 s' xdotool key ctrl+shift+z
-act 'status undone at t = 0\.000 s' xdotool key ctrl+z
+# Each says what it changed: rho' from 3 back to 4, and again.
+act "status undone: (ρ'|rho') 3 -> 4 \(at t = 0\.000 s\)" xdotool key ctrl+z
+act "status redone: (ρ'|rho') 4 -> 3 \(at t = 0\.000 s\)" xdotool key ctrl+shift+z
+act "status undone: (ρ'|rho') 3 -> 4 \(at t = 0\.000 s\)" xdotool key ctrl+z
 act 'input key Space' xdotool key space
 
 wait_app 90
