@@ -172,19 +172,20 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
                      scene::in_notation("delta^m'") + " of it (16)" + unit + "\n" +
                      see_docs("m (18), with the sign corrected"));
     if (j.has_min() && j.has_max()) {
-      const double min0 = j.min;
       // (11): d(q, F^c) >= eps^e from these in every mode.
       const auto limit_tip = [&](const char* end, const char* which) {
         return q + " " + end + "  (" + base + end + ")\nJoint " + q + "'s " + which + " limit: the joint keeps " +
                scene::in_notation("eps^e") + " from it in every mode (11)" + unit + "\n" + see_docs("Conventions");
       };
       const std::string min_tip = limit_tip("min", "lower"), max_tip = limit_tip("max", "upper");
-      const bool edited = param(m, "min", (base + "min").c_str(), &j.min, "%.4g", min_tip.c_str()) |
-                          param(m, "max", (base + "max").c_str(), &j.max, "%.4g", max_tip.c_str());
-      if (edited) {
+      // Which field was committed is what its own call says: the draft may
+      // hold the typed value for frames before the commit, so comparing it
+      // with the value before would name the other field.
+      const bool min_edited = param(m, "min", (base + "min").c_str(), &j.min, "%.4g", min_tip.c_str());
+      const bool max_edited = param(m, "max", (base + "max").c_str(), &j.max, "%.4g", max_tip.c_str());
+      if (min_edited || max_edited) {
         // q* is kept inside narrowed limits (core/control/q_star_fit.hpp).
         const std::string fitted = fit_q_star_to_limits(m.draft_robot, m.draft);
-        const bool min_edited = j.min != min0;
         const std::string key = base + (min_edited ? "min" : "max");
         commit(run, m, r, key, number_text(min_edited ? j.min : j.max));
         if (!fitted.empty() && m.rejected_key.empty()) m.status = fitted;

@@ -6,7 +6,8 @@
 #   1. rho' = 10 breaks rho' < rho and is refused at its field; eps^e' = 0.2,
 #      typed next, applies although the last edit was bad;
 #   2. q3's max = -3, below its min -2.0944, is refused: an inverted limit is
-#      never in force;
+#      never in force; so is q3's min = 2.5, above its max, and the message
+#      names the min, the field typed into;
 #   3. q3* = -0.5 applies and moves the rest pose that m drives the arm to.
 # Then the sim runs 4 s. The dump of the parameters in force must hold
 # rho' = 4, eps^e' = 0.2, q3's limits as in the file and q3* = -0.5; in the
@@ -20,7 +21,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-keys="controller.rho_switch controller.eps_e_switch joints.2.max joints.2.q_star"
+keys="controller.rho_switch controller.eps_e_switch joints.2.max joints.2.min joints.2.q_star"
 probe_args=()
 for k in $keys; do probe_args+=(--print-item "$k"); done
 "$MMSIM" --size 1280x1400 --paused --exit-after 4 "${probe_args[@]}" --trace "$WORK/trace.csv" \
@@ -60,6 +61,8 @@ type_into() {
 type_into controller.rho_switch 10 "status controller\.rho_switch = 10 not applied: 0 < rho' < rho .*"
 type_into controller.eps_e_switch 0.2 'status applied at t = 0\.000 s'
 type_into joints.2.max -3 "status joints\.2\.max = -3 not applied: .*"
+# The refused field is the one named, min here, not its partner.
+type_into joints.2.min 2.5 "status joints\.2\.min = 2\.5 not applied: min must be < max .*"
 type_into joints.2.q_star -0.5 'status applied at t = 0\.000 s.*'
 act 'input motion 310 410' xdotool mousemove --window "$wid" 310 410
 act 'input key Space' xdotool key space
