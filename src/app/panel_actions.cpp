@@ -43,6 +43,14 @@ std::string columns_text(const RunSpec& s) {
   return text + " joints";
 }
 
+// The outcome of Open, Save or Record: beside their buttons, where the
+// user's eyes are, and on the status line.
+void report_file(ui::PanelModel& m, const std::string& text, bool ok) {
+  m.status = text;
+  m.files_note = text;
+  m.files_note_ok = ok;
+}
+
 // Writes the run with the parameters in force (limits, thresholds, gains,
 // target; every robot's) to path; reopening it restores them exactly.
 void save_scenario_to(AppState& app, const std::string& path) {
@@ -51,9 +59,9 @@ void save_scenario_to(AppState& app, const std::string& path) {
     write_scenario_file(text_in_force(app.run()), path);
     m.scenario_path = path;
     remember_recent(m.recent_files, path);
-    m.status = "saved " + path;
+    report_file(m, "saved " + path, true);
   } catch (const std::exception& e) {
-    m.status = std::string("not saved: ") + e.what();
+    report_file(m, std::string("not saved: ") + e.what(), false);
   }
 }
 
@@ -63,7 +71,7 @@ void save_scenario(AppState& app, OverwriteDialog& overwrite) {
   const SavePlan plan = plan_save(app.panel.scenario_path);
   if (plan.confirm) {
     overwrite.ask(plan.path);
-    app.panel.status = "overwrite " + plan.path + "?";
+    report_file(app.panel, "overwrite " + plan.path + "?", true);
   } else {
     save_scenario_to(app, plan.path);
   }
@@ -95,8 +103,10 @@ void open_scenario(AppState& app, const std::vector<Override>& sets = {}) {
   try {
     const RunSpec s = load_run_arg(m.scenario_path, sets);
     if (app.tracing() && !same_columns(s, app.run().spec())) {
-      m.status = "not opened: the trace being written has the columns of " + columns_text(app.run().spec()) +
-                 ", this scenario " + columns_text(s);
+      report_file(m,
+                  "not opened: the trace being written has the columns of " + columns_text(app.run().spec()) +
+                      ", this scenario " + columns_text(s),
+                  false);
       return;
     }
     app.replace(s);
@@ -105,10 +115,11 @@ void open_scenario(AppState& app, const std::vector<Override>& sets = {}) {
     m.rejected_message.clear();
     m.fix_offered = false;
     remember_recent(m.recent_files, s.source);
-    m.status = "opened " + s.source;
-    for (const Override& o : sets) m.status += " --set " + o.key + "=" + o.value;
+    std::string text = "opened " + s.source;
+    for (const Override& o : sets) text += " --set " + o.key + "=" + o.value;
+    report_file(m, text, true);
   } catch (const std::exception& e) {
-    m.status = std::string("not opened: ") + e.what();
+    report_file(m, std::string("not opened: ") + e.what(), false);
     offer_open_fix(m);
   }
 }
@@ -240,25 +251,25 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
       recorder.start(m.record_dir, app.run(), app.camera);
       m.recording = true;
       m.recorded_frames = 0;
-      m.status = "recording to " + m.record_dir + "/frame_NNNNNN.png";
+      report_file(m, "recording to " + m.record_dir + "/frame_NNNNNN.png", true);
     } catch (const std::exception& e) {
-      m.status = std::string("cannot record: ") + e.what();
+      report_file(m, std::string("cannot record: ") + e.what(), false);
     }
   }
   if (r.stop_recording) {
     m.recording = false;
     try {
       recorder.stop();
-      m.status = "recorded " + std::to_string(recorder.frames()) + " frames to " + m.record_dir;
+      report_file(m, "recorded " + std::to_string(recorder.frames()) + " frames to " + m.record_dir, true);
     } catch (const std::exception& e) {
-      m.status = std::string("recording not finished: ") + e.what();
+      report_file(m, std::string("recording not finished: ") + e.what(), false);
     }
   }
 }
 
 void open_dropped_file(AppState& app, const std::string& path) {
   if (!is_scenario_file_name(path)) {
-    app.panel.status = "not opened: " + path + ": not a .toml scenario file";
+    report_file(app.panel, "not opened: " + path + ": not a .toml scenario file", false);
     return;
   }
   app.panel.scenario_path = path;
@@ -271,7 +282,7 @@ void draw_overwrite_dialog(AppState& app, OverwriteDialog& overwrite) {
       save_scenario_to(app, overwrite.path());
       break;
     case OverwriteDialog::Answer::No:
-      app.panel.status = "not saved: kept " + overwrite.path();
+      report_file(app.panel, "not saved: kept " + overwrite.path(), true);
       break;
     case OverwriteDialog::Answer::None:
       break;

@@ -57,7 +57,11 @@ std::string panel_sections_rule(const std::vector<std::string>& names) {
 }
 
 const char* key_help() {
-  return "F1 help  Space run/pause  N step  R reset  +/- speed  H panel  C centre  F follow  F12 screenshot  Q quit";
+  // A no-break space (U+00A0) ties each key to its action, so that the
+  // wrap (at spaces only) never leaves "C" at a line's end and "centre"
+  // on the next.
+  return "F1\u00a0help  Space\u00a0run/pause  N\u00a0step  R\u00a0reset  +/-\u00a0speed  H\u00a0panel  "
+         "C\u00a0centre  F\u00a0follow  F12\u00a0screenshot  Q\u00a0quit";
 }
 
 PathState path_state(const Run& run) {
@@ -147,18 +151,31 @@ PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float heigh
   // does not get narrower (and wrapped text taller, moving every field
   // under it) the frame the panel's content first outgrows the window.
   ImGui::Begin("mmsim", nullptr, m.interactive ? ImGuiWindowFlags_AlwaysVerticalScrollbar : 0);
-  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", key_help());
-  ImGui::PopStyleColor();
-  // The status line has a fixed height (three lines, the rest clipped), so
-  // that a message never moves the fields under the user's pointer.
-  // Offline there is no pointer, and no room to spare.
+  // The window's keys; a frame drawn offline takes none, so it has no hints.
   if (m.interactive) {
-    ImGui::BeginChild("##status", ImVec2(0.0f, 3.0f * ImGui::GetTextLineHeightWithSpacing()), false,
-                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    text_wrapped(key_help());
+    ImGui::PopStyleColor();
+    note_item(m, "panel.keys");
   }
-  if (!m.status.empty()) ImGui::TextWrapped("%s", m.status.c_str());
-  if (m.interactive) ImGui::EndChild();
+  // The status takes one line, clipped, with the whole text in its
+  // tooltip: a message never moves the fields under the user's pointer,
+  // and no empty band waits for a long one. Offline there is no pointer,
+  // so the whole text is drawn.
+  if (m.interactive) {
+    ImGui::BeginChild("##status", ImVec2(0.0f, ImGui::GetTextLineHeightWithSpacing()), false,
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::TextUnformatted(m.status.c_str());
+    ImGui::EndChild();
+    note_item(m, "panel.status");
+    if (!m.status.empty() && ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      text_wrapped(m.status, ImGui::GetFontSize() * 30.0f);
+      ImGui::EndTooltip();
+    }
+  } else if (!m.status.empty()) {
+    text_wrapped(m.status);
+  }
   m.robot = std::clamp(m.robot, 0, run.num_robots() - 1);
   simulation_section(run, m, r);
   robots_section(run, m);

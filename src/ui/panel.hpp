@@ -73,6 +73,10 @@ struct PanelModel {
   bool draft_valid = true;
   std::vector<Condition> conditions;  // of the draft, evaluated live
   std::string status;                 // last message for the user (applied, rejected, saved, ...)
+  // The last outcome of Open, Save or Record, shown under their buttons;
+  // red unless ok.
+  std::string files_note;
+  bool files_note_ok = true;
   // The last rejected edit (ui/panel_edit.hpp): its field's key, and the
   // rule it broke, shown in red under that field until the next edit.
   std::string rejected_key;

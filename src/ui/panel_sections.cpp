@@ -292,6 +292,12 @@ void files_section(PanelModel& m, PanelRequests& r) {
     if (ImGui::Button(m.recording ? "Stop recording" : "Record PNGs")) {
       (m.recording ? r.stop_recording : r.start_recording) = true;
     }
+    if (!m.files_note.empty()) {
+      if (!m.files_note_ok) ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+      text_wrapped(m.files_note);
+      if (!m.files_note_ok) ImGui::PopStyleColor();
+      note_item(m, "files.note");
+    }
   }
   if (m.recording) ImGui::Text("recording to %s: %d frames", m.record_dir.c_str(), m.recorded_frames);
 }

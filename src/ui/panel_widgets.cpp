@@ -41,10 +41,10 @@ void verdict(bool ok) {
 // Text wrapped at spaces only, so that no number is split across lines
 // (ui/text_wrap.hpp); the group keeps every line at the x of the first, as
 // TextWrapped does after SameLine.
-void text_wrapped(const std::string& text) {
+void text_wrapped(const std::string& text, float width) {
   const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
   ImGui::BeginGroup();
-  for (const std::string& line : wrap_at_spaces(text, ImGui::GetContentRegionAvail().x, measure))
+  for (const std::string& line : wrap_at_spaces(text, width > 0.0f ? width : ImGui::GetContentRegionAvail().x, measure))
     ImGui::TextUnformatted(line.c_str());
   ImGui::EndGroup();
 }

@@ -22,7 +22,7 @@ void verdict(bool ok);
 // Text wrapped at spaces only, so that no number is split across lines
 // (ui/text_wrap.hpp); the group keeps every line at the x of the first, as
 // TextWrapped does after SameLine.
-void text_wrapped(const std::string& text);
+void text_wrapped(const std::string& text, float width = 0.0f);  // width 0: the space left [px]
 
 // Notes where the item just drawn is, under `key`, if the model asks.
 void note_item(const PanelModel& m, const char* key);

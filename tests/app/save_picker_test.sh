@@ -6,7 +6,7 @@
 # list shows every entry without scrolling; status "opened
 # .../props_walls.toml"), types "mine" into the path field and clicks
 # Save: Save always writes NAME.toml, so mine.toml appears, with
-# props_walls' [[walls]]. The test then marks the file and clicks Save
+# props_walls' [[walls]], and "saved mine.toml" shows under the button. The test then marks the file and clicks Save
 # again: the window must ask before it overwrites and leave the file alone
 # until the answer; Return answers yes, and the file is written again (the
 # mark is gone).
@@ -18,7 +18,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-keys="files.section files.picker scenarios.props_walls files.path files.save"
+keys="files.section files.picker scenarios.props_walls files.path files.save files.note"
 probe_args=()
 for k in $keys; do probe_args+=(--print-item "$k"); done
 cd "$WORK" || fail "no work directory"
@@ -72,6 +72,14 @@ act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
 enter_text mine 'input key Return'
 click files.save 'status saved mine\.toml'
 [ -f "$WORK/mine.toml" ] || fail "Save did not write mine.toml: $(ls "$WORK")"
+# The outcome is also beside the button, where the user looks: the note
+# sits under Save, less than three lines below it (the status line is at
+# the panel's top, scrolled out of view here).
+act "input motion 300 420" xdotool mousemove --window "$wid" 300 420
+read -r _ save_y < <(where files.save)
+read -r _ note_y < <(where files.note)
+[ "$note_y" -gt "$save_y" ] && [ $((note_y - save_y)) -lt 75 ] ||
+  fail "the note 'saved mine.toml' is at y = $note_y, not just under Save at y = $save_y"
 grep -q '^\[\[walls\]\]' "$WORK/mine.toml" || fail "mine.toml is not props_walls (no [[walls]]): $(head -5 "$WORK/mine.toml")"
 
 echo "# mark" >>"$WORK/mine.toml"

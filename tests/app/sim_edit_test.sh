@@ -28,7 +28,7 @@ enter_text 0.002 'status applied at t = 0\.000 s: a new \[sim\] \(dt 0\.002 s, d
 point_at_item sim.duration "the duration field"
 enter_text 30 'status applied at t = 0\.000 s: a new \[sim\] \(dt 0\.002 s, duration 30 s, .*\), so the run restarts at t = 0'
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
-act 'status undone at t = 0\.000 s' xdotool key ctrl+z
+act 'status undone: .* 30 -> 20 \(at t = 0\.000 s\)' xdotool key ctrl+z
 act 'input key Space' xdotool key space
 
 wait_app 90

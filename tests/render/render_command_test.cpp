@@ -427,14 +427,23 @@ TEST_F(RenderCommandTest, PanelFramesContainThePanel) {
 
 // --panel-sections draws only the sections named, each open: Switching's
 // fields, closed by default, are drawn; Plots, not named, is not. A panel
-// longer than the frame is drawn, with a note that says so.
+// longer than the frame is drawn, with a note that says so. The key hints
+// never are.
 TEST_F(RenderCommandTest, PanelSectionsDrawOnlyTheChosenOnesOpen) {
   int runs = 0;
   const auto items = [&](const std::vector<std::string>& extra) {
     const fs::path dir = tmp_ / std::to_string(++runs);
-    std::vector<std::string> args = {
-        "--frames",     dir.string(),   "--duration", "0.01", "--panel", "--print-item", "controller.rho_switch",
-        "--print-item", "section.Plots"};
+    std::vector<std::string> args = {"--frames",
+                                     dir.string(),
+                                     "--duration",
+                                     "0.01",
+                                     "--panel",
+                                     "--print-item",
+                                     "controller.rho_switch",
+                                     "--print-item",
+                                     "section.Plots",
+                                     "--print-item",
+                                     "panel.keys"};
     args.insert(args.end(), extra.begin(), extra.end());
     return render(args);
   };
@@ -442,6 +451,8 @@ TEST_F(RenderCommandTest, PanelSectionsDrawOnlyTheChosenOnesOpen) {
   EXPECT_RUN(plain, 0);
   EXPECT_NE(plain.out.find("item controller.rho_switch not found"), std::string::npos) << plain.out;
   EXPECT_NE(plain.out.find("item section.Plots at "), std::string::npos) << plain.out;
+  // The window's key hints do nothing in a PNG: not drawn offline.
+  EXPECT_NE(plain.out.find("item panel.keys not found"), std::string::npos) << plain.out;
   EXPECT_EQ(plain.err.find("cut off"), std::string::npos) << plain.err;
 
   const RunResult chosen = items({"--panel-sections", "switching"});

@@ -2,6 +2,8 @@
 // (ImGui's own wrapping breaks "0.128385" after "0.").
 #include "ui/text_wrap.hpp"
 
+#include "ui/panel.hpp"
+
 #include <gtest/gtest.h>
 
 namespace mm::ui {
@@ -31,6 +33,30 @@ TEST(WrapAtSpaces, FillsEachLineAndKeepsNewlines) {
   EXPECT_EQ(lines, (std::vector<std::string>{"aa bb", "cc dd", "ee"}));
   EXPECT_EQ(wrap_at_spaces("0.128385", 3, chars), std::vector<std::string>{"0.128385"});
   EXPECT_EQ(wrap_at_spaces("", 10, chars), std::vector<std::string>{""});
+}
+
+// The panel's key hints keep each key with its action at every width: no
+// line of the wrap ends with a key ("C") whose action ("centre") starts the
+// next, because a no-break space ties the two.
+TEST(WrapAtSpaces, KeyHintsKeepEachKeyWithItsAction) {
+  const std::string nbsp = "\u00a0";
+  const std::string hints = key_help();
+  for (const char* pair : {"C\u00a0centre", "F1\u00a0help", "+/-\u00a0speed", "F12\u00a0screenshot"}) {
+    EXPECT_NE(hints.find(pair), std::string::npos) << pair;
+  }
+  for (float width = 4; width <= 120; width += 1) {
+    for (const std::string& line : wrap_at_spaces(hints, width, chars)) {
+      // Every word of a line is a key and its action.
+      std::size_t start = 0;
+      while (start < line.size()) {
+        std::size_t end = line.find(' ', start);
+        if (end == std::string::npos) end = line.size();
+        const std::string word = line.substr(start, end - start);
+        EXPECT_TRUE(word.empty() || word.find(nbsp) != std::string::npos) << "width " << width << ": '" << word << "'";
+        start = end + 1;
+      }
+    }
+  }
 }
 
 }  // namespace
