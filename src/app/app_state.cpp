@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "app/scenario_file.hpp"
@@ -60,6 +61,16 @@ void AppState::step() {
     std::cerr << "mmsim: internal error: the state became non-finite at t = " << run.time() << " s\n";
     return;
   }
+  const SimParams& clock = run.spec().sim;
+  if (!end_reached_ && run.time() >= clock.duration - 0.5 * clock.dt) {
+    end_reached_ = true;
+    if (pause_at_end) {
+      panel.paused = true;
+      char text[96];
+      std::snprintf(text, sizeof text, "T = %.4g s reached: paused; Space runs on", clock.duration);
+      panel.status = text;
+    }
+  }
   for (int i = 0; i < run.num_robots(); ++i) histories_[static_cast<std::size_t>(i)].record(run.robot(i));
   if (++steps_since_plot_ >= kPlotEvery) {
     steps_since_plot_ = 0;
@@ -75,6 +86,7 @@ void AppState::reset() {
   ui::record_plots(run(), panel);
   steps_since_plot_ = 0;
   halted = false;
+  end_reached_ = false;
   ui::sync_drafts(run(), panel);
   if (trace_) trace_->write_row(run());  // the trace restarts at t = 0
 }

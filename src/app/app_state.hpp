@@ -50,6 +50,9 @@ class AppState {
   bool step_requested = false;        // the panel's Step, taken this frame (N steps at once, input.cpp)
   bool screenshot_requested = false;  // F12, taken after the next frame is drawn
   bool halted = false;                // the state went non-finite: no more steps until reset
+  // Pause once when t reaches the run's duration T (a note says so; Space
+  // runs on). Off for --exit-after, whose S seconds a script asked for.
+  bool pause_at_end = true;
 
   // Writes every step to path (and the current state now); commit_trace()
   // renames it into place. Throws IoError.
@@ -89,6 +92,7 @@ class AppState {
   void start_run(const RunSpec& spec);
   std::vector<scene::History> histories_;  // one per robot
   long steps_since_plot_ = 0;
+  bool end_reached_ = false;  // t has reached T since the last reset
   std::unique_ptr<AtomicFile> trace_file_;
   std::unique_ptr<TraceWriter> trace_;
 };

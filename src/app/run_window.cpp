@@ -56,7 +56,7 @@ void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double w
     const long limit = exit_steps >= 0 ? std::max(0L, exit_steps - app.run().step_count()) : -1;
     clock.pay(wall_dt, app.panel.speed, limit, [&] {
       app.step();
-      return !app.halted;
+      return !app.halted && !app.panel.paused;  // paused: at T (app_state.cpp)
     });
     props_clock.clear();
   }
@@ -83,6 +83,7 @@ int run_window(const AppArgs& args) {
   }
   cli::show_warnings(spec.warnings, args.strict, "mmsim");
   AppState app(spec, args.scenario);
+  app.pause_at_end = args.exit_after <= 0;
   app.panel.status = "opened " + spec.source;  // the file a name resolved to
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);

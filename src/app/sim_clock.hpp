@@ -39,7 +39,8 @@ class SimClock {
   }
 
   // One running frame: advance(), then steps until they are paid, the
-  // budget is spent, or step() returns false (the sim halted); settle().
+  // budget is spent, or step() returns false (the sim halted or paused:
+  // then what is owed is forgotten, and it is not a lag); settle().
   // limit >= 0 caps the steps (the rest of --exit-after); < 0: no cap.
   template <class Step>
   void pay(double wall_dt, double speed, long limit, Step step) {
@@ -51,7 +52,11 @@ class SimClock {
     while (taken < due) {
       const bool go_on = step();
       ++taken;
-      if (!go_on) break;
+      if (!go_on) {
+        // Stopped by the run (halted, or paused at T), not behind it.
+        clear();
+        return;
+      }
       // The clock is read every 64 steps only: it costs more than a step.
       if ((taken & 63) == 0 && std::chrono::duration<double>(Clock::now() - t0).count() > kStepBudget) break;
     }

@@ -39,8 +39,12 @@ void simulation_section(const Run& run, PanelModel& m, PanelRequests& r) {
   if (m.interactive) {
     for (const ParamInfo& row : param_table()) {
       if (row.section == "sim") {
-        number_field(run, m, r, scene::param_symbol(row), row.key(), &(m.draft_sim.*row.sim_number),
-                     param_tooltip(row));
+        // What the window does at T, beside what T is.
+        const std::string tip =
+            param_tooltip(row) + (row.name == "duration" ? "\nThe window pauses when t reaches T, with a note; "
+                                                           "Space runs on past it. The plots and the trace keep going."
+                                                         : "");
+        number_field(run, m, r, scene::param_symbol(row), row.key(), &(m.draft_sim.*row.sim_number), tip);
       }
     }
   } else {

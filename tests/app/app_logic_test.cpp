@@ -76,9 +76,14 @@ TEST(SimClock, PayTakesTheDueStepsUpToTheLimitOrAHalt) {
 
   steps = 0;
   SimClock halted(0.001);
-  halted.pay(0.02, 1.0, -1, [&] { return ++steps < 3; });  // halts on the third step
+  halted.pay(0.02, 1.0, -1, [&] { return ++steps < 3; });  // halts (or pauses at T) on the third step
   EXPECT_EQ(steps, 3);
-  EXPECT_TRUE(halted.lagging());  // the 17 steps not taken are dropped, and said so
+  // Stopped by the run, not behind it: no lag is reported, and the 17 steps
+  // not taken are forgotten, not paid on the next frame.
+  EXPECT_FALSE(halted.lagging());
+  steps = 0;
+  halted.pay(0.001, 1.0, -1, [&] { return ++steps, true; });
+  EXPECT_EQ(steps, 1);
 }
 
 TEST(AppArgs, ReadsEveryOption) {
