@@ -31,15 +31,18 @@ void ItemProbe::after_panel() {
   ++frames_;
   for (Key& k : keys_) {
     const auto at = rects_.find(k.name);
-    if (at != rects_.end() && !(k.printed && k.last == at->second)) {
+    if (at != rects_.end() && !(k.printed && k.shown && k.last == at->second)) {
       const ui::ItemRect& r = at->second;
       std::printf("mmsim: item %s at %.1f %.1f %.1f %.1f\n", k.name.c_str(), r.x0, r.y0, r.x1, r.y1);
       k.printed = true;
       k.last = r;
+    } else if (at == rects_.end() && k.shown) {
+      std::printf("mmsim: item %s gone\n", k.name.c_str());
     } else if (at == rects_.end() && !k.printed && frames_ >= kFramesToFind) {
       std::printf("mmsim: item %s not found in the panel\n", k.name.c_str());
       k.printed = true;
     }
+    k.shown = at != rects_.end();
   }
   std::fflush(stdout);
 }

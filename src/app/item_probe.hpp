@@ -21,15 +21,17 @@ class ItemProbe {
   explicit ItemProbe(std::vector<std::string> keys);
   // For PanelModel::item_rects before the panel is drawn; null without keys.
   ui::ItemRects* rects();
-  // After the panel is drawn: prints each key that is new or has moved, and
+  // After the panel is drawn: prints each key that is new or has moved,
   // once "mmsim: item KEY not found in the panel" for a key not drawn in
-  // its first few frames.
+  // its first few frames, and "mmsim: item KEY gone" when a key that was
+  // drawn no longer is (a refusal cleared, a section closed).
   void after_panel();
 
  private:
   struct Key {
     std::string name;
     bool printed = false;  // found, or said not found
+    bool shown = false;    // drawn in the last frame
     ui::ItemRect last;     // as last printed
   };
   std::vector<Key> keys_;

@@ -63,6 +63,7 @@ void rejection(PanelModel& m, PanelRequests& r, const char* key) {
   ImGui::PushStyleColor(ImGuiCol_Text, kRed);
   text_wrapped(scene::in_notation(m.rejected_message));
   ImGui::PopStyleColor();
+  note_item(m, (std::string("rejected.") + key).c_str());
   if (!m.fix_offered || !m.interactive) return;
   ImGui::PushID(key);
   if (ImGui::Button("Apply the suggested fix")) {

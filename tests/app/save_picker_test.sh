@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end: the scenario picker and Save, clicked under Xvfb. mmsim starts
 # on the built-in paper_3r, paused, in the test's own directory, in a window
-# tall enough for "Scenario and recording" (1280x1400). The test opens that
+# tall enough for "Scenario and recording" (1280x1400). It types rho' = 10,
+# which is refused under its field, then opens that
 # section, picks props_walls from the picker (its last shipped scenario: the
 # list shows every entry without scrolling; status "opened
 # .../props_walls.toml"), types "mine" into the path field and clicks
@@ -18,7 +19,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-keys="files.section files.picker scenarios.props_walls files.path files.save files.note"
+keys="controller.rho_switch rejected.controller.rho_switch files.section files.picker scenarios.props_walls files.path files.save files.note"
 probe_args=()
 for k in $keys; do probe_args+=(--print-item "$k"); done
 cd "$WORK" || fail "no work directory"
@@ -63,9 +64,18 @@ wid=$(find_window) || true
 [ -n "$wid" ] || fail "no mmsim window appeared"
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 
+# First a refused edit (rho' = 10 breaks rho' < rho): its rule shows in red
+# under the field. Opening another scenario must clear it.
+read -r x y < <(where controller.rho_switch)
+act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
+enter_text 10 "status controller\.rho_switch = 10 not applied: .*"
+wait_for_line "$WORK/out.txt" '^mmsim: item rejected\.controller\.rho_switch at ' 20 >/dev/null ||
+  fail "the refusal of rho' = 10 is not shown under its field"
 click files.section 'input button 1 up'
 click files.picker 'input button 1 up'
 click scenarios.props_walls 'status opened .*/props_walls\.toml'
+wait_for_line "$WORK/out.txt" '^mmsim: item rejected\.controller\.rho_switch gone$' 20 >/dev/null ||
+  fail "the refusal of rho' = 10 in paper_3r still shows after opening props_walls"
 into_view files.path
 read -r x y < <(where files.path)
 act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
