@@ -155,7 +155,7 @@ int run_window(const AppArgs& args) {
     gui.new_frame();
     if (app.panel_visible) {
       const ImGuiIO& io = ImGui::GetIO();
-      dock.update(io.DisplaySize.x, io.DisplaySize.y);
+      dock.update(io.DisplaySize.x, io.DisplaySize.y, panel_width(static_cast<int>(io.DisplaySize.x)));
       ui::validate_drafts(app.run(), app.panel);
       app.panel.progress = progress_text(app.monitor().robot(app.panel.robot).summary());
       app.panel.item_rects = probe.rects();

@@ -191,6 +191,10 @@ PanelRequests draw_panel(const Run& run, PanelModel& m, float width, float heigh
   // section is visible without scrolling.
   ImGui::Dummy(ImVec2(0.0f, 0.0f));
   note_item(m, "panel.end");
+  if (m.item_rects != nullptr) {  // the panel's own place: "panel"
+    const ImVec2 a = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    (*m.item_rects)["panel"] = ItemRect{a.x, a.y, a.x + size.x, a.y + size.y};
+  }
   ImGui::End();
   return r;
 }
