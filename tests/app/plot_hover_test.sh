@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The panel plots' hover read-out, under Xvfb, on the built-in paper_3r:
-# the sim runs about 2 s of wall time at x10 and is paused; the pointer then
+# the sim runs about 2 s of wall time at x10 (T = 60 s, so that it does not
+# pause itself at T) and is paused; the pointer then
 # rests on the ||J+|| plot (found by --print-item plot.jpinv) at 90 % and at
 # 60 % of its width, and --echo-input prints each read-out ("mmsim: readout t = T s;
 # ||J+|| = V"). Each must name a sample of the run: the trace's jpinv at
@@ -13,7 +14,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1900
-"$MMSIM" --size 1280x1900 --paused --print-item plot.jpinv --trace "$WORK/trace.csv" --echo-input \
+"$MMSIM" --size 1280x1900 --paused --set sim.duration=60 --print-item plot.jpinv --trace "$WORK/trace.csv" --echo-input \
   >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
