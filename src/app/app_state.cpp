@@ -117,7 +117,8 @@ void AppState::set_speed(double speed) { panel.speed = std::clamp(speed, kMinSpe
 
 void AppState::fit_camera(int width, int height, double panel_px) {
   const int free_w = std::max(64, width - static_cast<int>(std::lround(panel_px)));
-  camera = scene::fit_run_camera(run(), free_w, height);
+  camera = scene::fit_run_camera(run(), free_w, height, &focus_px_);
+  focus_for_ = {width, height, panel_px};
   // Same picture over the full width: shift the centre right by half the
   // covered band so the content stays in the uncovered part.
   camera.center.x() += 0.5 * (width - free_w) / camera.pixels_per_meter;
@@ -129,7 +130,17 @@ void AppState::fit_camera(int width, int height, double panel_px) {
 void AppState::track_robot(double panel_px) {
   const std::optional<Pose2> object = world_->object_pose();
   const Vec2 centre = object ? object->p : run().robot(0).kinematics().p_m;
-  camera.center = centre + Vec2(0.5 * panel_px / camera.pixels_per_meter, 0.0);
+  // Where a fit of this view would put the content's centre: clear of the
+  // panel and the overlay (scene/camera_fit.hpp). Found again after a resize.
+  const FocusFor now{camera.width, camera.height, panel_px};
+  if (!(now == focus_for_)) {
+    const int free_w = std::max(64, camera.width - static_cast<int>(std::lround(panel_px)));
+    scene::fit_run_camera(run(), free_w, camera.height, &focus_px_);
+    focus_for_ = now;
+  }
+  const double ppm = camera.pixels_per_meter;
+  camera.center =
+      centre - Vec2((focus_px_.x() - 0.5 * camera.width) / ppm, -(focus_px_.y() - 0.5 * camera.height) / ppm);
 }
 
 }  // namespace mm::app

@@ -92,6 +92,15 @@ class AppState {
   void start_run(const RunSpec& spec);
   std::vector<scene::History> histories_;  // one per robot
   long steps_since_plot_ = 0;
+  // The pixel where fit_camera put the content's centre, and the view it
+  // was found for; follow keeps the robot there.
+  struct FocusFor {
+    int width = 0, height = 0;
+    double panel_px = 0.0;
+    bool operator==(const FocusFor&) const = default;
+  };
+  Vec2 focus_px_ = Vec2::Zero();
+  FocusFor focus_for_;
   bool end_reached_ = false;  // t has reached T since the last reset
   std::unique_ptr<AtomicFile> trace_file_;
   std::unique_ptr<TraceWriter> trace_;

@@ -59,39 +59,41 @@ Bounds content(const Simulation& sim, const WorldSpec* surroundings) {
 
 }  // namespace
 
-double overlay_band(int width) {
-  if (width <= 0) return kOverlayBand;
-  return std::max(kOverlayBand, (overlay_width_px() + kOverlayMargin) / static_cast<double>(width));
-}
-
-Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings) {
+Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings, Vec2* focus_px) {
   const Bounds bb = content(sim, surroundings);
-  return fit_camera_box(bb.lo, bb.hi, width, height);
+  const bool world = surroundings && (!surroundings->props.empty() || !surroundings->walls.empty());
+  const Vec2 block = overlay_block_px(overlay_lines(height, world), height >= kCompactOverlayHeight);
+  return fit_camera_box(bb.lo, bb.hi, width, height, block, focus_px);
 }
 
-Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height) {
+Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height, const Vec2& block_px, Vec2* focus_px) {
   constexpr double kPad = 0.3;    // [m]
   constexpr double kEdge = 0.05;  // fraction of the viewport kept free on each side
-  const Bounds bb{lo, hi};
-  const Vec2 size = (bb.hi - bb.lo) + Vec2::Constant(2.0 * kPad);
+  constexpr double kGap = 8.0;    // [px] between the overlay block and the content
+  const Vec2 size = (hi - lo) + Vec2::Constant(2.0 * kPad);
   const double w = width, h = height;
-  const double usable_h = (1.0 - 2.0 * kEdge) * h;
-  const double full_w = (1.0 - 2.0 * kEdge) * w;
-  const double band_frac = overlay_band(width);
-  const double band_w = (1.0 - band_frac - kEdge) * w;
-
-  const double ppm_full = std::min(full_w / size.x(), usable_h / size.y());
-  const double ppm_band = std::min(band_w / size.x(), usable_h / size.y());
-  const bool band = ppm_band >= 0.85 * ppm_full;
+  struct Area {
+    double x0, y0, x1, y1;
+    double ppm(const Vec2& s) const { return std::min((x1 - x0) / s.x(), (y1 - y0) / s.y()); }
+  };
+  const double left = kEdge * w, right = (1.0 - kEdge) * w, top = kEdge * h, bottom = (1.0 - kEdge) * h;
+  const Area beside{std::max(left, block_px.x() + kGap), top, right, bottom};
+  const Area below{left, std::max(top, block_px.y() + kGap), right, bottom};
+  const Area whole{left, top, right, bottom};
+  // The block leaves no room at all (a frame about its own size): the
+  // whole view, under the overlay.
+  Area area = beside.ppm(size) >= below.ppm(size) ? beside : below;
+  if (!(area.x1 - area.x0 > 16.0 && area.y1 - area.y0 > 16.0)) area = whole;
 
   Camera cam;
   cam.width = width;
   cam.height = height;
-  cam.pixels_per_meter = std::clamp(band ? ppm_band : ppm_full, kMinPixelsPerMeter, kMaxPixelsPerMeter);
+  cam.pixels_per_meter = std::clamp(area.ppm(size), kMinPixelsPerMeter, kMaxPixelsPerMeter);
   // The content's centre goes to the centre of the area it was fitted in.
-  const double area_cx = band ? 0.5 * (band_frac * w + (1.0 - kEdge) * w) : 0.5 * w;
-  const Vec2 mid = 0.5 * (bb.lo + bb.hi);
-  cam.center = mid - Vec2((area_cx - 0.5 * w) / cam.pixels_per_meter, 0.0);
+  const Vec2 focus(0.5 * (area.x0 + area.x1), 0.5 * (area.y0 + area.y1));
+  const Vec2 mid = 0.5 * (lo + hi);
+  cam.center = mid - Vec2((focus.x() - 0.5 * w) / cam.pixels_per_meter, -(focus.y() - 0.5 * h) / cam.pixels_per_meter);
+  if (focus_px) *focus_px = focus;
   return cam;
 }
 

@@ -14,19 +14,19 @@ inline constexpr double kMaxPixelsPerMeter = 400.0;
 
 // Frames the chassis and wheels, every joint and the EE, the reference
 // point, the set-point and the whole path, padded by 0.3 m and kept 5 % of
-// the viewport from each edge. The left band of the viewport that the
-// overlay and legend cover (overlay_band) is also kept clear unless that
-// costs more than 15 % of the zoom (on a 16:9 view of a scene about as
-// wide as it is tall the height binds, so it is free). Width and height in
-// pixels. surroundings: the robot's props and push task, whose prop and goal
-// are framed too (null: none).
-inline constexpr double kOverlayBand = 0.28;
-// The band's fraction of a viewport width px wide: kOverlayBand, or more in
-// a narrow frame, where the overlay's fixed width in pixels
-// (overlay_width_px, scene/overlay.hpp) is a larger part of it.
-double overlay_band(int width);
-Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings = nullptr);
-// The same framing of the world box [lo, hi] [m] (cooperative scenes).
-Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height);
+// the viewport from each edge, clear of the top-left block that the overlay
+// and legend cover (overlay_block_px, scene/overlay.hpp): in the larger of
+// the two rectangles that block leaves, the one right of it (full height)
+// and the one below it (full width), whichever lets the content be drawn
+// larger. Width and height in pixels. surroundings: the robot's props and
+// push task, whose prop and goal are framed too, and whose world adds the
+// overlay's overlap line (null: none). focus_px, if given, is set to the
+// pixel where the content's centre lands: following the robot keeps it there.
+Camera fit_camera(const Simulation& sim, int width, int height, const WorldSpec* surroundings = nullptr,
+                  Vec2* focus_px = nullptr);
+// The same framing of the world box [lo, hi] [m] under an overlay block
+// (right and bottom edges [px]).
+Camera fit_camera_box(const Vec2& lo, const Vec2& hi, int width, int height, const Vec2& block_px,
+                      Vec2* focus_px = nullptr);
 
 }  // namespace mm::scene

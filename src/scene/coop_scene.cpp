@@ -108,7 +108,7 @@ void add_object_path(const RunSpec& sc, Scene& out) {
   add_outline(v, n, 0.0f, kRefPx, palette::path, Layer::Path, out);
 }
 
-void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
+void add_coop_overlay(const Run& sim, const Camera& cam, Scene& out, LabelWriter& labels) {
   constexpr int kMaxLines = 2 + kMaxCoopRobots;
   char text[kMaxLines][96];
   const Color* colors[kMaxLines];
@@ -140,7 +140,9 @@ void add_coop_overlay(const Run& sim, Scene& out, LabelWriter& labels) {
   out.screen_rects.push_back(
       {{x0, y0}, {x0 + 2.0f * pad + text_width_px(widest, kOverlayText), bottom}, palette::panel});
   for (int i = 0; i < n; ++i) labels.add(text[i], {x0 + pad, y0 + pad + i * line}, true, kOverlayText, *colors[i]);
-  add_legend(std::nullopt, bottom, out, labels);  // each robot has its own mode
+  // Each robot has its own mode; a frame under kCompactOverlayHeight has no
+  // room for the legend, as a single robot's (scene_builder.cpp).
+  if (cam.height >= kCompactOverlayHeight) add_legend(std::nullopt, bottom, out, labels);
 }
 
 }  // namespace
@@ -172,12 +174,12 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
     labels.add(name, {static_cast<float>(at.x()), static_cast<float>(at.y())}, false, kOverlayText,
                mode_color(r.mode().mode));
   }
-  add_coop_overlay(sim, out, labels);
+  add_coop_overlay(sim, cam, out, labels);
   add_scale_bar(cam, out, labels);
   labels.finish();
 }
 
-Camera fit_coop_camera(const Run& sim, int width, int height) {
+Camera fit_coop_camera(const Run& sim, int width, int height, Vec2* focus_px) {
   const RunSpec& sc = sim.spec();
   const Pose2& start = sc.transport->object_path.poses.front();
   Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
@@ -198,7 +200,9 @@ Camera fit_coop_camera(const Run& sim, int width, int height) {
         std::hypot(std::max(0.5 * b.chassis_length, b.wheel_radius), 0.5 * b.chassis_width + 0.5 * b.wheel_width));
     for (int j = 0; j <= r.robot_spec().robot.n; ++j) add(r.kinematics().points[j], 0.5 * b.link_width);
   }
-  return fit_camera_box(lo, hi, width, height);
+  // The overlay: t, the object's path, a line per robot; the legend unless compact.
+  return fit_camera_box(lo, hi, width, height, overlay_block_px(2 + sim.num_robots(), height >= kCompactOverlayHeight),
+                        focus_px);
 }
 
 }  // namespace mm::scene

@@ -21,6 +21,6 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
 
 // Frames the robots at t = 0 carried rigidly with the object to every pose
 // of its path (where they will roughly be as they carry it).
-Camera fit_coop_camera(const Run& sim, int width, int height);
+Camera fit_coop_camera(const Run& sim, int width, int height, Vec2* focus_px = nullptr);
 
 }  // namespace mm::scene

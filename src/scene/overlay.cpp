@@ -33,12 +33,13 @@ struct Lines {
   }
 };
 
+constexpr float kOverlayPad = 8.0f;  // [px] inside the overlay's and the legend's boxes
+float overlay_line_px() { return std::round(kOverlayText * 1.35f); }
+float legend_line_px() { return std::round(kLegendText * 1.45f); }
+
 }  // namespace
 
-float overlay_width_px() {
-  constexpr float pad = 8.0f;  // as add_overlay's
-  return 2.0f * pad + text_width_px(unicode_notation() ? 38 : 44, kOverlayText);
-}
+float overlay_width_px() { return 2.0f * kOverlayPad + text_width_px(unicode_notation() ? 38 : 44, kOverlayText); }
 
 float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out, LabelWriter& labels, bool compact) {
   const Kinematics& k = sim.kinematics();
@@ -78,8 +79,8 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
     std::snprintf(L.next(now), 96, "overlap: %s  (%ld steps)", now ? "now" : "none", world->overlap_steps);
   }
 
-  const float line = std::round(kOverlayText * 1.35f);
-  const float pad = 8.0f;
+  const float line = overlay_line_px();
+  const float pad = kOverlayPad;
   std::size_t widest = 0;
   for (int i = 0; i < L.n; ++i) widest = std::max(widest, char_count(L.text[i]));
   const float x0 = kOverlayMargin, y0 = kOverlayMargin;
@@ -93,9 +94,17 @@ float add_overlay(const Simulation& sim, const WorldSnapshot* world, Scene& out,
   return bottom;
 }
 
+int overlay_lines(int height, bool world) { return (height < kCompactOverlayHeight ? 4 : 6) + (world ? 1 : 0); }
+
+Vec2 overlay_block_px(int lines, bool legend) {
+  const double bottom = kOverlayMargin + 2.0 * kOverlayPad + lines * overlay_line_px();
+  const double legend_h = legend ? kOverlayMargin + 2.0 * kOverlayPad + 4 * legend_line_px() : 0.0;
+  return {kOverlayMargin + overlay_width_px(), bottom + legend_h};
+}
+
 void add_legend(std::optional<Mode> current, float y, Scene& out, LabelWriter& labels) {
-  const float line = std::round(kLegendText * 1.45f);
-  const float pad = 8.0f, swatch = kLegendText, gap = 8.0f;
+  const float line = legend_line_px();
+  const float pad = kOverlayPad, swatch = kLegendText, gap = 8.0f;
   const float marker = text_width_px(2, kLegendText);  // room for "> "
   const float x0 = kOverlayMargin, y0 = y + kOverlayMargin;
   float widest = 0.0f;

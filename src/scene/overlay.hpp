@@ -21,6 +21,16 @@ inline constexpr float kLegendText = kTextSize;   // [px]
 // keeps the scene clear of it (scene/camera_fit.hpp).
 float overlay_width_px();
 
+// The top-left block that an overlay of `lines` text lines, with the mode
+// legend under it when `legend`, covers: its right and bottom edges [px],
+// from the same sizes add_overlay and add_legend draw with. The camera
+// frames the scene clear of it (scene/camera_fit.hpp).
+Vec2 overlay_block_px(int lines, bool legend);
+// The overlay's line count in a frame `height` px tall: t, the mode,
+// ||J^+||, d(q, F^c), align and the error (t with the mode, and no error,
+// when compact), plus the overlap line with a world.
+int overlay_lines(int height, bool world);
+
 // t, the mode, ||J^+||, d(q, F^c), align and the tracking error, each value
 // with its switching thresholds, in red once past the threshold that makes
 // the controller leave its mode (>= rho', <= eps^e', |align| <= eps^m');

@@ -14,9 +14,9 @@ void build_run_scene(const Run& run, const std::vector<History>& histories, cons
   }
 }
 
-Camera fit_run_camera(const Run& run, int width, int height) {
-  return run.transport() ? fit_coop_camera(run, width, height)
-                         : fit_camera(run.robot(0), width, height, &run.spec().world);
+Camera fit_run_camera(const Run& run, int width, int height, Vec2* focus_px) {
+  return run.transport() ? fit_coop_camera(run, width, height, focus_px)
+                         : fit_camera(run.robot(0), width, height, &run.spec().world, focus_px);
 }
 
 }  // namespace mm::scene

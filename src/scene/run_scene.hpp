@@ -21,6 +21,7 @@ void build_run_scene(const Run& run, const std::vector<History>& histories, cons
                      const Pose2* object, const Camera& cam, const SceneOptions& opt, Scene& out);
 
 // The camera that frames the run (camera_fit.hpp, fit_coop_camera).
-Camera fit_run_camera(const Run& run, int width, int height);
+// focus_px: where the framed content's centre lands [px] (null: not needed).
+Camera fit_run_camera(const Run& run, int width, int height, Vec2* focus_px = nullptr);
 
 }  // namespace mm::scene
