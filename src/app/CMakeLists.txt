@@ -24,6 +24,7 @@ add_executable(mmsim
   png_file.cpp
   run_window.cpp
   scenario_file.cpp
+  session_file.cpp
   sim_clock.cpp
   view.cpp
   window.cpp)

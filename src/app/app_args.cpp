@@ -44,7 +44,7 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   }
   const cli::Args a = cli::parse_args(
       argv, {"exit-after", "trace", "size", "screenshot-on-exit", "record", "dump-params-on-exit", "print-item"},
-      {"paused", "print-target-pixel", "echo-input"});
+      {"paused", "print-target-pixel", "echo-input", "restore"});
   out.scenario = a.scenario;
   out.sets = a.sets;
   out.print_item = a.print_items;  // --print-item repeats: the shared reader keeps them in order
@@ -67,6 +67,11 @@ AppArgs parse_app_args(const std::vector<std::string>& argv) {
   out.print_target_pixel = a.has("print-target-pixel");
   out.dump_params_path = a.get("dump-params-on-exit", "");
   out.echo_input = a.has("echo-input");
+  out.restore = a.has("restore");
+  if (out.restore && !out.scenario.empty()) {
+    throw InputError("--restore", "option '--restore' opens the last session's parameters; give no SCENARIO (" +
+                                      out.scenario + ") with it");
+  }
   out.strict = a.has("strict");
   return out;
 }
@@ -98,6 +103,10 @@ const char* app_usage() {
           "                             thresholds, gains, target; not unapplied panel edits)\n"
           "                             as a scenario file that mmsim and mmsim-headless load\n"
           "  --paused                   start paused (Space runs)\n"
+          "  --restore                  open the parameters a window that did not exit cleanly\n"
+          "                             (killed, crashed) left in $XDG_STATE_HOME/mmsim/\n"
+          "                             (~/.local/state/mmsim/): the window keeps them there\n"
+          "                             after every applied edit and target drop\n"
           "  --strict                   refuse a scenario that the load-time conditions warn\n"
           "                             about (they are printed on stderr otherwise)\n"
           "  --print-target-pixel       print the camera and the target's window pixel at start\n"

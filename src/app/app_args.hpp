@@ -28,6 +28,7 @@ struct AppArgs {
   std::string dump_params_path;         // --dump-params-on-exit: the parameters in force, as a scenario
   bool strict = false;                  // --strict: refuse the scenario's warnings
   bool echo_input = false;              // a stdout line per input taken (tests, app/input_echo.hpp)
+  bool restore = false;                 // --restore: open what an unclean exit left (app/session_file.hpp)
   bool help = false;
   bool version = false;  // --version: print the version and the commit, run nothing
 };

@@ -96,6 +96,7 @@ void AppState::restart_with(const SimParams& sim) {
   spec.sim = sim;
   start_run(spec);
   reset();
+  ++changes;
 }
 
 void AppState::replace(const RunSpec& spec) {
@@ -105,12 +106,14 @@ void AppState::replace(const RunSpec& spec) {
   panel.robot = 0;
   edits.clear();
   reset();
+  ++changes;
 }
 
 void AppState::set_target(const Vec2& target) {
   if (!single_robot() || !std::isfinite(target.x()) || !std::isfinite(target.y())) return;
   run().robot(0).set_target(target);
   panel.draft_target = target;
+  ++changes;
 }
 
 void AppState::set_speed(double speed) { panel.speed = std::clamp(speed, kMinSpeed, kMaxSpeed); }

@@ -53,6 +53,10 @@ class AppState {
   // Pause once when t reaches the run's duration T (a note says so; Space
   // runs on). Off for --exit-after, whose S seconds a script asked for.
   bool pause_at_end = true;
+  // Counts the changes to what is in force (an applied edit, undo, a target
+  // move, an Open): the window keeps a copy safe when it moves on
+  // (app/session_file.hpp).
+  long changes = 0;
 
   // Writes every step to path (and the current state now); commit_trace()
   // renames it into place. Throws IoError.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "app/scenario_file.hpp"
 #include "core/io/run_loader.hpp"
@@ -139,6 +140,7 @@ struct Applied {
 // then, for a new clock, restarts the run on all of it (a step size cannot
 // change under a running integrator and its histories).
 Applied apply_set(AppState& app, const ParamSet& set) {
+  ++app.changes;
   Simulation& sim = app.run().robot(set.robot);
   Applied a;
   a.limits = limits_edited(sim.robot_spec().robot, set.limits);
@@ -238,6 +240,16 @@ void apply_requests(const ui::PanelRequests& r, AppState& app, FrameRecorder& re
     m.rejected_message.clear();
     m.fix_offered = false;
     ui::sync_drafts(app.run(), m);
+  }
+  if (r.restore_session) {
+    m.scenario_path = m.restore_path;
+    open_scenario(app);
+    if (m.files_note_ok) {
+      std::error_code ec;
+      std::filesystem::remove(m.restore_path, ec);  // this window keeps them now
+      report_file(m, "restored the last session's parameters from " + m.restore_path, true);
+      m.restore_path.clear();
+    }
   }
   if (r.open_with_fix) {
     m.scenario_path = m.open_fix_path;

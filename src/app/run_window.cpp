@@ -3,6 +3,7 @@
 #include "core/sim/summary_format.hpp"
 
 #include <SDL.h>
+#include <unistd.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -24,6 +26,7 @@
 #include "app/panel_actions.hpp"
 #include "app/panel_dock.hpp"
 #include "app/scenario_file.hpp"
+#include "app/session_file.hpp"
 #include "app/sim_clock.hpp"
 #include "app/view.hpp"
 #include "app/window.hpp"
@@ -76,7 +79,15 @@ void print_camera(const AppState& app, const View& view) {
 }  // namespace
 
 int run_window(const AppArgs& args) {
-  const RunSpec spec = load_run_arg(args.scenario, args.sets);
+  // What an unclean exit of an earlier window left (app/session_file.hpp).
+  SessionFile session(state_dir(), static_cast<long>(::getpid()));
+  const std::optional<std::string> orphan = orphaned_session(state_dir(), session.path());
+  if (args.restore && !orphan) {
+    throw InputError("--restore", "option '--restore': no window left its parameters in " +
+                                      (state_dir().empty() ? std::string("the state folder (no HOME)") : state_dir()) +
+                                      ": each one that exits cleanly removes its own");
+  }
+  const RunSpec spec = load_run_arg(args.restore ? *orphan : args.scenario, args.sets);
   if (spec.cooperative() && args.print_target_pixel) {
     throw InputError("--print-target-pixel",
                      "option '--print-target-pixel': a cooperative run (" + spec.source + ") has no draggable target");
@@ -85,6 +96,16 @@ int run_window(const AppArgs& args) {
   AppState app(spec, args.scenario);
   app.pause_at_end = args.exit_after <= 0;
   app.panel.status = "opened " + spec.source;  // the file a name resolved to
+  if (args.restore) {
+    std::error_code ec;
+    std::filesystem::remove(*orphan, ec);  // now this window's to keep
+    app.panel.status = "restored the last session's parameters from " + *orphan;
+    session.save(text_in_force(app.run()));
+  } else if (orphan) {
+    app.panel.restore_path = *orphan;
+    app.panel.status = "the last window did not exit cleanly; its parameters are in " + *orphan +
+                       ": Restore (under Scenario and recording) or mmsim --restore opens them";
+  }
   app.panel.paused = args.paused;
   if (!args.trace_path.empty()) app.open_trace(args.trace_path);
   const double dt = spec.sim.dt;
@@ -98,6 +119,7 @@ int run_window(const AppArgs& args) {
   app.fit_camera(view.width, view.height, view.panel_px);
   if (args.print_target_pixel) print_camera(app, view);
 
+  long saved_changes = app.changes;
   Input input;
   InputEcho echo(args.echo_input);
   ItemProbe probe(args.print_item);
@@ -179,6 +201,12 @@ int run_window(const AppArgs& args) {
       }
     }
     window.swap();
+    // Kept safe before the status says it was applied: a kill after that
+    // line loses nothing. A drag is kept when the button comes up.
+    if (app.changes != saved_changes && (SDL_GetMouseState(nullptr, nullptr) & SDL_BUTTON_LMASK) == 0) {
+      session.save(text_in_force(app.run()));
+      saved_changes = app.changes;
+    }
     echo.status(app.panel.status);
     echo.readout(app.panel.readout);
     echo.flush();
@@ -192,6 +220,7 @@ int run_window(const AppArgs& args) {
     if (app.quit) break;
   }
   app.commit_trace();
+  session.remove();  // a clean exit: nothing to restore
   if (recorder.active()) {
     try {
       recorder.stop();  // writes frames.json for what was recorded

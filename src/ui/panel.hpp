@@ -76,6 +76,9 @@ struct PanelModel {
   // The last outcome of Open, Save or Record, shown under their buttons;
   // red unless ok.
   std::string files_note;
+  // What an unclean exit of an earlier window left (app/session_file.hpp):
+  // offered as Restore under Scenario and recording; "" : nothing.
+  std::string restore_path;
   bool files_note_ok = true;
   // The last rejected edit (ui/panel_edit.hpp): its field's key, and the
   // rule it broke, shown in red under that field until the next edit.
@@ -129,9 +132,10 @@ struct PanelRequests {
   bool stop_recording = false;
   bool undo = false;  // the last applied edit
   bool redo = false;
-  bool reset_to_file = false;  // the chosen robot's parameters as loaded
-  bool apply_fix = false;      // the suggested fix of the last refused edit (drafts hold it)
-  bool open_with_fix = false;  // Open model.open_fix_path with model.open_fix_sets
+  bool reset_to_file = false;    // the chosen robot's parameters as loaded
+  bool apply_fix = false;        // the suggested fix of the last refused edit (drafts hold it)
+  bool open_with_fix = false;    // Open model.open_fix_path with model.open_fix_sets
+  bool restore_session = false;  // Open model.restore_path (app/session_file.hpp)
 };
 
 // Copies the chosen robot's current parameters into the drafts.

@@ -284,6 +284,14 @@ void files_section(PanelModel& m, PanelRequests& r) {
     ImGui::SameLine();
     if (ImGui::Button("Save")) r.save_scenario = true;
     note_item(m, "files.save");
+    if (!m.restore_path.empty()) {
+      if (ImGui::Button("Restore the last session")) r.restore_session = true;
+      note_item(m, "files.restore");
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("The last window did not exit cleanly; opens the parameters it had in force:\n%s",
+                          m.restore_path.c_str());
+      }
+    }
     if (!m.open_fix_path.empty()) {
       // A refused file that the plan fixes (app/panel_actions.cpp).
       if (ImGui::Button("Apply the suggested fix")) r.open_with_fix = true;

@@ -52,6 +52,8 @@ add_test(NAME app.undo COMMAND ${MM_APP_TESTS}/undo_test.sh $<TARGET_FILE:mmsim>
 set_tests_properties(app.undo PROPERTIES TIMEOUT 240)
 add_test(NAME app.panel_layout COMMAND ${MM_APP_TESTS}/panel_layout_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.panel_layout PROPERTIES TIMEOUT 180)
+add_test(NAME app.session_restore COMMAND ${MM_APP_TESTS}/session_restore_test.sh $<TARGET_FILE:mmsim>)
+set_tests_properties(app.session_restore PROPERTIES TIMEOUT 240)
 add_test(NAME app.end_pause COMMAND ${MM_APP_TESTS}/end_pause_test.sh $<TARGET_FILE:mmsim>)
 set_tests_properties(app.end_pause PROPERTIES TIMEOUT 180)
 add_test(NAME app.coop_edit COMMAND ${MM_APP_TESTS}/coop_edit_test.sh $<TARGET_FILE:mmsim>)

@@ -129,9 +129,9 @@ TEST(AppArgs, AnEmptyOutputNameIsRefusedNotIgnored) {
 
 TEST(AppArgs, TheUsageNamesEveryOption) {
   const std::string usage = app_usage();
-  for (const char* option :
-       {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record", "--dump-params-on-exit",
-        "--paused", "--strict", "--print-target-pixel", "--print-item", "--echo-input", "--version", "--help"}) {
+  for (const char* option : {"--set", "--exit-after", "--trace", "--size", "--screenshot-on-exit", "--record",
+                             "--dump-params-on-exit", "--paused", "--restore", "--strict", "--print-target-pixel",
+                             "--print-item", "--echo-input", "--version", "--help"}) {
     EXPECT_NE(usage.find(option), std::string::npos) << option;
   }
 }

@@ -87,8 +87,8 @@ TEST(CameraFit, NoRobotBodyUnderTheOverlayOrThePanel) {
         for (const Circle& c : body_pixels(run, cam)) {
           for (const ScreenRect& r : text_boxes) {
             EXPECT_FALSE(overlaps(c, r)) << where << ": body at " << c.c.transpose() << " (r " << c.r
-                                         << ") under the box " << r.min.x << "," << r.min.y << " .. " << r.max.x
-                                         << "," << r.max.y;
+                                         << ") under the box " << r.min.x << "," << r.min.y << " .. " << r.max.x << ","
+                                         << r.max.y;
           }
           EXPECT_LE(c.c.x() + c.r, free_w) << where << ": body at " << c.c.transpose() << " under the panel";
           EXPECT_GE(c.c.x() - c.r, 0.0) << where;
