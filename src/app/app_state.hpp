@@ -57,6 +57,9 @@ class AppState {
   // move, an Open): the window keeps a copy safe when it moves on
   // (app/session_file.hpp).
   long changes = 0;
+  // The target has been dragged in this window: the first-start hint
+  // ("drag the red target") is gone for good.
+  bool target_dragged = false;
 
   // Writes every step to path (and the current state now); commit_trace()
   // renames it into place. Throws IoError.

@@ -2,13 +2,19 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
+#include "scene/markings.hpp"
+#include "ui/panel_widgets.hpp"
+
 namespace mm::app {
 
 namespace {
 
-// One two-column table: the input, then what it does.
+// One two-column table: the input, then what it does, wrapped at spaces
+// to `wrap` points when it is > 0.
 template <class Rows, class Input, class What>
-void table(const char* id, const Rows& rows, Input input, What what) {
+void table(const char* id, const Rows& rows, Input input, What what, float wrap = 0.0f) {
   // Columns as wide as their text: the window sizes itself to the table.
   const ImGuiTableFlags flags = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
   if (!ImGui::BeginTable(id, 2, flags)) return;
@@ -19,7 +25,11 @@ void table(const char* id, const Rows& rows, Input input, What what) {
     ImGui::TableSetColumnIndex(0);
     ImGui::TextUnformatted(in);
     ImGui::TableSetColumnIndex(1);
-    ImGui::TextUnformatted(what(row));
+    if (wrap > 0.0f) {
+      ui::text_wrapped(what(row), wrap);
+    } else {
+      ImGui::TextUnformatted(what(row));
+    }
   }
   ImGui::EndTable();
 }
@@ -46,6 +56,11 @@ void draw_help_overlay(bool& open, const View& view, Scope scope) {
         "##mouse", mouse_bindings(),
         [scope](const MouseBinding& b) { return b.scope == Scope::Both || b.scope == scope ? b.input : nullptr; },
         [](const MouseBinding& b) { return b.what; });
+    ImGui::Spacing();
+    ImGui::TextUnformatted("In the scene");
+    table(
+        "##scene", scene::kSceneMarkings, [](const scene::Marking& m) { return m.mark; },
+        [](const scene::Marking& m) { return m.meaning; }, std::min(420.0f, 0.5f * free_width));
     ImGui::Spacing();
     ImGui::TextDisabled("Keys go to the panel while one of its fields is being typed into.");
   }

@@ -72,11 +72,15 @@ Input::Drag Input::grab(int clicks, const View& view, const Vec2& px, const Vec2
   if (!app.single_robot() || single == nullptr) return Drag::Pan;
   if (clicks >= 2) {
     app.set_target(world);  // and keep dragging it while the button is held
+    app.target_dragged = true;
     return Drag::Target;
   }
   const Vec2 target_px = app.camera.to_pixels(app.run().robot(0).reference().p);
   const double pick = kTargetPickRadius * std::max(view.scale.x(), view.scale.y());
-  if ((target_px - px).norm() <= pick) return Drag::Target;
+  if ((target_px - px).norm() <= pick) {
+    app.target_dragged = true;
+    return Drag::Target;
+  }
   if (const std::optional<int> prop = single->prop_at(world)) {
     single->grab(*prop, world);
     return Drag::Prop;

@@ -67,6 +67,29 @@ void advance_sim(AppState& app, SimClock& clock, SimClock& props_clock, double w
   app.panel.sim_lagging = clock.lagging();
 }
 
+// Until the first drag, one line beside the target says that it can be
+// dragged (it takes no input: a press on the target goes through). Noted
+// as the item hint.target for the scripted tests.
+void draw_target_hint(AppState& app, const View& view) {
+  if (app.target_dragged || !app.single_robot()) return;
+  const Vec2 px = app.camera.to_pixels(app.run().robot(0).reference().p);
+  const ImVec2 at(static_cast<float>(px.x() / view.scale.x()) + 14.0f,
+                  static_cast<float>(px.y() / view.scale.y()) + 10.0f);
+  ImGui::SetNextWindowPos(at, ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+  if (ImGui::Begin("##target_hint", nullptr, flags)) {
+    ImGui::TextUnformatted("drag the red target (F1: what the scene shows)");
+    if (app.panel.item_rects != nullptr) {
+      const ImVec2 a = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+      (*app.panel.item_rects)["hint.target"] = ui::ItemRect{a.x, a.y, a.x + size.x, a.y + size.y};
+    }
+  }
+  ImGui::End();
+}
+
 void print_camera(const AppState& app, const View& view) {
   const scene::Camera& c = app.camera;
   const Vec2 target_px = c.to_pixels(app.run().robot(0).reference().p);
@@ -183,6 +206,7 @@ int run_window(const AppArgs& args) {
       app.panel.item_rects = probe.rects();
       const ui::PanelRequests requests =
           ui::draw_panel(app.run(), app.panel, panel_width(static_cast<int>(io.DisplaySize.x)), io.DisplaySize.y);
+      draw_target_hint(app, view);
       app.panel.item_rects = nullptr;
       probe.after_panel();
       apply_requests(requests, app, recorder, overwrite);

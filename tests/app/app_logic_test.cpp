@@ -22,6 +22,7 @@
 #include "core/util/atomic_file.hpp"
 #include "core/spec/param_table.hpp"
 #include "core/util/input_error.hpp"
+#include "scene/markings.hpp"
 #include "scene/notation.hpp"
 
 namespace mm::app {
@@ -341,6 +342,18 @@ TEST(EditHistory, DescribeChangeNamesWhatChanged) {
   const std::string five = describe_change(a, b);
   EXPECT_NE(five.find(" and 2 more"), std::string::npos) << five;
   EXPECT_EQ(describe_change(b, a).find(scene::param_symbol(*find_param("controller.rho_switch")) + " 3.5 -> 4"), 0u);
+}
+
+// F1 explains every marking of the scene a new user asked about, and the
+// overlay's two words that are not the paper's symbols.
+TEST(HelpOverlay, ExplainsEveryMarkingOfTheScene) {
+  for (const char* word : {"crosshair", "ellipse", "arcs", "ghost", "trail", "align", "overlap"}) {
+    const bool found =
+        std::any_of(std::begin(scene::kSceneMarkings), std::end(scene::kSceneMarkings),
+                    [&](const scene::Marking& m) { return std::string(m.mark).find(word) != std::string::npos; });
+    EXPECT_TRUE(found) << word;
+  }
+  for (const scene::Marking& m : scene::kSceneMarkings) EXPECT_GT(std::string(m.meaning).size(), 20u) << m.mark;
 }
 
 TEST(Bindings, CtrlZUndoesAndCtrlShiftZRedoes) {

@@ -3,7 +3,8 @@
 #   drag_target_test.sh MMSIM SCENARIO
 # mmsim prints its camera and the target's pixel (--print-target-pixel);
 # xdotool presses on the target, drags it in small steps to a point
-# (+80, +60) points away and releases. Checks, in the trace: the reference
+# (+80, +60) points away and releases. The hint beside the target ("drag the
+# red target") shows until then, and goes. Checks, in the trace: the reference
 # followed the drag live (many distinct values on the way) and ended at the
 # drop point's world coordinates (within 2 cm), and the EE converged there
 # in e (last row within 1 cm). Checks the last frame is not blank and shows
@@ -16,7 +17,7 @@ SCENARIO=$2
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x720
-"$MMSIM" "$SCENARIO" --size 1280x720 --exit-after 14 --print-target-pixel \
+"$MMSIM" "$SCENARIO" --size 1280x720 --exit-after 14 --print-target-pixel --print-item hint.target \
   --trace "$WORK/trace.csv" --screenshot-on-exit "$WORK/shot.png" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
@@ -34,6 +35,9 @@ read -r wx wy < <(awk -v cx="$cx" -v cy="$cy" -v p="$ppm" -v w="$vw" -v h="$vh" 
   -v x="$x1" -v y="$y1" 'BEGIN { printf "%.6f %.6f\n", cx + (x * sx - 0.5 * w) / p, cy - (y * sy - 0.5 * h) / p }')
 echo "$TEST_NAME: target at pixel ($tx, $ty), dragging to ($x1, $y1) = world ($wx, $wy)"
 
+# Until the first drag, a hint beside the target says that it can be dragged.
+wait_for_line "$WORK/out.txt" '^mmsim: item hint.target at ' 20 >/dev/null || fail "no hint beside the target"
+
 # Each input waits for the window's acknowledgement (--echo-input, act in xvfb_lib.sh).
 act "input motion $tx $ty" xdotool mousemove --window "$wid" "$tx" "$ty"
 act 'input button 1 down' xdotool mousedown 1
@@ -42,6 +46,7 @@ for i in $(seq 1 20); do
   act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
 done
 act 'input button 1 up' xdotool mouseup 1
+wait_for_line "$WORK/out.txt" '^mmsim: item hint.target gone$' 20 >/dev/null || fail "the hint stayed after the drag"
 
 wait_app 240
 [ "$APP_RC" -eq 0 ] || fail "mmsim exited with $APP_RC"
