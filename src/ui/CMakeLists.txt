@@ -16,6 +16,7 @@ add_library(mm_ui STATIC
   panel_sections.cpp
   panel_widgets.cpp
   panel_edit.cpp
+  plot_axes.cpp
   plot_buffer.cpp
   run_controls.cpp
   text_wrap.cpp)

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include "scene/switching_plots.hpp"
 #include "ui/panel_widgets.hpp"
+#include "ui/plot_axes.hpp"
 
 namespace mm::ui {
 
@@ -93,19 +94,19 @@ void legend(const std::string& series, const std::vector<Threshold>& lines) {
   ImGui::NewLine();
 }
 
-// A y-axis number at value v, right-aligned left of the plot.
-void y_label(const PlotArea& a, float v) {
+// A y-axis number for value v at height y, right-aligned left of the plot.
+void y_label(const PlotArea& a, float v, float y) {
   char text[16];
   std::snprintf(text, sizeof text, "%.3g", v);
   const ImVec2 size = ImGui::CalcTextSize(text);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddText(ImVec2(a.p0.x - size.x - 4.0f, a.y(v) - 0.5f * size.y), kAxisText, text);
-  dl->AddLine(ImVec2(a.p0.x - 3.0f, a.y(v)), ImVec2(a.p0.x, a.y(v)), kAxisText);
+  dl->AddText(ImVec2(a.p0.x - size.x - 4.0f, y - 0.5f * size.y), kAxisText, text);
+  dl->AddLine(ImVec2(a.p0.x - 3.0f, y), ImVec2(a.p0.x, y), kAxisText);
 }
 
-void h_line(const PlotArea& a, const Threshold& th) {
+// A threshold line at height y (spread from its neighbours: plot_axes.hpp).
+void h_line(const PlotArea& a, const Threshold& th, float y) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float y = a.y(th.value);
   if (!th.dashed) {
     dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), th.color, 1.0f);
     return;
@@ -180,31 +181,64 @@ std::string plot_key(int series) {
   }
 }
 
+// Ticks along the bottom of a plot at whole multiples of a 1-2-5 step of
+// the time shown, and, under the last plot of the section (labels), their
+// times [s].
+void time_ticks(const PlotArea& a, const TimeWindow& w, bool labels) {
+  if (w.samples == nullptr) {
+    if (labels) ImGui::Dummy(ImVec2(0.0f, ImGui::GetTextLineHeight()));
+    return;
+  }
+  const double step = time_tick_step(w.span, w.x1 - w.x0);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (double t = std::ceil(w.t0 / step) * step; t <= w.t0 + w.span + 1e-9; t += step) {
+    if (t < 0.0) continue;
+    const float x = w.x(t);
+    dl->AddLine(ImVec2(x, a.p1.y - 4.0f), ImVec2(x, a.p1.y), kAxisText);
+    if (!labels) continue;
+    char text[16];
+    std::snprintf(text, sizeof text, "%g", std::round(t / step) * step);
+    const float tw = ImGui::CalcTextSize(text).x;
+    dl->AddText(ImVec2(std::clamp(x - 0.5f * tw, a.p0.x, a.p1.x - tw), a.p1.y + 1.0f), kAxisText, text);
+  }
+  if (labels) {
+    const char* unit = "t [s]";
+    dl->AddText(ImVec2(a.p0.x - ImGui::CalcTextSize(unit).x - 4.0f, a.p1.y + 1.0f), kAxisText, unit);
+    ImGui::Dummy(ImVec2(0.0f, ImGui::GetTextLineHeight()));
+  }
+}
+
 // The last window_s seconds of one series, with its legend, its
-// thresholds, the range's ends and every threshold numbered on the y axis.
+// thresholds, the range's ends and every threshold numbered on the y axis;
+// time ticks along the bottom, numbered under the section's last plot.
 void plot(const std::string& name, PanelModel& m, int series, float lo, float hi, const std::vector<Threshold>& lines,
-          float height = 70) {
+          float height = 70, bool t_labels = false) {
   legend(name, lines);
   const PlotArea a = plot_frame(lo, hi, height);
   note_item(m, plot_key(series).c_str());
   // Numbers at the range's ends and at each line, none within 11 px of
   // another (the font is 13 px high).
   std::vector<float> labelled;
-  const auto label = [&](float v) {
-    for (float y : labelled) {
-      if (std::abs(y - a.y(v)) < 11.0f) return;
+  const auto label = [&](float v, float y) {
+    for (float other : labelled) {
+      if (std::abs(other - y) < 11.0f) return;
     }
-    labelled.push_back(a.y(v));
-    y_label(a, v);
+    labelled.push_back(y);
+    y_label(a, v, y);
   };
-  label(lo);
-  label(hi);
-  if (lo < 0.0f && hi > 0.0f) label(0.0f);
-  for (const Threshold& th : lines) {
-    h_line(a, th);
-    label(th.value);
+  label(lo, a.y(lo));
+  label(hi, a.y(hi));
+  if (lo < 0.0f && hi > 0.0f) label(0.0f, a.y(0.0f));
+  // Lines closer than 4 px would blur into one band: spread apart.
+  std::vector<float> ys;
+  for (const Threshold& th : lines) ys.push_back(a.y(th.value));
+  ys = spread_lines(ys, 4.0f);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    h_line(a, lines[i], ys[i]);
+    label(lines[i].value, ys[i]);
   }
   const TimeWindow w = time_window(m, a);
+  time_ticks(a, w, t_labels);
   if (w.samples == nullptr) return;
   const PlotBuffer& pb = *w.samples;
   const int n = pb.size();
@@ -244,6 +278,7 @@ void mode_plot(PanelModel& m) {
     dl->AddLine(ImVec2(a.p0.x, y), ImVec2(a.p1.x, y), IM_COL32(225, 225, 225, 255));
   }
   const TimeWindow w = time_window(m, a);
+  time_ticks(a, w, false);
   if (w.samples == nullptr) return;
   const PlotBuffer& pb = *w.samples;
   const int n = pb.size();
@@ -283,12 +318,14 @@ void plots_section(const Simulation& sim, PanelModel& m) {
     for (const scene::PlotLine& l : sp.lines) {
       lines.push_back({static_cast<float>(l.value), l.reference ? kZeroCol : kBoundCol, l.dashed, l.label});
     }
-    plot(sp.title, m, series, 0.0f, static_cast<float>(sp.top(window_max(m, series))), lines, h);
+    // Offline the |align| plot is the last: its ticks are numbered.
+    const bool last = !m.interactive && sp.quantity == scene::PlotQuantity::AbsAlign;
+    plot(sp.title, m, series, 0.0f, static_cast<float>(sp.top(window_max(m, series))), lines, h, last);
   }
   if (!m.interactive) return;
   const float uv = static_cast<float>(p.u_v_max), uw = static_cast<float>(p.u_w_max);
   plot("u_v [m/s]", m, kUv, -uv, uv, {{0.0f, kZeroCol}}, 50);
-  plot("u_w [rad/s]", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50);
+  plot("u_w [rad/s]", m, kUw, -uw, uw, {{0.0f, kZeroCol}}, 50, true);
 }
 
 }  // namespace mm::ui
