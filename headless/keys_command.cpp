@@ -129,9 +129,10 @@ std::string markdown(const Scenario& s, const Scenario& left_out) {
     << "`src/core/io/scenario_keys.cpp` for the rest. A test fails when this file is\n"
     << "stale; do not edit it by hand. Any other key is refused, with the closest\n"
     << "valid key suggested. Every key can also be given with `--set KEY=VALUE`\n"
-    << "(array elements count from 0: `joints.1.min`), and numbers can be varied by\n"
-    << "a sweep's `--vary KEY=LO:HI`. An annotated example, and how paths, trees\n"
-    << "and the rules between keys work: [scenarios.md](scenarios.md).\n";
+    << "(the joints count from 1, as q1 .. qn do: `joints.2.min` is q2's; every\n"
+    << "other array counts from 0), and numbers can be varied by a sweep's\n"
+    << "`--vary KEY=LO:HI`. An annotated example, and how paths, trees and the\n"
+    << "rules between keys work: [scenarios.md](scenarios.md).\n";
   for (const scenario_io::KeySection& section : scenario_io::scenario_key_sections()) {
     section_markdown(o, section);
     if (section.id == "path.polyline") {

@@ -85,7 +85,7 @@ const char* kScenarioNotes =
     "installed, PREFIX/share/mmsim/scenarios, or $MMSIM_SCENARIO_DIR first); a name\n"
     "(no '/', no .toml) is looked up there before the working directory. Without it\n"
     "the built-in paper_3r is used. --set overrides any scenario key,\n"
-    "e.g. --set controller.rho_switch=3.5 --set joints.1.min=-1.5; in a cooperative\n"
+    "e.g. --set controller.rho_switch=3.5 --set joints.2.min=-1.5; in a cooperative\n"
     "scenario ([[robots]], e.g. coop_bar) robot keys are robots.I.KEY (I from 0)\n"
     "--strict (any command): refuse a scenario the load-time conditions warn about;\n"
     "without it each warning is printed once on stderr\n"

@@ -102,7 +102,7 @@ class Scenario:
     scenario["controller.rho_switch"]. A write goes through the loader as
     --set KEY=VALUE does, so it obeys the same rules, and a bad value raises
     InputError with the CLI's message and leaves the scenario as it was.
-    Scenario.set(key, value) writes any key --set takes (joints.1.min, ...).
+    Scenario.set(key, value) writes any key --set takes (joints.2.min, ...).
     """
 
     def __init__(self, core):

@@ -12,8 +12,8 @@ std::vector<Condition> check_joint_limits(const Robot& robot) {
     const Joint& j = robot.joints[i];
     if (!j.has_min() || !j.has_max() || j.min < j.max) continue;
     Condition bad;
-    bad.key = "joints." + std::to_string(i) + ".min";
-    bad.related = {"joints." + std::to_string(i) + ".max"};
+    bad.key = joint_key(i) + ".min";
+    bad.related = {joint_key(i) + ".max"};
     bad.rule = "min must be < max";
     bad.detail = "min = " + number_text(j.min) + ", max = " + number_text(j.max);
     bad.ok = false;

@@ -167,7 +167,7 @@ void joints_section(const Run& run, PanelModel& m, PanelRequests& r) {
     Joint& j = m.draft_robot.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     ImGui::Text("q%d %s  q = %+.4f %s", i + 1, prismatic ? "P" : "R", s.q[i], prismatic ? "m" : "rad");
-    const std::string base = "joints." + std::to_string(i) + ".";
+    const std::string base = joint_key(i) + ".";
     const std::string unit = prismatic ? " [m]" : " [rad]";
     std::string q = "q";  // built by appending: GCC 12 warns (-Wrestrict) at "q" + to_string
     q += std::to_string(i + 1);

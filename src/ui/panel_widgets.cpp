@@ -181,7 +181,7 @@ void param_row(const Run& run, const ParamInfo& row, PanelModel& m, PanelRequest
   // JointNumbers: one editor per joint, keyed as --set would name it.
   VecQ& values = p.*row.joint_numbers;
   for (int i = 0; i < m.draft_robot.n && i < values.size(); ++i) {
-    number_field(run, m, r, label + std::to_string(i + 1), key + "." + std::to_string(i), &values[i], tooltip);
+    number_field(run, m, r, label + std::to_string(i + 1), key + "." + std::to_string(i + 1), &values[i], tooltip);
   }
 }
 

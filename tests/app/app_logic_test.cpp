@@ -105,10 +105,10 @@ TEST(AppArgs, ReadsEveryOption) {
 }
 
 TEST(AppArgs, PrintItemRepeatsInOrder) {
-  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r", "--print-item=joints.0.max",
+  const AppArgs a = parse_app_args({"--print-item", "controller.rho_switch", "paper_3r", "--print-item=joints.1.max",
                                     "--paused", "--print-item", "controller.eps_e_switch"});
   EXPECT_EQ(a.print_item,
-            (std::vector<std::string>{"controller.rho_switch", "joints.0.max", "controller.eps_e_switch"}));
+            (std::vector<std::string>{"controller.rho_switch", "joints.1.max", "controller.eps_e_switch"}));
   EXPECT_EQ(a.scenario, "paper_3r");
   EXPECT_TRUE(a.paused);
   EXPECT_THROW(parse_app_args({"--print-item"}), InputError);

@@ -16,11 +16,11 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-"$MMSIM" --size 1280x1400 --paused --exit-after 0.5 --print-item joints.2.max --trace "$WORK/trace.csv" \
+"$MMSIM" --size 1280x1400 --paused --exit-after 0.5 --print-item joints.3.max --trace "$WORK/trace.csv" \
   --dump-params-on-exit "$WORK/params.toml" --echo-input >"$WORK/out.txt" 2>"$WORK/err.txt" &
 APP_PID=$!
 
-point_at_item joints.2.max "q3's max field"
+point_at_item joints.3.max "q3's max field"
 act 'input button 1 down' xdotool mousedown 1
 # In steps, as a hand drags: every frame with the button held sees a value.
 for dx in 100 200 300 400 500; do
@@ -30,7 +30,7 @@ act "input motion $((fx - 500)) $((fy + 1))" xdotool mousemove --window "$wid" $
 if grep -q '^mmsim: status .*\(applied\|joints\)' "$WORK/out.txt"; then
   fail "an edit was taken while the drag went on: $(grep '^mmsim: status' "$WORK/out.txt")"
 fi
-act 'status joints\.2\.max = .* not applied: .*' xdotool mouseup 1
+act 'status joints\.3\.max = .* not applied: .*' xdotool mouseup 1
 act 'input motion 300 400' xdotool mousemove --window "$wid" 300 400
 act 'input key Space' xdotool key space
 

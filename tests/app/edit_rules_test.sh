@@ -21,7 +21,7 @@ MMSIM=$1
 . "$(dirname "$0")/xvfb_lib.sh"
 
 start_xvfb 1280x1400
-keys="controller.rho_switch controller.eps_e_switch joints.2.max joints.2.min joints.2.q_star"
+keys="controller.rho_switch controller.eps_e_switch joints.3.max joints.3.min joints.3.q_star"
 probe_args=()
 for k in $keys; do probe_args+=(--print-item "$k"); done
 "$MMSIM" --size 1280x1400 --paused --exit-after 4 "${probe_args[@]}" --trace "$WORK/trace.csv" \
@@ -60,10 +60,10 @@ type_into() {
 
 type_into controller.rho_switch 10 "status controller\.rho_switch = 10 not applied: 0 < rho' < rho .*"
 type_into controller.eps_e_switch 0.2 'status applied at t = 0\.000 s'
-type_into joints.2.max -3 "status joints\.2\.max = -3 not applied: .*"
+type_into joints.3.max -3 "status joints\.3\.max = -3 not applied: .*"
 # The refused field is the one named, min here, not its partner.
-type_into joints.2.min 2.5 "status joints\.2\.min = 2\.5 not applied: min must be < max .*"
-type_into joints.2.q_star -0.5 'status applied at t = 0\.000 s.*'
+type_into joints.3.min 2.5 "status joints\.3\.min = 2\.5 not applied: min must be < max .*"
+type_into joints.3.q_star -0.5 'status applied at t = 0\.000 s.*'
 act 'input motion 310 410' xdotool mousemove --window "$wid" 310 410
 act 'input key Space' xdotool key space
 

@@ -19,7 +19,7 @@ namespace {
 using test::run_binary;
 const std::string kBin = MMSIM_HEADLESS_BIN;
 
-const std::vector<std::string> kTight = {"--set", "joints.1.min=1.05",    "--set", "joints.1.max=1.95",
+const std::vector<std::string> kTight = {"--set", "joints.2.min=1.05",    "--set", "joints.2.max=1.95",
                                          "--set", "controller.dtau_t=0.2"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
@@ -54,7 +54,7 @@ TEST_F(CheckCommand, ARefusedScenarioExitsTwoWithItsFixes) {
   const test::RunResult r = run_binary(kBin, with({"check", "paper_3r"}, kTight));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const char* part :
-       {"ERROR    dwell_distance   joint 2 (revolute, joints.1)",
+       {"ERROR    dwell_distance   joint 2 (revolute, joints.2)",
         "passes alone: controller.dtau_t <= ", "passes alone: controller.u_q_max <= ", "refused: 1 failed error(s)"}) {
     EXPECT_NE(r.out.find(part), std::string::npos) << part << " not in\n" << r.out;
   }
@@ -67,7 +67,7 @@ TEST_F(CheckCommand, FixWritesAScenarioThatLoadsWithOnlyControllerKeysChanged) {
   EXPECT_NE(r.out.find("wrote " + out + ", changed:\n--set controller."), std::string::npos) << r.out;
   const Scenario fixed = load_scenario_file(out);  // every rule holds: it loads
   const Scenario before = load_scenario_arg(
-      "paper_3r", {{"joints.1.min", "1.05"}, {"joints.1.max", "1.95"}, {"controller.dtau_t", "0.2"}}, LoadFor::Check);
+      "paper_3r", {{"joints.2.min", "1.05"}, {"joints.2.max", "1.95"}, {"controller.dtau_t", "0.2"}}, LoadFor::Check);
   EXPECT_EQ(fixed.robot.joints[1].min, 1.05);  // the limits and q0 stay
   EXPECT_EQ(fixed.robot.joints[1].max, 1.95);
   EXPECT_EQ(fixed.initial.q, before.initial.q);

@@ -121,9 +121,9 @@ INSTANTIATE_TEST_SUITE_P(
                  {"robots.0.platform.x=-0.3"},
                  {"key 'robots.0.platform'", "must start within 0.0001 m", "from its grasp point"}},
         BadSetup{"unknown_joint_key",
-                 {"robots.2.joints.1.mni=-1.0"},
-                 {"unknown key 'robots.2.joints.1.mni'", "did you mean 'min'"}},
-        BadSetup{"bad_joint_min", {"robots.2.joints.1.min=3.0"}, {"robots.2.joints.1.min"}},
+                 {"robots.2.joints.2.mni=-1.0"},
+                 {"unknown key 'robots.2.joints.2.mni'", "did you mean 'min'"}},
+        BadSetup{"bad_joint_min", {"robots.2.joints.2.min=3.0"}, {"robots.2.joints.2.min"}},
         BadSetup{
             "condition", {"robots.1.controller.rho_switch=6"}, {"key 'robots.1.controller.rho_switch'", "rho' < rho"}},
         // The key the user set, not the rule's own (reported_key).
@@ -144,7 +144,7 @@ INSTANTIATE_TEST_SUITE_P(
 // interval budget refused: it runs, and each robot's e-m cycles are counted.
 TEST(CoopRun, ARobotWithTightLimitsRuns) {
   const auto r = run_binary(kBin, {"run", "coop_bar", "--summary", "json", "--duration", "20", "--set",
-                                   "robots.0.joints.1.min=1.2", "--set", "robots.0.joints.1.max=1.8"});
+                                   "robots.0.joints.2.min=1.2", "--set", "robots.0.joints.2.max=1.8"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::size_t robots = r.out.find("\"robots\": [");
   ASSERT_NE(robots, std::string::npos) << r.out;

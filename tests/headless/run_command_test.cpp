@@ -487,14 +487,14 @@ std::vector<BadInput> bad_inputs() {
                {"{file}:{line}", "controller.rho_switch"}),
       bad_file("rho_switch_above_rho", replace_first("rho_switch = 4.0", "rho_switch = 6.0"),
                {"{file}:{line}", "controller.rho_switch"}),
-      bad_file("min_above_max", replace_first("min = -2.0944", "min = 2.5"), {"{file}:{line}", "joints.1.min"}),
-      bad_file("q0_outside_limits", replace_first("q0 = 1.5", "q0 = 3.0"), {"{file}:{line}", "joints.1.q0"}),
+      bad_file("min_above_max", replace_first("min = -2.0944", "min = 2.5"), {"{file}:{line}", "joints.2.min"}),
+      bad_file("q0_outside_limits", replace_first("q0 = 1.5", "q0 = 3.0"), {"{file}:{line}", "joints.2.q0"}),
       bad_file("q_star_outside_limits", replace_first("q_star = 1.5", "q_star = 3.0"),
-               {"{file}:{line}", "joints.1.q_star"}),
+               {"{file}:{line}", "joints.2.q_star"}),
       bad_file("prismatic_first_joint", replace_first("type = \"revolute\"", "type = \"prismatic\""),
-               {"{file}:{line}", "joints.0.type"}),
+               {"{file}:{line}", "joints.1.type"}),
       bad_file("limits_on_first_joint", replace_first("length = 0.7\nq0 = 0.8", "length = 0.7\nmin = -1.0\nq0 = 0.8"),
-               {"{file}:{line}", "joints.0.min"}),
+               {"{file}:{line}", "joints.1.min"}),
       bad_file("no_joints", remove_all_joints(), {"{file}", "joints"}),
       bad_file("nine_joints", add_joints(6), {"{file}", "joints", "9"}),
       // Which scenario.
@@ -507,7 +507,7 @@ std::vector<BadInput> bad_inputs() {
       // An e interval after m as short as 7 ms: the predicted distance rule
       // can end e almost at once (docs/controller.md, "Dwell time in e").
       bad_args("dwell_by_the_predicted_distance_rule",
-               {"run", "--set", "joints.1.min=1.05", "--set", "joints.1.max=1.95", "--set", "controller.dtau_t=0.2",
+               {"run", "--set", "joints.2.min=1.05", "--set", "joints.2.max=1.95", "--set", "controller.dtau_t=0.2",
                 "--set", "target.x=-4", "--set", "target.y=3", "--set", "sim.duration=4", "--duration", "40"},
                {"controller.dtau_t", "dwell time in e", "max(eps^e', eps^e + dtau^t U_i)"}),
       // Options.
@@ -638,7 +638,7 @@ TEST_F(RunCommandTest, HelpListsRun) {
 // A far target with q2 held to 1.5 +- 0.3 rad, which an earlier interval
 // budget refused: it runs, converges in e-m cycles, and says so.
 TEST(RunCommand, AnInchwormRunsAndSaysSo) {
-  const auto r = mm::test::run_binary(kBin, {"run", "--set", "joints.1.min=1.2", "--set", "joints.1.max=1.8", "--set",
+  const auto r = mm::test::run_binary(kBin, {"run", "--set", "joints.2.min=1.2", "--set", "joints.2.max=1.8", "--set",
                                              "target.x=-4", "--set", "target.y=3", "--set", "sim.duration=60"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* e : {"result           ok: converged", "inchworm         ", " e-m cycles, ", " m per cycle",

@@ -105,16 +105,16 @@ INSTANTIATE_TEST_SUITE_P(
     Trees, BadTreeTest,
     ::testing::Values(
         BadTree{
-            "cycle", {"joints.1.parent=3", "joints.2.parent=2"}, {"joints.1.parent", "joint 2", "cycle (2 -> 3 -> 2)"}},
-        BadTree{"own_parent", {"joints.2.parent=3"}, {"joints.2.parent", "joint 3", "cycle (3 -> 3)"}},
+            "cycle", {"joints.2.parent=3", "joints.3.parent=2"}, {"joints.2.parent", "joint 2", "cycle (2 -> 3 -> 2)"}},
+        BadTree{"own_parent", {"joints.3.parent=3"}, {"joints.3.parent", "joint 3", "cycle (3 -> 3)"}},
         BadTree{
-            "missing_parent", {"joints.3.parent=9"}, {"joints.3.parent", "= 9", "joint 4: parent 9 does not exist"}},
-        BadTree{"parent_zero", {"joints.3.parent=0"}, {"joints.3.parent", "joint 4: parent 0 does not exist"}},
+            "missing_parent", {"joints.4.parent=9"}, {"joints.4.parent", "= 9", "joint 4: parent 9 does not exist"}},
+        BadTree{"parent_zero", {"joints.4.parent=0"}, {"joints.4.parent", "joint 4: parent 0 does not exist"}},
         BadTree{"parent_listed_later",
-                {"joints.1.parent=4"},
-                {"joints.1.parent", "joint 2: parent 4 must be listed before it"}},
-        BadTree{"parent_on_root", {"joints.0.parent=2"}, {"joints.0.parent", "joint 1 is the root"}},
-        BadTree{"parent_not_an_integer", {"joints.3.parent=1.5"}, {"joints.3.parent", "1.5", "integer"}},
+                {"joints.2.parent=4"},
+                {"joints.2.parent", "joint 2: parent 4 must be listed before it"}},
+        BadTree{"parent_on_root", {"joints.1.parent=2"}, {"joints.1.parent", "joint 1 is the root"}},
+        BadTree{"parent_not_an_integer", {"joints.4.parent=1.5"}, {"joints.4.parent", "1.5", "integer"}},
         BadTree{"tip_with_children",
                 {"ee.tips=[2, 5]"},
                 {"ee.tips.0", "= 2", "joint 2 is no tip: joint 3 sits on its link", "the tips are joints 3, 5"}},
@@ -144,7 +144,7 @@ TEST(BadTreeFile, NamesTheFileAndLine) {
   fs::remove(file);
   EXPECT_EQ(r.exit_code, 2) << describe(args, r);
   EXPECT_NE(r.err.find(file.string() + ":" + std::to_string(line)), std::string::npos) << describe(args, r);
-  EXPECT_NE(r.err.find("joints.3.parent"), std::string::npos) << describe(args, r);
+  EXPECT_NE(r.err.find("joints.4.parent"), std::string::npos) << describe(args, r);
   EXPECT_NE(r.err.find("joint 4: parent 6 does not exist"), std::string::npos) << describe(args, r);
 }
 

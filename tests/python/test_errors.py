@@ -55,11 +55,11 @@ def test_a_write_against_an_earlier_write_names_the_same_key_as_the_cli(cli):
 
 def test_any_key_can_be_set_with_the_cli_rules(cli):
     scenario = mmsim.load("paper_3r")
-    scenario.set("joints.1.min", -1.5)
-    assert scenario.overrides == {"joints.1.min": "-1.5"}
-    expected = cli_error(cli, "paper_3r", "--set", "joints.1.min=5.0")
+    scenario.set("joints.2.min", -1.5)
+    assert scenario.overrides == {"joints.2.min": "-1.5"}
+    expected = cli_error(cli, "paper_3r", "--set", "joints.2.min=5.0")
     with pytest.raises(mmsim.InputError) as e:
-        scenario.set("joints.1.min", 5.0)
+        scenario.set("joints.2.min", 5.0)
     assert str(e.value) == expected
 
 
@@ -124,7 +124,7 @@ def test_a_cooperative_scenario_reads_and_writes_each_robots_controller():
     assert coop.sim.dt == coop["sim.dt"]
 
 
-REFUSED = {"joints.1.min": 1.05, "joints.1.max": 1.95, "controller.dtau_t": 0.2}
+REFUSED = {"joints.2.min": 1.05, "joints.2.max": 1.95, "controller.dtau_t": 0.2}
 
 
 def test_check_lists_every_condition_and_the_fixes_of_a_refused_one(cli):
@@ -132,7 +132,7 @@ def test_check_lists_every_condition_and_the_fixes_of_a_refused_one(cli):
     failed = [r for r in rows if not r["ok"] and r["severity"] == "error"]
     assert [r["id"] for r in failed] == ["dwell_distance"]
     row = failed[0]
-    assert row["about"] == "joint 2 (revolute, joints.1)"
+    assert row["about"] == "joint 2 (revolute, joints.2)"
     assert row["margin"] < 0
     assert row["fixes"]
     # The CLI's check names the same fixes.

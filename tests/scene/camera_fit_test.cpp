@@ -119,7 +119,7 @@ TEST(CameraFit, NoRobotBodyUnderTheOverlayOrThePanel) {
 // it lies outside the overlay block.
 TEST(CameraFit, FocusIsWhereTheContentsCentreLands) {
   const Vec2 lo(-1.0, -0.5), hi(2.0, 1.5);
-  for (const Vec2 block : {Vec2(300, 250), Vec2(600, 100), Vec2(100, 500)}) {
+  for (const Vec2& block : {Vec2(300, 250), Vec2(600, 100), Vec2(100, 500)}) {
     Vec2 focus;
     const Camera cam = fit_camera_box(lo, hi, 1000, 600, block, &focus);
     const Vec2 mid = cam.to_pixels(0.5 * (lo + hi));

@@ -117,7 +117,7 @@ std::vector<Override> draw_edge(const Scenario& base, std::mt19937_64& rng) {
     const double a = log_uni(0.12, 1.2), b = log_uni(0.12, 1.2);
     double lo = qs - a, hi = qs + b;
     if (j.type == JointType::Prismatic) lo = std::max(lo, -j.length);  // no negative link
-    const std::string k = "joints." + std::to_string(i) + ".";
+    const std::string k = joint_key(i) + ".";
     s.push_back({k + "min", num(lo)});
     s.push_back({k + "max", num(hi)});
     // q0 inside, away from the limits by a little more than eps^e.

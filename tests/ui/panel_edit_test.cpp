@@ -45,7 +45,7 @@ TEST(PanelEdit, AnInvertedJointLimitIsRefusedWithTheLoadersRule) {
   Fixture f;
   const double max_before = f.sim.robot(0).robot_spec().robot.joints[2].max;
   f.m.draft_robot.joints[2].max = -3.142;  // below min = -2.0944
-  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.2.max", "-3.142"));
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.3.max", "-3.142"));
   EXPECT_NE(f.m.rejected_message.find("min must be < max"), std::string::npos) << f.m.rejected_message;
   EXPECT_DOUBLE_EQ(f.m.draft_robot.joints[2].max, max_before);
 }
@@ -61,9 +61,9 @@ TEST(PanelEdit, ValuesObeyTheParameterTablesRule) {
 TEST(PanelEdit, QStarIsEditableAndChecked) {
   Fixture f;
   f.m.draft.q_star[1] = 1.2;
-  EXPECT_TRUE(accept_edit(f.sim, f.m, "joints.1.q_star", "1.2"));
+  EXPECT_TRUE(accept_edit(f.sim, f.m, "joints.2.q_star", "1.2"));
   f.m.draft.q_star[1] = 2.09;  // within eps_e' of max = 2.0944
-  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.1.q_star", "2.09"));
+  EXPECT_FALSE(accept_edit(f.sim, f.m, "joints.2.q_star", "2.09"));
   EXPECT_NE(f.m.rejected_message.find("d(q*, F^c) > eps^e'"), std::string::npos) << f.m.rejected_message;
 }
 
@@ -74,8 +74,8 @@ TEST(PanelEdit, JointLimitRuleNamesEveryInvertedJoint) {
   r.joints[2].max = -3.0;
   const std::vector<Condition> bad = check_joint_limits(r);
   ASSERT_EQ(bad.size(), 2u);
-  EXPECT_EQ(bad[0].key, "joints.1.min");
-  EXPECT_EQ(bad[1].key, "joints.2.min");
+  EXPECT_EQ(bad[0].key, "joints.2.min");
+  EXPECT_EQ(bad[1].key, "joints.3.min");
 }
 
 // In a cooperative run the editors act on the chosen robot: its drafts,

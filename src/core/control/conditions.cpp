@@ -61,7 +61,7 @@ LimitKeys closest_limit(const Robot& robot, const VecQ& q, const char* which) {
     const double d = std::min(to_min, to_max);
     if (d < best) {
       best = d;
-      const std::string base = "joints." + std::to_string(i) + ".";
+      const std::string base = joint_key(i) + ".";
       out = {base + which, {base + "min", base + "max"}, i, -1, to_max < to_min, to_max < to_min ? j.max : j.min};
     }
   }
@@ -104,8 +104,7 @@ std::string limit_name(const Robot& robot, const LimitKeys& l) {
 
 std::string joint_name(const Robot& robot, int i) {
   return "joint " + std::to_string(i + 1) + " (" +
-         (robot.joints[i].type == JointType::Revolute ? "revolute" : "prismatic") + ", joints." + std::to_string(i) +
-         ")";
+         (robot.joints[i].type == JointType::Revolute ? "revolute" : "prismatic") + ", " + joint_key(i) + ")";
 }
 
 double sigma_min_lipschitz(const Robot& robot) {
@@ -324,7 +323,7 @@ std::vector<Condition> check_conditions(const Robot& robot, const ControllerPara
   {
     LimitKeys plane;
     if (dwell.joint >= 0) {
-      const std::string base = "joints." + std::to_string(dwell.joint) + ".";
+      const std::string base = joint_key(dwell.joint) + ".";
       const Joint& j = robot.joints[dwell.joint];
       plane = {base + (dwell.at_max ? "max" : "min"),
                {base + "q_star", base + (dwell.at_max ? "min" : "max")},

@@ -23,7 +23,7 @@ enum class Severity { Error, Warning };
 // One change that makes a failed condition pass, every other key unchanged
 // (core/spec/condition_fixes.hpp finds them).
 struct Fix {
-  std::string key;    // "controller.delta_m_switch", "joints.1.max", "joints.0.q_star"
+  std::string key;    // "controller.delta_m_switch", "joints.2.max", "joints.1.q_star"
   double from = 0.0;  // the value in force
   double to = 0.0;    // a passing value, strictly inside the rule, rounded inward
   bool flag = false;  // a true/false key: `to` is 1 or 0
@@ -42,7 +42,7 @@ struct Condition {
   Severity severity = Severity::Error;
   bool about_q0 = false;  // reads the initial state only (the window checks the live state instead)
   // For people: the part of the robot it is about ("joint 2 (prismatic,
-  // joints.1)", "q*", "the thresholds") and one sentence of what it means.
+  // joints.2)", "q*", "the thresholds") and one sentence of what it means.
   std::string about;
   std::string meaning;
   // The measured value and its bound (NaN where the rule has no one pair),
@@ -54,7 +54,7 @@ struct Condition {
   std::vector<Fix> fixes;
 };
 
-// "joint 2 (prismatic, joints.1)": a joint by its number from 1, its type
+// "joint 2 (prismatic, joints.2)": a joint by its number from 1, its type
 // and its keys' index.
 std::string joint_name(const Robot& robot, int i);
 

@@ -98,7 +98,7 @@ Scenario read_robot(const toml::table& doc, const TableReader& root, std::size_t
   // operational point between hands has none, so a carrier is a chain.
   for (int j = 1; j < s.robot.n; ++j) {
     if (s.robot.parent[j] != j - 1) {
-      r.fail_key("joints." + std::to_string(j) + ".parent",
+      r.fail_key(joint_key(j) + ".parent",
                  "a robot that carries the object is a serial chain (no parent keys): the grasp is at the end of its "
                  "last link");
     }

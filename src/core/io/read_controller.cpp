@@ -19,7 +19,8 @@ std::vector<std::string_view> controller_keys() {
   return keys;
 }
 
-// u_q_max: one number for every joint, or an array with one per joint.
+// u_q_max: one number for every joint, or an array with one per joint
+// (its elements named from 1, as the joints are: src/core/io/toml_path.hpp).
 VecQ read_joint_rates(const TableReader& controller, int n) {
   const toml::node* node = controller.get(kJointRateKey);
   if (node == nullptr || !node->is_array()) {
@@ -31,7 +32,7 @@ VecQ read_joint_rates(const TableReader& controller, int n) {
   }
   VecQ rates(n);
   for (int i = 0; i < n; ++i) {
-    const std::string key = controller.key_path(kJointRateKey) + "." + std::to_string(i);
+    const std::string key = controller.key_path(kJointRateKey) + "." + std::to_string(i + 1);
     const toml::node& element = *array.get(static_cast<std::size_t>(i));
     rates[i] = to_number(element, key, controller.source());
     if (rates[i] <= 0.0) fail_at(element, key, controller.source(), "must be > 0");

@@ -113,14 +113,15 @@ JointRateLimits read_joints(const TableReader& root, Scenario& out) {
   JointRateLimits rates(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const toml::node& element = *joints->get(static_cast<std::size_t>(i));
-    const std::string path = root.key_path("joints") + "." + std::to_string(i);  // under robots.I in a cooperative file
+    // joints.1 for the first (core/model/robot.hpp); under robots.I in a cooperative file.
+    const std::string path = root.key_path("joints") + "." + std::to_string(i + 1);
     const toml::table* table = element.as_table();
     if (table == nullptr) fail_at(element, path, root.source(), "expected a table ([[joints]])");
     read_joint(TableReader(*table, path, root.source()), i, out, rates[static_cast<std::size_t>(i)]);
   }
   if (const std::optional<TreeError> e = check_tree(out.robot)) {
     const TableReader joint(*joints->get(static_cast<std::size_t>(e->joint))->as_table(),
-                            root.key_path("joints") + "." + std::to_string(e->joint), root.source());
+                            root.key_path("joints") + "." + std::to_string(e->joint + 1), root.source());
     if (joint.has("parent")) joint.fail_value("parent", e->message);
     joint.fail_key("parent", e->message);
   }

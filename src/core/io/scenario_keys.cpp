@@ -49,8 +49,10 @@ std::vector<KeySection> make_sections() {
       {"joints",
        "[[joints]]",
        "One table per joint, 1 to 8, numbered from 1 in the order given. Joint 1 is revolute, unlimited, and the "
-       "only one on the platform; a joint's parent must come before it. In `--set`, elements count from 0: "
-       "`joints.1.min` is joint 2's.",
+       "only one on the platform; a joint's parent must come before it. In `--set`, `--vary` and messages "
+       "the joints count from 1, as q1 .. qn do: `joints.2.min` is q2's, `controller.u_q_max.2` (an array) is "
+       "q2's rate, and `joints.0` names none. Robots (`robots.0`) and every other array (path points, rows "
+       "of `A`, a row's entries) count from 0.",
        {
            {"type", "\"revolute\" or \"prismatic\"", "required",
             "A prismatic joint extends `length + q` along its link's heading."},

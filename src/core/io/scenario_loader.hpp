@@ -14,7 +14,7 @@ namespace mm {
 // "controller.rho=6" style overrides, applied to the parsed document before
 // validation so that they obey exactly the same rules as the file.
 struct Override {
-  std::string key;    // dotted path; array elements by 0-based index: joints.1.min
+  std::string key;    // dotted path; joints from 1 (joints.2.min is q2's), other arrays from 0
   std::string value;  // TOML value text: 6, -1.5, true, "circle", [1, 2]
 };
 

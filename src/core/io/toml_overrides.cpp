@@ -69,16 +69,31 @@ toml::table parse_value(const Target& t, const std::string& value) {
   }
 }
 
+// The index component names in the array at walked, checked: the joints
+// count from 1 (joints.1 is q1's), every other array from 0.
+void check_index(const Target& t, const std::string& walked, const std::string& component,
+                 const std::optional<std::size_t>& index, std::size_t size) {
+  const bool from_one = counts_from_one(walked);
+  const std::string range =
+      size == 0 ? std::string("none")
+                : walked + "." + element_key(walked, 0) + " to " + walked + "." + element_key(walked, size - 1);
+  if (from_one && component == "0") {
+    fail(t, "'" + walked + ".0' names no joint: joints count from 1, as q1 .. qn do; the first joint is '" + walked +
+                ".1' (" + std::to_string(size) + " joints: " + range + ")");
+  }
+  if (!index) fail(t, "'" + walked + "' is an array: expected an index, not '" + component + "'");
+  if (*index >= size) {
+    fail(t, "index " + component + " is out of range: '" + walked + "' has " + std::to_string(size) + " entries (" +
+                range + ")");
+  }
+}
+
 // One step down from node (at dotted path walked) to component, creating a
 // table when it is missing.
 toml::node& descend(const Target& t, toml::node& node, const std::string& component, const std::string& walked) {
   if (toml::array* array = node.as_array()) {
-    const std::optional<std::size_t> index = parse_index(component);
-    if (!index) fail(t, "'" + walked + "' is an array: expected an index, not '" + component + "'");
-    if (*index >= array->size()) {
-      fail(t, "index " + component + " is out of range: '" + walked + "' has " + std::to_string(array->size()) +
-                  " entries");
-    }
+    const std::optional<std::size_t> index = element_index(walked, component);
+    check_index(t, walked, component, index, array->size());
     return *array->get(*index);
   }
   toml::table* table = node.as_table();
@@ -90,11 +105,8 @@ toml::node& descend(const Target& t, toml::node& node, const std::string& compon
 void put_leaf(const Target& t, toml::node& parent, const std::string& leaf, const std::string& walked,
               toml::node&& value) {
   if (toml::array* array = parent.as_array()) {
-    const std::optional<std::size_t> index = parse_index(leaf);
-    if (!index || *index >= array->size()) {
-      fail(t,
-           "'" + leaf + "' is not an index of '" + walked + "' (it has " + std::to_string(array->size()) + " entries)");
-    }
+    const std::optional<std::size_t> index = element_index(walked, leaf);
+    check_index(t, walked, leaf, index, array->size());
     array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(*index), std::move(value));
     return;
   }

@@ -1,5 +1,7 @@
-// Dotted scenario keys ("controller.rho", "joints.1.min": array elements by
-// 0-based index) and their lookup in a parsed TOML document.
+// Dotted scenario keys ("controller.rho", "joints.1.min") and their lookup in
+// a parsed TOML document. Array elements go by index: the joints count from
+// 1, as q1 .. qn do (joints.1 is the first joint, joints.3.max is q3's);
+// every other array (robots, path points, rows of A) counts from 0.
 #pragma once
 
 #include <toml++/toml.h>
@@ -17,6 +19,16 @@ std::vector<std::string> split_key(std::string_view dotted);
 
 // "3" -> 3; anything but decimal digits -> nullopt.
 std::optional<std::size_t> parse_index(std::string_view component);
+
+// Whether the array at dotted path array_path counts its elements from 1 in
+// keys: the per-joint arrays ("joints", "robots.0.joints",
+// "controller.u_q_max"), as q1 .. qn do.
+bool counts_from_one(std::string_view array_path);
+// The 0-based element that component names in the array at array_path;
+// nullopt when it names none (not an index, or 0 where counting from 1).
+std::optional<std::size_t> element_index(std::string_view array_path, std::string_view component);
+// The key component that names element i (0-based) of the array at array_path.
+std::string element_key(std::string_view array_path, std::size_t i);
 
 // The node at dotted or, when it is absent, its deepest existing ancestor
 // other than the root; nullptr when there is neither. Used to point messages

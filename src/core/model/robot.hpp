@@ -29,6 +29,15 @@ struct Joint {
   bool has_max() const { return max < std::numeric_limits<double>::infinity(); }
 };
 
+// The scenario key of joint i (0-based here, as joints[] is): "joints.1" for
+// q1. Keys count the joints from 1, as the paper, the panel and the trace
+// do (core/io/toml_path.hpp reads them).
+inline std::string joint_key(int i) {
+  std::string key = "joints.";  // appended: GCC 12 warns (-Wrestrict) at "joints." + to_string
+  key += std::to_string(i + 1);
+  return key;
+}
+
 // parent[i] for a serial chain: each joint sits at the end of the one before.
 constexpr std::array<int, kMaxJoints> serial_parents() {
   std::array<int, kMaxJoints> p{};

@@ -25,19 +25,19 @@ std::string fix_value_text(const Fix& f) {
 
 namespace {
 
-// "joints.3.max" -> {3, "max"}; nullopt for anything else.
+// "joints.3.max" -> {2, "max"} (joint 3, 0-based); nullopt for anything else.
 struct JointKey {
   int joint;
   std::string field;
 };
-std::optional<JointKey> joint_key(const std::string& key, int n) {
+std::optional<JointKey> parse_joint_key(const std::string& key, int n) {
   const std::string prefix = "joints.";
   if (key.rfind(prefix, 0) != 0) return std::nullopt;
   const std::size_t dot = key.find('.', prefix.size());
   if (dot == std::string::npos || dot == prefix.size()) return std::nullopt;
   const std::string index = key.substr(prefix.size(), dot - prefix.size());
   if (index.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-  const int i = std::atoi(index.c_str());
+  const int i = std::atoi(index.c_str()) - 1;  // keys count joints from 1 (core/model/robot.hpp)
   if (i < 0 || i >= n) return std::nullopt;
   return JointKey{i, key.substr(dot + 1)};
 }
@@ -97,7 +97,7 @@ std::optional<double> key_value(const ConditionInputs& in, const std::string& ke
       }
     }
   }
-  const std::optional<JointKey> j = joint_key(key, in.robot.n);
+  const std::optional<JointKey> j = parse_joint_key(key, in.robot.n);
   if (!j) return std::nullopt;
   const Joint& joint = in.robot.joints[j->joint];
   if (j->field == "min" && joint.has_min()) return joint.min;
@@ -123,7 +123,7 @@ bool set_key_value(ConditionInputs& in, const std::string& key, double value) {
         return true;
     }
   }
-  const JointKey j = *joint_key(key, in.robot.n);
+  const JointKey j = *parse_joint_key(key, in.robot.n);
   Joint& joint = in.robot.joints[j.joint];
   if (j.field == "min") joint.min = value;
   if (j.field == "max") joint.max = value;
@@ -142,7 +142,7 @@ std::vector<std::string> condition_keys(const Condition& c, const ConditionInput
   all.insert(all.end(), c.related.begin(), c.related.end());
   for (const std::string& k : all) {
     if (k == "joints.q_star" || k == "joints.q0") {
-      for (int i = 0; i < in.robot.n; ++i) add("joints." + std::to_string(i) + k.substr(6));
+      for (int i = 0; i < in.robot.n; ++i) add(joint_key(i) + k.substr(6));
     } else {
       add(k);
     }

@@ -29,8 +29,8 @@ ConditionInputs condition_inputs(const Scenario& s);
 ConditionInputs condition_inputs(const RobotSpec& robot, const SimParams& sim);
 
 // A numeric or true/false key's value in `in` ("controller.rho_switch",
-// "controller.u_q_max" when every joint has the same, "joints.1.max",
-// "joints.0.q_star", "joints.2.q0", "sim.dt"); nullopt for a key this
+// "controller.u_q_max" when every joint has the same, "joints.2.max",
+// "joints.1.q_star", "joints.3.q0", "sim.dt"); nullopt for a key this
 // cannot read (constraints, a per-joint rate that differs).
 std::optional<double> key_value(const ConditionInputs& in, const std::string& key);
 // `in` with key set to value; false (in unchanged) for a key key_value
@@ -48,9 +48,9 @@ std::vector<std::string> condition_keys(const Condition& c, const ConditionInput
 std::vector<Fix> suggest_fixes(const ConditionInputs& in, const Condition& failed);
 
 // The refusal's words for people, after its rule and numbers: "joint 2
-// (prismatic, joints.1): MEANING Any one of these passes:
+// (prismatic, joints.2): MEANING Any one of these passes:
 // controller.eps_e_switch <= 0.197, controller.delta_m_switch <= 0.047
-// (default 0.05), joints.1.max >= 0.803." written(key): whether the user
+// (default 0.05), joints.2.max >= 0.803." written(key): whether the user
 // gave the key (else its value is marked as the default in force); prefix
 // goes before each key ("robots.0." in a cooperative file).
 std::string condition_advice(const Condition& c, const std::vector<Fix>& fixes,

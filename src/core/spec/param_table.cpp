@@ -124,7 +124,7 @@ std::vector<Condition> check_param_values(const ControllerParams& c, int n_joint
     if (p.controller_number) check(p.key(), c.*p.controller_number);
     if (p.joint_numbers) {
       const VecQ& v = c.*p.joint_numbers;
-      for (int i = 0; i < n_joints && i < v.size(); ++i) check(p.key() + "." + std::to_string(i), v[i]);
+      for (int i = 0; i < n_joints && i < v.size(); ++i) check(p.key() + "." + std::to_string(i + 1), v[i]);
     }
   }
   return out;

@@ -52,10 +52,9 @@ RunSpec load_sweep_base(const SweepSpec& spec) {
     const std::string of_robot = base.cooperative() ? " of robot " + std::to_string(r) : "";
     for (int i = 0; i < robot.n; ++i) {
       const Joint& j = robot.joints[i];
-      const std::string name =
-          "joint " + std::to_string(i + 1) + of_robot + " (" + prefix + "joints." + std::to_string(i) + ")";
+      const std::string name = "joint " + std::to_string(i + 1) + of_robot + " (" + prefix + joint_key(i) + ")";
       if (j.type == JointType::Prismatic && j.has_min() != j.has_max()) {
-        throw InputError(prefix + "joints." + std::to_string(i),
+        throw InputError(prefix + joint_key(i),
                          name + ": a sweep draws a prismatic joint between its limits, so it needs both min and max");
       }
       if (j.has_min() && j.has_max() && !(j.max - j.min > 2 * spec.draw.margin)) {
@@ -124,7 +123,11 @@ std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
   const std::string text = run_to_toml(base);
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   // The hash, not the path: shards on other machines may keep the file elsewhere.
-  std::string id = "# mmsim-headless sweep: scenario_hash=" + std::string(hash) +
+  // joint_keys=from_1: its --vary and --set keys count the joints from 1
+  // (core/model/robot.hpp); a file written when they counted from 0 has no
+  // such word, and so is refused by --resume and sweep-merge, not read with
+  // every joint key shifted by one.
+  std::string id = "# mmsim-headless sweep: joint_keys=from_1 scenario_hash=" + std::string(hash) +
                    " samples=" + std::to_string(spec.samples) + " seed=" + std::to_string(spec.seed) +
                    " duration=" + (spec.duration ? exact_number(*spec.duration) : std::string("scenario")) +
                    " margin=" + exact_number(spec.draw.margin) +

@@ -10,7 +10,7 @@ namespace mm {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string key, const std::string& message) : std::runtime_error(message), key_(std::move(key)) {}
-  // Dotted key path, e.g. "controller.rho_switch" or "joints.1.min".
+  // Dotted key path, e.g. "controller.rho_switch" or "joints.2.min".
   const std::string& key() const { return key_; }
 
  private:

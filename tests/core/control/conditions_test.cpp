@@ -169,29 +169,29 @@ INSTANTIATE_TEST_SUITE_P(
                "dtau_run",
                "the transition"},
         Broken{"q_star_singular",
-               {{"joints.1.q_star", "0.0"}, {"joints.2.q_star", "0.0"}},
-               "joints.2.q_star",
+               {{"joints.2.q_star", "0.0"}, {"joints.3.q_star", "0.0"}},
+               "joints.3.q_star",
                "||J^+(q*)|| < rho'",
                Severity::Error,
                "q_star_jpinv",
                "q*"},
         Broken{"q_star_limit",
-               {{"joints.1.q_star", "2.0"}},
-               "joints.1.q_star",
+               {{"joints.2.q_star", "2.0"}},
+               "joints.2.q_star",
                "d(q*, F^c) > eps^e'",
                Severity::Error,
                "q_star_limits",
-               "joint 2 (revolute, joints.1)",
+               "joint 2 (revolute, joints.2)",
                "dwell_distance"},
         // The ball about q* clears eps^e' by less than the e-law travel:
         // d(q*) = 0.25, 0.25 - 0.05 - 0.026 * 2 = 0.148 <= 0.15.
         Broken{"dwell_d",
-               {{"joints.1.min", "1.25"}},
-               "joints.1.min",
+               {{"joints.2.min", "1.25"}},
+               "joints.2.min",
                "dwell time in e",
                Severity::Error,
                "dwell_distance",
-               "joint 2 (revolute, joints.1)"},
+               "joint 2 (revolute, joints.2)"},
         // 0.594 - 0.05 - 0.026 * 20 = 0.024 <= 0.15.
         Broken{"dwell_d_speed",
                {{"controller.u_q_max", "20.0"}},
@@ -199,25 +199,25 @@ INSTANTIATE_TEST_SUITE_P(
                "dwell time in e",
                Severity::Error,
                "dwell_distance",
-               "joint 2 (revolute, joints.1)"},
+               "joint 2 (revolute, joints.2)"},
         Broken{"delta_p", {{"controller.delta_p", "5"}}, "controller.delta_p", "p exit reachable", Severity::Warning},
         Broken{"q0_eps",
-               {{"joints.1.q0", "2.06"}},
-               "joints.1.q0",
+               {{"joints.2.q0", "2.06"}},
+               "joints.2.q0",
                "(11) holds from t = 0",
                Severity::Error,
                "q0_eps_e",
-               "joint 2 (revolute, joints.1)"},
+               "joint 2 (revolute, joints.2)"},
         // The predicted distance rule ends e at d = eps^e + dtau^t U = 0.45,
         // q*'s distance on both sides: an e interval of 7 ms ran before
         // it was an error (docs/controller.md, "Dwell time in e").
         Broken{"dwell_predicted",
-               {{"joints.1.min", "1.05"}, {"joints.1.max", "1.95"}, {"controller.dtau_t", "0.2"}},
+               {{"joints.2.min", "1.05"}, {"joints.2.max", "1.95"}, {"controller.dtau_t", "0.2"}},
                "controller.dtau_t",
                "max(eps^e', eps^e + dtau^t U_i)",
                Severity::Error,
                "dwell_distance",
-               "joint 2 (revolute, joints.1)"}),
+               "joint 2 (revolute, joints.2)"}),
     [](const ::testing::TestParamInfo<Broken>& i) { return std::string(i.param.name); });
 
 // Each limit plane travels at its own joint's bound: a fast q1, which has
@@ -352,7 +352,7 @@ TEST(Conditions, AStartOutsideTheLimitsFailsAloneAndItsFixPasses) {
   for (const Condition& c : all) {
     if (c.id == "q0_inside") {
       EXPECT_FALSE(c.ok);
-      EXPECT_EQ(c.about, "joint 2 (revolute, joints.1)");
+      EXPECT_EQ(c.about, "joint 2 (revolute, joints.2)");
       for (const Fix& f : suggest_fixes(in, c)) {
         ConditionInputs t = in;
         set_key_value(t, f.key, f.to);

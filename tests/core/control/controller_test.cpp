@@ -22,7 +22,7 @@ TEST(InitialMode, IsEWhenTheArmIsWellConditioned) { EXPECT_EQ(first_mode(load_sc
 
 TEST(InitialMode, IsMWhenSwitchingConditionTwelveHoldsAtStart) {
   // q3 close to 0 stretches the 3R arm: ||J^+|| >= rho' at t = 0.
-  Scenario sc = load_scenario_arg("paper_3r", {{"joints.1.q0", "0.02"}, {"joints.2.q0", "0.02"}});
+  Scenario sc = load_scenario_arg("paper_3r", {{"joints.2.q0", "0.02"}, {"joints.3.q0", "0.02"}});
   Kinematics k;
   compute_kinematics(sc.robot, sc.initial, k);
   ASSERT_GE(k.jpinv(), sc.controller.rho_switch);
@@ -33,7 +33,7 @@ TEST(InitialMode, IsMWhenSwitchingConditionTwelveHoldsAtStart) {
 TEST(InitialMode, IsPWhenAlsoAlignIsSmall) {
   // Stretched arm pointing sideways: (12) and (17) both hold.
   Scenario sc =
-      load_scenario_arg("paper_3r", {{"joints.0.q0", "1.5707963"}, {"joints.1.q0", "0.02"}, {"joints.2.q0", "0.02"}});
+      load_scenario_arg("paper_3r", {{"joints.1.q0", "1.5707963"}, {"joints.2.q0", "0.02"}, {"joints.3.q0", "0.02"}});
   Kinematics k;
   compute_kinematics(sc.robot, sc.initial, k);
   ASSERT_LE(std::abs(k.align), sc.controller.eps_m_switch);

@@ -182,7 +182,7 @@ y = 0.8
 )";
 
 Scenario folded_robot(bool prismatic) {
-  return prismatic ? load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}})
+  return prismatic ? load_scenario_arg("pr_arm", {{"joints.2.min", "-0.5"}, {"joints.2.q0", "0.0"}})
                    : load_scenario_text(kFolded2R, "folded_2r");
 }
 

@@ -224,7 +224,7 @@ TEST(ScenarioLoader, TreesFromParentAndEeTips) {
   EXPECT_EQ(r.tree.subtree[1], 0.5);  // a shoulder, one
   // The right arm moved onto the left upper arm's end and the op point on
   // its hand alone: all the weight there, none below the left elbow.
-  const Scenario one = load_scenario_arg("dual_arm", {{"joints.3.parent", "2"}, {"ee.tips", "[5]"}});
+  const Scenario one = load_scenario_arg("dual_arm", {{"joints.4.parent", "2"}, {"ee.tips", "[5]"}});
   EXPECT_EQ(one.robot.tree.tip[4], 1.0);
   EXPECT_EQ(one.robot.tree.subtree[1], 1.0);
   EXPECT_EQ(one.robot.tree.subtree[2], 0.0);
@@ -235,6 +235,11 @@ TEST(ScenarioLoader, ControllerJointRatesAsArray) {
   EXPECT_DOUBLE_EQ(s.controller.u_q_max[0], 1.0);
   EXPECT_DOUBLE_EQ(s.controller.u_q_max[1], 1.5);
   EXPECT_DOUBLE_EQ(s.controller.u_q_max[2], 0.5);  // the joint's own setting
+  // Its elements are named as the joints are, from 1: .2 is q2's rate.
+  const Scenario two =
+      load(replaced(kBase, "rho = 5.0", "rho = 5.0\nu_q_max = [1.0, 1.5, 3.0]"), {"controller.u_q_max.2=2.5"});
+  EXPECT_DOUBLE_EQ(two.controller.u_q_max[0], 1.0);
+  EXPECT_DOUBLE_EQ(two.controller.u_q_max[1], 2.5);
 }
 
 TEST(ScenarioLoader, PropsWallsAndBody) {
@@ -313,21 +318,21 @@ const BadCase kBadCases[] = {
     {"dt_zero", "dt = 0.001", "dt = 0.0", "sim.dt", "dt = 0.0", "must be > 0"},
     {"negative_duration", "duration = 10.0", "duration = -1.0", "sim.duration", "duration", "must be > 0"},
     {"negative_gain", "rho = 5.0", "rho = 5.0\nk_m = -1", "controller.k_m", "k_m", "must be > 0"},
-    {"min_above_max", "min = -2.0", "min = 2.5", "joints.1.min", "min = 2.5", "< max = 2"},
-    {"q0_outside_limits", "q0 = 0.5", "q0 = 2.5", "joints.1.q0", "q0 = 2.5", "outside [min, max] = [-2, 2] of joint 2"},
-    {"q_star_outside_limits", "q_star = 0.4", "q_star = -3.0", "joints.1.q_star", "q_star", "outside"},
+    {"min_above_max", "min = -2.0", "min = 2.5", "joints.2.min", "min = 2.5", "< max = 2"},
+    {"q0_outside_limits", "q0 = 0.5", "q0 = 2.5", "joints.2.q0", "q0 = 2.5", "outside [min, max] = [-2, 2] of joint 2"},
+    {"q_star_outside_limits", "q_star = 0.4", "q_star = -3.0", "joints.2.q_star", "q_star", "outside"},
     {"prismatic_first_joint", "type = \"revolute\"\nlength = 0.7", "type = \"prismatic\"\nlength = 0.7",
-     "joints.0.type", "type = \"prismatic\"\nlength = 0.7", "must be revolute"},
-    {"limits_on_joint_1", "length = 0.7", "length = 0.7\nmax = 1.0", "joints.0.max", "max = 1.0",
+     "joints.1.type", "type = \"prismatic\"\nlength = 0.7", "must be revolute"},
+    {"limits_on_joint_1", "length = 0.7", "length = 0.7\nmax = 1.0", "joints.1.max", "max = 1.0",
      "q1 is unconstrained"},
-    {"prismatic_without_limits", "max = 1.2\n", "", "joints.2.max", "[[joints]]\ntype = \"prismatic\"",
+    {"prismatic_without_limits", "max = 1.2\n", "", "joints.3.max", "[[joints]]\ntype = \"prismatic\"",
      "needs both min and max"},
-    {"joint_without_type", "type = \"revolute\"\nlength = 0.5", "length = 0.5", "joints.1.type",
+    {"joint_without_type", "type = \"revolute\"\nlength = 0.5", "length = 0.5", "joints.2.type",
      "[[joints]]\nlength = 0.5", "missing"},
-    {"unknown_joint_type", "type = \"prismatic\"", "type = \"spherical\"", "joints.2.type", "spherical",
+    {"unknown_joint_type", "type = \"prismatic\"", "type = \"spherical\"", "joints.3.type", "spherical",
      "\"revolute\" or \"prismatic\""},
-    {"negative_length", "length = 0.5", "length = -0.5", "joints.1.length", "length = -0.5", ">= 0"},
-    {"unknown_joint_key", "length = 0.5", "lenght = 0.5", "joints.1.lenght", "lenght", "did you mean 'length'?"},
+    {"negative_length", "length = 0.5", "length = -0.5", "joints.2.length", "length = -0.5", ">= 0"},
+    {"unknown_joint_key", "length = 0.5", "lenght = 0.5", "joints.2.lenght", "lenght", "did you mean 'length'?"},
     {"no_joints", kJoint0 + kJoint1 + kJoint2, "", "joints", "", "missing"},
     {"nine_joints", kJoint2,
      kJoint2 + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint + kExtraJoint, "joints", "",
@@ -402,7 +407,7 @@ TEST(ScenarioOverrides, MalformedArgumentsAreRejected) {
 }
 
 TEST(ScenarioOverrides, ChangeValues) {
-  const Scenario s = load(kBase, {"controller.rho=6", "joints.1.min=-1.5", "sim.tolerance=0.01"});
+  const Scenario s = load(kBase, {"controller.rho=6", "joints.2.min=-1.5", "sim.tolerance=0.01"});
   EXPECT_DOUBLE_EQ(s.controller.rho, 6.0);
   EXPECT_DOUBLE_EQ(s.robot.joints[1].min, -1.5);
   EXPECT_DOUBLE_EQ(s.sim.tolerance, 0.01);
@@ -427,8 +432,10 @@ TEST(ScenarioOverrides, ErrorsNameTheArgument) {
       {"controller.rho=abc", "controller.rho", "= \"abc\": expected a number"},
       {"controller.rho=[1,", "controller.rho", "not a TOML value"},
       {"sim.dt=-1", "sim.dt", "= -1: must be > 0"},
-      {"joints.5.min=-1", "joints.5.min", "index 5 is out of range"},
-      {"joints.1.min=3", "joints.1.min", "< max = 2"},
+      {"joints.6.min=-1", "joints.6.min", "index 6 is out of range: 'joints' has 3 entries (joints.1 to joints.3)"},
+      {"joints.0.min=-1", "joints.0.min", "the first joint is 'joints.1' (3 joints: joints.1 to joints.3)"},
+      {"joints.2.min=3", "joints.2.min", "< max = 2"},
+      {"controller.u_q_max=[1,2,-3]", "controller.u_q_max.3", "= -3: must be > 0"},
       {"controller.rho.x=1", "controller.rho.x", "is a value"},
   };
   for (const Case& c : cases) {

@@ -108,7 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, RoundTrip,
 // link, the op point on one hand) is written with its parents and tips and
 // reads back as the same tree; a chain is written without either key.
 TEST(RoundTripTree, ParentsAndTipsFromSetReadBack) {
-  const Scenario a = load_scenario_arg("dual_arm", {{"joints.3.parent", "2"}, {"ee.tips", "[5]"}});
+  const Scenario a = load_scenario_arg("dual_arm", {{"joints.4.parent", "2"}, {"ee.tips", "[5]"}});
   ASSERT_EQ(a.robot.parent[3], 1);
   ASSERT_EQ(a.robot.ee_tips, 1u << 4);
   const std::string text = scenario_to_toml(a);

@@ -70,7 +70,7 @@ TEST(RobotMonitor, ReportsElevenInEveryMode) {
 // limit, m brings the arm back to q*, again). The monitor counts the
 // cycles, the progress per e interval and the shortest e interval after m.
 std::vector<Override> inchworm(const std::string& delta_m) {
-  return {{"joints.1.min", "1.0"}, {"joints.1.max", "2.0"}, {"target.x", "-4"},
+  return {{"joints.2.min", "1.0"}, {"joints.2.max", "2.0"}, {"target.x", "-4"},
           {"target.y", "3"},       {"sim.duration", "60"},  {"controller.delta_m_switch", delta_m}};
 }
 
@@ -144,7 +144,7 @@ TEST(RobotMonitor, AnEIntervalShorterThanItsBoundIsABreach) {
 // the dwell bound assumes: q2 starts 0.151 from its limit and heads for
 // it, so e ends at once, within its first steps, and that is no breach.
 TEST(RobotMonitor, TheFirstEIntervalFromQ0IsExemptFromTheDwellBound) {
-  Simulation sim(load_scenario_arg("paper_3r", {{"joints.1.q0", "1.943"}, {"joints.1.max", "2.0944"}}));
+  Simulation sim(load_scenario_arg("paper_3r", {{"joints.2.q0", "1.943"}, {"joints.2.max", "2.0944"}}));
   RobotMonitor m;
   m.observe(sim);
   double first_e_end = -1.0;

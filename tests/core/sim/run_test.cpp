@@ -155,7 +155,7 @@ TEST(TransportRun, FasterPathAndEarlierSwitchesKeepTheGrasp) {
 // so its m stretches run into p (the platform turns about the first joint):
 // the EE hold in p and the grasp hold all the same, and the run converges.
 TEST(TransportRun, PlatformTurnsInPKeepTheGrasp) {
-  const RunSpec scenario = load("coop_bar", {parse_override("robots.0.joints.0.q_star=0.4")});
+  const RunSpec scenario = load("coop_bar", {parse_override("robots.0.joints.1.q_star=0.4")});
   const RunResult r = run_checked(scenario, 120.0);
   EXPECT_GT(r.p_steps, 0) << "p never ran";
   EXPECT_LE(r.max_stretch, 1e-3);

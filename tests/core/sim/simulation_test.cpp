@@ -293,7 +293,7 @@ TEST(LiveEdits, NewTargetIsReachedWithoutViolations) {
 // its exit with the configured thresholds (docs/controller.md, "Folded arms and p"); the effective eps^m'
 // keeps both p and m moving, and the run converges with every guarantee.
 TEST(FoldedArm, ConvergesWithoutStickingInP) {
-  Scenario sc = load_scenario_arg("", {{"joints.1.q0", "2.0"}, {"joints.2.q0", "2.0"}});
+  Scenario sc = load_scenario_arg("", {{"joints.2.q0", "2.0"}, {"joints.3.q0", "2.0"}});
   sc.sim.duration = 60.0;
   Kinematics k0;
   compute_kinematics(sc.robot, sc.initial, k0);
@@ -379,7 +379,7 @@ class FZero : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FZero, FoldedStartUnfoldsWithTheEndEffectorHeld) {
   const bool prismatic = GetParam();
-  const Scenario sc = prismatic ? load_scenario_arg("pr_arm", {{"joints.1.min", "-0.5"}, {"joints.1.q0", "0.0"}})
+  const Scenario sc = prismatic ? load_scenario_arg("pr_arm", {{"joints.2.min", "-0.5"}, {"joints.2.q0", "0.0"}})
                                 : load_scenario_text(kFolded2R, "folded_2r");
   Simulation sim(sc);
   ASSERT_LT(sim.kinematics().f_norm(), 1e-12);

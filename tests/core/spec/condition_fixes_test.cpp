@@ -118,9 +118,9 @@ TEST(ConditionFixes, TheTextNamesDefaultsAndTheDirection) {
   EXPECT_EQ(fix_text(flag, false), "controller.predictive_switch = false (default true)");
   EXPECT_EQ(fix_text({"sim.dt", 0.01, 0.002, false}, true, "robots.1."), "sim.dt <= 0.002");
   EXPECT_TRUE(fixable_key("controller.rho"));
-  EXPECT_TRUE(fixable_key("joints.2.q_star"));
-  EXPECT_FALSE(fixable_key("joints.2.max"));
-  EXPECT_FALSE(fixable_key("joints.2.q0"));
+  EXPECT_TRUE(fixable_key("joints.3.q_star"));
+  EXPECT_FALSE(fixable_key("joints.3.max"));
+  EXPECT_FALSE(fixable_key("joints.3.q0"));
   EXPECT_FALSE(fixable_key("sim.dt"));
 }
 
@@ -129,7 +129,7 @@ TEST(ConditionFixes, TheTextNamesDefaultsAndTheDirection) {
 // below it, and both are clamped by the dwell rule) the plan still keeps
 // its changes to the controller and q*.
 TEST(ConditionFixes, AStartOnALimitIsFixedOnlyThroughTheController) {
-  const Scenario sc = load_scenario_arg("paper_3r", {{"joints.1.q0", "2.06"}}, LoadFor::Check);
+  const Scenario sc = load_scenario_arg("paper_3r", {{"joints.2.q0", "2.06"}}, LoadFor::Check);
   const FixPlan plan = plan_fix(condition_inputs(sc));
   ASSERT_TRUE(plan.fixed);
   ASSERT_EQ(plan.changes.size(), 1u);

@@ -108,7 +108,7 @@ TEST(ParamTable, LiveValuesAreCheckedByTheLoadersRule) {
     EXPECT_EQ(b.rule, kParamNumberRule);
     keys.insert(b.key);
   }
-  EXPECT_EQ(keys, (std::set<std::string>{"controller.k_e", "controller.u_q_max.1", "controller.dtau_t"}));
+  EXPECT_EQ(keys, (std::set<std::string>{"controller.k_e", "controller.u_q_max.2", "controller.dtau_t"}));
 }
 
 TEST(ParamTable, UnknownControllerKeysAreRefusedWithTheClosestRow) {

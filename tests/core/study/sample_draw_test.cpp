@@ -77,8 +77,8 @@ TEST(SampleDraw, ATransportSampleStartsEveryEEOnItsGraspPoint) {
 TEST(SampleDraw, ATransportsDrawnKeysAreRefused) {
   EXPECT_TRUE(is_drawn_key("robots.0.platform.x"));
   EXPECT_TRUE(is_drawn_key("robots.12.platform.theta"));
-  EXPECT_TRUE(is_drawn_key("robots.1.joints.2.q0"));
-  EXPECT_FALSE(is_drawn_key("robots.1.joints.2.min"));
+  EXPECT_TRUE(is_drawn_key("robots.1.joints.3.q0"));
+  EXPECT_FALSE(is_drawn_key("robots.1.joints.3.min"));
   EXPECT_FALSE(is_drawn_key("robots.1.controller.rho_switch"));
   EXPECT_FALSE(is_drawn_key("robots.1.grasp"));
   EXPECT_FALSE(is_drawn_key("robots.0.platform.joint_offset"));  // the body, not the start
@@ -159,10 +159,10 @@ TEST(SampleDraw, LinearConstraintsHoldWithTheMargin) {
   // q2 + q3 <= 0.5 cuts off a large part of the box.
   const Scenario base = load_scenario_arg("paper_3r", {{"constraints.A", "[[0.0, 1.0, 1.0]]"},
                                                        {"constraints.b", "[0.5]"},
-                                                       {"joints.1.q0", "0.0"},
                                                        {"joints.2.q0", "0.0"},
-                                                       {"joints.1.q_star", "0.8"},
-                                                       {"joints.2.q_star", "-1.0"}});
+                                                       {"joints.3.q0", "0.0"},
+                                                       {"joints.2.q_star", "0.8"},
+                                                       {"joints.3.q_star", "-1.0"}});
   int box_draws_outside = 0;
   for (std::uint64_t i = 0; i < 500; ++i) {
     const Scenario s = drawn(base, 3, i);
@@ -191,7 +191,7 @@ TEST(Vary, ParsesAndRefuses) {
   EXPECT_EQ(r.lo, 3.0);
   EXPECT_EQ(r.hi, 4.5);
   for (const char* bad : {"controller.rho_switch", "controller.rho_switch=3", "=1:2", "controller.rho_switch=a:2",
-                          "controller.rho_switch=4:3", "controller.rho_switch=1:inf", "joints.1.q0=0:1",
+                          "controller.rho_switch=4:3", "controller.rho_switch=1:inf", "joints.2.q0=0:1",
                           "platform.theta=0:1", "target.x=0:1"}) {
     EXPECT_THROW(parse_vary(bad), InputError) << bad;
   }
