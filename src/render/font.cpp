@@ -38,21 +38,35 @@ const ImFontGlyph* glyph(const ImFont* font, unsigned cp) {
   return font->FindGlyph(static_cast<ImWchar>(cp <= 0xFFFF ? cp : '?'));
 }
 
-// ASCII and Latin-1, then every character of the notation: pairs of
-// first and last code points, 0-terminated. The atlas reads them when it
-// is built, so they live for the program.
+// Glyph ranges of text, and of ASCII and Latin-1 before it if asked: pairs
+// of first and last code points, 0-terminated, that the atlas reads when
+// it is built.
+ImVector<ImWchar> ranges_of(std::string_view text, bool with_latin1) {
+  ImFontGlyphRangesBuilder b;
+  if (with_latin1) b.AddRanges(ImFontAtlas().GetGlyphRangesDefault());
+  b.AddText(text.data(), text.data() + text.size());
+  ImVector<ImWchar> out;
+  b.BuildRanges(&out);
+  return out;
+}
+
+// Built once, they live for the program.
 const ImWchar* glyph_ranges() {
-  static const ImVector<ImWchar> ranges = [] {
-    ImFontGlyphRangesBuilder b;
-    b.AddRanges(ImFontAtlas().GetGlyphRangesDefault());
-    const std::string_view text = scene::notation_glyphs();
-    b.AddText(text.data(), text.data() + text.size());
-    ImVector<ImWchar> out;
-    b.BuildRanges(&out);
-    return out;
-  }();
+  static const ImVector<ImWchar> ranges = ranges_of(scene::notation_glyphs(), true);
   return ranges.Data;
 }
+const ImWchar* superscript_ranges() {
+  static const ImVector<ImWchar> ranges = ranges_of(scene::notation_superscripts(), false);
+  return ranges.Data;
+}
+
+// The superscripts are baked from the same font at kSuperscriptScale times
+// the text's size and moved down by kSuperscriptDrop of it: DejaVu draws
+// them about a third of the size high (a 3 px 'e' in 13 px text); so baked,
+// ᵉ is about 5 px tall at 13 px, its top at the capitals' and its foot above
+// the lower-case letters' middle, so that it still reads as raised.
+constexpr float kSuperscriptScale = 1.4f;
+constexpr float kSuperscriptDrop = 0.18f;
 
 // The file's bytes in ImGui's allocator (the atlas owns and frees them);
 // nullptr if it cannot be read.
@@ -85,7 +99,18 @@ ImFont* add_notation_font(ImFontAtlas& atlas, float size_px, bool mono) {
     const std::string path = scene::font_file(mono);
     int size = 0;
     if (void* data = read_font_file(path, size)) {
-      if (ImFont* f = atlas.AddFontFromMemoryTTF(data, size, size_px, &config, glyph_ranges())) return f;
+      if (ImFont* f = atlas.AddFontFromMemoryTTF(data, size, size_px, &config, glyph_ranges())) {
+        ImFontConfig sup = config;
+        sup.MergeMode = true;
+        sup.SizePixels = size_px * kSuperscriptScale;
+        sup.GlyphOffset.y = std::round(size_px * kSuperscriptDrop);
+        int sup_size = 0;
+        // A second copy: the atlas owns and frees each input's bytes.
+        if (void* sup_data = read_font_file(path, sup_size)) {
+          atlas.AddFontFromMemoryTTF(sup_data, sup_size, sup.SizePixels, &sup, superscript_ranges());
+        }
+        return f;
+      }
     }
     std::cerr << "note: font '" << path << "' did not load: symbols are drawn in ASCII (rho', eps_e')\n";
     scene::set_notation(scene::Notation::Ascii);

@@ -55,9 +55,11 @@ std::string font_file(bool mono) {
 }
 
 std::string_view notation_glyphs() {
-  // Greek of the paper, the superscript letters, ‖ ⁺ ± − ≤ ≥ → ✓ ✗ ↺ and ·.
-  return "αβγδεζηθικλμνξοπρστυφχψωΔΣΩ ᵉᵐᵖᵗᶜᵃ⁺⁻ ‖−≤≥→←↺✓✗·";
+  // Greek of the paper, ‖ − ≤ ≥ → ← ↺ ✓ ✗ and ·.
+  return "αβγδεζηθικλμνξοπρστυφχψωΔΣΩ ‖−≤≥→←↺✓✗·";
 }
+
+std::string_view notation_superscripts() { return "ᵉᵐᵖᵗᶜᵃ⁺⁻"; }
 
 std::string superscripted(std::string_view symbol) {
   std::string out;

@@ -28,9 +28,14 @@ inline bool unicode_notation() { return notation() == Notation::Unicode; }
 // /usr/share/fonts/truetype/dejavu.
 std::string font_file(bool mono);
 
-// Every character beyond Latin-1 that drawn text uses, as UTF-8: the
-// glyph ranges a font atlas bakes besides ASCII and Latin-1.
+// Every character beyond Latin-1 that drawn text uses, as UTF-8, but the
+// superscripts: the glyph ranges a font atlas bakes besides ASCII and
+// Latin-1.
 std::string_view notation_glyphs();
+// The superscript letters and signs (ᵉ ᵐ ᵖ ᵗ ᶜ ᵃ ⁺ ⁻). A font draws them at
+// about a third of its size, 3 px tall in 13 px text, where εᵉ' and εᵐ'
+// cannot be told apart; the atlas bakes them larger (render/font.cpp).
+std::string_view notation_superscripts();
 
 // The table writes a superscript letter as ^x (ε^e'); drawn text and the
 // docs use the superscript glyph (εᵉ'). Other text is left as it is.
