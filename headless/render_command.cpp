@@ -183,7 +183,9 @@ int render_command(const std::vector<std::string>& argv) {
   std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
   for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
   const scene::Camera camera = frame_camera(run, opt.width, opt.height, opt.panel);
-  const scene::SceneOptions scene_options;
+  scene::SceneOptions scene_options;
+  // The offline panel shows robot 0's sections (ui/panel.hpp): marked so.
+  if (opt.panel && run.num_robots() > 1) scene_options.panel_robot = 0;
   scene::Scene frame_scene;
   const auto record = [&] {
     for (int i = 0; i < run.num_robots(); ++i) {

@@ -157,7 +157,7 @@ int run_window(const AppArgs& args) {
   FrameStats stats;
   SimClock clock(dt), props_clock(dt);
   scene::Scene scene;
-  const scene::SceneOptions scene_options;
+  scene::SceneOptions scene_options;
   std::vector<std::uint8_t> pixels;
   Clock::time_point last = Clock::now();
   double wall_dt = 0.0;
@@ -193,6 +193,7 @@ int run_window(const AppArgs& args) {
     if (app.follow) app.track_robot(view.panel_px);
     const std::optional<WorldSnapshot> snapshot = app.world().snapshot();
     const std::optional<Pose2> object = app.world().object_pose();
+    scene_options.panel_robot = app.panel_visible && app.run().num_robots() > 1 ? app.panel.robot : -1;
     scene::build_run_scene(app.run(), app.histories(), snapshot ? &*snapshot : nullptr, object ? &*object : nullptr,
                            app.camera, scene_options, scene);
     renderer.draw(scene, app.camera);

@@ -22,8 +22,10 @@ namespace {
 const Color kObjectFill = srgb(0x8B5A2B);
 const Color kObjectEdge = srgb(0x5A3A1B);
 const Color kObjectRef = srgb(0xD62728, 0.55f);
-constexpr float kEdgeWidth = 0.025f;  // polygon outline [m]
-constexpr float kRefPx = 1.5f;        // reference outline [px]
+constexpr float kEdgeWidth = 0.025f;     // polygon outline [m]
+constexpr float kRefPx = 1.5f;           // reference outline [px]
+constexpr double kPanelFrameGap = 0.08;  // the panel robot's frame, beyond the chassis [m]
+constexpr float kPanelFramePx = 2.0f;    // its line [px]
 
 P2 p2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 
@@ -148,7 +150,7 @@ void add_coop_overlay(const Run& sim, const Camera& cam, Scene& out, LabelWriter
 }  // namespace
 
 void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object, const Camera& cam,
-                      Scene& out) {
+                      Scene& out, int panel_robot) {
   out.clear_shapes();  // labels are not cleared: LabelWriter reuses their strings
   LabelWriter labels(out);
   const RunSpec& sc = sim.spec();
@@ -166,10 +168,22 @@ void build_coop_scene(const Run& sim, const std::vector<History>& histories, con
     add_robot(rs.robot, rs.body, r.kinematics(), mode_color(r.mode().mode), RobotHits{}, out);
     add_joints(rs.robot, rs.body, r.kinematics(), r.state().q, rs.controller.eps_e_switch, true, RobotHits{}, out);
     add_target(r.reference().p, out);
+    // The robot the panel's editors act on is framed, so that an edit is
+    // seen to go to it: a rectangle round its platform, clear of the wheels.
+    if (i == panel_robot) {
+      const BodySpec& b = rs.body;
+      const double hx = 0.5 * std::max(b.chassis_length, 2.0 * b.wheel_radius) + kPanelFrameGap;
+      const double hy = 0.5 * (b.chassis_width + b.wheel_width) + kPanelFrameGap;
+      const Pose2 platform{r.kinematics().p_m, r.state().theta};  // the chassis frame
+      const Vec2 corners[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+      Vec2 v[4];
+      for (int c = 0; c < 4; ++c) v[c] = object_point(platform, corners[c]);
+      add_outline(v, 4, 0.0f, kPanelFramePx, palette::ink, Layer::Markers, out);
+    }
     // Each robot named beside its platform, in its mode's colour, as the
     // overlay, the panel and the trace (rI.) number it.
-    char name[24];  // "robot " and any int
-    std::snprintf(name, sizeof name, "robot %d", i);
+    char name[32];  // "robot ", any int and " (panel)"
+    std::snprintf(name, sizeof name, "robot %d%s", i, i == panel_robot ? " (panel)" : "");
     const Vec2 at = r.kinematics().p_m + Vec2(-0.25, -0.5 * rs.body.chassis_width - 0.18);
     labels.add(name, {static_cast<float>(at.x()), static_cast<float>(at.y())}, false, kOverlayText,
                mode_color(r.mode().mode));

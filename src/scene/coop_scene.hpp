@@ -16,8 +16,9 @@ namespace mm::scene {
 
 // histories: one per robot (recorded from sim.robot(i)), may be empty.
 // object: the object pose to draw, null for the EE-fitted one.
+// panel_robot: the robot the panel shows (framed and labelled), -1: none.
 void build_coop_scene(const Run& sim, const std::vector<History>& histories, const Pose2* object, const Camera& cam,
-                      Scene& out);
+                      Scene& out, int panel_robot = -1);
 
 // Frames the robots at t = 0 carried rigidly with the object to every pose
 // of its path (where they will roughly be as they carry it).

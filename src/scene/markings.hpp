@@ -21,6 +21,7 @@ inline constexpr Marking kSceneMarkings[] = {
     {"dark trail from the EE", "where the EE went over the last 20 s, fading with age"},
     {"align (overlay)", "<R e1, p_e - p_m>: m hands to p at |align| <= eps_m', p back at >= delta_p"},
     {"overlap (overlay)", "a robot body inside a wall: now or none, and the steps so far"},
+    {"dark frame, \"(panel)\"", "with several robots: the one whose sections the panel shows and edits"},
 };
 
 }  // namespace mm::scene

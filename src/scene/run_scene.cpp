@@ -8,7 +8,7 @@ namespace mm::scene {
 void build_run_scene(const Run& run, const std::vector<History>& histories, const WorldSnapshot* world,
                      const Pose2* object, const Camera& cam, const SceneOptions& opt, Scene& out) {
   if (run.transport()) {
-    build_coop_scene(run, histories, object, cam, out);
+    build_coop_scene(run, histories, object, cam, out, opt.panel_robot);
   } else {
     build_scene(run.robot(0), histories.front(), world, cam, opt, out, &run.spec().world);
   }

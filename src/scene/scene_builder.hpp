@@ -23,6 +23,9 @@ struct SceneOptions {
   bool ellipse = true;    // manipulability ellipse
   bool overlay = true;    // state text, top-left
   bool legend = true;     // mode colours, under the overlay
+  // Several robots: the one (0-based) whose sections the panel shows, framed
+  // and labelled "(panel)"; -1 when no panel is drawn.
+  int panel_robot = -1;
   // Drawn semi-axis [m] per unit singular value of J: the ellipse is the EE
   // velocity set for ||u_q|| <= 1, drawn as the displacement over this many
   // seconds. 0.2 puts the paper robot's sigma_max (about 1.5 m/rad) at 0.3 m,
