@@ -27,10 +27,11 @@ struct Command {
 const Command kCommands[] = {
     {"run", "simulate and print a summary",
      "[SCENARIO] [--set KEY=VALUE]... [--duration S] [--trace FILE.csv]\n"
-     "[--trace-every N] [--summary text|json|csv]\n"
+     "[--trace-every N] [--summary text|json|csv] [--plot FILE.png]\n"
      "[--sample I [--samples N] [--seed S] [--vary KEY=LO:HI]... [--margin M] [--target-radius R]]",
      "--duration S overrides sim.duration [s]; --trace writes every N-th step as CSV\n"
-     "(the first and last states always); --summary picks the summary's format.\n"
+     "(the first and last states always); --summary picks the summary's format;\n"
+     "--plot draws the run as a Fig. 8-style chart (as render --plot, no frames).\n"
      "--sample I: sample I of the sweep with the same arguments (see sweep --help);\n"
      "--summary csv (with --sample) prints its row.\n",
      mm::headless::run_command},

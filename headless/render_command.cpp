@@ -38,7 +38,7 @@
 #include "frame/panel_hook.hpp"
 #include "ui/panel.hpp"
 #include "offscreen/plot.hpp"
-#include "render/png_encoder.hpp"
+#include "offscreen/plot_image.hpp"
 #include "render_options.hpp"
 #include "offscreen/resume.hpp"
 #include "offscreen/video_pipe.hpp"
@@ -68,22 +68,6 @@ double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// The chart of the whole run, rendered by the same renderer after the
-// frames, into a buffer of the plot's own size.
-std::vector<std::uint8_t> render_plot(offscreen::OsMesaContext& gl, render::Renderer& renderer,
-                                      const std::vector<offscreen::PlotSeries>& series,
-                                      const offscreen::PlotInfo& info) {
-  const int w = offscreen::kPlotWidth, h = offscreen::plot_height(static_cast<int>(series.size()));
-  gl.resize(w, h);
-  scene::Scene chart;
-  offscreen::build_plot_scene(series, info, renderer.font(), w, h, chart);
-  renderer.draw(chart, offscreen::plot_camera(w, h));
-  std::vector<std::uint8_t> rgba, png;
-  renderer.read_pixels(rgba);
-  render::encode_png(rgba.data(), w, h, png);
-  return png;
 }
 
 render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& spec, const scene::Camera& camera) {
@@ -243,7 +227,7 @@ int render_command(const std::vector<std::string>& argv) {
   if (plot_file) {
     offscreen::PlotInfo info{spec.name, {}, opt.duration};
     for (const RobotSpec& robot : spec.robots) info.robots.push_back(robot.controller);
-    const std::vector<std::uint8_t> png = render_plot(gl, renderer, series, info);
+    const std::vector<std::uint8_t> png = offscreen::plot_png(gl, renderer, series, info);
     plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     plot_file->commit();
   }

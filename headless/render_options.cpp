@@ -37,6 +37,13 @@ const std::vector<std::string> kRenderFlagOptions = {"panel", "resume"};
 
 long RenderOptions::step_of(long k) const { return std::lround(static_cast<double>(k) * steps_per_frame); }
 
+std::string read_plot_path(const Args& a) {
+  const std::string path = a.get("plot", "");
+  if (a.has("plot") && path.empty())
+    throw InputError("--plot", "option '--plot' needs a file name, e.g. --plot run.png");
+  return path;
+}
+
 RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   RenderOptions o;
   if (!a.has("frames") || a.get("frames", "").empty()) {
@@ -53,11 +60,8 @@ RenderOptions read_render_options(const Args& a, const SimParams& sim) {
                      "option '--print-item " + o.print_items.front() + "': names a panel field, so it needs --panel");
   }
   if (a.has("panel-sections")) o.panel_sections = read_panel_sections(a.get("panel-sections", ""), o.panel);
-  o.plot_path = a.get("plot", "");
+  o.plot_path = read_plot_path(a);
   o.video_path = a.get("video", "");
-  if (a.has("plot") && o.plot_path.empty()) {
-    throw InputError("--plot", "option '--plot' needs a file name, e.g. --plot run.png");
-  }
   if (a.has("video") && o.video_path.empty()) {
     throw InputError("--video", "option '--video' needs a file name, e.g. --video run.mp4");
   }

@@ -39,4 +39,8 @@ extern const std::vector<std::string> kRenderFlagOptions;
 
 RenderOptions read_render_options(const Args& a, const SimParams& sim);
 
+// --plot FILE (run and render): the chart's file, "" without --plot;
+// refused when given empty.
+std::string read_plot_path(const Args& a);
+
 }  // namespace mm::headless

@@ -1,9 +1,10 @@
 // mmsim-headless run [SCENARIO] [--set KEY=VALUE]... [--duration S]
-//                    [--trace FILE.csv] [--trace-every N] [--summary text|json|csv]
+//                    [--trace FILE.csv] [--trace-every N] [--summary text|json|csv] [--plot FILE.png]
 //                    [--sample I [--seed S] [--vary KEY=LO:HI]... [--margin M] [--target-radius R]]
 // One loop for any run: a single robot (N = 1) or robots that carry an
 // object. The trace and the summary take their form from the run
-// (core/sim/trace_writer.hpp, core/sim/summary_format.hpp).
+// (core/sim/trace_writer.hpp, core/sim/summary_format.hpp); --plot draws
+// render --plot's chart of the run (offscreen/plot_image.hpp), no frames.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -17,13 +18,15 @@
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "offscreen/plot_image.hpp"
+#include "render_options.hpp"
 #include "sample_replay.hpp"
 #include "world/monitored_run.hpp"
 
 namespace mm::headless {
 
 int run_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample", "samples"};
+  std::vector<std::string> options = {"duration", "trace", "trace-every", "summary", "sample", "samples", "plot"};
   options.insert(options.end(), sample_options().begin(), sample_options().end());
   const Args a = parse_args(argv, options, {});
   // --sample I: sample I of the sweep with the same arguments.
@@ -48,14 +51,24 @@ int run_command(const std::vector<std::string>& argv) {
     trace.emplace(trace_file->stream(), spec);
     trace->write_header();
   }
+  std::unique_ptr<AtomicFile> plot_file;
+  if (a.has("plot")) plot_file = std::make_unique<AtomicFile>(read_plot_path(a));
 
   const auto wall0 = std::chrono::steady_clock::now();
   MonitoredRun monitored(spec);
   const Run& run = monitored.run();
   if (trace) trace->write_row(run);
   const long steps = std::lround(duration / spec.sim.dt);
+  // --plot: every step of every robot, as render --plot records them.
+  std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
+  const auto record = [&] {
+    for (int i = 0; i < static_cast<int>(series.size()); ++i) series[static_cast<std::size_t>(i)].record(run.robot(i));
+  };
+  for (offscreen::PlotSeries& s : series) s.reserve(static_cast<std::size_t>(steps) + 1);
+  record();
   for (long k = 1; k <= steps; ++k) {
     monitored.step();
+    record();
     if (trace && (k % every == 0 || k == steps)) trace->write_row(run);
     if (!run.finite()) {
       std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time()
@@ -64,6 +77,13 @@ int run_command(const std::vector<std::string>& argv) {
     }
   }
   if (trace_file) trace_file->commit();
+  if (plot_file) {
+    offscreen::PlotInfo info{spec.name, {}, duration};
+    for (const RobotSpec& robot : spec.robots) info.robots.push_back(robot.controller);
+    const std::vector<std::uint8_t> png = offscreen::plot_png(series, info);
+    plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+    plot_file->commit();
+  }
 
   RunSummary summary = monitored.summary();
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -6,6 +6,7 @@ add_library(mm_offscreen STATIC
   frame_sink.cpp
   osmesa_context.cpp
   plot.cpp
+  plot_image.cpp
   resume.cpp
   video_pipe.cpp)
 target_link_libraries(mm_offscreen PUBLIC mm_render PkgConfig::OSMESA PNG::PNG Threads::Threads)

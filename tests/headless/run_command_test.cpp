@@ -571,6 +571,39 @@ TEST_F(RunCommandTest, TraceIntoMissingDirectoryFailsAndCreatesNothing) {
   EXPECT_TRUE(entries().empty());
 }
 
+// --plot draws the chart straight from the run: a PNG of the chart's size,
+// the same bytes as render --plot draws for the same run, and nothing else
+// written (no frames). An unwritable or empty name is refused before the run.
+TEST_F(RunCommandTest, PlotIsRenderPlotsChartWithoutFrames) {
+  const std::vector<std::string> args = {"run", "paper_3r", "--duration", "6", "--plot", path("run.png")};
+  const RunResult r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << describe(args, r);
+  EXPECT_EQ(entries(), std::set<std::string>{"run.png"});
+  const std::string png = read_file(path("run.png"));
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 1200u);  // offscreen/plot.hpp's kPlotWidth
+
+  const std::vector<std::string> render = {"render", "paper_3r", "--duration", "6",      "--fps",
+                                           "1",      "--frames", path("f"),    "--plot", path("render.png")};
+  const RunResult rr = run(render);
+  ASSERT_EQ(rr.exit_code, 0) << describe(render, rr);
+  EXPECT_TRUE(read_file(path("render.png")) == png) << "run --plot and render --plot drew different charts";
+
+  for (const std::string& bad : {path("no_such_dir/run.png"), std::string()}) {
+    const std::vector<std::string> refused = {"run", "paper_3r", "--plot", bad};
+    const RunResult b = run(refused);
+    EXPECT_EQ(b.exit_code, 2) << describe(refused, b);
+    EXPECT_EQ(b.out, "") << describe(refused, b);
+    EXPECT_NE(b.err.find(bad.empty() ? "--plot" : bad), std::string::npos) << describe(refused, b);
+  }
+  EXPECT_FALSE(fs::exists(path("no_such_dir")));
+}
+
 TEST_F(RunCommandTest, BadInputWithTraceLeavesNoTraceBehind) {
   const std::string bad = path("bad.toml");
   write_file(bad, replace_first("\nrho = 5.0", "\nrho = = 5.0")(read_file(kPaperPath)));
