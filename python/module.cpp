@@ -1,6 +1,9 @@
 // The extension module mmsim._core; the package mmsim (mmsim/__init__.py)
 // is the API on top of it (docs/python.md).
+#include <cstdio>
+
 #include "bindings.hpp"
+#include "core/control/mode.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/input_error.hpp"
 
@@ -20,6 +23,17 @@ PYBIND11_MODULE(_core, m) {
     } catch (const mm::IoError& e) {
       PyErr_SetString(io_error.ptr(), e.what());
     }
+  });
+  // The mode table (core/control/mode.hpp): letter, name and colour, for
+  // mmsim.plot.
+  m.def("_modes", [] {
+    pyb::list out;
+    for (const mm::ModeInfo& info : mm::kModeTable) {
+      char colour[8];
+      std::snprintf(colour, sizeof colour, "#%06X", static_cast<unsigned>(info.srgb));
+      out.append(pyb::make_tuple(std::string(1, info.letter), info.name, colour));
+    }
+    return out;
   });
   mm::py::bind_scenario(m);
   mm::py::bind_run(m);

@@ -217,11 +217,15 @@ def _core_of(scenario):
 
 class Result:
     """What run() returns: trace (structured array, the trace CSV's columns),
-    summary (the JSON summary as a dict), columns, to_pandas()."""
+    summary (the JSON summary as a dict), scenario (a copy of the Scenario
+    it ran, so that plot() draws the thresholds in force), duration [s],
+    columns, to_pandas() and plot()."""
 
-    def __init__(self, trace, summary):
+    def __init__(self, trace, summary, scenario=None, duration=None):
         self.trace = trace
         self.summary = summary
+        self.scenario = scenario
+        self.duration = duration
 
     @property
     def columns(self):
@@ -232,17 +236,96 @@ class Result:
         import pandas
         return pandas.DataFrame.from_records(self.trace)
 
+    def plot(self, ax=None, robot=0):
+        """plot(self, ax, robot): see mmsim.plot."""
+        return plot(self, ax=ax, robot=robot)
+
     def __repr__(self):
         rows = 0 if self.trace is None else len(self.trace)
         return f"<mmsim.Result converged={self.summary.get('converged')} rows={rows}>"
+
+
+def _scenario_of(scenario):
+    """A Scenario of its own for a Result: later edits of the caller's do
+    not change what the result says it ran."""
+    if isinstance(scenario, Scenario):
+        return scenario.copy()
+    return Scenario(_core_of(scenario))
 
 
 def run(scenario, duration=None, trace_every=1, trace=True):
     """Runs the scenario as `mmsim-headless run` does (its Box2D world and
     [push] task included) for duration [s] (default sim.duration). The trace
     keeps every trace_every-th row and the last, as --trace-every does."""
-    rows, summary = _core._run(_core_of(scenario), duration, int(trace_every), bool(trace))
-    return Result(rows, json.loads(summary))
+    kept = _scenario_of(scenario)
+    rows, summary = _core._run(kept._core, duration, int(trace_every), bool(trace))
+    return Result(rows, json.loads(summary), kept, duration if duration is not None else kept.sim.duration)
+
+
+# The four panels of plot(): trace column, label, and the thresholds drawn
+# as (controller key, symbol, dashed), as render --plot draws them
+# (src/offscreen/plot.hpp).
+_PLOT_PANELS = (
+    ("jpinv", "‖J⁺‖ [1/m]", (("rho", "ρ", False), ("rho_switch", "ρ'", True))),
+    ("d_feas", "d(q, Fᶜ) [rad or m]", (("eps_e", "εᵉ", False), ("eps_e_switch", "εᵉ'", True))),
+    ("align", "|align| [m]", (("eps_m", "εᵐ", False), ("eps_m_switch", "εᵐ'", True), ("delta_p", "δᵖ", True))),
+)
+
+
+def plot(result, ax=None, robot=0):
+    """Draws a run as the paper's Fig. 8 (and `run --plot`) on matplotlib
+    axes: the mode as a step line over e, m, p, t in the modes' colours,
+    ‖J⁺‖ with ρ and ρ', d(q, Fᶜ) with εᵉ and εᵉ', and |align| with εᵐ, εᵐ'
+    and δᵖ, the thresholds being those of the result's scenario. ax: None
+    (a new figure of four rows sharing t) or a sequence of four Axes. robot:
+    which robot of a cooperative run. Returns the four Axes."""
+    import matplotlib.pyplot as plt
+
+    if result.trace is None or len(result.trace) == 0:
+        raise ValueError("the result has no trace: run it with trace=True")
+    names = result.trace.dtype.names
+    prefix = f"r{int(robot)}." if f"r{int(robot)}.mode" in names else ""
+    if f"{prefix}mode" not in names:
+        raise ValueError(f"robot {robot}: the trace has no column {prefix or 'r' + str(robot) + '.'}mode")
+    if ax is None:
+        _, ax = plt.subplots(4, 1, sharex=True, figsize=(10, 8), gridspec_kw={"height_ratios": (1, 2, 2, 2)})
+    ax = list(ax)
+    if len(ax) != 4:
+        raise ValueError(f"ax: expected four Axes (mode, ‖J⁺‖, d(q, Fᶜ), |align|), got {len(ax)}")
+    t = result.trace["t"]
+    modes = _core._modes()
+    level = {letter: i for i, (letter, _, _) in enumerate(modes)}
+    mode = result.trace[f"{prefix}mode"]
+    y = _np.array([level[m] for m in mode])
+    for i, (letter, name, colour) in enumerate(modes):
+        ax[0].plot(t, _np.where(y == i, y, _np.nan), color=colour, lw=2, label=f"{letter}  {name}")
+    ax[0].step(t, y, where="post", color="0.6", lw=0.6, zorder=0)
+    ax[0].set_yticks(range(len(modes)), [m[0] for m in modes])
+    ax[0].set_ylabel("mode")
+    controller = None
+    if result.scenario is not None:
+        controller = result.scenario.robots[robot].controller if result.scenario.cooperative else \
+            result.scenario.controller
+    for a, (column, label, lines) in zip(ax[1:], _PLOT_PANELS):
+        values = result.trace[f"{prefix}{column}"]
+        a.plot(t, _np.abs(values) if column == "align" else values, color="k", lw=1)
+        a.set_ylabel(label)
+        for key, symbol, dashed in lines if controller is not None else ():
+            value = getattr(controller, key)
+            a.axhline(value, color="grey" if key == "delta_p" else "tab:red", ls="--" if dashed else "-", lw=1,
+                      label=f"{symbol} = {value:g}")
+        if column == "jpinv":
+            finite = values[_np.isfinite(values)]
+            top = max(float(finite.max()) if len(finite) else 0.0, getattr(controller, "rho", 0.0) if controller else 0)
+            a.set_ylim(0, 1.1 * top if top > 0 else 1)
+        if controller is not None:
+            a.legend(loc="upper right", fontsize="small")
+    if result.duration is not None:
+        ax[-1].set_xlim(0, result.duration)
+    ax[-1].set_xlabel("t [s]")
+    if result.scenario is not None:
+        ax[0].set_title(result.scenario.name)
+    return ax
 
 
 class Simulation(_Simulation):
