@@ -36,8 +36,8 @@ const Command kCommands[] = {
      "--summary csv (with --sample) prints its row.\n",
      mm::headless::run_command},
     {"render", "write one PNG frame per 1/fps of simulated time (off-screen GL)",
-     "[SCENARIO] --frames DIR [--fps 30] [--size 1280x720] [--duration S]\n"
-     "[--panel [--panel-sections LIST] [--print-item KEY]...] [--plot FILE.png] [--video FILE.mp4]\n"
+     "[SCENARIO] (--frames DIR | --video FILE | both) [--fps 30] [--size 1280x720]\n"
+     "[--duration S] [--panel [--panel-sections LIST] [--print-item KEY]...] [--plot FILE.png]\n"
      "[--resume] [--set KEY=VALUE]...",
      "--frames DIR is created if missing (its parent must exist); frames.json lists\n"
      "the frames. --panel draws the window's panel into each frame (Switching and\n"
@@ -45,8 +45,9 @@ const Command kCommands[] = {
      "simulation,robots,object,reference,switching,joints,conditions,plots,files.\n"
      "--print-item KEY prints where it draws field KEY (section.NAME: a header;\n"
      "panel.end: where its content ends) in the first frame. --plot writes a\n"
-     "Fig. 8-style plot; --video pipes the frames to ffmpeg; --resume keeps the\n"
-     "valid frames already in DIR.\n",
+     "Fig. 8-style plot; --video FILE.mp4|.webm|.gif pipes the frames to ffmpeg\n"
+     "(without --frames, no PNG is written); --resume keeps the valid frames\n"
+     "already in DIR.\n",
      mm::headless::render_command},
     {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"

@@ -89,15 +89,16 @@ render::FramesManifest start_manifest(const RenderOptions& opt, const RunSpec& s
 
 // Per frame [ms]: PNG is the worker's time, simulation the stepping; the
 // rest (scene, GL in llvmpipe's threads, read back) is the rendering.
-void print_summary(const RenderOptions& opt, const std::string& dir, long first_frame, double wall_s, double cpu_s,
-                   double png_cpu_s, double sim_cpu_s) {
+void print_summary(const RenderOptions& opt, long first_frame, double wall_s, double cpu_s, double png_cpu_s,
+                   double sim_cpu_s) {
   const double n = static_cast<double>(std::max(1L, opt.frame_count - first_frame));
   if (first_frame > 0) {
     std::printf("resumed          frames 0 .. %ld were already complete\n", first_frame - 1);
   }
   const double cpu_ms = 1e3 * cpu_s / n, png_ms = 1e3 * png_cpu_s / n, sim_ms = 1e3 * sim_cpu_s / n;
-  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n", opt.frame_count - first_frame, dir.c_str(),
-              opt.width, opt.height, opt.fps, static_cast<double>(opt.frame_count - 1) / opt.fps);
+  const std::string where = opt.frames_dir.empty() ? "the video only" : opt.frames_dir;
+  std::printf("frames written   %ld in %s (%dx%d, %g fps, t = 0 .. %g s)\n", opt.frame_count - first_frame,
+              where.c_str(), opt.width, opt.height, opt.fps, static_cast<double>(opt.frame_count - 1) / opt.fps);
   std::printf("wall time        %.2f s, %.2f ms per frame\n", wall_s, 1e3 * wall_s / n);
   std::printf("cpu time         %.2f ms per frame: render %.2f, PNG %.2f, simulation %.2f\n", cpu_ms,
               cpu_ms - png_ms - sim_ms, png_ms, sim_ms);
@@ -137,10 +138,21 @@ int render_command(const std::vector<std::string>& argv) {
       throw InputError(
           "--video", "option '--video " + opt.video_path + "': ffmpeg is not on PATH; install it or leave out --video");
     }
+    // A format this ffmpeg cannot write is refused now, not after the run.
+    const offscreen::VideoFormat* format = offscreen::video_format(opt.video_path);
+    const std::vector<const offscreen::VideoFormat*> writable = offscreen::writable_formats(ffmpeg);
+    if (std::find(writable.begin(), writable.end(), format) == writable.end()) {
+      throw InputError("--video",
+                       "option '--video " + opt.video_path + "': " + ffmpeg + " has no '" + format->encoder +
+                           "' encoder, so it cannot write " + format->extension +
+                           (writable.empty() ? "; it writes none of the formats --video takes"
+                                             : "; formats that work here: " + offscreen::video_extensions(writable)));
+    }
   }
 
   // Outputs, in the order they are checked; each removes itself on failure.
-  OutputDir dir(opt.frames_dir);
+  std::optional<OutputDir> dir;  // none: --video alone
+  if (!opt.frames_dir.empty()) dir.emplace(opt.frames_dir);
   std::unique_ptr<AtomicFile> plot_file;
   if (!opt.plot_path.empty()) plot_file = std::make_unique<AtomicFile>(opt.plot_path);
   std::unique_ptr<offscreen::VideoPipe> video;
@@ -179,16 +191,17 @@ int render_command(const std::vector<std::string>& argv) {
   };
 
   render::FramesManifest manifest = start_manifest(opt, spec, camera);
-  const long first_frame = opt.resume ? offscreen::resumable_frames(dir.path(), manifest, opt.frame_count) : 0;
-  if (first_frame == 0) offscreen::save_manifest(dir.file("frames.json"), manifest);  // checks the dir
+  const long first_frame = opt.resume ? offscreen::resumable_frames(dir->path(), manifest, opt.frame_count) : 0;
+  if (dir && first_frame == 0) offscreen::save_manifest(dir->file("frames.json"), manifest);  // checks the dir
   for (offscreen::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
   record();
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
   double sim_cpu_s = 0.0;  // stepping the sim, the world and the history
-  offscreen::FrameSink sink(dir.path(), opt.width, opt.height, video.get(), first_frame);
-  offscreen::FinishedFramesGuard keep_finished(dir.path(), manifest, sink);
+  offscreen::FrameSink sink(dir ? dir->path() : std::string(), opt.width, opt.height, video.get(), first_frame);
+  std::optional<offscreen::FinishedFramesGuard> keep_finished;
+  if (dir) keep_finished.emplace(dir->path(), manifest, sink, video == nullptr);
   Progress progress = Progress::for_stderr("render", opt.frame_count);
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
@@ -231,12 +244,14 @@ int render_command(const std::vector<std::string>& argv) {
     plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     plot_file->commit();
   }
-  manifest.complete = true;
-  offscreen::save_manifest(dir.file("frames.json"), manifest);
-  keep_finished.dismiss();
-  dir.keep();
+  if (dir) {
+    manifest.complete = true;
+    offscreen::save_manifest(dir->file("frames.json"), manifest);
+    keep_finished->dismiss();
+    dir->keep();
+  }
 
-  print_summary(opt, dir.path(), first_frame, wall_s, cpu_s, sink.worker_cpu_seconds(), sim_cpu_s);
+  print_summary(opt, first_frame, wall_s, cpu_s, sink.worker_cpu_seconds(), sim_cpu_s);
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "core/util/input_error.hpp"
+#include "offscreen/video_pipe.hpp"
 #include "ui/panel.hpp"
 
 namespace mm::headless {
@@ -46,8 +47,12 @@ std::string read_plot_path(const Args& a) {
 
 RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   RenderOptions o;
-  if (!a.has("frames") || a.get("frames", "").empty()) {
-    throw InputError("--frames", "option '--frames DIR' is required: the directory for the PNG frames");
+  // Frames, a video, or both: --video alone writes no PNG files.
+  if (a.has("frames") && a.get("frames", "").empty()) {
+    throw InputError("--frames", "option '--frames' needs a directory, e.g. --frames frames");
+  }
+  if (!a.has("frames") && !a.has("video")) {
+    throw InputError("--frames", "option '--frames DIR' or '--video FILE' is required: where the frames go");
   }
   o.frames_dir = a.get("frames", "");
   o.fps = a.get_positive("fps", 30.0);
@@ -65,15 +70,29 @@ RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   if (a.has("video") && o.video_path.empty()) {
     throw InputError("--video", "option '--video' needs a file name, e.g. --video run.mp4");
   }
+  const offscreen::VideoFormat* format = nullptr;
+  if (!o.video_path.empty()) {
+    format = offscreen::video_format(o.video_path);
+    if (format == nullptr) {
+      std::vector<const offscreen::VideoFormat*> all;
+      for (const offscreen::VideoFormat& f : offscreen::kVideoFormats) all.push_back(&f);
+      throw InputError("--video", "option '--video " + o.video_path + "': the video's format follows its extension: " +
+                                      offscreen::video_extensions(all) + "; name the file so, e.g. --video run.gif");
+    }
+  }
   o.resume = a.has("resume");
   if (o.resume && !o.video_path.empty()) {
     throw InputError("--resume",
                      "option '--resume' cannot be combined with '--video': a video "
                      "cannot be continued; encode the frames afterwards instead");
   }
-  if (!o.video_path.empty() && (o.width % 2 != 0 || o.height % 2 != 0)) {
+  if (o.resume && o.frames_dir.empty()) {
+    throw InputError("--resume", "option '--resume' continues the frames in '--frames DIR', which is not given");
+  }
+  if (format && format->even_size && (o.width % 2 != 0 || o.height % 2 != 0)) {
     throw InputError("--size", "option '--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                                   "': --video (yuv420p) needs an even width and height");
+                                   "': --video " + format->extension +
+                                   " (yuv420p) needs an even width and height; a .gif takes any");
   }
 
   const double dt = sim.dt;

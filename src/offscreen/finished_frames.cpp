@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "core/util/atomic_file.hpp"
-#include "core/util/atomic_file.hpp"
 #include "offscreen/frame_sink.hpp"
 
 namespace mm::offscreen {
@@ -16,8 +15,9 @@ void save_manifest(const std::string& path, const render::FramesManifest& m) {
   write_file_atomically(path.c_str(), reinterpret_cast<const std::uint8_t*>(json.data()), json.size());
 }
 
-FinishedFramesGuard::FinishedFramesGuard(std::string dir, render::FramesManifest& manifest, FrameSink& sink)
-    : dir_(std::move(dir)), manifest_(manifest), sink_(sink) {}
+FinishedFramesGuard::FinishedFramesGuard(std::string dir, render::FramesManifest& manifest, FrameSink& sink,
+                                         bool resumable)
+    : dir_(std::move(dir)), manifest_(manifest), sink_(sink), resumable_(resumable) {}
 
 FinishedFramesGuard::~FinishedFramesGuard() {
   if (!armed_) return;
@@ -34,9 +34,13 @@ FinishedFramesGuard::~FinishedFramesGuard() {
     // The disk is full or the directory gone: the frames.json written at
     // the start (or by the run that is being resumed) stays as it was.
   }
-  if (on_disk > 0) {
+  if (on_disk > 0 && resumable_) {
     std::cerr << "mmsim-headless: note: frames 0 .. " << on_disk - 1 << " are complete in '" << dir_
               << "'; the same command with --resume continues from frame " << on_disk << "\n";
+  } else if (on_disk > 0) {
+    // --video refuses --resume: the frames are there to encode by hand.
+    std::cerr << "mmsim-headless: note: frames 0 .. " << on_disk - 1 << " are complete in '" << dir_
+              << "'; no video was written (a video cannot be resumed: run the command again)\n";
   }
 }
 

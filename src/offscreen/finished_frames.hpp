@@ -22,7 +22,9 @@ void save_manifest(const std::string& path, const render::FramesManifest& m);
 // continue. dismiss() once the render has succeeded.
 class FinishedFramesGuard {
  public:
-  FinishedFramesGuard(std::string dir, render::FramesManifest& manifest, FrameSink& sink);
+  // resumable: the same command may add --resume (not with --video, which
+  // refuses it), so the note on failure says so.
+  FinishedFramesGuard(std::string dir, render::FramesManifest& manifest, FrameSink& sink, bool resumable = true);
   ~FinishedFramesGuard();
   FinishedFramesGuard(const FinishedFramesGuard&) = delete;
   FinishedFramesGuard& operator=(const FinishedFramesGuard&) = delete;
@@ -32,6 +34,7 @@ class FinishedFramesGuard {
   std::string dir_;
   render::FramesManifest& manifest_;
   FrameSink& sink_;
+  bool resumable_;
   bool armed_ = true;
 };
 

@@ -163,6 +163,7 @@ void FrameSink::work(int encoder) {
 }
 
 void FrameSink::encode_frame(const Job& job, std::vector<std::uint8_t>& png) const {
+  if (dir_.empty()) return;  // the video only
   const std::vector<std::uint8_t>& rgba = buffers_[static_cast<size_t>(job.buffer)];
   try {
     render::encode_png(rgba.data(), width_, height_, png);
@@ -174,9 +175,11 @@ void FrameSink::encode_frame(const Job& job, std::vector<std::uint8_t>& png) con
 }
 
 void FrameSink::write_frame(const Job& job, const std::vector<std::uint8_t>& png) const {
-  char path[PATH_MAX];
-  frame_path(dir_, job.index, path);
-  write_file_atomically(path, png.data(), png.size());
+  if (!dir_.empty()) {
+    char path[PATH_MAX];
+    frame_path(dir_, job.index, path);
+    write_file_atomically(path, png.data(), png.size());
+  }
   if (video_ != nullptr) video_->write_frame(buffers_[static_cast<size_t>(job.buffer)].data());
 }
 

@@ -29,7 +29,8 @@ class VideoPipe;
 
 class FrameSink {
  public:
-  // dir must exist. video may be null; it must outlive the sink. The first
+  // dir must exist; "" writes no PNG files (the video only). video may be
+  // null; it must outlive the sink. The first
   // frame submitted gets first_index (render --resume starts past 0).
   // encoders: the number of encoder threads; 0 means one per core.
   FrameSink(std::string dir, int width, int height, VideoPipe* video, long first_index = 0, int encoders = 0);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -30,6 +31,58 @@ std::string temporary_name(const std::string& path) {
   std::filesystem::path tmp = p;
   tmp.replace_filename(p.stem().string() + ".tmp" + ext);
   return tmp.string();
+}
+
+// Runs argv with stdout to a pipe and returns what it printed ("" when it
+// cannot be started).
+std::string output_of(std::vector<std::string> args) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return "";
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  std::string out;
+  if (spawned == 0) {
+    char buffer[4096];
+    for (;;) {
+      const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      out.append(buffer, static_cast<std::size_t>(n));
+    }
+    int raw = 0;
+    while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+    }
+  }
+  ::close(fds[0]);
+  return out;
+}
+
+// The output options of a format, before the file name.
+std::vector<std::string> encoder_args(const VideoFormat& f) {
+  if (std::string(f.extension) == ".gif") {
+    // One palette for the whole clip from the pixels that change, then
+    // applied with an ordered dither: the scene's flat colours stay flat.
+    return {"-vf",
+            "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=5:diff_mode="
+            "rectangle",
+            "-loop", "0"};
+  }
+  if (std::string(f.extension) == ".webm") {
+    // Constant quality, and the fast real-time settings: a clip of the
+    // scene's flat shapes needs no slow search.
+    return {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p",   "-crf", "32",      "-b:v",
+            "0",    "-deadline",  "realtime", "-cpu-used", "8",    "-row-mt", "1"};
+  }
+  return {"-c:v", "libx264", "-pix_fmt", "yuv420p"};
 }
 
 std::string format_fps(double fps) {
@@ -58,6 +111,35 @@ std::string find_ffmpeg() {
   return "";
 }
 
+const VideoFormat* video_format(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const VideoFormat& f : kVideoFormats) {
+    if (ext == f.extension) return &f;
+  }
+  return nullptr;
+}
+
+std::string video_extensions(const std::vector<const VideoFormat*>& formats) {
+  std::string out;
+  for (std::size_t i = 0; i < formats.size(); ++i) {
+    if (i > 0) out += i + 1 == formats.size() ? " or " : ", ";
+    out += formats[i]->extension;
+  }
+  return out;
+}
+
+std::vector<const VideoFormat*> writable_formats(const std::string& ffmpeg) {
+  const std::string listed = output_of({ffmpeg, "-hide_banner", "-encoders"});
+  std::vector<const VideoFormat*> out;
+  for (const VideoFormat& f : kVideoFormats) {
+    // A line of the list: " V....D libx264   libx264 H.264 ...": the name
+    // between spaces after the flags.
+    if (listed.find(" " + std::string(f.encoder) + " ") != std::string::npos) out.push_back(&f);
+  }
+  return out;
+}
+
 VideoPipe::VideoPipe(const std::string& ffmpeg, std::string path, int width, int height, double fps)
     : path_(std::move(path)), tmp_path_(temporary_name(path_)), width_(width), height_(height) {
   // Create the temporary ourselves first: an unwritable place fails here,
@@ -76,10 +158,12 @@ VideoPipe::VideoPipe(const std::string& ffmpeg, std::string path, int width, int
     throw IoError("cannot start ffmpeg for '" + path_ + "': " + std::strerror(errno));
   }
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error",         "-nostats",
-                                   "-y",   "-f",           "rawvideo",  "-pix_fmt",      "rgba",
-                                   "-s",   size,           "-r",        format_fps(fps), "-i",
-                                   "-",    "-pix_fmt",     "yuv420p",   tmp_path_};
+  std::vector<std::string> args = {ffmpeg, "-hide_banner",  "-loglevel", "error", "-nostats", "-y",
+                                   "-f",   "rawvideo",      "-pix_fmt",  "rgba",  "-s",       size,
+                                   "-r",   format_fps(fps), "-i",        "-"};
+  const VideoFormat* format = video_format(path_);
+  for (const std::string& a : encoder_args(format ? *format : kVideoFormats[0])) args.push_back(a);
+  args.push_back(tmp_path_);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,22 +1,43 @@
 // --video: raw RGBA frames piped to an ffmpeg child process, which encodes
-// them (H.264 in yuv420p for an .mp4) into a temporary file that is renamed
-// when ffmpeg has finished successfully.
+// them into a temporary file that is renamed when ffmpeg has finished
+// successfully. The container follows the file's extension: .mp4 (H.264),
+// .webm (VP9), both in yuv420p, or .gif (a palette made from the whole
+// clip, then applied: a few colours, so the file stays small).
 #pragma once
 
 #include <sys/types.h>
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace mm::offscreen {
 
 // The ffmpeg executable on PATH, or "" when there is none.
 std::string find_ffmpeg();
 
+struct VideoFormat {
+  const char* extension;  // ".mp4", lower case
+  const char* encoder;    // ffmpeg's name for it ("libx264"), as -encoders lists it
+  bool even_size;         // yuv420p: width and height must be even
+};
+inline constexpr VideoFormat kVideoFormats[] = {
+    {".mp4", "libx264", true},
+    {".webm", "libvpx-vp9", true},
+    {".gif", "gif", false},
+};
+// The format of path by its extension (any case); nullptr for another.
+const VideoFormat* video_format(const std::string& path);
+// ".mp4, .webm or .gif": the extensions of formats, for messages.
+std::string video_extensions(const std::vector<const VideoFormat*>& formats);
+// The formats this ffmpeg can write (it lists their encoders).
+std::vector<const VideoFormat*> writable_formats(const std::string& ffmpeg);
+
 class VideoPipe {
  public:
-  // Starts ffmpeg writing FILE.tmp.EXT next to path. Throws IoError when the
-  // temporary cannot be created or ffmpeg cannot be started.
+  // Starts ffmpeg writing FILE.tmp.EXT next to path, in path's format
+  // (video_format must know it). Throws IoError when the temporary cannot be
+  // created or ffmpeg cannot be started.
   VideoPipe(const std::string& ffmpeg, std::string path, int width, int height, double fps);
   // Without commit(): stops ffmpeg and removes the temporary.
   ~VideoPipe();

@@ -561,4 +561,67 @@ TEST_F(RenderCommandTest, VideoThroughFfmpeg) {
   EXPECT_NE(odd.err.find("--size 321x200"), std::string::npos) << odd.err;
 }
 
+// --video alone writes the video and nothing else, in the format its
+// extension names: a GIF (palette pass, any size) and a WebM.
+TEST_F(RenderCommandTest, VideoAloneInEachFormatWritesNoFrames) {
+  if (mm::test::run_binary("/bin/sh", {"-c", "command -v ffmpeg"}).exit_code != 0) {
+    GTEST_SKIP() << "ffmpeg is not on PATH";
+  }
+  const fs::path gif = tmp_ / "run.GIF", webm = tmp_ / "run.webm";
+  EXPECT_RUN(render({"--size", "161x101", "--duration", "0.5", "--fps", "10", "--video", gif.string()}), 0);
+  const std::string g = mm::test::read_file(gif);
+  EXPECT_EQ(g.substr(0, 6), "GIF89a");
+  // The logical screen size, little-endian, as --size asked.
+  EXPECT_EQ(static_cast<unsigned char>(g[6]) | (static_cast<unsigned char>(g[7]) << 8), 161);
+  EXPECT_EQ(static_cast<unsigned char>(g[8]) | (static_cast<unsigned char>(g[9]) << 8), 101);
+  // One palette for the clip (the global colour table), frames after it.
+  EXPECT_NE(static_cast<unsigned char>(g[10]) & 0x80, 0);
+  EXPECT_RUN(render({"--size", "160x100", "--duration", "0.5", "--fps", "10", "--video", webm.string()}), 0);
+  EXPECT_EQ(mm::test::read_file(webm).substr(0, 4), std::string("\x1A\x45\xDF\xA3"));  // EBML, as WebM starts
+  EXPECT_EQ(files_in(tmp_), (std::vector<std::string>{"run.GIF", "run.webm"}));
+}
+
+// A format is refused before anything is rendered or written, naming the
+// formats that work: by its extension, and by what this ffmpeg lists (a
+// stand-in ffmpeg on PATH that has no VP9 encoder).
+TEST_F(RenderCommandTest, VideoFormatsThatCannotBeWrittenAreRefusedFirst) {
+  const RunResult xyz = render({"--video", (tmp_ / "run.xyz").string()});
+  EXPECT_RUN(xyz, 2);
+  EXPECT_NE(xyz.err.find("'--video " + (tmp_ / "run.xyz").string() + "'"), std::string::npos) << xyz.err;
+  EXPECT_NE(xyz.err.find(".mp4, .webm or .gif"), std::string::npos) << xyz.err;
+  EXPECT_EQ(xyz.err.find("--resume"), std::string::npos) << xyz.err;
+
+  const fs::path bin = tmp_ / "bin";
+  fs::create_directory(bin);
+  {
+    std::ofstream fake(bin / "ffmpeg");
+    fake << "#!/bin/sh\necho ' V....D libx264              libx264 H.264'\necho ' V..... gif                  GIF'\n";
+  }
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  const RunResult vp9 = render({"--video", (tmp_ / "run.webm").string()}, {"PATH=" + bin.string()});
+  EXPECT_RUN(vp9, 2);
+  EXPECT_NE(vp9.err.find("no 'libvpx-vp9' encoder"), std::string::npos) << vp9.err;
+  EXPECT_NE(vp9.err.find("formats that work here: .mp4 or .gif"), std::string::npos) << vp9.err;
+  EXPECT_EQ(files_in(tmp_), std::vector<std::string>{"bin"});
+
+  // An ffmpeg that stops at once: the render ends with exit 2, the frames
+  // written stay, and the note does not offer --resume, which --video refuses.
+  {
+    std::ofstream fake(bin / "ffmpeg");
+    fake << "#!/bin/sh\ncase \"$2\" in -encoders) echo ' V....D libx264              libx264 H.264';; *) exit 1;; "
+            "esac\n";
+  }
+  const RunResult died = render({"--frames", (tmp_ / "f").string(), "--size", "160x100", "--duration", "2", "--video",
+                                 (tmp_ / "run.mp4").string()},
+                                {"PATH=" + bin.string()});
+  EXPECT_RUN(died, 2);
+  EXPECT_NE(died.err.find("run.mp4"), std::string::npos) << died.err;
+  EXPECT_EQ(died.err.find("--resume"), std::string::npos) << died.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "run.mp4"));
+
+  const RunResult neither = render({});
+  EXPECT_RUN(neither, 2);
+  EXPECT_NE(neither.err.find("'--frames DIR' or '--video FILE' is required"), std::string::npos) << neither.err;
+}
+
 }  // namespace
