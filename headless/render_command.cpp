@@ -36,6 +36,7 @@
 #include "offscreen/osmesa_context.hpp"
 #include "core/util/output_dir.hpp"
 #include "frame/panel_hook.hpp"
+#include "frame/run_frames.hpp"
 #include "ui/panel.hpp"
 #include "offscreen/plot.hpp"
 #include "offscreen/plot_image.hpp"
@@ -43,15 +44,10 @@
 #include "offscreen/resume.hpp"
 #include "offscreen/video_pipe.hpp"
 #include "render/gl_renderer.hpp"
-#include "scene/camera_fit.hpp"
-#include "scene/history.hpp"
-#include "scene/run_scene.hpp"
-#include "core/sim/stepper.hpp"
-#include "world/run_world.hpp"
+#include "scene/camera.hpp"
 
 namespace mm::headless {
 
-using frame::frame_camera;
 using frame::make_panel_hook;
 using frame::PanelHook;
 
@@ -122,10 +118,10 @@ int render_command(const std::vector<std::string>& argv) {
   show_warnings(spec.warnings, a.has("strict"), "mmsim-headless");
   const RenderOptions opt = read_render_options(a, spec.sim);
 
-  // The one loop body (core/sim/stepper.hpp), with the Box2D world plugged in.
-  RunWorld world(spec);
-  Stepper stepper(spec, &world);
-  Run& run = stepper.run();
+  // The one loop body (core/sim/stepper.hpp), with the Box2D world plugged
+  // in, drawn frame by frame (frame/run_frames.hpp).
+  frame::RunFrames frames(spec, opt.width, opt.height, opt.panel);
+  Run& run = frames.run();
   PanelHook panel;
   if (opt.panel) {
     panel = make_panel_hook(run, opt.print_items, opt.panel_sections);
@@ -133,20 +129,11 @@ int render_command(const std::vector<std::string>& argv) {
   }
   std::string ffmpeg;
   if (!opt.video_path.empty()) {
-    ffmpeg = offscreen::find_ffmpeg();
-    if (ffmpeg.empty()) {
-      throw InputError(
-          "--video", "option '--video " + opt.video_path + "': ffmpeg is not on PATH; install it or leave out --video");
-    }
     // A format this ffmpeg cannot write is refused now, not after the run.
-    const offscreen::VideoFormat* format = offscreen::video_format(opt.video_path);
-    const std::vector<const offscreen::VideoFormat*> writable = offscreen::writable_formats(ffmpeg);
-    if (std::find(writable.begin(), writable.end(), format) == writable.end()) {
-      throw InputError("--video",
-                       "option '--video " + opt.video_path + "': " + ffmpeg + " has no '" + format->encoder +
-                           "' encoder, so it cannot write " + format->extension +
-                           (writable.empty() ? "; it writes none of the formats --video takes"
-                                             : "; formats that work here: " + offscreen::video_extensions(writable)));
+    ffmpeg = offscreen::find_ffmpeg();
+    if (const std::string why = offscreen::video_encoder_refusal(ffmpeg, opt.video_path); !why.empty()) {
+      throw InputError("--video", "option '--video " + opt.video_path + "': " + why +
+                                      (ffmpeg.empty() ? ", or leave out --video" : ""));
     }
   }
 
@@ -175,26 +162,16 @@ int render_command(const std::vector<std::string>& argv) {
   render::Renderer renderer;
   renderer.init();
 
-  std::vector<scene::History> histories;
   std::vector<offscreen::PlotSeries> series(plot_file ? run.num_robots() : 0);
-  for (int i = 0; i < run.num_robots(); ++i) histories.emplace_back(spec.sim.dt);
-  const scene::Camera camera = frame_camera(run, opt.width, opt.height, opt.panel);
-  scene::SceneOptions scene_options;
-  // The offline panel shows robot 0's sections (ui/panel.hpp): marked so.
-  if (opt.panel && run.num_robots() > 1) scene_options.panel_robot = 0;
-  scene::Scene frame_scene;
-  const auto record = [&] {
-    for (int i = 0; i < run.num_robots(); ++i) {
-      histories[static_cast<size_t>(i)].record(run.robot(i));
-      if (plot_file) series[static_cast<size_t>(i)].record(run.robot(i));
-    }
+  const auto record = [&](const Run& r) {
+    for (std::size_t i = 0; i < series.size(); ++i) series[i].record(r.robot(static_cast<int>(i)));
   };
 
-  render::FramesManifest manifest = start_manifest(opt, spec, camera);
+  render::FramesManifest manifest = start_manifest(opt, spec, frames.camera());
   const long first_frame = opt.resume ? offscreen::resumable_frames(dir->path(), manifest, opt.frame_count) : 0;
   if (dir && first_frame == 0) offscreen::save_manifest(dir->file("frames.json"), manifest);  // checks the dir
   for (offscreen::PlotSeries& s : series) s.reserve(static_cast<size_t>(opt.step_of(opt.frame_count - 1)) + 1);
-  record();
+  record(run);
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_seconds();
@@ -206,22 +183,14 @@ int render_command(const std::vector<std::string>& argv) {
   for (long k = 0; k < opt.frame_count; ++k) {
     const long target = opt.step_of(k);
     const double sim0 = thread_cpu_seconds();
-    while (run.step_count() < target) {
-      stepper.step();
-      record();
-      if (!run.finite()) {
-        std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time() << " s\n";
-        return 1;
-      }
+    if (!frames.advance_to(target, series.empty() ? std::function<void(const Run&)>() : record)) {
+      std::cerr << "mmsim-headless: internal error: the state became non-finite by t = " << run.time() << " s\n";
+      return 1;
     }
     sim_cpu_s += thread_cpu_seconds() - sim0;
     manifest.frames.push_back({k, static_cast<double>(k) / opt.fps, run.step_count(), run.headline_mode()});
     if (k < first_frame && !panel) continue;  // already on disk
-    const std::optional<WorldSnapshot> snapshot = world.snapshot();
-    const std::optional<Pose2> object = world.object_pose();
-    scene::build_run_scene(run, histories, snapshot ? &*snapshot : nullptr, object ? &*object : nullptr, camera,
-                           scene_options, frame_scene);
-    renderer.draw(frame_scene, camera);
+    frames.draw(renderer);
     // The panel keeps plots and layout from frame to frame: it draws the
     // frames already on disk too, so that the next ones come out the same.
     if (panel) panel(opt.width, opt.height);

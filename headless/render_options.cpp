@@ -72,13 +72,10 @@ RenderOptions read_render_options(const Args& a, const SimParams& sim) {
   }
   const offscreen::VideoFormat* format = nullptr;
   if (!o.video_path.empty()) {
-    format = offscreen::video_format(o.video_path);
-    if (format == nullptr) {
-      std::vector<const offscreen::VideoFormat*> all;
-      for (const offscreen::VideoFormat& f : offscreen::kVideoFormats) all.push_back(&f);
-      throw InputError("--video", "option '--video " + o.video_path + "': the video's format follows its extension: " +
-                                      offscreen::video_extensions(all) + "; name the file so, e.g. --video run.gif");
+    if (const std::string why = offscreen::video_format_refusal(o.video_path); !why.empty()) {
+      throw InputError("--video", "option '--video " + o.video_path + "': " + why);
     }
+    format = offscreen::video_format(o.video_path);
   }
   o.resume = a.has("resume");
   if (o.resume && !o.video_path.empty()) {

@@ -1,8 +1,11 @@
 // mmsim.render: one frame as mmsim-headless render draws it (OSMesa, the
-// same scene, camera and panel), as an H x W x 3 uint8 array.
+// same scene, camera and panel), as an H x W x 3 uint8 array; and
+// mmsim.animate: a run's frames piped to ffmpeg, as render --video does.
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +13,8 @@
 #include "bindings.hpp"
 #include "core/util/input_error.hpp"
 #include "frame/panel_hook.hpp"
+#include "frame/run_frames.hpp"
+#include "offscreen/video_pipe.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/run_scene.hpp"
@@ -87,9 +92,68 @@ void check_size(int width, int height) {
   }
 }
 
+// A video of the run of s: frame k at step round(k / (fps dt)), k = 0 ..
+// floor(duration fps), as render --video (headless/render_options.cpp).
+// Returns the number of frames.
+long animate(const PyScenario& s, const std::string& path, int width, int height, double fps, double duration,
+             bool panel) {
+  const std::string call = "animate(..., '" + path + "')";
+  check_size(width, height);
+  if (const std::string why = offscreen::video_format_refusal(path); !why.empty()) {
+    throw InputError("path", call + ": " + why);
+  }
+  const offscreen::VideoFormat& format = *offscreen::video_format(path);
+  if (format.even_size && (width % 2 != 0 || height % 2 != 0)) {
+    throw InputError("size", call + ": size (" + std::to_string(width) + ", " + std::to_string(height) + "): " +
+                                 format.extension + " (yuv420p) needs an even width and height; a .gif takes any");
+  }
+  const double steps_per_frame = 1.0 / (fps * s.spec.sim.dt);
+  if (!(fps > 0.0) || steps_per_frame < 1.0 - 1e-9) {
+    throw InputError("fps", call + ": fps must be > 0 and at most 1/dt = " + std::to_string(1.0 / s.spec.sim.dt));
+  }
+  if (!(duration > 0.0) || duration / s.spec.sim.dt > 1e9) {
+    throw InputError("duration", call + ": duration must be > 0 s and at most 1e9 steps of sim.dt");
+  }
+  const std::string ffmpeg = offscreen::find_ffmpeg();
+  if (const std::string why = offscreen::video_encoder_refusal(ffmpeg, path); !why.empty()) {
+    throw InputError("path", call + ": " + why);
+  }
+  const long count = static_cast<long>(std::floor(duration * fps + 1e-9)) + 1;
+  pyb::gil_scoped_release unlocked;  // no Python object is touched below
+  Gl& g = gl();
+  g.context.resize(width, height);
+  frame::RunFrames frames(s.spec, width, height, panel);
+  frame::PanelHook hook;
+  if (panel) {
+    hook = frame::make_panel_hook(frames.run(), {}, {});
+    if (!hook) throw InputError("panel", call + ": the panel is not built in");
+  }
+  // The panel's GL objects are freed before the context moves on.
+  struct ReleaseHook {
+    frame::PanelHook& hook;
+    ~ReleaseHook() { hook = nullptr; }
+  } release{hook};
+  offscreen::VideoPipe video(ffmpeg, path, width, height, fps);
+  std::vector<std::uint8_t> rgba;
+  for (long k = 0; k < count; ++k) {
+    if (!frames.advance_to(std::lround(static_cast<double>(k) * steps_per_frame))) {
+      throw std::runtime_error(
+          call + ": internal error: the state became non-finite by t = " + std::to_string(frames.run().time()) + " s");
+    }
+    frames.draw(g.renderer);
+    if (hook) hook(width, height);
+    g.renderer.read_pixels(rgba);
+    video.write_frame(rgba.data());
+  }
+  video.commit();
+  return count;
+}
+
 }  // namespace
 
 void bind_render(pyb::module_& m) {
+  m.def("_animate", &animate, pyb::arg("scenario"), pyb::arg("path"), pyb::arg("width"), pyb::arg("height"),
+        pyb::arg("fps"), pyb::arg("duration"), pyb::arg("panel"));
   m.def(
       "_render_scenario",
       [](const PyScenario& s, int width, int height, bool panel,

@@ -9,7 +9,7 @@ The layers, from the bottom up (docs/architecture.md):
   src/scene                             on the core, and core/spec/world_snapshot.hpp (plain data)
   src/render, src/ui                    on the core and the scene
   src/offscreen                         on the core, the scene and the renderer
-  src/frame (a render's panel, camera)  on the core, the scene, the renderer and the panel
+  src/frame (a render's frames, panel)  on the core, the world, the scene, the renderer and the panel
   src/app (the window), headless/       on any of the above, not on each other
   python/ (the Python module)           on any of the above but the window
 
@@ -29,7 +29,7 @@ OUTER = {
     "render": {"scene"},
     "ui": {"scene", "render"},
     "offscreen": {"scene", "render"},
-    "frame": {"scene", "render", "ui"},
+    "frame": {"world", "scene", "render", "ui"},
     "app": {"world", "scene", "render", "ui", "cli", "offscreen"},
     "headless": {"world", "scene", "render", "ui", "cli", "offscreen", "frame"},
     "python": {"world", "scene", "render", "ui", "cli", "offscreen", "frame"},

@@ -240,6 +240,23 @@ class Result:
         """plot(self, ax, robot): see mmsim.plot."""
         return plot(self, ax=ax, robot=robot)
 
+    def _repr_png_(self):
+        """A notebook shows a result as its Fig. 8 chart (None without
+        matplotlib or a trace: the notebook then shows repr())."""
+        if self.trace is None or len(self.trace) == 0:
+            return None
+        try:
+            from matplotlib.figure import Figure
+        except ImportError:
+            return None
+        import io
+        figure = Figure(figsize=(10, 8))
+        plot(self, ax=figure.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": (1, 2, 2, 2)}))
+        figure.tight_layout()
+        out = io.BytesIO()
+        figure.savefig(out, format="png", dpi=72)
+        return out.getvalue()
+
     def __repr__(self):
         rows = 0 if self.trace is None else len(self.trace)
         return f"<mmsim.Result converged={self.summary.get('converged')} rows={rows}>"
@@ -367,6 +384,27 @@ def render(what, size=(1280, 720), panel=False, panel_sections=None):
     if isinstance(what, _Simulation):
         return _core._render_simulation(what, width, height, bool(panel), panel_sections)
     return _core._render_scenario(_core_of(what), width, height, bool(panel), panel_sections)
+
+
+def animate(what, path, fps=30, size=(640, 360), duration=None, panel=False):
+    """Writes a video of a run to path, as `mmsim-headless render --video`
+    does (its frames, camera, world and panel): .gif (one palette for the
+    clip), .mp4 or .webm by path's extension, through ffmpeg on PATH. what:
+    a Scenario, a scenario name, or a Result (its scenario, for its
+    duration). duration [s]: default the result's, else sim.duration.
+    Returns path. A bad path, size, fps or a missing encoder raises
+    InputError before anything is rendered."""
+    if isinstance(what, Result):
+        if what.scenario is None:
+            raise ValueError("animate: this result keeps no scenario")
+        scenario, duration = what.scenario, duration if duration is not None else what.duration
+    else:
+        scenario = what if isinstance(what, Scenario) else Scenario(_core_of(what))
+    if duration is None:
+        duration = scenario.sim.duration
+    width, height = (int(v) for v in size)
+    _core._animate(scenario._core, str(path), width, height, float(fps), float(duration), bool(panel))
+    return path
 
 
 def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None,

@@ -140,6 +140,26 @@ std::vector<const VideoFormat*> writable_formats(const std::string& ffmpeg) {
   return out;
 }
 
+std::string video_format_refusal(const std::string& path) {
+  if (video_format(path)) return "";
+  std::vector<const VideoFormat*> all;
+  for (const VideoFormat& f : kVideoFormats) all.push_back(&f);
+  return "the video's format follows its extension: " + video_extensions(all) + "; name the file so, e.g. run.gif";
+}
+
+std::string video_encoder_refusal(const std::string& ffmpeg, const std::string& path) {
+  if (ffmpeg.empty()) return "ffmpeg is not on PATH; install it (Debian package ffmpeg)";
+  const VideoFormat* format = video_format(path);
+  if (format == nullptr) return video_format_refusal(path);
+  const std::vector<const VideoFormat*> writable = writable_formats(ffmpeg);
+  for (const VideoFormat* f : writable) {
+    if (f == format) return "";
+  }
+  return ffmpeg + " has no '" + format->encoder + "' encoder, so it cannot write " + format->extension +
+         (writable.empty() ? "; it writes none of the formats a video takes"
+                           : "; formats that work here: " + video_extensions(writable));
+}
+
 VideoPipe::VideoPipe(const std::string& ffmpeg, std::string path, int width, int height, double fps)
     : path_(std::move(path)), tmp_path_(temporary_name(path_)), width_(width), height_(height) {
   // Create the temporary ourselves first: an unwritable place fails here,

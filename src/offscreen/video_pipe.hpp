@@ -33,6 +33,13 @@ std::string video_extensions(const std::vector<const VideoFormat*>& formats);
 // The formats this ffmpeg can write (it lists their encoders).
 std::vector<const VideoFormat*> writable_formats(const std::string& ffmpeg);
 
+// Why a video cannot be written to path, as the end of a message ("the
+// video's format follows its extension: ..."), or "" when it can: by the
+// extension alone, then (video_encoder_refusal) with ffmpeg, the result of
+// find_ffmpeg (a missing one, or one that does not list the encoder).
+std::string video_format_refusal(const std::string& path);
+std::string video_encoder_refusal(const std::string& ffmpeg, const std::string& path);
+
 class VideoPipe {
  public:
   // Starts ffmpeg writing FILE.tmp.EXT next to path, in path's format

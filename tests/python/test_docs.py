@@ -22,7 +22,7 @@ def test_walk_through_runs_and_writes_its_figures(source_dir, tmp_path, monkeypa
     namespace = {"__name__": "walk_through"}
     for i, block in enumerate(code):
         exec(compile(block, f"docs/python.md block {i + 1}", "exec"), namespace)
-    for figure in ("fig8.png", "fig8_own.png", "rho_switch.png", "e_law.png", "frame.png", "t_converged.png"):
+    for figure in ("fig8.png", "fig8_own.png", "rho_switch.png", "rho_switch.gif", "e_law.png", "frame.png", "t_converged.png"):
         assert (tmp_path / figure).stat().st_size > 1000, figure
     assert namespace["result"].summary["converged"] is True
     assert namespace["tight"].controller.rho_switch == 3.5

@@ -78,3 +78,37 @@ def test_overrides_change_the_picture_as_in_the_cli(cli, tmp_path):
     scenario = mmsim.load("paper_3r", set={"platform.theta": -2.0})
     scenario.set("target.x", 0.5)
     assert np.array_equal(mmsim.render(scenario, size=(200, 120)), frames[0])
+
+
+def test_animate_writes_the_clis_video(cli, tmp_path):
+    """mmsim.animate gives the bytes of render --video for the same run and
+    options (ffmpeg is deterministic on the same frames), from a scenario or
+    from a result (its scenario, as edited, and its duration)."""
+    scenario = mmsim.load("paper_3r")
+    scenario.controller.rho_switch = 3.5
+    cli("render", "paper_3r", "--set", "controller.rho_switch=3.5", "--video", tmp_path / "cli.gif", "--fps", "5",
+        "--size", "160x90", "--duration", "2")
+    assert mmsim.animate(scenario, tmp_path / "py.gif", fps=5, size=(160, 90), duration=2) == tmp_path / "py.gif"
+    assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
+    result = mmsim.run(scenario, duration=2)
+    mmsim.animate(result, tmp_path / "result.gif", fps=5, size=(160, 90))
+    assert (tmp_path / "result.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
+    with Image.open(tmp_path / "py.gif") as gif:
+        assert gif.size == (160, 90) and gif.n_frames == 11
+
+
+def test_animate_refuses_before_writing(tmp_path):
+    for path, size, key in ((tmp_path / "x.avi", (160, 90), "path"), (tmp_path / "x.mp4", (161, 90), "size")):
+        with pytest.raises(mmsim.InputError) as e:
+            mmsim.animate("paper_3r", path, size=size, duration=1)
+        assert e.value.key == key and str(path) in str(e.value)
+    with pytest.raises(mmsim.InputError, match="fps"):
+        mmsim.animate("paper_3r", tmp_path / "x.gif", fps=5000, duration=1)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_result_shows_as_its_chart_in_a_notebook():
+    pytest.importorskip("matplotlib")
+    png = mmsim.run("paper_3r", duration=2)._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert mmsim.run("paper_3r", duration=1, trace=False)._repr_png_() is None
