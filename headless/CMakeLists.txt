@@ -6,10 +6,12 @@ add_executable(mmsim-headless
   keys_command.cpp
   main.cpp
   results_command.cpp
+  results_file_reader.cpp
   run_command.cpp
   sample_replay.cpp
   sweep_args.cpp
   sweep_command.cpp
+  sweep_compare_command.cpp
   sweep_merge_command.cpp
   sweep_results_file.cpp
   render_command.cpp

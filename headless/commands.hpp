@@ -24,6 +24,7 @@ inline constexpr int kExitGuaranteeBroken = 4;
 int run_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
+int sweep_compare_command(const std::vector<std::string>& args);
 int sweep_merge_command(const std::vector<std::string>& args);
 int keys_command(const std::vector<std::string>& args);
 int results_command(const std::vector<std::string>& args);

@@ -14,6 +14,7 @@
 #include "cli/cli_args.hpp"
 #include "commands.hpp"
 #include "core/util/input_error.hpp"
+#include "core/study/paired_compare.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/study/sweep_summary.hpp"
@@ -48,10 +49,30 @@ Shard parse_shard(const Args& a) {
   return s;
 }
 
+// Each --compare value paired with the first, as the lines printed.
+std::string compare_text(const study::CompareSpec& compare, const std::vector<study::RowDigest>& rows) {
+  const auto side = [&](const std::string& value) {
+    std::vector<study::RowDigest> out;
+    for (const study::RowDigest& r : rows) {
+      if (r.compare_value == value) out.push_back(r);
+    }
+    return out;
+  };
+  const std::vector<study::RowDigest> first = side(compare.values.front());
+  std::string text;
+  for (std::size_t j = 1; j < compare.values.size(); ++j) {
+    study::PairedComparison c = study::compare_paired(first, side(compare.values[j]));
+    c.a.label = compare.key + " = " + compare.values.front();
+    c.b.label = compare.key + " = " + compare.values[j];
+    text += study::paired_text(c);
+  }
+  return text;
+}
+
 }  // namespace
 
 int sweep_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> options = {"samples", "threads", "shard", "out"};
+  std::vector<std::string> options = {"samples", "threads", "shard", "out", "compare"};
   options.insert(options.end(), sample_options().begin(), sample_options().end());
   const Args a = parse_args(argv, options, {"resume", "no-early-stop"});
   if (!a.values.count("samples")) throw InputError("--samples", "sweep needs --samples N");
@@ -64,14 +85,16 @@ int sweep_command(const std::vector<std::string>& argv) {
 
   study::SweepSpec spec = sweep_spec_from(a, samples);
   spec.early_stop = !a.has("no-early-stop");
+  if (a.has("compare")) spec.compare = study::parse_compare(a.get("compare", ""));
   const RunSpec base = study::load_sweep_base(spec);
   show_warnings(base.warnings, a.has("strict"), "mmsim-headless");
   study::check_step_count(spec, base);
-  const study::IndexRange range = study::shard_range(samples, shard.index, shard.count);
+  const study::IndexRange range = study::shard_range(study::row_count(spec), shard.index, shard.count);
 
   std::vector<std::string> vary_keys;
   for (const study::VaryRange& v : spec.varies) vary_keys.push_back(v.key);
-  const study::CsvLayout layout = study::csv_layout(vary_keys, base);
+  const std::string compare_key = spec.compare ? spec.compare->key : std::string();
+  const study::CsvLayout layout = study::csv_layout(vary_keys, base, compare_key);
   const std::string columns = study::csv_header(layout);
   const std::string header = study::sweep_identity(spec, base) + "\n" +
                              study::shard_line(shard.index, shard.count, range.first, range.last) + "\n" + columns +
@@ -82,7 +105,7 @@ int sweep_command(const std::vector<std::string>& argv) {
   std::vector<study::RowDigest> digests;
   for (const std::string& row : out.kept_rows()) {
     try {
-      digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+      digests.push_back(study::digest_row(column_names, study::split_csv(row), compare_key));
     } catch (const std::invalid_argument& e) {
       throw InputError("--resume", "cannot resume from '" + a.get("out", "") + ".partial': row " +
                                        std::to_string(range.first + static_cast<long>(digests.size())) + ": " +
@@ -101,7 +124,7 @@ int sweep_command(const std::vector<std::string>& argv) {
   hooks.on_result = [&](const study::SampleResult& r) {
     const std::string row = study::csv_row(r, layout);
     out.append(row);
-    digests.push_back(study::digest_row(column_names, study::split_csv(row)));
+    digests.push_back(study::digest_row(column_names, study::split_csv(row), compare_key));
     progress.update(++done);
   };
   hooks.on_tick = [&] { progress.update(done); };
@@ -109,8 +132,15 @@ int sweep_command(const std::vector<std::string>& argv) {
   out.commit();
   progress.finish(done);
 
-  std::cerr << study::sweep_summary_text(digests) << "wrote " << a.get("out", "") << " (" << total << " rows, indices "
-            << range.first << " to " << range.last - 1 << ")\n";
+  if (spec.compare) {
+    // Each value against the first, on the rows of this file (one shard:
+    // the samples it holds; sweep-merge's output: all of them).
+    std::cerr << compare_text(*spec.compare, digests);
+  } else {
+    std::cerr << study::sweep_summary_text(digests);
+  }
+  std::cerr << "wrote " << a.get("out", "") << " (" << total << " rows, indices " << range.first << " to "
+            << range.last - 1 << ")\n";
   return 0;
 }
 

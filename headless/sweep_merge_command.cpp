@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "results_file_reader.hpp"
 #include "core/util/input_error.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_summary.hpp"
@@ -20,62 +21,14 @@ namespace mm::headless {
 
 namespace {
 
-struct ShardFile {
-  std::string path, identity, columns;
-  long first = 0, last = 0;
-  std::vector<std::pair<long, std::string>> rows;
-};
-
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
   throw InputError("", "sweep-merge: '" + path + "': " + rule);
 }
 
-ShardFile read_shard(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot be read");
-  std::ostringstream all;
-  all << in.rdbuf();
-  const std::string text = all.str();
-  ShardFile s;
-  s.path = path;
-  if (text.empty() || text.back() != '\n') {
-    fail(path, "does not end with a complete line (a sweep still running, or cut short?)");
-  }
-  std::istringstream lines(text);
-  std::string shard_line;
-  std::getline(lines, s.identity);
-  std::getline(lines, shard_line);
-  std::getline(lines, s.columns);
-  if (s.identity.rfind("# mmsim-headless sweep:", 0) != 0) {
-    fail(path, "is not a sweep results file (its first line is not '# mmsim-headless sweep: ...')");
-  }
-  long shard = 0, count = 0;
-  char tail = 0;
-  if (std::sscanf(shard_line.c_str(), "# shard: %ld/%ld rows [%ld, %ld%c", &shard, &count, &s.first, &s.last, &tail) !=
-          5 ||
-      tail != ')') {
-    fail(path, "its second line is not '# shard: I/M rows [FIRST, LAST)'");
-  }
-  const std::vector<std::string> names = study::split_csv(s.columns);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const std::vector<std::string> fields = study::split_csv(line);
-    char* end = nullptr;
-    const long index = std::strtol(fields[0].c_str(), &end, 10);
-    if (fields.size() != names.size() || fields[0].empty() || *end != '\0') {
-      fail(path, "row '" + line.substr(0, 40) + "...' does not match the header (" + std::to_string(fields.size()) +
-                     " fields, " + std::to_string(names.size()) + " columns)");
-    }
-    if (index < s.first || index >= s.last) {
-      fail(path, "row " + std::to_string(index) + " is outside the shard's rows [" + std::to_string(s.first) + ", " +
-                     std::to_string(s.last) + ")");
-    }
-    s.rows.emplace_back(index, line);
-  }
-  return s;
-}
-
-long samples_of(const ShardFile& s) {
+// The rows of the whole sweep: samples=N, or rows=R with --compare.
+long samples_of(const ResultsFile& s) {
+  const size_t rows = s.identity.find(" rows=");
+  if (rows != std::string::npos) return std::strtol(s.identity.c_str() + rows + 6, nullptr, 10);
   const size_t at = s.identity.find(" samples=");
   if (at == std::string::npos) fail(s.path, "its first line has no samples=N");
   return std::strtol(s.identity.c_str() + at + 9, nullptr, 10);
@@ -87,10 +40,10 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
   if (argv.size() < 2) {
     throw InputError("", "usage: mmsim-headless sweep-merge OUT.csv SHARD.csv...");
   }
-  std::vector<ShardFile> shards;
-  for (size_t i = 1; i < argv.size(); ++i) shards.push_back(read_shard(argv[i]));
-  const ShardFile& ref = shards.front();
-  for (const ShardFile& s : shards) {
+  std::vector<ResultsFile> shards;
+  for (size_t i = 1; i < argv.size(); ++i) shards.push_back(read_results_file(argv[i], "sweep-merge"));
+  const ResultsFile& ref = shards.front();
+  for (const ResultsFile& s : shards) {
     if (s.identity != ref.identity) {
       fail(s.path, "belongs to another sweep than '" + ref.path + "' (first lines differ:\n  " + s.identity + "\n  " +
                        ref.identity + ")");
@@ -99,7 +52,7 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
   }
   const long samples = samples_of(ref);
   std::map<long, std::pair<const std::string*, const std::string*>> rows;  // index -> row, file
-  for (const ShardFile& s : shards) {
+  for (const ResultsFile& s : shards) {
     for (const auto& [index, line] : s.rows) {
       if (index >= samples)
         fail(s.path, "row " + std::to_string(index) + " is past samples=" + std::to_string(samples));
@@ -131,7 +84,7 @@ int sweep_merge_command(const std::vector<std::string>& argv) {
   for (const auto& [index, row] : rows) {
     out.stream() << *row.first << "\n";
     try {
-      digests.push_back(study::digest_row(names, study::split_csv(*row.first)));
+      digests.push_back(study::digest_row(names, study::split_csv(*row.first), study::compare_column(names)));
     } catch (const std::invalid_argument& e) {
       fail(*row.second, "row " + std::to_string(index) + ": " + e.what());
     }

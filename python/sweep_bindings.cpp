@@ -4,9 +4,12 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <thread>
 
 #include "bindings.hpp"
+#include "core/study/paired_compare.hpp"
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/util/input_error.hpp"
@@ -18,7 +21,7 @@ void bind_sweep(pyb::module_& m) {
       "_sweep",
       [](const PyScenario& s, long samples, std::uint64_t seed, long threads, std::optional<double> duration,
          const std::vector<std::string>& vary, std::optional<double> margin, std::optional<double> target_radius,
-         bool early_stop) {
+         bool early_stop, std::optional<std::string> compare) {
         if (samples < 1) throw InputError("samples", "samples = " + std::to_string(samples) + ": expected >= 1");
         if (threads < 0 || threads > 1024) {
           throw InputError("threads", "threads = " + std::to_string(threads) + ": expected 0 (every core) to 1024");
@@ -39,6 +42,7 @@ void bind_sweep(pyb::module_& m) {
         if (margin) spec.draw.margin = *margin;
         if (target_radius) spec.draw.target_radius = *target_radius;
         spec.early_stop = early_stop;
+        if (compare) spec.compare = study::parse_compare(*compare);
         const RunSpec base = study::load_sweep_base(spec);
         study::check_step_count(spec, base);
         if (threads == 0) {
@@ -47,22 +51,73 @@ void bind_sweep(pyb::module_& m) {
         }
         std::vector<std::string> vary_keys;
         for (const study::VaryRange& v : spec.varies) vary_keys.push_back(v.key);
-        const study::CsvLayout layout = study::csv_layout(vary_keys, base);
+        const study::CsvLayout layout =
+            study::csv_layout(vary_keys, base, spec.compare ? spec.compare->key : std::string());
+        const long row_count = study::row_count(spec);
         const std::vector<std::string> columns = study::split_csv(study::csv_header(layout));
         std::vector<std::vector<std::string>> rows;
-        rows.reserve(static_cast<std::size_t>(samples));
+        rows.reserve(static_cast<std::size_t>(row_count));
         {
           pyb::gil_scoped_release nogil;
           study::RunnerHooks hooks;
           hooks.on_result = [&](const study::SampleResult& r) {
             rows.push_back(study::split_csv(study::csv_row(r, layout)));
           };
-          study::run_range(spec, base, {0, samples}, static_cast<int>(threads), hooks);
+          study::run_range(spec, base, {0, row_count}, static_cast<int>(threads), hooks);
         }
         return pyb::make_tuple(columns, study::csv_column_types(layout), rows);
       },
       pyb::arg("scenario"), pyb::arg("samples"), pyb::arg("seed"), pyb::arg("threads"), pyb::arg("duration"),
-      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"));
+      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"), pyb::arg("compare"));
+
+  // mmsim.compare: each row as (sample, status, converged, t_converged,
+  // the viol_* flags in the columns' order), as digest_row reads a CSV row.
+  using Row = std::tuple<long, std::string, bool, double, std::vector<bool>>;
+  m.def(
+      "_compare",
+      [](const std::vector<Row>& a, const std::vector<Row>& b, const std::string& label_a, const std::string& label_b,
+         std::uint64_t seed, int resamples) {
+        if (resamples < 1)
+          throw InputError("resamples", "resamples = " + std::to_string(resamples) + ": expected >= 1");
+        const auto digests = [](const std::vector<Row>& rows) {
+          std::vector<study::RowDigest> out;
+          for (const auto& [sample, status, converged, t, flags] : rows) {
+            study::RowDigest d;
+            d.index = d.sample = sample;
+            d.status = status;
+            d.converged = converged;
+            d.t_converged = t;
+            std::size_t k = 0;
+            for (const GuaranteeInfo& g : kGuaranteeTable) {
+              if (g.column && k < flags.size()) d.broke[static_cast<std::size_t>(g.guarantee)] = flags[k++];
+            }
+            out.push_back(d);
+          }
+          return out;
+        };
+        study::PairedComparison c = study::compare_paired(digests(a), digests(b), seed, resamples);
+        c.a.label = label_a;
+        c.b.label = label_b;
+        pyb::dict out;
+        for (const auto& [name, side] : {std::pair<const char*, const study::PairedSide*>{"a", &c.a}, {"b", &c.b}}) {
+          pyb::dict violations;
+          for (const GuaranteeInfo& g : kGuaranteeTable) {
+            if (g.column) violations[g.column] = side->broke[static_cast<std::size_t>(g.guarantee)];
+          }
+          out[name] = pyb::dict(pyb::arg("rows") = side->rows, pyb::arg("rejected") = side->rejected,
+                                pyb::arg("converged") = side->converged, pyb::arg("faster") = side->faster,
+                                pyb::arg("violations") = violations);
+        }
+        out["pairs"] = c.pairs;
+        out["neither_faster"] = c.ties;
+        out["both_converged"] = c.both_converged;
+        out["differences"] = c.differences;
+        out["median"] = c.median;
+        out["interval"] = pyb::make_tuple(c.low, c.high);
+        out["text"] = study::paired_text(c);
+        return out;
+      },
+      pyb::arg("a"), pyb::arg("b"), pyb::arg("label_a"), pyb::arg("label_b"), pyb::arg("seed"), pyb::arg("resamples"));
 }
 
 }  // namespace mm::py

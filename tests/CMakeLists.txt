@@ -94,6 +94,7 @@ add_dependencies(coop_run_command_test mmsim-headless)
 # the progress display, and the commands end to end.
 mm_test(sample_draw_test core/study/sample_draw_test.cpp)
 mm_test(sweep_test core/study/sweep_test.cpp)
+mm_test(paired_compare_test core/study/paired_compare_test.cpp)
 mm_test(settle_detector_test core/sim/settle_detector_test.cpp)
 mm_test(progress_test core/util/progress_test.cpp)
 mm_test(number_text_test core/util/number_text_test.cpp)

@@ -408,16 +408,18 @@ def animate(what, path, fps=30, size=(640, 360), duration=None, panel=False):
 
 
 def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None,
-          early_stop=True):
+          early_stop=True, compare=None):
     """The rows of `mmsim-headless sweep` (samples, seed, --vary "KEY=LO:HI"
     ranges, margin and target radius as its options; threads=0: every core)
     as a structured array with the CSV's columns. Empty fields (a rejected
     sample's results) are NaN. early_stop=False is --no-early-stop: every
-    sample runs to its end (only the steps column differs)."""
+    sample runs to its end (only the steps column differs). compare="KEY=V1,V2"
+    is --compare: each sample under every value from the same start (the
+    columns sample and KEY, as text, after index); mmsim.compare pairs them."""
     if isinstance(vary, str):
         vary = [vary]
     columns, types, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
-                                 margin, target_radius, bool(early_stop))
+                                 margin, target_radius, bool(early_stop), compare)
     # Each column's type comes with it (core/study/sweep_csv.hpp, csv_column_types).
     fields = []
     for i, (name, kind) in enumerate(zip(columns, types)):
@@ -438,3 +440,40 @@ def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), mar
         else:
             out[name] = values
     return out
+
+
+def _compare_rows(rows):
+    flags = [n for n in rows.dtype.names if n.startswith("viol_")]
+    sample = rows["sample"] if "sample" in rows.dtype.names else rows["index"]
+    out = []
+    for i in range(len(rows)):
+        t = float(rows["t_converged"][i])
+        converged = rows["converged"][i]
+        out.append((int(sample[i]), str(rows["status"][i]), bool(converged == converged and converged != 0),
+                    t if t == t else 0.0, [bool(rows[f][i] == 1) for f in flags]))
+    return out
+
+
+def compare(rows_a, rows_b=None, labels=("A", "B"), seed=1, resamples=2000):
+    """Pairs two sweeps' rows (mmsim.sweep) by sample, as sweep-compare and
+    sweep --compare do: a dict with, for "a" and "b", rows, rejected,
+    converged, faster and violations; pairs, neither_faster,
+    both_converged, the paired differences of t_converged (B - A [s]),
+    their median, its bootstrap 95% interval and the CLI's text. One
+    argument: the rows of a compare= sweep, each value paired with the
+    first (a list of such dicts)."""
+    if rows_b is None:
+        names = rows_a.dtype.names
+        if len(names) < 3 or names[1] != "sample":
+            raise ValueError("compare(rows): these rows are not a compare= sweep's; give two sweeps' rows")
+        key = names[2]
+        values = list(dict.fromkeys(rows_a[key].tolist()))
+        if len(values) < 2:
+            raise ValueError(f"compare(rows): these rows hold only {key} = {values[0] if values else '(none)'}; "
+                             "give the rows of a compare= sweep with two values or more, or two sweeps' rows")
+        first = rows_a[rows_a[key] == values[0]]
+        return [compare(first, rows_a[rows_a[key] == v], labels=(f"{key} = {values[0]}", f"{key} = {v}"), seed=seed,
+                        resamples=resamples) for v in values[1:]]
+    return _core._compare(_compare_rows(rows_a), _compare_rows(rows_b), str(labels[0]), str(labels[1]), int(seed),
+                          int(resamples))
+

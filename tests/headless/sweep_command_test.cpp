@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <map>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -163,6 +164,100 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheUnshardedRun) {
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(without_wall(read_file(path("merged.csv"))), without_wall(text));
   EXPECT_NE(m.err.find("sweep: 12 samples"), std::string::npos) << m.err;
+}
+
+// The data rows of a results file, each split into fields.
+std::vector<std::vector<std::string>> rows_of(const std::string& text) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != '#' && line.rfind("index,", 0) != 0) out.push_back(study::split_csv(line));
+  }
+  return out;
+}
+
+// The lines of stderr from "compare" on, but the labels (A: and B:).
+std::string comparison(const std::string& err) {
+  std::string out;
+  std::istringstream in(err.substr(std::min(err.find("paired "), err.size())));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("wrote ", 0) != 0 && line.rfind("compare ", 0) != 0 && line.find("B: ") == std::string::npos) {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
+// --compare: each sample once per value, from one start, in rows index,
+// sample, KEY; each value's rows are those of a plain sweep with that
+// value --set (but index and wall_s); sweep-compare of those two plain
+// sweeps prints the same comparison as --compare does.
+TEST_F(SweepCommandTest, CompareRunsEachValueOnTheSameStartsAsPlainSweeps) {
+  const std::vector<std::string> base = {"--samples", "8", "--duration", "12", "--seed", "3"};
+  const RunResult c = sweep(cat(base, {"--compare", "controller.rho_switch=3.5,4.5"}), "c.csv");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const std::string text = read_file(path("c.csv"));
+  EXPECT_NE(text.find("\nindex,sample,controller.rho_switch,status,"), std::string::npos) << text.substr(0, 400);
+  const std::vector<std::vector<std::string>> rows = rows_of(text);
+  ASSERT_EQ(rows.size(), 16u);
+  std::map<std::string, std::vector<std::vector<std::string>>> by_value;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    EXPECT_EQ(rows[r][0], std::to_string(r));
+    EXPECT_EQ(rows[r][1], std::to_string(r / 2));
+    EXPECT_EQ(rows[r][2], r % 2 == 0 ? "3.5" : "4.5");
+    by_value[rows[r][2]].push_back(rows[r]);
+  }
+  for (const std::string v : {"3.5", "4.5"}) {
+    ASSERT_EQ(sweep(cat(base, {"--set", "controller.rho_switch=" + v}), v + ".csv").exit_code, 0);
+    const std::vector<std::vector<std::string>> plain = rows_of(read_file(path(v + ".csv")));
+    ASSERT_EQ(plain.size(), 8u);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      // The same start and the same results: drop index, sample, KEY and
+      // the wall time (the field before the reason).
+      std::vector<std::string> mine(by_value[v][i].begin() + 3, by_value[v][i].end());
+      std::vector<std::string> theirs(plain[i].begin() + 1, plain[i].end());
+      mine[mine.size() - 2] = theirs[theirs.size() - 2] = "W";
+      EXPECT_EQ(mine, theirs) << "sample " << i << " under " << v;
+    }
+  }
+  const RunResult pair = run_binary(kBin, {"sweep-compare", path("3.5.csv"), path("4.5.csv")});
+  ASSERT_EQ(pair.exit_code, 0) << pair.err;
+  EXPECT_NE(comparison(c.err).find("paired           8 samples ran on both sides"), std::string::npos) << c.err;
+  EXPECT_EQ(comparison(pair.out), comparison(c.err));
+}
+
+// A start drawn under the first value that another value's limits leave
+// out is that value's row, rejected, naming the joint and the value; a
+// --compare sweep cannot be paired again, and values must be two or more.
+TEST_F(SweepCommandTest, CompareRejectsAStartOutsideAValuesLimits) {
+  const RunResult c = sweep({"--samples", "10", "--duration", "2", "--compare", "joints.2.min=-2,0"}, "c.csv");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  long rejected = 0;
+  for (const std::vector<std::string>& row : rows_of(read_file(path("c.csv")))) {
+    if (row[2] == "-2") {
+      EXPECT_EQ(row[3], "ok");
+      continue;
+    }
+    if (row[3] != "rejected") continue;
+    ++rejected;
+    EXPECT_NE(row.back().find("key 'joints.2': the drawn q2 = -"), std::string::npos) << row.back();
+    EXPECT_NE(row.back().find("(joints.2.min = 0, the start drawn under -2)"), std::string::npos) << row.back();
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_NE(c.err.find("rejected: A 0 of 10, B " + std::to_string(rejected) + " of 10"), std::string::npos) << c.err;
+
+  const RunResult again = run_binary(kBin, {"sweep-compare", path("c.csv"), path("c.csv")});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("is a --compare sweep of joints.2.min"), std::string::npos) << again.err;
+  for (const std::string bad : {"controller.rho_switch=3.5", "controller.rho_switch=3.5,3.5", "joints.2.q0=0,1",
+                                "controller.rho_switch=3.5,9"}) {
+    const RunResult r = sweep({"--samples", "2", "--compare", bad}, "bad.csv");
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("option '--compare " + bad + "'"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("bad.csv")));
 }
 
 TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {

@@ -92,3 +92,34 @@ def test_bad_sweep_arguments_are_refused_with_the_rule(kw, says):
     with pytest.raises(mmsim.InputError) as err:
         mmsim.sweep(mmsim.load("paper_3r"), samples=2, **kw)
     assert says in str(err.value), str(err.value)
+
+
+def test_compare_pairs_by_sample_as_an_independent_count_does(cli, tmp_path):
+    rows = mmsim.sweep("paper_3r", samples=16, seed=4, duration=15, compare="controller.rho_switch=3.5,4.5")
+    assert rows.dtype.names[:4] == ("index", "sample", "controller.rho_switch", "status")
+    assert rows["controller.rho_switch"].dtype.kind == "U"
+    [c] = mmsim.compare(rows)
+    a = rows[rows["controller.rho_switch"] == "3.5"]
+    b = rows[rows["controller.rho_switch"] == "4.5"]
+    assert np.array_equal(a["sample"], np.arange(16)) and np.array_equal(b["sample"], np.arange(16))
+    ca, cb = a["converged"] == 1, b["converged"] == 1
+    ta, tb = a["t_converged"], b["t_converged"]
+    assert c["pairs"] == 16
+    assert (c["a"]["converged"], c["b"]["converged"]) == (int(ca.sum()), int(cb.sum()))
+    assert c["a"]["faster"] == int((ca & (~cb | (ta < tb))).sum())
+    assert c["b"]["faster"] == int((cb & (~ca | (tb < ta))).sum())
+    both = ca & cb
+    assert c["both_converged"] == int(both.sum())
+    assert c["median"] == pytest.approx(float(np.median(tb[both] - ta[both])))
+    assert c["interval"][0] <= c["median"] <= c["interval"][1]
+    # The CLI's comparison of the same sweep prints the same numbers.
+    r = cli("sweep", "paper_3r", "--samples", 16, "--seed", 4, "--duration", 15, "--compare",
+            "controller.rho_switch=3.5,4.5", "--out", tmp_path / "c.csv")
+    assert c["text"].split("\n", 2)[2] in r.stderr
+    # Two sweeps' rows, given apart.
+    other = mmsim.compare(a, b, labels=("3.5", "4.5"))
+    assert other["differences"] == c["differences"] and other["text"].startswith("compare          A: 3.5")
+    with pytest.raises(ValueError, match="hold only controller.rho_switch = 3.5"):
+        mmsim.compare(a)
+    with pytest.raises(ValueError, match="not a compare= sweep"):
+        mmsim.compare(mmsim.sweep("paper_3r", samples=2, duration=1))

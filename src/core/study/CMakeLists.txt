@@ -3,6 +3,7 @@
 # (scripts/check_layers.py checks that no include runs up a layer).
 add_library(mm_study STATIC
   sample_draw.cpp
+  paired_compare.cpp
   sample_run.cpp
   sweep_csv.cpp
   sweep_runner.cpp

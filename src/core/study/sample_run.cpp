@@ -26,6 +26,8 @@ std::vector<RobotDraw> robot_draws(const RunSpec& run) {
 SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop) {
   SampleResult r;
   r.index = setup.index;
+  r.sample = setup.sample;
+  r.compare_value = setup.compare_value;
   r.vary_values = setup.vary_values;
   if (!setup.run) {
     r.rejected = true;

@@ -23,7 +23,9 @@ struct RobotDraw {
 };
 
 struct SampleResult {
-  long index = 0;
+  long index = 0;             // the row (= the sample without --compare)
+  long sample = 0;            // the drawn sample
+  std::string compare_value;  // --compare: this row's value
   bool rejected = false;
   std::string reason;               // rejected: the rule the drawn values broke
   std::vector<double> vary_values;  // one per --vary range

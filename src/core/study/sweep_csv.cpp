@@ -88,9 +88,10 @@ void add_robot_values(std::string& row, const RobotSummary& s, unsigned output) 
 
 }  // namespace
 
-CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base) {
+CsvLayout csv_layout(const std::vector<std::string>& vary_keys, const RunSpec& base, const std::string& compare_key) {
   CsvLayout layout;
   layout.vary_keys = vary_keys;
+  layout.compare_key = compare_key;
   for (const RobotSpec& s : base.robots) layout.joints.push_back(s.robot.n);
   layout.transport = base.cooperative();
   return layout;
@@ -100,7 +101,12 @@ namespace {
 
 // Every column of a sweep's results, in order (docs/headless.md, "Columns").
 Columns csv_columns(const CsvLayout& layout) {
-  Columns h = {{"index", "int"}, {"status", "text"}};
+  Columns h = {{"index", "int"}};
+  if (!layout.compare_key.empty()) {
+    h.push_back({"sample", "int"});
+    h.push_back({layout.compare_key, "text"});
+  }
+  h.push_back({"status", "text"});
   const auto drawn = [&](const std::string& name) { h.push_back({name, "float"}); };
   for (const std::string& k : layout.vary_keys) drawn(k);
   if (!layout.transport) {
@@ -147,11 +153,16 @@ std::vector<std::string> csv_column_types(const CsvLayout& layout) {
 
 std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
   std::string row = std::to_string(r.index);
+  const std::size_t compare_columns = layout.compare_key.empty() ? 0 : 2;
+  if (compare_columns > 0) {
+    add(row, std::to_string(r.sample));
+    add(row, quoted(r.compare_value));
+  }
   add(row, r.rejected ? "rejected" : r.finite ? "ok" : "nonfinite");
   for (std::size_t i = 0; i < layout.vary_keys.size(); ++i) add(row, exact_number(r.vary_values[i]));
   if (r.rejected) {
     // Nothing was run: the drawn state and the results stay empty.
-    row.append(csv_columns(layout).size() - 3 - layout.vary_keys.size(), ',');
+    row.append(csv_columns(layout).size() - 3 - compare_columns - layout.vary_keys.size(), ',');
     add(row, quoted(r.reason));
     return row;
   }
@@ -185,6 +196,10 @@ std::string csv_row(const SampleResult& r, const CsvLayout& layout) {
   return row;
 }
 
+std::string compare_column(const std::vector<std::string>& header) {
+  return header.size() > 2 && header[1] == "sample" ? header[2] : std::string();
+}
+
 std::vector<std::string> split_csv(std::string_view line) {
   std::vector<std::string> fields(1);
   bool in_quotes = false;
@@ -215,7 +230,8 @@ std::string shard_line(long shard, long count, long first, long last) {
          std::to_string(last) + ")";
 }
 
-RowDigest digest_row(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
+RowDigest digest_row(const std::vector<std::string>& header, const std::vector<std::string>& fields,
+                     const std::string& compare_key) {
   if (fields.size() != header.size()) {
     throw std::invalid_argument(std::to_string(fields.size()) + " fields, the header has " +
                                 std::to_string(header.size()));
@@ -238,6 +254,13 @@ RowDigest digest_row(const std::vector<std::string>& header, const std::vector<s
   char* end = nullptr;
   d.index = std::strtol(index.c_str(), &end, 10);
   if (index.empty() || *end != '\0' || d.index < 0) throw std::invalid_argument("bad index '" + index + "'");
+  d.sample = d.index;
+  if (!compare_key.empty()) {
+    const std::string& sample = field("sample");
+    d.sample = std::strtol(sample.c_str(), &end, 10);
+    if (sample.empty() || *end != '\0' || d.sample < 0) throw std::invalid_argument("bad sample '" + sample + "'");
+    d.compare_value = field(compare_key.c_str());
+  }
   d.status = field("status");
   d.reason = field("reason");
   if (d.status == "rejected") return d;

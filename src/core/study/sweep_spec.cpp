@@ -30,7 +30,135 @@ std::uint64_t fnv1a(const std::string& text) {
 
 }  // namespace
 
+CompareSpec parse_compare(const std::string& text) {
+  const auto fail = [&](const std::string& rule) {
+    throw InputError("--compare", "option '--compare " + text + "': " + rule);
+  };
+  CompareSpec c;
+  c.text = text;
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) fail("expected KEY=V1,V2[,...], e.g. controller.rho_switch=3.5,4.5");
+  c.key = text.substr(0, eq);
+  // Values split at commas outside brackets and quotes: [1, 2] is one.
+  std::string value;
+  int depth = 0;
+  bool quoted = false;
+  for (std::size_t i = eq + 1; i <= text.size(); ++i) {
+    const char ch = i < text.size() ? text[i] : ',';
+    if (ch == '"') quoted = !quoted;
+    if (!quoted && (ch == '[' || ch == '{')) ++depth;
+    if (!quoted && (ch == ']' || ch == '}')) --depth;
+    if (ch == ',' && depth == 0 && !quoted) {
+      if (value.empty()) fail("a value is empty");
+      c.values.push_back(value);
+      value.clear();
+    } else {
+      value += ch;
+    }
+  }
+  if (c.values.size() < 2) fail("give at least two values, separated by commas");
+  for (std::size_t i = 0; i < c.values.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (c.values[i] == c.values[j]) fail("the value " + c.values[i] + " is given twice");
+    }
+  }
+  if (is_drawn_key(c.key)) fail("the sweep draws the initial state and target itself; compare another key");
+  return c;
+}
+
+long row_count(const SweepSpec& spec) {
+  return spec.samples * (spec.compare ? static_cast<long>(spec.compare->values.size()) : 1L);
+}
+
+namespace {
+
+// The spec under --compare value j: the value as one more --set, and no
+// --compare left.
+SweepSpec with_compare_value(const SweepSpec& spec, std::size_t j) {
+  SweepSpec one = spec;
+  one.compare.reset();
+  one.sets.push_back({spec.compare->key, spec.compare->values[j]});
+  return one;
+}
+
+RunSpec load_one_base(const SweepSpec& spec);
+
+// Why run, with the start drawn in `drawn` put in, cannot start: a joint
+// outside its limits or A q > b; "" when it can. Each robot takes its drawn
+// q0, heading and platform, and one robot its drawn target (a transport
+// keeps its own object path: the compared value may be one of its keys).
+std::string take_start(RunSpec& run, const RunSpec& drawn) {
+  for (std::size_t r = 0; r < run.robots.size(); ++r) {
+    RobotSpec& s = run.robots[r];
+    s.initial = drawn.robots[r].initial;
+    if (!run.cooperative()) run.references[r] = drawn.references[r];
+    const std::string prefix = run.cooperative() ? "robots." + std::to_string(r) + "." : "";
+    for (int i = 0; i < s.robot.n; ++i) {
+      const Joint& j = s.robot.joints[i];
+      const double q = s.initial.q[i];
+      if (q < j.min || q > j.max) {
+        return "key '" + prefix + joint_key(i) + "': the drawn q" + std::to_string(i + 1) + " = " + exact_number(q) +
+               " is outside [min, max] = [" + exact_number(j.min) + ", " + exact_number(j.max) + "]";
+      }
+    }
+    for (int k = 0; k < s.robot.num_constraints(); ++k) {
+      if (s.robot.A.row(k).dot(s.initial.q) > s.robot.b[k]) {
+        return "key '" + prefix + "constraints.A': the drawn q breaks row " + std::to_string(k) + " of A q <= b";
+      }
+    }
+  }
+  return "";
+}
+
+// q0 is new: the conditions that involve it are checked again. The first
+// error's words, or "" (the reference then made ready to run).
+std::string q0_refusal(RunSpec& run) {
+  for (std::size_t r = 0; r < run.robots.size(); ++r) {
+    const RobotSpec& s = run.robots[r];
+    const std::string prefix = run.cooperative() ? "robots." + std::to_string(r) + "." : "";
+    for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, run.sim.dt, run.sim.duration)) {
+      if (c.ok || c.severity != Severity::Error) continue;
+      return "key '" + prefix + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
+    }
+  }
+  if (!run.cooperative()) run.references.front().prepare();
+  return "";
+}
+
+}  // namespace
+
 RunSpec load_sweep_base(const SweepSpec& spec) {
+  if (!spec.compare) return load_one_base(spec);
+  for (const VaryRange& v : spec.varies) {
+    if (v.key == spec.compare->key) {
+      throw InputError("--compare", "option '--compare " + spec.compare->text + "': " + v.key +
+                                        " is also varied (--vary " + v.text + "); compare or vary it, not both");
+    }
+  }
+  for (const Override& o : spec.sets) {
+    if (o.key == spec.compare->key) {
+      throw InputError("--compare", "option '--compare " + spec.compare->text + "': " + o.key + " is also set (--set " +
+                                        o.key + "=" + o.value + "); leave out one");
+    }
+  }
+  std::optional<RunSpec> first;
+  for (std::size_t j = 0; j < spec.compare->values.size(); ++j) {
+    try {
+      RunSpec base = load_one_base(with_compare_value(spec, j));
+      if (!first) first = std::move(base);
+    } catch (const InputError& e) {
+      std::string why = e.what();
+      const std::string as_set = "--set " + spec.compare->key + "=";
+      if (why.rfind(as_set, 0) == 0) why.replace(0, 5, "--compare");
+      throw InputError(e.key(), "option '--compare " + spec.compare->text + "': " + why);
+    }
+  }
+  return std::move(*first);
+}
+
+namespace {
+
+RunSpec load_one_base(const SweepSpec& spec) {
   for (const Override& o : spec.sets) {
     if (is_drawn_key(o.key)) {
       throw InputError(o.key, "--set " + o.key + "=" + o.value +
@@ -77,9 +205,55 @@ RunSpec load_sweep_base(const SweepSpec& spec) {
   return base;
 }
 
+SampleSetup build_one_sample(const SweepSpec& spec, const RunSpec& base, long index);
+
+}  // namespace
+
 SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index) {
+  if (!spec.compare) return build_one_sample(spec, base, index);
+  const long values = static_cast<long>(spec.compare->values.size());
+  const long sample = index / values;
+  const std::size_t j = static_cast<std::size_t>(index % values);
+  // The start, drawn once: under the first value.
+  SampleSetup drawn = build_one_sample(with_compare_value(spec, 0), base, sample);
   SampleSetup out;
   out.index = index;
+  out.sample = sample;
+  out.compare_value = spec.compare->values[j];
+  out.vary_values = drawn.vary_values;
+  if (!drawn.run) {
+    out.reason = drawn.reason;
+    return out;
+  }
+  if (j == 0) {
+    out.run = std::move(drawn.run);
+    return out;
+  }
+  const SweepSpec mine = with_compare_value(spec, j);
+  RunSpec run;
+  try {
+    run = load_run_arg(mine.scenario_arg, with_vary(mine, out.vary_values), LoadFor::Sweep);
+  } catch (const InputError& e) {
+    out.reason = e.what();
+    return out;
+  }
+  out.reason = take_start(run, *drawn.run);
+  if (out.reason.empty()) out.reason = q0_refusal(run);
+  if (!out.reason.empty()) {
+    out.reason += " (" + spec.compare->key + " = " + out.compare_value + ", the start drawn under " +
+                  spec.compare->values[0] + ")";
+    return out;
+  }
+  out.run = std::move(run);
+  return out;
+}
+
+namespace {
+
+SampleSetup build_one_sample(const SweepSpec& spec, const RunSpec& base, long index) {
+  SampleSetup out;
+  out.index = index;
+  out.sample = index;
   out.vary_values = draw_vary(spec.varies, spec.seed, static_cast<std::uint64_t>(index));
   RunSpec run = base;
   if (!spec.varies.empty()) {
@@ -103,20 +277,13 @@ SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index)
     out.reason = "no q in F with d(q, F^c) >= " + exact_number(spec.draw.margin) + " found in 10000 draws";
     return out;
   }
-  // q0 is new: the conditions that involve it are checked again.
-  for (std::size_t r = 0; r < run.robots.size(); ++r) {
-    const RobotSpec& s = run.robots[r];
-    const std::string prefix = run.cooperative() ? "robots." + std::to_string(r) + "." : "";
-    for (const Condition& c : check_conditions(s.robot, s.controller, s.initial, run.sim.dt, run.sim.duration)) {
-      if (c.ok || c.severity != Severity::Error) continue;
-      out.reason = "key '" + prefix + c.key + "': " + c.rule + (c.detail.empty() ? "" : " (" + c.detail + ")");
-      return out;
-    }
-  }
-  if (!run.cooperative()) run.references.front().prepare();
+  out.reason = q0_refusal(run);
+  if (!out.reason.empty()) return out;
   out.run = std::move(run);
   return out;
 }
+
+}  // namespace
 
 std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
   char hash[17];
@@ -134,6 +301,8 @@ std::string sweep_identity(const SweepSpec& spec, const RunSpec& base) {
                    " target_radius=" + exact_number(spec.draw.target_radius);
   for (const VaryRange& r : spec.varies) id += " --vary " + r.text;
   for (const Override& o : spec.sets) id += " --set " + o.key + "=" + o.value;
+  // rows=: --compare runs each sample once per value (sweep-merge counts them).
+  if (spec.compare) id += " rows=" + std::to_string(row_count(spec)) + " --compare " + spec.compare->text;
   return id;
 }
 

@@ -15,6 +15,19 @@
 
 namespace mm::study {
 
+// --compare KEY=V1,V2,...: every sample run once per value, from the same
+// start, drawn under the first value (a start outside another value's
+// limits gives that value's row as rejected). Rows go sample by sample and
+// value by value: row r is sample r / V under value r % V.
+struct CompareSpec {
+  std::string key;
+  std::vector<std::string> values;  // TOML value text, as --set takes it
+  std::string text;                 // as given, for messages and the identity
+};
+// Throws InputError naming --compare for anything but KEY=V1,V2[,...] with
+// at least two distinct values and a key the sweep does not draw.
+CompareSpec parse_compare(const std::string& text);
+
 struct SweepSpec {
   std::string scenario_arg;       // as for run: a path, a name, or empty for the built-in
   std::vector<Override> sets;     // --set, in order
@@ -26,13 +39,18 @@ struct SweepSpec {
   // Stop each sample once it has settled (--no-early-stop: false); only
   // the steps and wall_s columns depend on it.
   bool early_stop = true;
+  std::optional<CompareSpec> compare;
 };
+
+// The rows of a sweep: samples, times the --compare values.
+long row_count(const SweepSpec& spec);
 
 // The run with the --set overrides (InputError if they break a rule), and a
 // check that neither --set nor --vary touches what the sweep draws and that
 // every --vary range gives a valid run at its midpoint (so a misspelt key
 // fails at once, not as a rejected row per sample). Any scenario file: one
-// robot, or a transport (each robot's start drawn, sample_draw.hpp).
+// robot, or a transport (each robot's start drawn, sample_draw.hpp). With
+// --compare, the base is the first value's, and every value must load.
 RunSpec load_sweep_base(const SweepSpec& spec);
 
 // Refuses a duration whose step count could pass 1e10 for some sample (the
@@ -41,14 +59,16 @@ void check_step_count(const SweepSpec& spec, const RunSpec& base);
 
 // One sample, ready to run, or the reason it was rejected.
 struct SampleSetup {
-  long index = 0;
+  long index = 0;                   // the row (= the sample without --compare)
+  long sample = 0;                  // the drawn sample
+  std::string compare_value;        // --compare: this row's value
   std::vector<double> vary_values;  // one per --vary range
   std::optional<RunSpec> run;       // empty: rejected
   std::string reason;               // why it was rejected
 };
 
 // base: load_sweep_base(spec). Never throws InputError: a drawn value that
-// breaks a rule gives a rejected sample.
+// breaks a rule gives a rejected sample. With --compare, index is a row.
 SampleSetup build_sample(const SweepSpec& spec, const RunSpec& base, long index);
 
 // The first line of every results file: the sweep's identity (scenario name
