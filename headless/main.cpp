@@ -52,16 +52,17 @@ const Command kCommands[] = {
     {"sweep", "run N random samples on K threads, one CSV row each (docs/headless.md)",
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
      "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
-     "[--margin M] [--target-radius R] [--no-early-stop] [--compare KEY=V1,V2[,...]]",
+     "[--margin M] [--target-radius R] [--no-early-stop] [--compare KEY=V1,V2[,...] [--plot FILE.png]]",
      "--margin M and --target-radius R: the draw of q and of the target;\n"
      "--compare runs every sample under each value, from the same start, and prints\n"
-     "each value paired with the first (rows: index, sample, KEY, ...);\n"
+     "each value paired with the first (rows: index, sample, KEY, ...); --plot\n"
+     "draws each pair's ECDFs of t_converged and histogram of the differences;\n"
      "--shard I/M runs the I-th of M parts (from 0); --resume continues FILE.csv.\n"
      "A sample stops once its run has settled (only steps and wall_s change);\n"
      "--no-early-stop runs every sample to its end.\n",
      mm::headless::sweep_command},
     {"sweep-merge", "join the shards of one sweep", "OUT.csv SHARD.csv...", "", mm::headless::sweep_merge_command},
-    {"sweep-compare", "pair two sweeps' results by sample and compare them", "A.csv B.csv",
+    {"sweep-compare", "pair two sweeps' results by sample and compare them", "A.csv B.csv [--plot FILE.png]",
      "Both must draw the same samples (--samples, --seed, --margin, --target-radius).\n"
      "Prints how often each side converged and was faster, the median paired\n"
      "difference of t_converged (B - A) with a bootstrap 95% interval, and each\n"

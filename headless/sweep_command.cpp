@@ -7,6 +7,8 @@
 // trace, and writes one CSV row per sample in index order. A sample stops
 // once it has settled (study/settle_detector.hpp) unless --no-early-stop.
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <iostream>
 #include <stdexcept>
 #include <thread>
@@ -18,7 +20,10 @@
 #include "core/study/sweep_csv.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/study/sweep_summary.hpp"
+#include "core/util/atomic_file.hpp"
 #include "core/util/progress.hpp"
+#include "offscreen/plot_image.hpp"
+#include "render_options.hpp"
 #include "sweep_args.hpp"
 #include "sweep_results_file.hpp"
 
@@ -49,8 +54,9 @@ Shard parse_shard(const Args& a) {
   return s;
 }
 
-// Each --compare value paired with the first, as the lines printed.
-std::string compare_text(const study::CompareSpec& compare, const std::vector<study::RowDigest>& rows) {
+// Each --compare value paired with the first.
+std::vector<study::PairedComparison> comparisons(const study::CompareSpec& compare,
+                                                 const std::vector<study::RowDigest>& rows) {
   const auto side = [&](const std::string& value) {
     std::vector<study::RowDigest> out;
     for (const study::RowDigest& r : rows) {
@@ -59,20 +65,34 @@ std::string compare_text(const study::CompareSpec& compare, const std::vector<st
     return out;
   };
   const std::vector<study::RowDigest> first = side(compare.values.front());
-  std::string text;
+  std::vector<study::PairedComparison> out;
   for (std::size_t j = 1; j < compare.values.size(); ++j) {
     study::PairedComparison c = study::compare_paired(first, side(compare.values[j]));
     c.a.label = compare.key + " = " + compare.values.front();
     c.b.label = compare.key + " = " + compare.values[j];
-    text += study::paired_text(c);
+    out.push_back(std::move(c));
   }
-  return text;
+  return out;
+}
+
+// --plot FILE.png: the chart of each pair; with more than two values, pair
+// j goes to FILE-j.png.
+std::vector<std::string> plot_paths(const std::string& path, std::size_t values) {
+  if (values <= 2) return {path};
+  const std::filesystem::path p(path);
+  std::vector<std::string> out;
+  for (std::size_t j = 1; j < values; ++j) {
+    std::filesystem::path one = p;
+    one.replace_filename(p.stem().string() + "-" + std::to_string(j) + p.extension().string());
+    out.push_back(one.string());
+  }
+  return out;
 }
 
 }  // namespace
 
 int sweep_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> options = {"samples", "threads", "shard", "out", "compare"};
+  std::vector<std::string> options = {"samples", "threads", "shard", "out", "compare", "plot"};
   options.insert(options.end(), sample_options().begin(), sample_options().end());
   const Args a = parse_args(argv, options, {"resume", "no-early-stop"});
   if (!a.values.count("samples")) throw InputError("--samples", "sweep needs --samples N");
@@ -86,6 +106,12 @@ int sweep_command(const std::vector<std::string>& argv) {
   study::SweepSpec spec = sweep_spec_from(a, samples);
   spec.early_stop = !a.has("no-early-stop");
   if (a.has("compare")) spec.compare = study::parse_compare(a.get("compare", ""));
+  const std::string plot = read_plot_path(a);
+  if (!plot.empty() && !spec.compare) {
+    throw InputError("--plot", "option '--plot " + plot +
+                                   "': draws the comparison of a --compare sweep; a plain sweep has none "
+                                   "(sweep-compare A.csv B.csv --plot pairs two)");
+  }
   const RunSpec base = study::load_sweep_base(spec);
   show_warnings(base.warnings, a.has("strict"), "mmsim-headless");
   study::check_step_count(spec, base);
@@ -101,6 +127,13 @@ int sweep_command(const std::vector<std::string>& argv) {
                              "\n";
   const std::vector<std::string> column_names = study::split_csv(columns);
 
+  // The charts' files, opened first: an unwritable one fails before the run.
+  std::vector<std::unique_ptr<AtomicFile>> plots;
+  if (!plot.empty()) {
+    for (const std::string& p : plot_paths(plot, spec.compare->values.size())) {
+      plots.push_back(std::make_unique<AtomicFile>(p));
+    }
+  }
   SweepResultsFile out(a.get("out", ""), header, range.first, a.has("resume"));
   std::vector<study::RowDigest> digests;
   for (const std::string& row : out.kept_rows()) {
@@ -135,7 +168,11 @@ int sweep_command(const std::vector<std::string>& argv) {
   if (spec.compare) {
     // Each value against the first, on the rows of this file (one shard:
     // the samples it holds; sweep-merge's output: all of them).
-    std::cerr << compare_text(*spec.compare, digests);
+    const std::vector<study::PairedComparison> pairs = comparisons(*spec.compare, digests);
+    for (std::size_t j = 0; j < pairs.size(); ++j) {
+      std::cerr << study::paired_text(pairs[j]);
+      if (j < plots.size()) offscreen::write_png(*plots[j], offscreen::compare_plot_png(pairs[j]));
+    }
   } else {
     std::cerr << study::sweep_summary_text(digests);
   }

@@ -4,6 +4,7 @@
 // comparison of study/paired_compare.hpp. The files must draw the same
 // samples: the same seed, sample count, margin and target radius.
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "core/study/sweep_csv.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/input_error.hpp"
+#include "offscreen/plot_image.hpp"
 #include "results_file_reader.hpp"
 
 namespace mm::headless {
@@ -48,9 +50,23 @@ std::vector<study::RowDigest> digests_of(const ResultsFile& f) {
 }  // namespace
 
 int sweep_compare_command(const std::vector<std::string>& argv) {
-  if (argv.size() != 2) throw InputError("", "usage: mmsim-headless sweep-compare A.csv B.csv");
-  const ResultsFile a = read_results_file(argv[0], "sweep-compare");
-  const ResultsFile b = read_results_file(argv[1], "sweep-compare");
+  std::vector<std::string> files;
+  std::string plot;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (argv[i] == "--plot") {
+      if (i + 1 >= argv.size() || argv[i + 1].empty()) {
+        throw InputError("--plot", "option '--plot' needs a file name, e.g. --plot compare.png");
+      }
+      plot = argv[++i];
+    } else {
+      files.push_back(argv[i]);
+    }
+  }
+  if (files.size() != 2) throw InputError("", "usage: mmsim-headless sweep-compare A.csv B.csv [--plot FILE.png]");
+  std::unique_ptr<AtomicFile> plot_file;
+  if (!plot.empty()) plot_file = std::make_unique<AtomicFile>(plot);
+  const ResultsFile a = read_results_file(files[0], "sweep-compare");
+  const ResultsFile b = read_results_file(files[1], "sweep-compare");
   // Sample i is the same start in both only if both drew it the same way.
   for (const char* name : {"samples", "seed", "margin", "target_radius"}) {
     const std::string va = identity_value(a.identity, name), vb = identity_value(b.identity, name);
@@ -66,6 +82,7 @@ int sweep_compare_command(const std::vector<std::string>& argv) {
   std::cout << study::paired_text(c);
   std::cout.flush();
   if (!std::cout) throw IoError("writing the comparison to standard output failed");
+  if (plot_file) offscreen::write_png(*plot_file, offscreen::compare_plot_png(c));
   return 0;
 }
 

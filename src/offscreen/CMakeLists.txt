@@ -7,6 +7,7 @@ add_library(mm_offscreen STATIC
   osmesa_context.cpp
   plot.cpp
   plot_image.cpp
+  compare_plot.cpp
   resume.cpp
   video_pipe.cpp)
 target_link_libraries(mm_offscreen PUBLIC mm_render PkgConfig::OSMESA PNG::PNG Threads::Threads)

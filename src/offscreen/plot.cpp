@@ -20,21 +20,6 @@ namespace palette = scene::palette;
 
 constexpr float kLine = 1.5f;  // data line width [px]
 
-// 1, 2 or 5 times a power of ten, giving about `target` intervals.
-double nice_step(double range, int target) {
-  const double raw = range / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * mag;
-}
-
-std::string tick_text(double v, double step) {
-  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, std::abs(v) < 0.5 * step ? 0.0 : v);
-  return text;
-}
-
 struct Panel {
   float x0, y0, x1, y1;  // [px], y down
   float width() const { return x1 - x0; }

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -11,6 +13,22 @@
 #include "scene/scene.hpp"
 
 namespace mm::offscreen {
+
+// 1, 2 or 5 times a power of ten, giving about `target` intervals.
+inline double nice_step(double range, int target) {
+  const double raw = range / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * mag;
+}
+
+// A tick's number with as many decimals as its step needs.
+inline std::string tick_text(double v, double step) {
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, std::abs(v) < 0.5 * step ? 0.0 : v);
+  return text;
+}
 
 struct Canvas {
   static constexpr float kText = 13.0f;  // label size [px]

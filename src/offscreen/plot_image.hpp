@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/study/paired_compare.hpp"
+#include "core/util/atomic_file.hpp"
 #include "offscreen/osmesa_context.hpp"
 #include "offscreen/plot.hpp"
 #include "render/gl_renderer.hpp"
@@ -19,5 +21,10 @@ std::vector<std::uint8_t> plot_png(OsMesaContext& gl, render::Renderer& renderer
 // Drawn in an off-screen context of its own; throws std::runtime_error
 // when none can be made.
 std::vector<std::uint8_t> plot_png(const std::vector<PlotSeries>& series, const PlotInfo& info);
+// The chart of a paired comparison (offscreen/compare_plot.hpp), likewise.
+std::vector<std::uint8_t> compare_plot_png(const study::PairedComparison& c);
+
+// Writes png into file and commits it (IoError on failure).
+void write_png(AtomicFile& file, const std::vector<std::uint8_t>& png);
 
 }  // namespace mm::offscreen

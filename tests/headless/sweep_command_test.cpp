@@ -260,6 +260,44 @@ TEST_F(SweepCommandTest, CompareRejectsAStartOutsideAValuesLimits) {
   EXPECT_FALSE(fs::exists(path("bad.csv")));
 }
 
+// The width and height a PNG file's IHDR gives.
+std::pair<unsigned, unsigned> png_size(const std::string& bytes) {
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(bytes[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 3]));
+  };
+  if (bytes.size() < 24 || bytes.substr(1, 3) != "PNG") return {0, 0};
+  return {be32(16), be32(20)};
+}
+
+// --plot draws each pair's chart: FILE for two values, FILE-j for more;
+// sweep-compare --plot the same chart; a plain sweep has nothing to draw.
+TEST_F(SweepCommandTest, ComparePlotsEachPair) {
+  const std::vector<std::string> base = {"--samples", "6", "--duration", "8"};
+  ASSERT_EQ(sweep(cat(base, {"--compare", "controller.k_e=1,2", "--plot", path("two.png")}), "two.csv").exit_code, 0);
+  EXPECT_EQ(png_size(read_file(path("two.png"))), std::make_pair(1100u, 440u));
+  const RunResult three = sweep(cat(base, {"--compare", "controller.k_e=1,2,3", "--plot", path("p.png")}), "3.csv");
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  EXPECT_EQ(png_size(read_file(path("p-1.png"))), std::make_pair(1100u, 440u));
+  EXPECT_EQ(png_size(read_file(path("p-2.png"))), std::make_pair(1100u, 440u));
+  EXPECT_FALSE(fs::exists(path("p.png")));
+  EXPECT_NE(three.err.find("B: controller.k_e = 3"), std::string::npos) << three.err;
+
+  ASSERT_EQ(sweep(base, "a.csv").exit_code, 0);
+  ASSERT_EQ(sweep(cat(base, {"--set", "controller.k_e=2"}), "b.csv").exit_code, 0);
+  const RunResult pair = run_binary(kBin, {"sweep-compare", path("a.csv"), path("b.csv"), "--plot", path("pair.png")});
+  ASSERT_EQ(pair.exit_code, 0) << pair.err;
+  EXPECT_EQ(png_size(read_file(path("pair.png"))), std::make_pair(1100u, 440u));
+
+  const RunResult plain = sweep(cat(base, {"--plot", path("plain.png")}), "plain.csv");
+  EXPECT_EQ(plain.exit_code, 2);
+  EXPECT_NE(plain.err.find("draws the comparison of a --compare sweep"), std::string::npos) << plain.err;
+  EXPECT_FALSE(fs::exists(path("plain.png")));
+  EXPECT_FALSE(fs::exists(path("plain.csv")));
+}
+
 TEST_F(SweepCommandTest, MergeRefusesShardsThatDoNotFit) {
   for (int i = 0; i < 3; ++i) {
     ASSERT_EQ(sweep(cat(kArgs, {"--shard", std::to_string(i) + "/3"}), "s" + std::to_string(i) + ".csv").exit_code, 0);

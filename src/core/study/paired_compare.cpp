@@ -28,7 +28,8 @@ std::map<long, const RowDigest*> by_sample(const std::vector<RowDigest>& rows, P
       ++side.rejected;
       continue;
     }
-    for (int g = 0; g < kGuaranteeCount; ++g) side.broke[static_cast<std::size_t>(g)] += r.broke[static_cast<std::size_t>(g)];
+    for (int g = 0; g < kGuaranteeCount; ++g)
+      side.broke[static_cast<std::size_t>(g)] += r.broke[static_cast<std::size_t>(g)];
     out.emplace(r.sample, &r);
   }
   return out;
@@ -47,6 +48,8 @@ PairedComparison compare_paired(const std::vector<RowDigest>& a, const std::vect
     ++c.pairs;
     c.a.converged += x->converged;
     c.b.converged += y.converged;
+    if (x->converged) c.times_a.push_back(x->t_converged);
+    if (y.converged) c.times_b.push_back(y.t_converged);
     if (x->converged && y.converged) {
       ++c.both_converged;
       c.differences.push_back(y.t_converged - x->t_converged);
@@ -101,9 +104,8 @@ std::string paired_text(const PairedComparison& c) {
   o << "faster           A " << c.a.faster << " (" << pct(c.a.faster) << "), B " << c.b.faster << " ("
     << pct(c.b.faster) << "), neither " << c.ties << "\n";
   if (c.both_converged > 0) {
-    o << "t_converged B-A  median " << c.median << " s, 95% interval [" << c.low << ", " << c.high
-      << "] s (bootstrap, " << c.resamples << " resamples of the " << c.both_converged
-      << " samples both converged)\n";
+    o << "t_converged B-A  median " << c.median << " s, 95% interval [" << c.low << ", " << c.high << "] s (bootstrap, "
+      << c.resamples << " resamples of the " << c.both_converged << " samples both converged)\n";
   } else {
     o << "t_converged B-A  no sample converged on both sides\n";
   }

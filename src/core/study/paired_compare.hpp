@@ -19,19 +19,20 @@ struct PairedSide {
   std::string label;  // "controller.rho_switch = 3.5", or a file name
   long rows = 0;      // of this side, paired or not
   long rejected = 0;
-  long converged = 0;                           // over the pairs
-  long faster = 0;                              // pairs it won (see compare_paired)
-  std::array<long, kGuaranteeCount> broke{};    // rows that broke each guarantee
+  long converged = 0;                         // over the pairs
+  long faster = 0;                            // pairs it won (see compare_paired)
+  std::array<long, kGuaranteeCount> broke{};  // rows that broke each guarantee
 };
 
 struct PairedComparison {
   PairedSide a, b;
-  long pairs = 0;           // samples that ran (not rejected) on both sides
-  long ties = 0;            // pairs neither won
-  long both_converged = 0;  // pairs where both converged: the differences
-  std::vector<double> differences;  // t_converged B - A [s] of those pairs, by sample
-  double median = 0.0;              // of the differences [s]; NaN when there are none
-  double low = 0.0, high = 0.0;     // its bootstrap 95% percentile interval [s]
+  long pairs = 0;                        // samples that ran (not rejected) on both sides
+  long ties = 0;                         // pairs neither won
+  long both_converged = 0;               // pairs where both converged: the differences
+  std::vector<double> differences;       // t_converged B - A [s] of those pairs, by sample
+  std::vector<double> times_a, times_b;  // each side's t_converged [s] where it converged, over the pairs
+  double median = 0.0;                   // of the differences [s]; NaN when there are none
+  double low = 0.0, high = 0.0;          // its bootstrap 95% percentile interval [s]
   int resamples = 0;
 };
 

@@ -24,10 +24,15 @@ RowDigest row(long sample, bool converged, double t, const std::string& status =
 
 TEST(PairedCompare, PairsBySampleAndCountsTheWinners) {
   // Samples 0..5 on both sides; 6 only on A; 7 rejected on B.
-  const std::vector<RowDigest> a = {row(0, true, 10), row(1, true, 5),  row(2, false, 0), row(3, true, 8),
-                                    row(4, false, 0), row(5, true, 3),  row(6, true, 1),  row(7, true, 2)};
-  std::vector<RowDigest> b = {row(5, true, 3), row(0, true, 9), row(1, true, 7), row(2, true, 4),
-                              row(3, false, 0), row(4, false, 0), row(7, false, 0, "rejected")};
+  const std::vector<RowDigest> a = {row(0, true, 10), row(1, true, 5), row(2, false, 0), row(3, true, 8),
+                                    row(4, false, 0), row(5, true, 3), row(6, true, 1),  row(7, true, 2)};
+  std::vector<RowDigest> b = {row(5, true, 3),
+                              row(0, true, 9),
+                              row(1, true, 7),
+                              row(2, true, 4),
+                              row(3, false, 0),
+                              row(4, false, 0),
+                              row(7, false, 0, "rejected")};
   b[1].broke[static_cast<int>(Guarantee::Rho)] = true;
   const PairedComparison c = compare_paired(a, b);
   EXPECT_EQ(c.pairs, 6);  // 0..5: 6 has no B row, 7 is rejected on B
