@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/io/scenario_loader.hpp"
@@ -53,11 +54,42 @@ class PySimulation;
 // The state an e law is called with: valid during the call only.
 struct LawState {
   const EDesiredQuery* query = nullptr;
-  const PySimulation* sim = nullptr;
-  Kinematics full;  // the whole kinematics at query->state, computed on demand
+  const Simulation* robot = nullptr;  // the robot the law drives
+  Kinematics full;                    // the whole kinematics at query->state, computed on demand
   bool full_valid = false;
   const EDesiredQuery& get() const;
 };
+
+// A Python e law bound to the robot it drives (core/control/e_law_hook.hpp):
+// the callable, and the state object it is called with, made once.
+class PyLaw {
+ public:
+  // e_law: a callable (t, state, ref) -> velocity; TypeError otherwise.
+  explicit PyLaw(pyb::object e_law);
+  ~PyLaw();
+  PyLaw(const PyLaw&) = delete;
+  PyLaw& operator=(const PyLaw&) = delete;
+  // Makes robot's e law call this one's (the caller then resets the run, so
+  // that the first mode is chosen with it). The robot must outlive the use.
+  void drive(Simulation& robot);
+  Vec2 call(const EDesiredQuery& q);
+
+ private:
+  pyb::object e_law_;
+  // Shared with its Python object, which may outlive the law (it then
+  // refuses every read).
+  std::shared_ptr<LawState> state_ = std::make_shared<LawState>();
+  pyb::object state_object_;
+};
+
+// ValueError unless spec has one robot: what (an e law) drives one.
+void check_one_robot(const RunSpec& spec, const std::string& what);
+
+// A run's trace rows and its JSON summary: `steps` steps of monitored, a
+// row every `every` steps and the last (none without with_trace).
+// Throws std::runtime_error when the state becomes non-finite.
+std::pair<std::vector<unsigned char>, std::string> run_monitored(MonitoredRun& monitored, long steps, long every,
+                                                                 bool with_trace, const TraceLayout& layout);
 
 // One robot stepped as `run` steps it, with the history render() draws.
 class PySimulation {
@@ -75,9 +107,7 @@ class PySimulation {
   const MonitoredRun& monitored() const { return *run_; }
   const Simulation& sim() const { return run_->run().robot(0); }
   const std::vector<scene::History>& histories() const { return histories_; }
-  pyb::object e_law() const { return e_law_; }
-  LawState& law_state() { return *law_state_; }
-  pyb::object law_state_object() const { return law_state_object_; }
+  bool has_law() const { return law_ != nullptr; }
 
  private:
   void check_usable() const;
@@ -85,13 +115,9 @@ class PySimulation {
   RunSpec spec_;
   std::unique_ptr<MonitoredRun> run_;
   std::vector<scene::History> histories_;
-  pyb::object e_law_;  // None: the built-in law
-  // What e_law's state argument reads; shared with its Python object, which
-  // may outlive the simulation (it then refuses every read).
-  std::shared_ptr<LawState> law_state_ = std::make_shared<LawState>();
-  pyb::object law_state_object_;  // the Python object of law_state_, made once
-  std::string broken_;            // why the simulation must be reset, or ""
-  bool in_call_ = false;          // a step() or reset() is running (an e law may not nest one)
+  std::unique_ptr<PyLaw> law_;  // null: the built-in law
+  std::string broken_;          // why the simulation must be reset, or ""
+  bool in_call_ = false;        // a step() or reset() is running (an e law may not nest one)
 };
 
 void bind_scenario(pyb::module_& m);

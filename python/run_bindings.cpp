@@ -56,10 +56,31 @@ pyb::array trace_array(const TraceLayout& layout, const std::vector<unsigned cha
   return out;
 }
 
+std::pair<std::vector<unsigned char>, std::string> run_monitored(MonitoredRun& monitored, long steps, long every,
+                                                                 bool with_trace, const TraceLayout& layout) {
+  std::vector<unsigned char> rows;
+  if (with_trace) rows.reserve(static_cast<std::size_t>(steps / every + 2) * layout.row_bytes);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Run& run = monitored.run();
+  if (with_trace) append_trace_row(run, layout.row_bytes, rows);
+  for (long k = 1; k <= steps; ++k) {
+    monitored.step();
+    if (with_trace && (k % every == 0 || k == steps)) append_trace_row(run, layout.row_bytes, rows);
+    if (!run.finite()) {
+      throw std::runtime_error("internal error: the state became non-finite at t = " + std::to_string(run.time()) +
+                               " s");
+    }
+  }
+  RunSummary s = monitored.summary();
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return {std::move(rows), summary_json(s)};
+}
+
 void bind_run(pyb::module_& m) {
   m.def(
       "_run",
-      [](const PyScenario& scenario, std::optional<double> duration_arg, long every, bool with_trace) {
+      [](const PyScenario& scenario, std::optional<double> duration_arg, long every, bool with_trace,
+         pyb::object e_law) {
         // A copy: the run goes on without the GIL, while another thread may
         // give the scenario new values.
         const RunSpec spec = scenario.spec;
@@ -73,31 +94,25 @@ void bind_run(pyb::module_& m) {
         if (every < 1) throw InputError("trace_every", "trace_every " + std::to_string(every) + ": expected >= 1");
         const TraceLayout layout = trace_layout(spec);
         const long steps = std::lround(duration / spec.sim.dt);
-        std::vector<unsigned char> rows;
-        std::string summary;
-        {
-          pyb::gil_scoped_release nogil;
-          if (with_trace) rows.reserve(static_cast<std::size_t>(steps / every + 2) * layout.row_bytes);
-          const auto wall0 = std::chrono::steady_clock::now();
+        std::pair<std::vector<unsigned char>, std::string> out;
+        if (e_law.is_none()) {
+          pyb::gil_scoped_release nogil;  // the run touches no Python object
           MonitoredRun monitored(spec);
-          const Run& run = monitored.run();
-          if (with_trace) append_trace_row(run, layout.row_bytes, rows);
-          for (long k = 1; k <= steps; ++k) {
-            monitored.step();
-            if (with_trace && (k % every == 0 || k == steps)) append_trace_row(run, layout.row_bytes, rows);
-            if (!run.finite()) {
-              throw std::runtime_error(
-                  "internal error: the state became non-finite at t = " + std::to_string(run.time()) + " s");
-            }
-          }
-          RunSummary s = monitored.summary();
-          s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-          summary = summary_json(s);
+          out = run_monitored(monitored, steps, every, with_trace, layout);
+        } else {
+          // The law is Python: the run holds the GIL, as Simulation's steps do.
+          check_one_robot(spec, "run(e_law=...)");
+          PyLaw law(std::move(e_law));
+          MonitoredRun monitored(spec);
+          law.drive(monitored.run().robot(0));
+          monitored.reset();  // t = 0 again, the first mode chosen with the law
+          out = run_monitored(monitored, steps, every, with_trace, layout);
         }
-        pyb::object trace = with_trace ? pyb::object(trace_array(layout, rows)) : pyb::none();
-        return pyb::make_tuple(trace, summary);
+        pyb::object trace = with_trace ? pyb::object(trace_array(layout, out.first)) : pyb::none();
+        return pyb::make_tuple(trace, out.second);
       },
-      pyb::arg("scenario"), pyb::arg("duration") = pyb::none(), pyb::arg("trace_every") = 1, pyb::arg("trace") = true);
+      pyb::arg("scenario"), pyb::arg("duration") = pyb::none(), pyb::arg("trace_every") = 1, pyb::arg("trace") = true,
+      pyb::arg("e_law") = pyb::none());
   m.def("_trace_dtype", [](const PyScenario& s) { return trace_layout(s.spec).dtype; });
 }
 

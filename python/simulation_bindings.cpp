@@ -78,18 +78,7 @@ Vec2 to_velocity(const pyb::object& r, double t) {
   return v;
 }
 
-Vec2 call_e_law(void* context, const EDesiredQuery& q) {
-  auto& self = *static_cast<PySimulation*>(context);
-  LawState& state = self.law_state();
-  state.query = &q;
-  state.full_valid = false;
-  struct Expire {
-    LawState& s;
-    ~Expire() { s.query = nullptr; }
-  } expire{state};
-  const pyb::object r = self.e_law()(q.t, self.law_state_object(), array_of({q.ref.p.x(), q.ref.p.y()}));
-  return to_velocity(r, q.t);
-}
+Vec2 call_e_law(void* context, const EDesiredQuery& q) { return static_cast<PyLaw*>(context)->call(q); }
 
 // Marks a step() or reset() as running for its scope.
 struct InCall {
@@ -106,35 +95,59 @@ const char* kStateExpired =
 }  // namespace
 
 const EDesiredQuery& LawState::get() const {
-  if (!query || !sim) throw std::runtime_error(kStateExpired);
+  if (!query || !robot) throw std::runtime_error(kStateExpired);
   return *query;
 }
 
-PySimulation::PySimulation(const PyScenario& scenario, pyb::object e_law)
-    : spec_(scenario.spec), e_law_(std::move(e_law)) {
-  if (spec_.num_robots() != 1) {
-    throw pyb::value_error("Simulation runs one robot; " + spec_.source + " has " + std::to_string(spec_.num_robots()) +
-                           " (mmsim.run and mmsim.render take any scenario)");
-  }
-  if (!e_law_.is_none() && !PyCallable_Check(e_law_.ptr())) {
+PyLaw::PyLaw(pyb::object e_law) : e_law_(std::move(e_law)) {
+  if (!PyCallable_Check(e_law_.ptr())) {
     throw pyb::type_error("e_law must be a callable (t, state, ref) -> desired EE velocity, or None");
   }
+  state_object_ = pyb::cast(state_);
+}
+
+PyLaw::~PyLaw() {
+  state_->robot = nullptr;
+  state_->query = nullptr;
+}
+
+void PyLaw::drive(Simulation& robot) {
+  state_->robot = &robot;
+  robot.set_e_desired(EDesiredHook{&call_e_law, this});
+}
+
+Vec2 PyLaw::call(const EDesiredQuery& q) {
+  state_->query = &q;
+  state_->full_valid = false;
+  struct Expire {
+    LawState& s;
+    ~Expire() { s.query = nullptr; }
+  } expire{*state_};
+  const pyb::object r = e_law_(q.t, state_object_, array_of({q.ref.p.x(), q.ref.p.y()}));
+  return to_velocity(r, q.t);
+}
+
+void check_one_robot(const RunSpec& spec, const std::string& what) {
+  if (spec.num_robots() != 1) {
+    throw pyb::value_error(what + " runs one robot; " + spec.source + " has " + std::to_string(spec.num_robots()) +
+                           " (mmsim.run and mmsim.render take any scenario without e_law)");
+  }
+}
+
+PySimulation::PySimulation(const PyScenario& scenario, pyb::object e_law) : spec_(scenario.spec) {
+  check_one_robot(spec_, "Simulation");
+  if (!e_law.is_none()) law_ = std::make_unique<PyLaw>(std::move(e_law));
   run_ = std::make_unique<MonitoredRun>(spec_);
   histories_.emplace_back(spec_.sim.dt);
-  if (!e_law_.is_none()) {
-    law_state_->sim = this;
-    law_state_object_ = pyb::cast(law_state_);
-    run_->run().robot(0).set_e_desired(EDesiredHook{&call_e_law, this});
+  if (law_) {
+    law_->drive(run_->run().robot(0));
     reset();  // t = 0 again, the first mode chosen with the user's law
   } else {
     record();
   }
 }
 
-PySimulation::~PySimulation() {
-  law_state_->sim = nullptr;
-  law_state_->query = nullptr;
-}
+PySimulation::~PySimulation() = default;
 
 void PySimulation::check_usable() const {
   if (!broken_.empty()) throw std::runtime_error(broken_ + "; call reset() to start again");
@@ -161,7 +174,7 @@ void PySimulation::step(long n) {
     }
   };
   try {
-    if (e_law_.is_none()) {
+    if (!law_) {
       pyb::gil_scoped_release nogil;
       loop();
     } else {
@@ -200,7 +213,7 @@ void bind_simulation(pyb::module_& m) {
       .def_property_readonly("mode",
                              [](const LawState& s) {
                                s.get();
-                               return mode_text(s.sim->sim().mode().mode);
+                               return mode_text(s.robot->mode().mode);
                              })
       .def_property_readonly("q", [](const LawState& s) { return array_of(s.get().state.q); })
       .def_property_readonly("pose",
@@ -224,7 +237,7 @@ void bind_simulation(pyb::module_& m) {
                              [](LawState& s) {
                                const EDesiredQuery& q = s.get();
                                if (!s.full_valid) {
-                                 compute_kinematics(s.sim->sim().robot_spec().robot, q.state, s.full);
+                                 compute_kinematics(s.robot->robot_spec().robot, q.state, s.full);
                                  s.full_valid = true;
                                }
                                return s.full.d_feas;

@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "core/study/paired_compare.hpp"
 #include "core/study/sweep_csv.hpp"
+#include "core/study/sample_run.hpp"
 #include "core/study/sweep_runner.hpp"
 #include "core/util/input_error.hpp"
 
@@ -21,7 +22,7 @@ void bind_sweep(pyb::module_& m) {
       "_sweep",
       [](const PyScenario& s, long samples, std::uint64_t seed, long threads, std::optional<double> duration,
          const std::vector<std::string>& vary, std::optional<double> margin, std::optional<double> target_radius,
-         bool early_stop, std::optional<std::string> compare) {
+         bool early_stop, std::optional<std::string> compare, pyb::object e_law) {
         if (samples < 1) throw InputError("samples", "samples = " + std::to_string(samples) + ": expected >= 1");
         if (threads < 0 || threads > 1024) {
           throw InputError("threads", "threads = " + std::to_string(threads) + ": expected 0 (every core) to 1024");
@@ -57,7 +58,18 @@ void bind_sweep(pyb::module_& m) {
         const std::vector<std::string> columns = study::split_csv(study::csv_header(layout));
         std::vector<std::vector<std::string>> rows;
         rows.reserve(static_cast<std::size_t>(row_count));
-        {
+        if (!e_law.is_none()) {
+          // A Python law runs with the GIL: one sample after another on
+          // this thread (docs/performance.md, "A Python e law").
+          check_one_robot(base, "sweep(e_law=...)");
+          PyLaw law(e_law);
+          for (long i = 0; i < row_count; ++i) {
+            const study::SampleResult r =
+                study::run_sample(study::build_sample(spec, base, i), spec.duration, spec.early_stop,
+                                  [&](Simulation& robot) { law.drive(robot); });
+            rows.push_back(study::split_csv(study::csv_row(r, layout)));
+          }
+        } else {
           pyb::gil_scoped_release nogil;
           study::RunnerHooks hooks;
           hooks.on_result = [&](const study::SampleResult& r) {
@@ -68,7 +80,8 @@ void bind_sweep(pyb::module_& m) {
         return pyb::make_tuple(columns, study::csv_column_types(layout), rows);
       },
       pyb::arg("scenario"), pyb::arg("samples"), pyb::arg("seed"), pyb::arg("threads"), pyb::arg("duration"),
-      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"), pyb::arg("compare"));
+      pyb::arg("vary"), pyb::arg("margin"), pyb::arg("target_radius"), pyb::arg("early_stop"), pyb::arg("compare"),
+      pyb::arg("e_law"));
 
   // mmsim.compare: each row as (sample, status, converged, t_converged,
   // the viol_* flags in the columns' order), as digest_row reads a CSV row.

@@ -270,12 +270,14 @@ def _scenario_of(scenario):
     return Scenario(_core_of(scenario))
 
 
-def run(scenario, duration=None, trace_every=1, trace=True):
+def run(scenario, duration=None, trace_every=1, trace=True, e_law=None):
     """Runs the scenario as `mmsim-headless run` does (its Box2D world and
     [push] task included) for duration [s] (default sim.duration). The trace
-    keeps every trace_every-th row and the last, as --trace-every does."""
+    keeps every trace_every-th row and the last, as --trace-every does.
+    e_law(t, state, ref): your e law inside the guarantees, as in Simulation
+    (one robot)."""
     kept = _scenario_of(scenario)
-    rows, summary = _core._run(kept._core, duration, int(trace_every), bool(trace))
+    rows, summary = _core._run(kept._core, duration, int(trace_every), bool(trace), e_law)
     return Result(rows, json.loads(summary), kept, duration if duration is not None else kept.sim.duration)
 
 
@@ -408,18 +410,25 @@ def animate(what, path, fps=30, size=(640, 360), duration=None, panel=False):
 
 
 def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), margin=None, target_radius=None,
-          early_stop=True, compare=None):
+          early_stop=True, compare=None, e_law=None):
     """The rows of `mmsim-headless sweep` (samples, seed, --vary "KEY=LO:HI"
     ranges, margin and target radius as its options; threads=0: every core)
     as a structured array with the CSV's columns. Empty fields (a rejected
     sample's results) are NaN. early_stop=False is --no-early-stop: every
     sample runs to its end (only the steps column differs). compare="KEY=V1,V2"
     is --compare: each sample under every value from the same start (the
-    columns sample and KEY, as text, after index); mmsim.compare pairs them."""
+    columns sample and KEY, as text, after index); mmsim.compare pairs them.
+    e_law(t, state, ref): your e law in every sample, as in Simulation (one
+    robot). A Python law holds the interpreter, so the samples then run one
+    after another on this thread; a ScenarioWarning says so when threads
+    asks for more (docs/performance.md)."""
+    if e_law is not None and threads != 1:
+        _warnings.warn("sweep(e_law=...): a Python e law runs the samples one after another on one thread "
+                       "(docs/performance.md)", ScenarioWarning, stacklevel=2)
     if isinstance(vary, str):
         vary = [vary]
     columns, types, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
-                                 margin, target_radius, bool(early_stop), compare)
+                                 margin, target_radius, bool(early_stop), compare, e_law)
     # Each column's type comes with it (core/study/sweep_csv.hpp, csv_column_types).
     fields = []
     for i, (name, kind) in enumerate(zip(columns, types)):

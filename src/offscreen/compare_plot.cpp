@@ -132,8 +132,8 @@ void build_compare_plot_scene(const study::PairedComparison& c, const render::Fo
     cv.text("median " + seconds(c.median) + ", 95% [" + seconds(c.low) + ", " + seconds(c.high) + "]", right.x1,
             right.y0 + 6.0f, 1.0f, 0.0f, palette::alarm);
   } else {
-    cv.text("no sample converged on both sides", 0.5f * (right.x0 + right.x1), 0.5f * (right.y0 + right.y1), 0.5f,
-            0.5f, palette::ink_muted);
+    cv.text("no sample converged on both sides", 0.5f * (right.x0 + right.x1), 0.5f * (right.y0 + right.y1), 0.5f, 0.5f,
+            palette::ink_muted);
   }
   cv.frame(right.x0, right.y0, right.x1, right.y1, palette::ink_muted);
   cv.text("B faster < 0 < A faster", 0.5f * (right.x0 + right.x1), right.y1 + 28.0f, 0.5f, 0.0f, palette::ink);

@@ -173,3 +173,56 @@ def test_an_e_law_cannot_step_or_reset_its_own_simulation():
     sim.reset()  # usable again once reset
     sim.step(5)
     assert sim.steps == 5
+
+
+def without_wall(summary):
+    return {k: v for k, v in summary.items() if k != "wall_s"}
+
+
+def test_run_with_a_law_is_simulation_with_it_and_the_built_in_law_is_run():
+    scenario = mmsim.load("paper_3r")
+    k_e = scenario.controller.k_e
+    built_in_in_python = mmsim.run(scenario, duration=6, trace_every=10,
+                                   e_law=lambda t, state, ref: k_e * (ref - state.ee))
+    plain = mmsim.run(scenario, duration=6, trace_every=10)
+    assert built_in_in_python.trace.tobytes() == plain.trace.tobytes()
+    assert without_wall(built_in_in_python.summary) == without_wall(plain.summary)
+    # Another law: run() gives what a Simulation with it gives, step for step.
+    law = saturated_proportional(gain=2.0, v_max=0.4)
+    result = mmsim.run(scenario, duration=6, trace_every=100, e_law=law)
+    sim = mmsim.Simulation(scenario, e_law=law)
+    rows = [sim.trace_row()]
+    for _ in range(60):
+        sim.step(100)
+        rows.append(sim.trace_row())
+    assert result.trace.tobytes() == np.array(rows).tobytes()
+    assert without_wall(result.summary) == without_wall(sim.summary)
+    assert result.summary["guarantees_kept"] is True
+
+
+def test_sweep_with_a_law_has_the_clis_columns_and_keeps_the_guarantees():
+    scenario = mmsim.load("paper_3r")
+    k_e = scenario.controller.k_e
+    with pytest.warns(mmsim.ScenarioWarning, match="one thread"):
+        own = mmsim.sweep(scenario, samples=6, seed=2, duration=8, e_law=lambda t, state, ref: k_e * (ref - state.ee))
+    plain = mmsim.sweep(scenario, samples=6, seed=2, duration=8, threads=2)
+    assert own.dtype.names == plain.dtype.names
+    for name in own.dtype.names:
+        if name != "wall_s":
+            assert np.array_equal(own[name], plain[name], equal_nan=own.dtype[name].kind == "f"), name
+
+    def outward(t, state, ref):
+        d = state.ee - state.pose[:2]
+        return 5.0 * d / np.linalg.norm(d)
+
+    adversarial = mmsim.sweep(scenario, samples=6, seed=2, duration=8, threads=1, e_law=outward)
+    ok = adversarial[adversarial["status"] == "ok"]
+    assert len(ok) == 6
+    for flag in ("viol_rho", "viol_eps_e", "viol_ee_hold", "viol_dwell"):
+        assert not ok[flag].any(), flag
+    # It is the law that ran: away from the target, nothing converges.
+    assert not (ok["converged"] == 1).any()
+    with pytest.raises(ValueError, match="one robot"):
+        mmsim.sweep("coop_bar", samples=1, duration=1, threads=1, e_law=outward)
+    with pytest.raises(TypeError, match="e_law must be a callable"):
+        mmsim.run("paper_3r", duration=1, e_law=3)

@@ -23,7 +23,8 @@ std::vector<RobotDraw> robot_draws(const RunSpec& run) {
   return draws;
 }
 
-SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop) {
+SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop,
+                        const std::function<void(Simulation&)>& drive) {
   SampleResult r;
   r.index = setup.index;
   r.sample = setup.sample;
@@ -39,6 +40,10 @@ SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration
 
   const auto wall0 = std::chrono::steady_clock::now();
   Stepper stepper(spec, nullptr, early_stop);
+  if (drive) {
+    drive(stepper.run().robot(0));
+    stepper.reset();  // t = 0 again, the first mode chosen with the law
+  }
   const double run_s = duration.value_or(spec.sim.duration);
   const long steps = std::lround(run_s / spec.sim.dt);
   // finite() every 256 steps: NaN spreads, so it is still caught, at a

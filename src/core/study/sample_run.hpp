@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
 #include "core/model/types.hpp"
 #include "core/sim/run_monitor.hpp"
 #include "core/study/sweep_spec.hpp"
@@ -41,6 +43,10 @@ std::vector<RobotDraw> robot_draws(const RunSpec& run);
 // early_stop: stop once the run has settled (settle_detector.hpp); every
 // column of the sample's row but steps and wall_s is then the same as
 // without it (the summary's step counts, of breaches too, are not).
-SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop = false);
+// drive (may be empty): called with robot 0 before the run, to plug in an
+// e law of the caller's (Simulation::set_e_desired; the Python module's
+// sweep); the run then starts again from t = 0, its first mode chosen with it.
+SampleResult run_sample(const SampleSetup& setup, std::optional<double> duration, bool early_stop = false,
+                        const std::function<void(Simulation&)>& drive = {});
 
 }  // namespace mm::study
