@@ -4,6 +4,8 @@
 
 #include "bindings.hpp"
 #include "core/control/mode.hpp"
+#include "core/io/scenario_loader.hpp"
+#include "scene/notation.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/input_error.hpp"
 
@@ -34,6 +36,12 @@ PYBIND11_MODULE(_core, m) {
       out.append(pyb::make_tuple(std::string(1, info.letter), info.name, colour));
     }
     return out;
+  });
+  // The package's own scenarios and fonts (mmsim/__init__.py): for this
+  // process only, not through the environment its children inherit.
+  m.def("_set_data_dirs", [](const std::string& scenarios, const std::string& fonts) {
+    mm::set_own_scenario_dir(scenarios);
+    mm::scene::set_font_dir(fonts);
   });
   mm::py::bind_scenario(m);
   mm::py::bind_run(m);

@@ -7,8 +7,9 @@ if [ "${1:-build}" = test ]; then
   # slurmctld, slurmd and slurm-client are what slurm-wlm pulls in; munge and
   # parallel for the cluster tests (tests/cluster/); clang-format for CI's
   # make format-check. python3-*, pybind11-dev:
-  # the Python module and its tests (docs/python.md).
-  need="$need git clang-format python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas python3-pil"
+  # the Python module and its tests (docs/python.md); python3-venv,
+  # -setuptools, -wheel and -build: pip install and python3 -m build.
+  need="$need git clang-format python3 xvfb xdotool imagemagick ffmpeg clang libclang-rt-14-dev slurmctld slurmd slurm-client munge parallel python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas python3-pil python3-venv python3-setuptools python3-wheel python3-build"
 fi
 missing=""
 for p in $need; do

@@ -16,33 +16,38 @@ import warnings as _warnings
 import numpy as _np
 
 
-def _scenario_dir():
-    """Where the shipped scenarios are for this copy of the package: an
-    installed one's prefix (P/lib/python3*/dist-packages/mmsim ->
-    P/share/mmsim/scenarios, wherever P was copied), or the source tree of
-    the build it sits in (_build_paths.py, which is never installed).
-    Programs the interpreter starts inherit the variable set below."""
+def _data_dirs():
+    """Where this copy of the package finds the shipped scenarios and the
+    fonts: a pip-installed one in its own folder (mmsim/scenarios,
+    mmsim/fonts); a cmake-installed one under its prefix
+    (P/lib/python3*/dist-packages/mmsim -> P/share/mmsim/scenarios, the
+    system's fonts); one in a build tree, the source tree's scenarios
+    (_build_paths.py, never installed). "" where there is none."""
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    own = _os.path.join(here, "scenarios")
+    fonts = _os.path.join(here, "fonts")
+    fonts = fonts if _os.path.isdir(fonts) else ""
+    if _os.path.isdir(own):
+        return own, fonts
     try:
         from . import _build_paths
-        return _build_paths.SCENARIO_DIR
+        return _build_paths.SCENARIO_DIR, fonts
     except ImportError:
         pass
-    here = _os.path.dirname(_os.path.abspath(__file__))
     installed = _os.path.normpath(_os.path.join(here, "..", "..", "..", "..", "share", "mmsim", "scenarios"))
-    return installed if _os.path.isdir(installed) else None
+    return (installed if _os.path.isdir(installed) else ""), fonts
 
-
-# The core looks names up in $MMSIM_SCENARIO_DIR first (docs/library.md);
-# the interpreter is no mmsim program, so the package says where they are,
-# unless the user has.
-if not _os.environ.get("MMSIM_SCENARIO_DIR") and _scenario_dir():
-    _os.environ["MMSIM_SCENARIO_DIR"] = _scenario_dir()
 
 from . import _core  # noqa: E402
 from ._core import InputError, IoError, LawState, Simulation as _Simulation  # noqa: E402
 
-__all__ = ["load", "check", "fix", "run", "Simulation", "render", "sweep", "keys", "Scenario", "Result", "InputError",
-           "ScenarioWarning"]
+# For this process only: $MMSIM_SCENARIO_DIR and $MMSIM_FONT_DIR, when
+# set, still come first (docs/library.md), and the programs the interpreter
+# starts (mmsim-headless) find their own.
+_core._set_data_dirs(*_data_dirs())
+
+__all__ = ["load", "check", "fix", "run", "Simulation", "render", "animate", "plot", "sweep", "compare", "keys",
+           "Scenario", "Result", "InputError", "ScenarioWarning"]
 
 
 class ScenarioWarning(UserWarning):

@@ -48,9 +48,18 @@ Notation notation() {
 
 void set_notation(Notation n) { g_notation.store(static_cast<int>(n)); }
 
+std::string& own_font_dir() {
+  static std::string dir;
+  return dir;
+}
+
+void set_font_dir(const std::string& dir) { own_font_dir() = dir; }
+
 std::string font_file(bool mono) {
   const char* dir = std::getenv("MMSIM_FONT_DIR");
-  const std::string base = dir && *dir ? dir : "/usr/share/fonts/truetype/dejavu";
+  const std::string base = dir && *dir               ? std::string(dir)
+                           : !own_font_dir().empty() ? own_font_dir()
+                                                     : std::string("/usr/share/fonts/truetype/dejavu");
   return base + (mono ? "/DejaVuSansMono.ttf" : "/DejaVuSans.ttf");
 }
 

@@ -25,8 +25,11 @@ inline bool unicode_notation() { return notation() == Notation::Unicode; }
 // The font files: DejaVuSans.ttf (the panel) and DejaVuSansMono.ttf (the
 // renderer's text, monospaced because the scene sizes the boxes behind its
 // text by character count). $MMSIM_FONT_DIR replaces their directory,
-// /usr/share/fonts/truetype/dejavu.
+// /usr/share/fonts/truetype/dejavu, and else set_font_dir's folder.
 std::string font_file(bool mono);
+// A program's own font folder (the Python package's), for this process
+// only; set once at start, before any font is loaded. "" for none.
+void set_font_dir(const std::string& dir);
 
 // Every character beyond Latin-1 that drawn text uses, as UTF-8, but the
 // superscripts: the glyph ranges a font atlas bakes besides ASCII and

@@ -8,7 +8,7 @@ target_link_libraries(mmsim_checker PRIVATE mm_test_support mm_core)
 target_include_directories(mmsim_checker PRIVATE ${PROJECT_SOURCE_DIR} ${MM_TESTS_DIR})
 set_target_properties(mmsim_checker PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-foreach(name run simulation e_law errors render sweep docs install plot)
+foreach(name run simulation e_law errors render sweep docs install plot pip)
   add_test(NAME python.${name}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --rootdir=${CMAKE_CURRENT_SOURCE_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

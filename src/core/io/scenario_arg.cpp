@@ -20,9 +20,15 @@ namespace fs = std::filesystem;
 
 constexpr const char* kDefaultName = "paper_3r";
 
+std::string& own_scenario_dir() {
+  static std::string dir;
+  return dir;
+}
+
 // Where named scenarios live (docs/library.md, "How the scenarios are
 // found"), in this order:
 //   - $MMSIM_SCENARIO_DIR, when set and not empty;
+//   - the program's own folder (set_own_scenario_dir: the Python package's);
 //   - next to the running executable: BIN/../share/mmsim/scenarios of an
 //     installed prefix (wherever it was copied), or assets/scenarios beside
 //     a relocated executable;
@@ -32,6 +38,7 @@ constexpr const char* kDefaultName = "paper_3r";
 std::vector<fs::path> scenario_dirs() {
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("MMSIM_SCENARIO_DIR"); env != nullptr && *env != '\0') dirs.emplace_back(env);
+  if (!own_scenario_dir().empty()) dirs.emplace_back(own_scenario_dir());
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return dirs;
@@ -68,6 +75,8 @@ std::string known_names(const std::vector<fs::path>& dirs) {
 }
 
 }  // namespace
+
+void set_own_scenario_dir(const std::string& dir) { own_scenario_dir() = dir; }
 
 std::string_view default_scenario_text() { return std::string_view(kDefaultScenarioToml); }
 

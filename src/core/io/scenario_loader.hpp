@@ -54,6 +54,11 @@ std::string_view default_scenario_text();
 // the working directory; anything else is a path.
 // Throws InputError for a directory, or a name that matches nothing.
 std::string resolve_scenario_path(const std::string& arg);
+// A program's own folder of scenarios (the Python package's), searched
+// after $MMSIM_SCENARIO_DIR and before the others; "" for none. Set once at
+// start, before any lookup; it is this process's alone (not the
+// environment), so the programs it starts do not inherit it.
+void set_own_scenario_dir(const std::string& dir);
 // Every name a bare scenario argument finds (the scenarios' directories
 // above, and the built-in paper_3r), sorted: the window's scenario picker.
 std::vector<std::string> scenario_names();
