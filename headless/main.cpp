@@ -53,6 +53,7 @@ const Command kCommands[] = {
      "[SCENARIO] --samples N --out FILE.csv [--seed S] [--vary KEY=LO:HI]...\n"
      "[--threads K] [--shard I/M] [--duration S] [--resume] [--set KEY=VALUE]...\n"
      "[--margin M] [--target-radius R] [--no-early-stop] [--compare KEY=V1,V2[,...] [--plot FILE.png]]",
+     "--threads K: worker threads (0, the default: every core);\n"
      "--margin M and --target-radius R: the draw of q and of the target;\n"
      "--compare runs every sample under each value, from the same start, and prints\n"
      "each value paired with the first (rows: index, sample, KEY, ...); --plot\n"

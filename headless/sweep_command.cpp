@@ -99,7 +99,9 @@ int sweep_command(const std::vector<std::string>& argv) {
   if (!a.values.count("out")) throw InputError("--out", "sweep needs --out FILE.csv");
   const long samples = a.get_count("samples", 1);
   const unsigned hw = std::thread::hardware_concurrency();
-  const long threads = a.get_count("threads", hw > 0 ? hw : 1);
+  // --threads 0: every core, as the default and as Python's threads=0.
+  const long cores = hw > 0 ? hw : 1;
+  const long threads = a.has("threads") && a.get("threads", "") == "0" ? cores : a.get_count("threads", cores);
   if (threads > 1024) throw InputError("--threads", "option '--threads': at most 1024");
   const Shard shard = parse_shard(a);
 

@@ -212,6 +212,31 @@ def fix(scenario="", set=None):
     return load(arg, merged), dict(changes)
 
 
+def _number(call, name, value, unit, optional=False):
+    """value as a float, or TypeError naming the argument and what it takes."""
+    if value is None and optional:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, _np.integer, _np.floating)):
+        takes = f"a number [{unit}]" + (" or None" if optional else "")
+        raise TypeError(f"{call}: {name} takes {takes}, not {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _whole(call, name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, _np.integer)):
+        raise TypeError(f"{call}: {name} takes a whole number, not {type(value).__name__} {value!r}")
+    return int(value)
+
+
+def _size(call, size):
+    """(width, height) [px], or TypeError/ValueError saying what size takes."""
+    try:
+        width, height = size
+    except (TypeError, ValueError):
+        raise TypeError(f"{call}: size takes (width, height) in pixels, e.g. (640, 360), not {size!r}") from None
+    return _whole(call, "size's width", width), _whole(call, "size's height", height)
+
+
 def _core_of(scenario):
     if isinstance(scenario, Scenario):
         return scenario._core
@@ -281,8 +306,10 @@ def run(scenario, duration=None, trace_every=1, trace=True, e_law=None):
     keeps every trace_every-th row and the last, as --trace-every does.
     e_law(t, state, ref): your e law inside the guarantees, as in Simulation
     (one robot)."""
+    duration = _number("run()", "duration", duration, "s", optional=True)
+    trace_every = _whole("run()", "trace_every", trace_every)
     kept = _scenario_of(scenario)
-    rows, summary = _core._run(kept._core, duration, int(trace_every), bool(trace), e_law)
+    rows, summary = _core._run(kept._core, duration, trace_every, bool(trace), e_law)
     return Result(rows, json.loads(summary), kept, duration if duration is not None else kept.sim.duration)
 
 
@@ -383,7 +410,7 @@ def render(what, size=(1280, 720), panel=False, panel_sections=None):
     the camera fitted at t = 0). panel=True draws the window's panel too;
     panel_sections (a list of names, or "switching,joints") draws only
     those sections, each open, as --panel-sections."""
-    width, height = (int(v) for v in size)
+    width, height = _size("render()", size)
     if isinstance(panel_sections, str):
         panel_sections = panel_sections.split(",")
     if panel_sections is not None:
@@ -409,7 +436,9 @@ def animate(what, path, fps=30, size=(640, 360), duration=None, panel=False):
         scenario = what if isinstance(what, Scenario) else Scenario(_core_of(what))
     if duration is None:
         duration = scenario.sim.duration
-    width, height = (int(v) for v in size)
+    width, height = _size("animate()", size)
+    fps = _number("animate()", "fps", fps, "frames per second")
+    duration = _number("animate()", "duration", duration, "s")
     _core._animate(scenario._core, str(path), width, height, float(fps), float(duration), bool(panel))
     return path
 
@@ -432,7 +461,12 @@ def sweep(scenario, samples=1000, seed=1, threads=0, duration=None, vary=(), mar
                        "(docs/performance.md)", ScenarioWarning, stacklevel=2)
     if isinstance(vary, str):
         vary = [vary]
-    columns, types, rows = _core._sweep(_core_of(scenario), int(samples), int(seed), int(threads), duration, list(vary),
+    samples, seed, threads = (_whole("sweep()", n, v) for n, v in (("samples", samples), ("seed", seed),
+                                                                  ("threads", threads)))
+    duration = _number("sweep()", "duration", duration, "s", optional=True)
+    margin = _number("sweep()", "margin", margin, "rad or m", optional=True)
+    target_radius = _number("sweep()", "target_radius", target_radius, "m", optional=True)
+    columns, types, rows = _core._sweep(_core_of(scenario), samples, seed, threads, duration, list(vary),
                                  margin, target_radius, bool(early_stop), compare, e_law)
     # Each column's type comes with it (core/study/sweep_csv.hpp, csv_column_types).
     fields = []

@@ -154,3 +154,22 @@ def test_fix_returns_a_scenario_that_loads_and_runs():
     assert result.summary["guarantees_kept"]
     # An accepted scenario needs no change.
     assert mmsim.fix("paper_3r")[1] == {}
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: mmsim.run("paper_3r", duration="10"), "run(): duration takes a number [s] or None, not str '10'"),
+    (lambda: mmsim.run("paper_3r", trace_every=2.5), "run(): trace_every takes a whole number, not float 2.5"),
+    (lambda: mmsim.render("paper_3r", size=640), "render(): size takes (width, height) in pixels, e.g. (640, 360)"),
+    (lambda: mmsim.sweep("paper_3r", samples="5"), "sweep(): samples takes a whole number, not str '5'"),
+    (lambda: mmsim.animate("paper_3r", "x.gif", fps="fast"), "animate(): fps takes a number [frames per second]"),
+])
+def test_a_wrong_type_names_the_argument_and_what_it_takes(call, message):
+    with pytest.raises(TypeError) as e:
+        call()
+    assert message in str(e.value)
+    assert "_run" not in str(e.value) and "incompatible function arguments" not in str(e.value)
+
+
+def test_threads_0_is_every_core_in_the_cli_too(cli, tmp_path):
+    r = cli("sweep", "--samples", 2, "--duration", 1, "--threads", 0, "--out", tmp_path / "s.csv")
+    assert "wrote" in r.stderr
