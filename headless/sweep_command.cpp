@@ -101,8 +101,19 @@ int sweep_command(const std::vector<std::string>& argv) {
   const unsigned hw = std::thread::hardware_concurrency();
   // --threads 0: every core, as the default and as Python's threads=0.
   const long cores = hw > 0 ? hw : 1;
-  const long threads = a.has("threads") && a.get("threads", "") == "0" ? cores : a.get_count("threads", cores);
-  if (threads > 1024) throw InputError("--threads", "option '--threads': at most 1024");
+  long threads = cores;
+  if (a.has("threads") && a.get("threads", "") != "0") {
+    const std::string text = a.get("threads", "");
+    const auto refuse = [&] {
+      throw InputError("--threads", "option '--threads " + text + "': expected 0 (every core) or 1 to 1024 threads");
+    };
+    try {
+      threads = a.get_count("threads", cores);
+    } catch (const InputError&) {
+      refuse();
+    }
+    if (threads > 1024) refuse();
+  }
   const Shard shard = parse_shard(a);
 
   study::SweepSpec spec = sweep_spec_from(a, samples);

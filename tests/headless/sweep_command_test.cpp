@@ -596,7 +596,7 @@ TEST_F(SweepCommandTest, BadArgumentsExit2NamingTheRule) {
       {{"sweep", "--samples", "0", "--out", out}, "'--samples 0': expected a whole number >= 1"},
       {{"sweep", "--samples", "3", "--shard", "3/3", "--out", out}, "0 <= I < M"},
       {{"sweep", "--samples", "3", "--shard", "x", "--out", out}, "--shard x"},
-      {{"sweep", "--samples", "3", "--threads", "0", "--out", out}, "--threads 0"},
+      {{"sweep", "--samples", "3", "--threads", "-1", "--out", out}, "--threads -1"},
       {{"sweep", "--samples", "3", "--seed", "-1", "--out", out}, "--seed -1"},
       {{"sweep", "--samples", "3", "--vary", "controller.k_e=2:1", "--out", out}, "LO must be <= HI"},
       {{"sweep", "--samples", "3", "--vary", "joints.2.q0=0:1", "--out", out}, "draws the initial joints"},
