@@ -598,7 +598,8 @@ TEST_F(RenderCommandTest, VideoFormatsThatCannotBeWrittenAreRefusedFirst) {
     fake << "#!/bin/sh\necho ' V....D libx264              libx264 H.264'\necho ' V..... gif                  GIF'\n";
   }
   fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
-  const RunResult vp9 = render({"--video", (tmp_ / "run.webm").string()}, {"PATH=" + bin.string()});
+  const RunResult vp9 =
+      render({"--video", (tmp_ / "run.webm").string()}, mm::test::environment_with({"PATH=" + bin.string()}));
   EXPECT_RUN(vp9, 2);
   EXPECT_NE(vp9.err.find("no 'libvpx-vp9' encoder"), std::string::npos) << vp9.err;
   EXPECT_NE(vp9.err.find("formats that work here: .mp4 or .gif"), std::string::npos) << vp9.err;
@@ -613,7 +614,7 @@ TEST_F(RenderCommandTest, VideoFormatsThatCannotBeWrittenAreRefusedFirst) {
   }
   const RunResult died = render({"--frames", (tmp_ / "f").string(), "--size", "160x100", "--duration", "2", "--video",
                                  (tmp_ / "run.mp4").string()},
-                                {"PATH=" + bin.string()});
+                                mm::test::environment_with({"PATH=" + bin.string()}));
   EXPECT_RUN(died, 2);
   EXPECT_NE(died.err.find("run.mp4"), std::string::npos) << died.err;
   EXPECT_EQ(died.err.find("--resume"), std::string::npos) << died.err;
