@@ -45,6 +45,23 @@ into_view() { # KEY
   done
   fail "$1 is still outside the window at y = $y"
 }
+# Waits until item KEY stays where it is over two frames that each took an
+# input: after Open the panel's content changes, and its layout takes a
+# frame or more to settle, more under a sanitizer's slow frames; a place
+# read before that is stale.
+settle() { # KEY
+  local before after i
+  for i in $(seq 30); do
+    before=$(where "$1")
+    for _ in 1 2; do
+      parked=$((1 - parked))
+      act "input motion 300 $((400 + parked))" xdotool mousemove --window "$wid" 300 $((400 + parked))
+    done
+    after=$(where "$1")
+    [ "$before" = "$after" ] && return 0
+  done
+  fail "$1 is still moving (last at $after)"
+}
 # Clicks item KEY and waits for ACK. A move off the panel first (to one of
 # two points in turn, so that each move is an input) makes sure that the
 # move onto the item is one too, even when the pointer is already there.
@@ -54,6 +71,7 @@ click() { # KEY ACK
   parked=$((1 - parked))
   act "input motion 300 $((400 + parked))" xdotool mousemove --window "$wid" 300 $((400 + parked))
   into_view "$1"
+  settle "$1"
   read -r x y < <(where "$1")
   act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
   act "$2" xdotool click 1
@@ -76,6 +94,7 @@ click files.picker 'input button 1 up'
 click scenarios.props_walls 'status opened .*/props_walls\.toml'
 wait_for_line "$WORK/out.txt" '^mmsim: item rejected\.controller\.rho_switch gone$' 20 >/dev/null ||
   fail "the refusal of rho' = 10 in paper_3r still shows after opening props_walls"
+settle files.path
 into_view files.path
 read -r x y < <(where files.path)
 act "input motion $x $y" xdotool mousemove --window "$wid" "$x" "$y"
