@@ -18,6 +18,7 @@
 #include "offscreen/osmesa_context.hpp"
 #include "render/gl_renderer.hpp"
 #include "scene/run_scene.hpp"
+#include "scene/switching_plots.hpp"
 #include "ui/panel.hpp"
 #include "world/run_world.hpp"
 
@@ -152,6 +153,30 @@ long animate(const PyScenario& s, const std::string& path, int width, int height
 }  // namespace
 
 void bind_render(pyb::module_& m) {
+  // The switching plots' table (scene/switching_plots.hpp), for mmsim.plot:
+  // per plot its trace column, title and lines (value, dashed, reference,
+  // label), from robot's thresholds.
+  m.def(
+      "_switching_plots",
+      [](const PyScenario& s, int robot) {
+        if (robot < 0 || robot >= s.spec.num_robots()) {
+          throw InputError("robot", "robot = " + std::to_string(robot) + ": the scenario has robots 0 to " +
+                                        std::to_string(s.spec.num_robots() - 1));
+        }
+        pyb::list out;
+        for (const scene::SwitchingPlot& p :
+             scene::switching_plots(s.spec.robots[static_cast<std::size_t>(robot)].controller)) {
+          const char* column = p.quantity == scene::PlotQuantity::Jpinv   ? "jpinv"
+                               : p.quantity == scene::PlotQuantity::DFeas ? "d_feas"
+                                                                          : "align";
+          pyb::list lines;
+          for (const scene::PlotLine& l : p.lines)
+            lines.append(pyb::make_tuple(l.value, l.dashed, l.reference, l.label));
+          out.append(pyb::make_tuple(column, p.title, lines));
+        }
+        return out;
+      },
+      pyb::arg("scenario"), pyb::arg("robot"));
   m.def("_animate", &animate, pyb::arg("scenario"), pyb::arg("path"), pyb::arg("width"), pyb::arg("height"),
         pyb::arg("fps"), pyb::arg("duration"), pyb::arg("panel"));
   m.def(

@@ -313,16 +313,6 @@ def run(scenario, duration=None, trace_every=1, trace=True, e_law=None):
     return Result(rows, json.loads(summary), kept, duration if duration is not None else kept.sim.duration)
 
 
-# The four panels of plot(): trace column, label, and the thresholds drawn
-# as (controller key, symbol, dashed), as render --plot draws them
-# (src/offscreen/plot.hpp).
-_PLOT_PANELS = (
-    ("jpinv", "‖J⁺‖ [1/m]", (("rho", "ρ", False), ("rho_switch", "ρ'", True))),
-    ("d_feas", "d(q, Fᶜ) [rad or m]", (("eps_e", "εᵉ", False), ("eps_e_switch", "εᵉ'", True))),
-    ("align", "|align| [m]", (("eps_m", "εᵐ", False), ("eps_m_switch", "εᵐ'", True), ("delta_p", "δᵖ", True))),
-)
-
-
 def plot(result, ax=None, robot=0):
     """Draws a run as the paper's Fig. 8 (and `run --plot`) on matplotlib
     axes: the mode as a step line over e, m, p, t in the modes' colours,
@@ -353,23 +343,21 @@ def plot(result, ax=None, robot=0):
     ax[0].step(t, y, where="post", color="0.6", lw=0.6, zorder=0)
     ax[0].set_yticks(range(len(modes)), [m[0] for m in modes])
     ax[0].set_ylabel("mode")
-    controller = None
-    if result.scenario is not None:
-        controller = result.scenario.robots[robot].controller if result.scenario.cooperative else \
-            result.scenario.controller
-    for a, (column, label, lines) in zip(ax[1:], _PLOT_PANELS):
+    # The plots' titles and lines come from the core's one table
+    # (src/scene/switching_plots.hpp), as render --plot and the panel draw them.
+    plots = _core._switching_plots(result.scenario._core, int(robot)) if result.scenario is not None else \
+        [(c, c, []) for c in ("jpinv", "d_feas", "align")]
+    for a, (column, title, lines) in zip(ax[1:], plots):
         values = result.trace[f"{prefix}{column}"]
         a.plot(t, _np.abs(values) if column == "align" else values, color="k", lw=1)
-        a.set_ylabel(label)
-        for key, symbol, dashed in lines if controller is not None else ():
-            value = getattr(controller, key)
-            a.axhline(value, color="grey" if key == "delta_p" else "tab:red", ls="--" if dashed else "-", lw=1,
-                      label=f"{symbol} = {value:g}")
+        a.set_ylabel(title)
+        for value, dashed, reference, label in lines:
+            a.axhline(value, color="grey" if reference else "tab:red", ls="--" if dashed else "-", lw=1, label=label)
         if column == "jpinv":
             finite = values[_np.isfinite(values)]
-            top = max(float(finite.max()) if len(finite) else 0.0, getattr(controller, "rho", 0.0) if controller else 0)
+            top = max([float(finite.max()) if len(finite) else 0.0] + [line[0] for line in lines])
             a.set_ylim(0, 1.1 * top if top > 0 else 1)
-        if controller is not None:
+        if lines:
             a.legend(loc="upper right", fontsize="small")
     if result.duration is not None:
         ax[-1].set_xlim(0, result.duration)
