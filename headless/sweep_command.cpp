@@ -6,6 +6,7 @@
 // function of (seed, i) alone) on K threads, without the Box2D world or a
 // trace, and writes one CSV row per sample in index order. A sample stops
 // once it has settled (study/settle_detector.hpp) unless --no-early-stop.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -53,6 +54,34 @@ Shard parse_shard(const Args& a) {
   }
   return s;
 }
+
+// Ctrl-C (SIGINT) or SIGTERM during the run: set here, seen by the runner's
+// hooks on the main thread, which stop the sweep with what it has written.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void note_stop(int signal) { g_stop_signal = signal; }
+
+struct Interrupted {};
+
+// The handlers for the run only; a second signal ends the process at once
+// (SA_RESETHAND), as it would without them.
+struct StopOnSignal {
+  struct sigaction old_int {
+  }, old_term{};
+  StopOnSignal() {
+    struct sigaction sa {};
+    sa.sa_handler = note_stop;
+    sa.sa_flags = SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+};
 
 // Each --compare value paired with the first.
 std::vector<study::PairedComparison> comparisons(const study::CompareSpec& compare,
@@ -172,9 +201,25 @@ int sweep_command(const std::vector<std::string>& argv) {
     out.append(row);
     digests.push_back(study::digest_row(column_names, study::split_csv(row), compare_key));
     progress.update(++done);
+    if (g_stop_signal != 0) throw Interrupted{};
   };
-  hooks.on_tick = [&] { progress.update(done); };
-  study::run_range(spec, base, {out.next_index(), range.last}, static_cast<int>(threads), hooks);
+  hooks.on_tick = [&] {
+    progress.update(done);
+    if (g_stop_signal != 0) throw Interrupted{};
+  };
+  try {
+    const StopOnSignal stop_on_signal;
+    study::run_range(spec, base, {out.next_index(), range.last}, static_cast<int>(threads), hooks);
+  } catch (const Interrupted&) {
+    // The rows written stay in OUT.partial, each complete (one write per
+    // row): --resume continues after the last.
+    progress.finish(done);
+    const long next = range.first + done;
+    std::cerr << "sweep: stopped by " << (g_stop_signal == SIGTERM ? "SIGTERM" : "Ctrl-C") << ": " << done << " of "
+              << total << " rows are in " << a.get("out", "") << ".partial (indices " << range.first << " to "
+              << next - 1 << "); the same command with --resume continues from row " << next << "\n";
+    return 128 + static_cast<int>(g_stop_signal);
+  }
   out.commit();
   progress.finish(done);
 

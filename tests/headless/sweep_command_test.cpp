@@ -523,6 +523,30 @@ TEST_F(SweepCommandTest, ResumeAfterAKillGivesTheSameFile) {
   EXPECT_FALSE(fs::exists(path("r.csv.partial")));
 }
 
+// Ctrl-C (SIGINT) stops the sweep with its rows kept: exit 130, a line
+// that says how many rows are in OUT.partial and that --resume continues,
+// and the resumed file is the uninterrupted one. The sweep is long (no early
+// stop), so that it cannot end between the rows seen and the signal.
+TEST_F(SweepCommandTest, CtrlCSaysWhatWasWrittenAndHowToResume) {
+  const std::vector<std::string> args = {"sweep",  "--samples", "3000",      "--duration", "20",
+                                         "--seed", "4",         "--threads", "1",          "--no-early-stop"};
+  Child child(cat(args, {"--out", path("c.csv")}), path("err.txt"));
+  ASSERT_GT(child.pid, 0);
+  ASSERT_TRUE(wait_for_rows(path("c.csv.partial"), 3));
+  kill(child.pid, SIGINT);
+  EXPECT_EQ(child.wait(30), 130);
+  const std::string err = read_file(path("err.txt"));
+  const size_t kept = data_rows(read_file(path("c.csv.partial")));
+  ASSERT_GE(kept, 3u);
+  ASSERT_LT(kept, 3000u) << "the sweep finished before the signal";
+  EXPECT_NE(err.find("sweep: stopped by Ctrl-C: " + std::to_string(kept) + " of 3000 rows are in " + path("c.csv") +
+                     ".partial (indices 0 to " + std::to_string(kept - 1) +
+                     "); the same command with --resume continues from row " + std::to_string(kept)),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(path("c.csv")));
+}
+
 TEST_F(SweepCommandTest, ResumeDropsAnIncompleteLineAndChecksTheArguments) {
   ASSERT_EQ(sweep(kArgs, "ref.csv").exit_code, 0);
   const std::string ref = read_file(path("ref.csv"));
