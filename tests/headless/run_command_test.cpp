@@ -661,6 +661,46 @@ TEST_F(RunCommandTest, LowerRhoSwitchMakesTheFirstSwitchEarlier) {
 
 // ---- 8. Help ----
 
+// Each command's --help gives two examples of itself and its own exit
+// statuses only (4, a broken guarantee, is run's alone), and the examples
+// that need no file of the user's run as they are written, from an empty
+// folder.
+TEST_F(RunCommandTest, EachHelpHasItsExamplesAndItsOwnExitStatuses) {
+  const std::vector<std::string> commands = {"run",           "render", "sweep", "sweep-merge",
+                                             "sweep-compare", "keys",   "check", "results"};
+  for (const std::string& c : commands) {
+    const RunResult r = run({c, "--help"});
+    ASSERT_EQ(r.exit_code, 0) << c;
+    const std::size_t at = r.out.find("\nexamples:\n");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    std::istringstream lines(r.out.substr(at + 11));
+    std::vector<std::string> examples;
+    for (std::string line; std::getline(lines, line) && !line.empty();) examples.push_back(line);
+    ASSERT_EQ(examples.size(), 2u) << r.out;
+    const std::size_t exit_at = r.out.find("\nexit status: ");
+    ASSERT_NE(exit_at, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("4 run:"), std::string::npos) << c << ": the overview's exit statuses\n" << r.out;
+    EXPECT_EQ(r.out.substr(exit_at).find("4 a guarantee") != std::string::npos, c == "run") << r.out;
+    if (c == "sweep-merge" || c == "sweep-compare") continue;  // they need the user's files
+    for (const std::string& e : examples) {
+      ASSERT_EQ((e + " ").rfind("  mmsim-headless " + c + " ", 0), 0u) << e;
+      std::vector<std::string> words;
+      std::istringstream in(e);
+      for (std::string w; in >> w;) words.push_back(w);
+      if (std::find(words.begin(), words.end(), ">") != words.end())
+        words.resize(std::find(words.begin(), words.end(), ">") - words.begin());
+      words.erase(words.begin());  // mmsim-headless
+      if (c == "render" && std::find(words.begin(), words.end(), "--video") != words.end() &&
+          mm::test::run_binary("/bin/sh", {"-c", "command -v ffmpeg"}).exit_code != 0) {
+        continue;
+      }
+      const RunResult x = mm::test::run_binary(kBin, words, {}, dir_.string());
+      const std::set<int> allowed = c == "check" ? std::set<int>{0, 2} : std::set<int>{0};
+      EXPECT_TRUE(allowed.count(x.exit_code)) << e << ": exit " << x.exit_code << "\n" << x.err;
+    }
+  }
+}
+
 TEST_F(RunCommandTest, HelpListsRun) {
   const std::vector<std::string> args = {"--help"};
   const RunResult r = run(args);
