@@ -5,7 +5,10 @@
 // object. The trace and the summary take their form from the run
 // (core/sim/trace_writer.hpp, core/sim/summary_format.hpp); --plot draws
 // render --plot's chart of the run (offscreen/plot_image.hpp), no frames.
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -18,6 +21,7 @@
 #include "core/sim/summary_format.hpp"
 #include "core/sim/trace_writer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/progress.hpp"
 #include "offscreen/plot_image.hpp"
 #include "render_options.hpp"
 #include "sample_replay.hpp"
@@ -66,9 +70,18 @@ int run_command(const std::vector<std::string>& argv) {
   };
   for (offscreen::PlotSeries& s : series) s.reserve(static_cast<std::size_t>(steps) + 1);
   record();
+  // On a terminal, a run that takes more than 2 s shows a bar (steps, rate,
+  // ETA) on stderr; elsewhere nothing, as before (core/util/progress.hpp).
+  std::optional<Progress> progress;
+  if (isatty(fileno(stderr))) progress.emplace("run", steps, stderr, true);
+  bool shown = false;
   for (long k = 1; k <= steps; ++k) {
     monitored.step();
     record();
+    if (progress && (k & 4095) == 0 && (shown || std::chrono::steady_clock::now() - wall0 > std::chrono::seconds(2))) {
+      progress->update(k);
+      shown = true;
+    }
     if (trace && (k % every == 0 || k == steps)) trace->write_row(run);
     if (!run.finite()) {
       std::cerr << "mmsim-headless: internal error: the state became non-finite at t = " << run.time()
@@ -76,6 +89,8 @@ int run_command(const std::vector<std::string>& argv) {
       return 1;
     }
   }
+  if (progress && shown) progress->finish(steps);
+  progress.reset();
   if (trace_file) trace_file->commit();
   if (plot_file) {
     offscreen::PlotInfo info{spec.name, {}, duration};

@@ -1,6 +1,9 @@
 // End-to-end tests of `mmsim-headless run`: the binary is started as a child
 // process, and its exit code, stdout, stderr and trace files are checked.
 #include <unistd.h>
+#include <sys/wait.h>
+#include <spawn.h>
+#include <fcntl.h>
 
 #include <gtest/gtest.h>
 
@@ -699,6 +702,49 @@ TEST_F(RunCommandTest, EachHelpHasItsExamplesAndItsOwnExitStatuses) {
       EXPECT_TRUE(allowed.count(x.exit_code)) << e << ": exit " << x.exit_code << "\n" << x.err;
     }
   }
+}
+
+// What `run ARGS` prints on stderr when stderr is a terminal (a
+// pseudo-terminal here), stdout discarded.
+std::string stderr_on_a_terminal(const std::vector<std::string>& args) {
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) return "no pseudo-terminal";
+  const std::string slave = ptsname(master);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, slave.c_str(), O_RDWR | O_NOCTTY, 0);
+  std::vector<std::string> text = {kBin, "run"};
+  text.insert(text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, kBin.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  std::string out;
+  if (spawned == 0) {
+    // The slave end stays open in the child only: reading gives EIO once it exits.
+    char buffer[4096];
+    for (;;) {
+      const ssize_t n = read(master, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      out.append(buffer, static_cast<std::size_t>(n));
+    }
+    waitpid(pid, nullptr, 0);
+  }
+  close(master);
+  return out;
+}
+
+// On a terminal a run longer than 2 s shows its progress, and a short one
+// prints nothing (elsewhere, as every other test sees it, never).
+TEST_F(RunCommandTest, ALongRunShowsItsProgressOnATerminal) {
+  const std::string long_run = stderr_on_a_terminal({"paper_3r", "--duration", "40000"});
+  EXPECT_NE(long_run.find("run ["), std::string::npos) << long_run;
+  EXPECT_NE(long_run.find("40000000/40000000  100%"), std::string::npos) << long_run;
+  EXPECT_EQ(stderr_on_a_terminal({"paper_3r", "--duration", "5"}), "");
 }
 
 TEST_F(RunCommandTest, HelpListsRun) {
