@@ -44,6 +44,7 @@ mm_test(path_following_test core/sim/path_following_test.cpp)
 target_link_libraries(path_following_test PRIVATE mm_test_support)
 
 mm_test(mode_laws_test core/control/mode_laws_test.cpp)
+target_link_libraries(mode_laws_test PRIVATE mm_test_support)
 
 mm_test(controller_test core/control/controller_test.cpp)
 mm_test(conditions_test core/control/conditions_test.cpp)

@@ -12,6 +12,7 @@ add_executable(mmsim
   help_overlay.cpp
   imgui_layer.cpp
   ini_path.cpp
+  xdg_dir.cpp
   input.cpp
   input_echo.cpp
   item_probe.cpp

@@ -3,10 +3,10 @@
 #include <signal.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
+#include "app/xdg_dir.hpp"
 #include "core/util/atomic_file.hpp"
 
 namespace mm::app {
@@ -35,21 +35,7 @@ bool running(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno
 
 }  // namespace
 
-std::string state_dir() {
-  fs::path base;
-  if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg != nullptr && xdg[0] == '/') {
-    base = xdg;  // the spec ignores relative values
-  } else if (const char* home = std::getenv("HOME"); home != nullptr && home[0] != '\0') {
-    base = fs::path(home) / ".local" / "state";
-  } else {
-    return {};
-  }
-  const fs::path dir = base / "mmsim";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir, ec)) return {};
-  return dir.string();
-}
+std::string state_dir() { return xdg_mmsim_dir("XDG_STATE_HOME", ".local/state"); }
 
 SessionFile::SessionFile(std::string dir, long pid) {
   if (!dir.empty()) path_ = (fs::path(dir) / (kPrefix + std::to_string(pid) + kSuffix)).string();

@@ -104,11 +104,10 @@ ImFont* add_notation_font(ImFontAtlas& atlas, float size_px, bool mono) {
         sup.MergeMode = true;
         sup.SizePixels = size_px * kSuperscriptScale;
         sup.GlyphOffset.y = std::round(size_px * kSuperscriptDrop);
-        int sup_size = 0;
-        // A second copy: the atlas owns and frees each input's bytes.
-        if (void* sup_data = read_font_file(path, sup_size)) {
-          atlas.AddFontFromMemoryTTF(sup_data, sup_size, sup.SizePixels, &sup, superscript_ranges());
-        }
+        // The same bytes, owned (and freed) by the first input: both are
+        // read when the atlas is built.
+        sup.FontDataOwnedByAtlas = false;
+        atlas.AddFontFromMemoryTTF(data, size, sup.SizePixels, &sup, superscript_ranges());
         return f;
       }
     }

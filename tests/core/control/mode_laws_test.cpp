@@ -10,6 +10,7 @@
 #include "core/control/input_bounds.hpp"
 #include "core/control/transition.hpp"
 #include "core/io/scenario_loader.hpp"
+#include "support/folded_arms.hpp"
 
 namespace mm {
 namespace {
@@ -157,34 +158,9 @@ TEST_P(LawTest, EveryLawRespectsTheInputBounds) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, LawTest, ::testing::Values("paper_3r", "prismatic_4"));
 
-// The folded-arm law (docs/controller.md, "f = 0"), on the two arms whose EE
-// can sit on the first joint's axis: a 2R arm of equal links (f = 0 at
-// q2 = pi) and the PR arm with its slide allowed below 0 (f = 0 at q2 = 0).
-constexpr const char* kFolded2R = R"(
-name = "2R, equal links"
-[platform]
-x = 0.0
-y = 0.0
-theta = 0.0
-[[joints]]
-type = "revolute"
-length = 0.7
-q0 = 0.0
-q_star = 0.0
-[[joints]]
-type = "revolute"
-length = 0.7
-q0 = 3.141592653589793
-q_star = 1.5
-[target]
-x = 1.5
-y = 0.8
-)";
-
-Scenario folded_robot(bool prismatic) {
-  return prismatic ? load_scenario_arg("pr_arm", {{"joints.2.min", "-0.5"}, {"joints.2.q0", "0.0"}})
-                   : load_scenario_text(kFolded2R, "folded_2r");
-}
+// The folded-arm law (docs/controller.md, "f = 0") on the two arms of
+// tests/support/folded_arms.hpp.
+using testing::folded_robot;
 
 // A state of `sc` with ||f|| < eps^m: q2 within `spread` of its fold.
 State folded_state(const Scenario& sc, bool prismatic, std::mt19937& rng, double spread) {

@@ -14,6 +14,7 @@
 #include "core/io/scenario_loader.hpp"
 #include "core/sim/robot_monitor.hpp"
 #include "core/sim/trace_writer.hpp"
+#include "support/folded_arms.hpp"
 #include "support/guarantee_checker.hpp"
 
 namespace mm {
@@ -345,42 +346,16 @@ TEST(LiveEdits, NarrowedLimitBringsQBackIntoF) {
 namespace mm {
 namespace {
 
-// f = 0 at t = 0 (docs/controller.md, "f = 0"), on the two arms whose EE
-// can sit on the first joint's axis: the PR arm with its slide at 0 (and
-// allowed below it), and a 2R arm of equal links folded at q2 = pi. m turns
-// the platform until the arm's unfolding lies along the heading, then
-// unfolds with the platform backing off: the EE moves less than 1e-6 m in
-// m and p, with no exemption, the run monitor and the independent checker
-// agree, and the run converges.
-constexpr const char* kFolded2R = R"(
-name = "2R folded at q2 = pi"
-[platform]
-x = 0.0
-y = 0.0
-theta = 0.0
-[[joints]]
-type = "revolute"
-length = 0.7
-q0 = 0.0
-q_star = 0.0
-[[joints]]
-type = "revolute"
-length = 0.7
-q0 = 3.141592653589793
-q_star = 1.5
-[target]
-x = 1.5
-y = 0.8
-[sim]
-duration = 60.0
-)";
-
+// f = 0 at t = 0 (docs/controller.md, "f = 0"), on the two arms of
+// tests/support/folded_arms.hpp. m turns the platform until the arm's
+// unfolding lies along the heading, then unfolds with the platform backing
+// off: the EE moves less than 1e-6 m in m and p, with no exemption, the run
+// monitor and the independent checker agree, and the run converges.
 class FZero : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FZero, FoldedStartUnfoldsWithTheEndEffectorHeld) {
   const bool prismatic = GetParam();
-  const Scenario sc = prismatic ? load_scenario_arg("pr_arm", {{"joints.2.min", "-0.5"}, {"joints.2.q0", "0.0"}})
-                                : load_scenario_text(kFolded2R, "folded_2r");
+  const Scenario sc = testing::folded_robot(prismatic);
   Simulation sim(sc);
   ASSERT_LT(sim.kinematics().f_norm(), 1e-12);
   testing::GuaranteeChecker check(sc);
