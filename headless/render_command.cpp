@@ -209,9 +209,7 @@ int render_command(const std::vector<std::string>& argv) {
   if (plot_file) {
     offscreen::PlotInfo info{spec.name, {}, opt.duration};
     for (const RobotSpec& robot : spec.robots) info.robots.push_back(robot.controller);
-    const std::vector<std::uint8_t> png = offscreen::plot_png(gl, renderer, series, info);
-    plot_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    plot_file->commit();
+    offscreen::write_png(*plot_file, offscreen::plot_png(gl, renderer, series, info));
   }
   if (dir) {
     manifest.complete = true;
